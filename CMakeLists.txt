@@ -1,0 +1,72 @@
+cmake_minimum_required(VERSION 3.20)
+project(hsig VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(HSIG_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(HSIG_BUILD_TESTS "Build the test suite" ON)
+option(HSIG_BUILD_BENCH "Build the benchmarks" ON)
+
+add_compile_options(-Wall -Wextra -Wpedantic)
+if(HSIG_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(CGAL REQUIRED)
+find_package(GSL REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(Boost 1.74 REQUIRED COMPONENTS graph)
+find_package(Threads REQUIRED)
+
+# kernel: the signature evaluator phi_S(w); depends on nothing of ours.
+add_library(hsig_kernel
+  kernel/src/chain.cpp
+  kernel/src/closed_forms.cpp
+  kernel/src/quadrature.cpp
+  kernel/src/exact.cpp
+  kernel/src/partition_sum.cpp
+  kernel/src/signature.cpp
+  kernel/src/generators.cpp
+  kernel/src/linking.cpp
+  kernel/src/box_tree.cpp)
+target_include_directories(hsig_kernel PUBLIC kernel/include)
+# sqrt without errno lets the quadrature kernel vectorize; nothing here reads errno.
+target_compile_options(hsig_kernel PRIVATE -fno-math-errno -fopenmp-simd)
+target_link_libraries(hsig_kernel PUBLIC Eigen3::Eigen PRIVATE CGAL::CGAL GSL::gsl Threads::Threads)
+
+# io: chain JSON, BCC curves, atomic output files.
+add_library(hsig_io io/src/chain_json.cpp io/src/bcc.cpp io/src/atomic_file.cpp)
+target_include_directories(hsig_io PUBLIC io/include)
+target_link_libraries(hsig_io PUBLIC hsig_kernel nlohmann_json::nlohmann_json)
+
+# topology: obstacles -> skeleta (representative points of 2-D obstacles so far).
+add_library(hsig_topology topology/src/representative_points.cpp)
+target_include_directories(hsig_topology PUBLIC topology/include)
+target_link_libraries(hsig_topology PUBLIC hsig_kernel)
+
+# search: H-augmented graph search (edge signatures so far).
+add_library(hsig_search search/src/edge_signatures.cpp)
+target_include_directories(hsig_search PUBLIC search/include)
+target_link_libraries(hsig_search PUBLIC hsig_kernel Boost::graph)
+
+add_executable(hsig tools/hsig.cpp)
+target_link_libraries(hsig PRIVATE hsig_kernel hsig_io hsig_topology hsig_search CLI11::CLI11)
+
+if(HSIG_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(HSIG_BUILD_BENCH)
+  find_package(benchmark QUIET)
+  if(benchmark_FOUND)
+    add_subdirectory(bench)
+  endif()
+endif()

@@ -1,0 +1,57 @@
+// A bounding-box hierarchy over axis-aligned boxes in R^m: the candidate-pair culling of the exact count and
+// the near/far split of the Barnes–Hut linking path.  Plain arrays in, overlapping index pairs out.
+#pragma once
+
+#include <cstddef>
+#include <functional>
+#include <vector>
+
+namespace hsig {
+
+class BoxTree {
+ public:
+  // boxes: n boxes of m intervals each, laid out [lo_0, hi_0, lo_1, hi_1, ...] per box.
+  BoxTree(int m, std::vector<double> boxes);
+  int dims() const { return m_; }
+  std::size_t size() const { return count_; }
+  // Calls f(i) for every stored box i that overlaps the query box (closed intervals).
+  void query(const double* box, const std::function<void(std::size_t)>& f) const;
+  template <class F>
+  void query_fast(const double* box, F&& f) const {
+    if (nodes_.empty()) return;
+    std::size_t stack[128];
+    int top = 0;
+    stack[top++] = 0;
+    while (top) {
+      const Node& n = nodes_[stack[--top]];
+      if (!overlaps(n.box, box)) continue;
+      if (n.count) {
+        for (std::size_t k = n.first; k < n.first + n.count; ++k)
+          if (overlaps(&boxes_[order_[k] * 2 * m_], box)) f(order_[k]);
+      } else {
+        stack[top++] = n.left;
+        stack[top++] = n.right;
+      }
+    }
+  }
+
+ private:
+  struct Node {
+    double box[32];  // up to m = 16
+    std::size_t first = 0, count = 0, left = 0, right = 0;
+  };
+  bool overlaps(const double* a, const double* b) const {
+    for (int d = 0; d < m_; ++d)
+      if (a[2 * d] > b[2 * d + 1] || b[2 * d] > a[2 * d + 1]) return false;
+    return true;
+  }
+  std::size_t build(std::size_t first, std::size_t count, int depth);
+
+  int m_;
+  std::size_t count_;
+  std::vector<double> boxes_;
+  std::vector<std::size_t> order_;
+  std::vector<Node> nodes_;
+};
+
+}  // namespace hsig

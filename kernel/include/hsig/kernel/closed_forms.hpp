@@ -1,0 +1,23 @@
+// Closed-form pair terms of phi_S(w) where elementary ones exist: D = 2 (angle), D = 3 with N = 2 (signed solid
+// angle of a segment pair) and N = 3 (Van Oosterom–Strackee triangle solid angle).  Valid on open chains.
+#pragma once
+
+#include "hsig/kernel/chain.hpp"
+
+namespace hsig {
+
+// True for (D, N) in {(2, 2), (3, 2), (3, 3)}.
+bool has_closed_form(int D, int N);
+
+// D = 2: w edge a -> b against point p, normalized (Delta theta / 2 pi).
+double winding_angle_2d(const double* a, const double* b, const double* p);
+// D = 3, N = 2: w segment p1 -> p2 against S segment q1 -> q2 (DESIGN.md §2 formula), normalized.
+double segment_pair_3d(const double* p1, const double* p2, const double* q1, const double* q2);
+// D = 3, N = 3: w triangle [A, B, C] against point P, normalized (solid angle / 4 pi).
+double triangle_solid_angle_3d(const double* A, const double* B, const double* C, const double* P);
+
+// Sum over all simplex pairs with coefficients: phi_s(w) in closed form.  Throws DegenerateGeometry when a pair
+// meets (the closed form is singular there).
+double closed_form_phi(const Component& w, const Component& s);
+
+}  // namespace hsig

@@ -1,0 +1,43 @@
+// Parametric chains for tests, benchmarks and users: polygonal circles and loops, torus knots, Hopf, Whitehead
+// and Borromean links, triangulated spheres and tori in any R^D, and the paper's 5-D sphere and torus (sec. 6.1).
+#pragma once
+
+#include "hsig/kernel/chain.hpp"
+
+#include <array>
+
+namespace hsig {
+
+// Closed polygon through the columns of `points` (D x n), edges i -> i+1 and n-1 -> 0.
+Component polygon_loop(const Eigen::MatrixXd& points, std::string name = "loop");
+// Regular n-gon of the given radius in the plane of axes (a, b) through `center`, counter-clockwise from a to b.
+Component polygon_circle(int D, int n, double radius, const Eigen::VectorXd& center, int a = 0, int b = 1,
+                         std::string name = "circle");
+// Torus knot T(p, q) on the torus of radii (R, r) around the z axis: p turns about z, q about the core circle.
+Component torus_knot(int p, int q, int n, double R = 2.0, double r = 1.0);
+// Hopf link: unit circles in the xy plane at 0 and in the xz plane at (1, 0, 0).
+Chain hopf_link(int n);
+// Whitehead link: a round circle and a loop that winds once each way around its rim, its ends hooked in a clasp.
+Chain whitehead_link(int n);
+// Borromean rings: three ellipses (semi-axes 1 and 0.5) in the three coordinate planes, cyclically placed.
+Chain borromean_rings(int n);
+
+// 2-sphere {|x - c| = radius} in the coordinate 3-space of `axes` in R^D, triangulated on an
+// n_theta x n_phi latitude–longitude grid (poles shared).  `parameter_order` orients triangles by (theta, phi),
+// as the paper does; otherwise by (phi, theta), which is outward in R^3.
+Component sphere_surface(int D, double radius, const Eigen::VectorXd& center, std::array<int, 3> axes, int n_theta,
+                         int n_phi, bool parameter_order, std::string name = "sphere");
+// Torus of revolution about the third axis of `axes` (radii R > r) in R^D, n_u x n_v grid; `outward` picks the
+// orientation with outward normal in R^3 (otherwise parameter order (u, v)).
+Component torus_surface(int D, double R, double r, const Eigen::VectorXd& center, std::array<int, 3> axes, int n_u,
+                        int n_v, bool outward, std::string name = "torus");
+
+// The paper's 5-D example: candidate sphere omega(R_C) (x4 = 0, x5 = shift) and the singular torus with r, R_T,
+// both triangulated in parameter order.  Defaults give the paper's 960 and 1024 triangles.
+Component paper5d_sphere(double R_C, double x5_shift = 0.0, int n_theta = 16, int n_phi = 32);
+Component paper5d_torus(double r = 0.8, double R_T = 1.6, int n_theta = 32, int n_phi = 16);
+
+// A 0-chain of points (one vertex each, coefficient 1): the skeleton of punctures in R^D, D = N.
+Component point_cycle(const Eigen::VectorXd& p, std::string name = "point");
+
+}  // namespace hsig

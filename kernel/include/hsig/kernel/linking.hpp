@@ -1,0 +1,31 @@
+// Linking matrices of many closed loops in R^3 (yarn models, knots): exact integers by shadow crossings with
+// box-tree culling, the direct closed-form double sum, and a Barnes–Hut far-field path with a stated error bound.
+#pragma once
+
+#include "hsig/kernel/chain.hpp"
+
+#include <Eigen/Core>
+
+#include <vector>
+
+namespace hsig {
+
+struct LinkingResult {
+  Eigen::MatrixXd matrix;       // symmetric, zero diagonal
+  double error_bound = 0.0;     // Barnes–Hut: rigorous bound on |entry - exact| summed over entries (max over rows)
+  std::size_t near_pairs = 0;   // segment pairs evaluated in closed form
+  std::size_t far_pairs = 0;    // segment-node interactions taken from the expansion
+  std::size_t candidates = 0;   // exact: pairs that passed the box cull
+  int direction = 0;            // exact: shadow direction used
+};
+
+// Exact integer linking numbers of every pair of loops (1-cycles in R^3).  Throws DegenerateGeometry when loops meet.
+LinkingResult linking_matrix_exact(const std::vector<Component>& loops);
+// The double sum of the closed-form segment-pair term over all pairs of segments (the O(n^2) baseline).
+LinkingResult linking_matrix_direct(const std::vector<Component>& loops);
+// Barnes–Hut: per loop a tree of segments with monopole + dipole moments; a node is used whole when
+// (node radius + half segment length) < theta * distance.  error_bound bounds the truncation and 2-point
+// Gauss–Legendre error of the far-field terms (Taylor remainder with |d^2 K| <= 6/r^4, |d^4 K| <= 120/r^6).
+LinkingResult linking_matrix_barnes_hut(const std::vector<Component>& loops, double theta = 0.5);
+
+}  // namespace hsig

@@ -1,0 +1,68 @@
+#include "hsig/kernel/box_tree.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <stdexcept>
+
+namespace hsig {
+
+BoxTree::BoxTree(int m, std::vector<double> boxes) : m_(m), boxes_(std::move(boxes)) {
+  if (m < 1 || m > 16) throw std::invalid_argument("BoxTree supports 1..16 dimensions");
+  count_ = boxes_.size() / (2 * m_);
+  order_.resize(count_);
+  std::iota(order_.begin(), order_.end(), 0);
+  if (count_) {
+    nodes_.reserve(2 * count_ / 4 + 8);
+    build(0, count_, 0);
+  }
+}
+
+void BoxTree::query(const double* box, const std::function<void(std::size_t)>& f) const { query_fast(box, f); }
+
+std::size_t BoxTree::build(std::size_t first, std::size_t count, int depth) {
+  const std::size_t id = nodes_.size();
+  nodes_.emplace_back();
+  Node n;
+  for (int d = 0; d < m_; ++d) {
+    n.box[2 * d] = INFINITY;
+    n.box[2 * d + 1] = -INFINITY;
+  }
+  for (std::size_t k = first; k < first + count; ++k) {
+    const double* b = &boxes_[order_[k] * 2 * m_];
+    for (int d = 0; d < m_; ++d) {
+      n.box[2 * d] = std::min(n.box[2 * d], b[2 * d]);
+      n.box[2 * d + 1] = std::max(n.box[2 * d + 1], b[2 * d + 1]);
+    }
+  }
+  if (count <= 4 || depth > 60) {
+    n.first = first;
+    n.count = count;
+    nodes_[id] = n;
+    return id;
+  }
+  // Split the widest axis (infinite extents excluded) at the median of box centres.
+  int axis = 0;
+  double widest = -1;
+  for (int d = 0; d < m_; ++d) {
+    const double w = n.box[2 * d + 1] - n.box[2 * d];
+    if (std::isfinite(w) && w > widest) {
+      widest = w;
+      axis = d;
+    }
+  }
+  auto centre = [&](std::size_t i) {
+    const double* b = &boxes_[i * 2 * m_];
+    const double lo = b[2 * axis], hi = b[2 * axis + 1];
+    return std::isfinite(hi) ? 0.5 * (lo + hi) : lo;
+  };
+  const std::size_t half = count / 2;
+  std::nth_element(order_.begin() + first, order_.begin() + first + half, order_.begin() + first + count,
+                   [&](std::size_t a, std::size_t b) { return centre(a) < centre(b); });
+  n.left = build(first, half, depth + 1);
+  n.right = build(first + half, count - half, depth + 1);
+  nodes_[id] = n;
+  return id;
+}
+
+}  // namespace hsig

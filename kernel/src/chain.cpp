@@ -1,0 +1,140 @@
+#include "hsig/kernel/chain.hpp"
+
+#include <Eigen/Dense>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <sstream>
+
+namespace hsig {
+
+void Component::add_simplex(std::initializer_list<int> vs, std::int64_t c) {
+  add_simplex(std::vector<int>(vs), c);
+}
+
+void Component::add_simplex(const std::vector<int>& vs, std::int64_t c) {
+  if (static_cast<int>(vs.size()) != simplex_order)
+    throw InputError("simplex with " + std::to_string(vs.size()) + " vertices added to a component of order " +
+                     std::to_string(simplex_order));
+  indices.insert(indices.end(), vs.begin(), vs.end());
+  coefficients.push_back(c);
+}
+
+int Component::add_vertex(const Eigen::VectorXd& p) {
+  const int n = static_cast<int>(vertices.cols());
+  vertices.conservativeResize(p.size(), n + 1);
+  vertices.col(n) = p;
+  return n;
+}
+
+Component make_component(int D, int k, std::string name) {
+  Component c;
+  c.name = std::move(name);
+  c.vertices.resize(D, 0);
+  c.simplex_order = k + 1;
+  return c;
+}
+
+void validate(const Component& c, int D, const std::string& what) {
+  const std::string where = what + ": component '" + c.name + "'";
+  if (c.dimension() != D)
+    throw InputError(where + " has vertices in R^" + std::to_string(c.dimension()) + " but the chain is in R^" +
+                     std::to_string(D));
+  if (c.simplex_order < 1 || c.simplex_order > D + 1)
+    throw InputError(where + " has simplices of dimension " + std::to_string(c.simplex_order - 1) +
+                     ", impossible in R^" + std::to_string(D));
+  if (c.indices.size() % c.simplex_order != 0) throw InputError(where + " has a truncated simplex list");
+  if (c.coefficients.size() != c.simplex_count())
+    throw InputError(where + " has " + std::to_string(c.coefficients.size()) + " coefficients for " +
+                     std::to_string(c.simplex_count()) + " simplices");
+  for (Eigen::Index j = 0; j < c.vertices.cols(); ++j)
+    for (Eigen::Index i = 0; i < c.vertices.rows(); ++i)
+      if (!std::isfinite(c.vertices(i, j)))
+        throw InputError(where + ": vertex " + std::to_string(j) + " has a non-finite coordinate");
+  const int nv = static_cast<int>(c.vertices.cols());
+  const int k = c.simplex_order - 1;
+  for (std::size_t s = 0; s < c.simplex_count(); ++s) {
+    const int* v = c.simplex(s);
+    for (int i = 0; i < c.simplex_order; ++i) {
+      if (v[i] < 0 || v[i] >= nv)
+        throw InputError(where + ": simplex " + std::to_string(s) + " uses vertex index " + std::to_string(v[i]) +
+                         " outside 0.." + std::to_string(nv - 1));
+      for (int j = 0; j < i; ++j)
+        if (v[i] == v[j])
+          throw InputError(where + ": simplex " + std::to_string(s) + " repeats vertex " + std::to_string(v[i]));
+    }
+    if (k >= 1) {
+      Eigen::MatrixXd E(D, k);
+      for (int i = 1; i <= k; ++i) E.col(i - 1) = c.vertices.col(v[i]) - c.vertices.col(v[0]);
+      // Rank test relative to the simplex's own size: a flat simplex has no orientation.
+      Eigen::JacobiSVD<Eigen::MatrixXd> svd(E);
+      const double smax = svd.singularValues()(0);
+      const double smin = svd.singularValues()(k - 1);
+      if (!(smax > 0) || smin <= 1e-14 * smax)
+        throw InputError(where + ": simplex " + std::to_string(s) + " is degenerate (its vertices are affinely dependent)");
+    }
+  }
+}
+
+void validate(const Chain& chain, const std::string& what) {
+  if (chain.dimension < 1) throw InputError(what + ": dimension must be at least 1");
+  if (chain.components.empty()) throw InputError(what + ": the chain has no components");
+  for (const auto& c : chain.components) validate(c, chain.dimension, what);
+}
+
+Component boundary(const Component& c) {
+  Component b = make_component(c.dimension(), std::max(0, c.simplex_order - 2), c.name);
+  b.vertices = c.vertices;
+  if (c.simplex_order <= 1) return b;
+  // Key: sorted face; value: coefficient with the sign of the sorting permutation folded in.
+  std::map<std::vector<int>, std::int64_t> faces;
+  std::vector<int> face(c.simplex_order - 1);
+  for (std::size_t s = 0; s < c.simplex_count(); ++s) {
+    const int* v = c.simplex(s);
+    for (int i = 0; i < c.simplex_order; ++i) {
+      int n = 0;
+      for (int j = 0; j < c.simplex_order; ++j)
+        if (j != i) face[n++] = v[j];
+      int sign = (i % 2 == 0) ? 1 : -1;
+      // Sort with parity tracking (insertion sort: faces are tiny).
+      for (std::size_t a = 1; a < face.size(); ++a)
+        for (std::size_t q = a; q > 0 && face[q - 1] > face[q]; --q) {
+          std::swap(face[q - 1], face[q]);
+          sign = -sign;
+        }
+      faces[face] += sign * c.coefficients[s];
+    }
+  }
+  for (const auto& [f, coef] : faces)
+    if (coef != 0) b.add_simplex(f, coef);
+  return b;
+}
+
+bool is_closed(const Component& c) { return c.simplex_order <= 1 || boundary(c).simplex_count() == 0; }
+
+Component negated(Component c) {
+  for (auto& x : c.coefficients) x = -x;
+  return c;
+}
+
+Component transformed(Component c, const Eigen::MatrixXd& R, const Eigen::VectorXd& t) {
+  c.vertices = (R * c.vertices).colwise() + t;
+  return c;
+}
+
+Component sum(const Component& a, const Component& b) {
+  if (a.simplex_order != b.simplex_order || a.dimension() != b.dimension())
+    throw InputError("sum of components of different dimensions");
+  Component r = a;
+  const int off = static_cast<int>(a.vertices.cols());
+  r.vertices.conservativeResize(a.dimension(), off + b.vertices.cols());
+  r.vertices.rightCols(b.vertices.cols()) = b.vertices;
+  for (int i : b.indices) r.indices.push_back(i + off);
+  r.coefficients.insert(r.coefficients.end(), b.coefficients.begin(), b.coefficients.end());
+  return r;
+}
+
+double unit_sphere_area(int D) { return D * std::pow(M_PI, D / 2.0) / std::tgamma(D / 2.0 + 1.0); }
+
+}  // namespace hsig

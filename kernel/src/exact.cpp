@@ -1,0 +1,290 @@
+#include "hsig/kernel/exact.hpp"
+
+#include "hsig/kernel/box_tree.hpp"
+
+#include <CGAL/FPU.h>
+#include <CGAL/Gmpq.h>
+#include <CGAL/Interval_nt.h>
+
+#include <algorithm>
+#include <memory>
+#include <cmath>
+#include <limits>
+#include <string>
+
+namespace hsig {
+
+std::vector<double> shadow_direction(int D, int index) {
+  std::vector<double> v(D, 0.0);
+  v[D - 1] = 1.0;
+  if (index == 0) return v;
+  // Deterministic dyadic rationals in (-1, 1): exact doubles, so the predicates stay exact.
+  std::uint64_t state = 0x9E3779B97F4A7C15ull * static_cast<std::uint64_t>(index) + 12345;
+  for (int i = 0; i < D - 1; ++i) {
+    state = state * 6364136223846793005ull + 1442695040888963407ull;
+    const int odd = static_cast<int>((state >> 33) % 255) * 2 - 253;  // odd integer in [-253, 255]
+    v[i] = odd / 512.0;
+  }
+  return v;
+}
+
+namespace {
+
+// A determinant column: p - q (q may be null, then p itself), optionally negated.
+struct Column {
+  const double* p;
+  const double* q;
+  bool negate;
+};
+
+using Interval = CGAL::Interval_nt<false>;
+
+// Sign of det[cols] with interval Gaussian elimination; returns 2 when the filter cannot decide.
+// Must run under CGAL::Protect_FPU_rounding.
+int interval_sign(const Column* cols, int D) {
+  Interval a[16][16];
+  for (int c = 0; c < D; ++c)
+    for (int r = 0; r < D; ++r) {
+      Interval x = cols[c].q ? Interval(cols[c].p[r]) - Interval(cols[c].q[r]) : Interval(cols[c].p[r]);
+      a[r][c] = cols[c].negate ? -x : x;
+    }
+  int sign = 1;
+  for (int k = 0; k < D; ++k) {
+    int piv = -1;
+    double best = 0;
+    for (int r = k; r < D; ++r) {
+      const double lo = a[r][k].inf(), hi = a[r][k].sup();
+      const double mag = lo > 0 ? lo : hi < 0 ? -hi : 0;
+      if (mag > best) {
+        best = mag;
+        piv = r;
+      }
+    }
+    if (piv < 0) return 2;
+    if (piv != k) {
+      for (int c = k; c < D; ++c) std::swap(a[k][c], a[piv][c]);
+      sign = -sign;
+    }
+    if (a[k][k].inf() < 0) sign = -sign;
+    for (int r = k + 1; r < D; ++r) {
+      const Interval f = a[r][k] / a[k][k];
+      for (int c = k + 1; c < D; ++c) a[r][c] -= f * a[k][c];
+    }
+  }
+  return sign;
+}
+
+int exact_sign(const Column* cols, int D) {
+  std::vector<std::vector<CGAL::Gmpq>> a(D, std::vector<CGAL::Gmpq>(D));
+  for (int c = 0; c < D; ++c)
+    for (int r = 0; r < D; ++r) {
+      CGAL::Gmpq x = cols[c].q ? CGAL::Gmpq(cols[c].p[r]) - CGAL::Gmpq(cols[c].q[r]) : CGAL::Gmpq(cols[c].p[r]);
+      a[r][c] = cols[c].negate ? -x : x;
+    }
+  int sign = 1;
+  for (int k = 0; k < D; ++k) {
+    int piv = -1;
+    for (int r = k; r < D; ++r)
+      if (CGAL::sign(a[r][k]) != CGAL::ZERO) {
+        piv = r;
+        break;
+      }
+    if (piv < 0) return 0;
+    if (piv != k) {
+      std::swap(a[k], a[piv]);
+      sign = -sign;
+    }
+    if (CGAL::sign(a[k][k]) == CGAL::NEGATIVE) sign = -sign;
+    for (int r = k + 1; r < D; ++r) {
+      if (CGAL::sign(a[r][k]) == CGAL::ZERO) continue;
+      const CGAL::Gmpq f = a[r][k] / a[k][k];
+      for (int c = k + 1; c < D; ++c) a[r][c] -= f * a[k][c];
+    }
+  }
+  return sign;
+}
+
+int det_sign(const Column* cols, int D) {
+  int s;
+  {
+    CGAL::Protect_FPU_rounding<true> guard;
+    s = interval_sign(cols, D);
+  }
+  return s == 2 ? exact_sign(cols, D) : s;
+}
+
+}  // namespace
+
+CrossingKind shadow_crossing(const double* const* a, int k1, const double* const* b, int k2, int D, const double* v) {
+  if (D > 16) throw InputError("the exact evaluator supports D <= 16");
+  // System: E lambda - F mu - t v = b0 - a0 with M = [E, -F, -v]; Cramer signs against det M.
+  Column M[16];
+  auto base_matrix = [&](Column* m, int abase, int bbase) {
+    int c = 0;
+    for (int i = 0; i <= k1; ++i)
+      if (i != abase) m[c++] = {a[i], a[abase], false};
+    for (int j = 0; j <= k2; ++j)
+      if (j != bbase) m[c++] = {b[j], b[bbase], true};
+    m[c++] = {v, nullptr, true};
+  };
+  base_matrix(M, 0, 0);
+  const int s0 = det_sign(M, D);
+  if (s0 == 0) return CrossingKind::Degenerate;
+  bool zero = false;
+  bool t_zero = false;
+  // Replace column `col` of the matrix built on bases (abase, bbase) by r = b[bbase] - a[abase]; return the sign of
+  // the corresponding Cramer coordinate given the sign of that matrix's determinant.
+  auto coord_sign = [&](int abase, int bbase, int col, int den_sign) {
+    Column m[16];
+    base_matrix(m, abase, bbase);
+    m[col] = {b[bbase], a[abase], false};
+    return det_sign(m, D) * den_sign;
+  };
+  // t (last column): it alone does not involve v, and t = 0 means sigma meets tau.
+  const int st = coord_sign(0, 0, D - 1, s0);
+  if (st < 0) return CrossingKind::None;
+  if (st == 0) t_zero = true;
+  for (int i = 0; i < k1; ++i) {
+    const int si = coord_sign(0, 0, i, s0);
+    if (si < 0) return CrossingKind::None;
+    if (si == 0) zero = true;
+  }
+  for (int j = 0; j < k2; ++j) {
+    const int sj = coord_sign(0, 0, k1 + j, s0);
+    if (sj < 0) return CrossingKind::None;
+    if (sj == 0) zero = true;
+  }
+  // lambda_0 = 1 - sum lambda: rebase sigma at a1 (det flips sign), lambda_0 is then column 0.
+  {
+    const int s = coord_sign(1, 0, 0, -s0);
+    if (s < 0) return CrossingKind::None;
+    if (s == 0) zero = true;
+  }
+  if (k2 >= 1) {  // mu_0 = 1 - sum mu: rebase tau at b1, mu_0 is then column k1
+    const int s = coord_sign(0, 1, k1, -s0);
+    if (s < 0) return CrossingKind::None;
+    if (s == 0) zero = true;
+  }
+  if (t_zero) return zero ? CrossingKind::Degenerate : CrossingKind::Meets;
+  if (zero) return CrossingKind::Degenerate;
+  // det[v, E, F] = (-1)^N det M: the sign of the integrand at the crossing.
+  const int N = k1 + 1;
+  return ((N % 2 ? -s0 : s0) > 0) ? CrossingKind::Positive : CrossingKind::Negative;
+}
+
+namespace {
+
+// Conservative boxes in the projected coordinates P(x)_i = x_i - q_i x_D plus the height x_D; for S the height
+// interval is [min, +inf) because the shadow rises without bound.
+void projected_box(const Component& c, std::size_t s, const std::vector<double>& v, bool shadow, double* box) {
+  const int D = c.dimension();
+  for (int d = 0; d < D; ++d) {
+    box[2 * d] = INFINITY;
+    box[2 * d + 1] = -INFINITY;
+  }
+  const int* idx = c.simplex(s);
+  const double eps = 8 * std::numeric_limits<double>::epsilon();
+  for (int l = 0; l < c.simplex_order; ++l) {
+    const double* x = c.vertices.data() + static_cast<std::size_t>(idx[l]) * D;
+    for (int d = 0; d < D - 1; ++d) {
+      const double p = x[d] - v[d] * x[D - 1];
+      const double slack = eps * (std::abs(x[d]) + std::abs(v[d] * x[D - 1])) + std::numeric_limits<double>::denorm_min();
+      box[2 * d] = std::min(box[2 * d], p - slack);
+      box[2 * d + 1] = std::max(box[2 * d + 1], p + slack);
+    }
+    box[2 * (D - 1)] = std::min(box[2 * (D - 1)], x[D - 1]);
+    box[2 * (D - 1) + 1] = std::max(box[2 * (D - 1) + 1], x[D - 1]);
+  }
+  if (shadow) box[2 * (D - 1) + 1] = INFINITY;
+}
+
+}  // namespace
+
+std::vector<std::int64_t> shadow_crossings(const Component& w, const Component& s, int index, ExactResult* stats) {
+  const int D = w.dimension();
+  const int k1 = w.simplex_order - 1, k2 = s.simplex_order - 1;
+  if (k1 + k2 != D - 1) throw InputError("simplex dimensions do not add up to D - 1");
+  const std::vector<double> v = shadow_direction(D, index);
+  std::vector<double> sboxes(s.simplex_count() * 2 * D);
+  for (std::size_t j = 0; j < s.simplex_count(); ++j) projected_box(s, j, v, true, &sboxes[j * 2 * D]);
+  std::vector<std::int64_t> out(w.simplex_count(), 0);
+  std::vector<const double*> ap(k1 + 1), bp(k2 + 1);
+  std::vector<double> wbox(2 * D);
+  std::size_t candidates = 0, crossings = 0;
+  auto test = [&](std::size_t i, std::size_t j) {
+    ++candidates;
+    const int* bi = s.simplex(j);
+    for (int l = 0; l <= k2; ++l) bp[l] = s.vertices.data() + static_cast<std::size_t>(bi[l]) * D;
+    switch (shadow_crossing(ap.data(), k1, bp.data(), k2, D, v.data())) {
+      case CrossingKind::None: break;
+      case CrossingKind::Positive: out[i] += s.coefficients[j]; ++crossings; break;
+      case CrossingKind::Negative: out[i] -= s.coefficients[j]; ++crossings; break;
+      case CrossingKind::Meets:
+        throw DegenerateGeometry("W meets S: simplex " + std::to_string(i) + " of '" + w.name + "' meets simplex " +
+                                 std::to_string(j) + " of '" + s.name + "'");
+      case CrossingKind::Degenerate:
+        throw DegenerateDirection("shadow direction " + std::to_string(index) + " is not generic for simplex " +
+                                  std::to_string(i) + " of '" + w.name + "' and simplex " + std::to_string(j) +
+                                  " of '" + s.name + "'");
+    }
+  };
+  const bool brute = w.simplex_count() * s.simplex_count() <= 4096 || s.simplex_count() < 16;
+  std::unique_ptr<BoxTree> tree;
+  if (!brute) tree = std::make_unique<BoxTree>(D, sboxes);
+  for (std::size_t i = 0; i < w.simplex_count(); ++i) {
+    projected_box(w, i, v, false, wbox.data());
+    const int* ai = w.simplex(i);
+    for (int l = 0; l <= k1; ++l) ap[l] = w.vertices.data() + static_cast<std::size_t>(ai[l]) * D;
+    if (brute) {
+      for (std::size_t j = 0; j < s.simplex_count(); ++j) {
+        const double* sb = &sboxes[j * 2 * D];
+        bool overlap = true;
+        for (int d = 0; d < D && overlap; ++d)
+          overlap = !(wbox[2 * d] > sb[2 * d + 1] || sb[2 * d] > wbox[2 * d + 1]);
+        if (overlap) test(i, j);
+      }
+    } else {
+      tree->query_fast(wbox.data(), [&](std::size_t j) { test(i, j); });
+    }
+  }
+  if (stats) {
+    stats->direction = index;
+    stats->candidates += candidates;
+    stats->crossings += crossings;
+  }
+  return out;
+}
+
+ExactResult exact_phi(const Component& w, const Component& s, const ExactOptions& opt) {
+  if (!is_closed(w))
+    throw InputError("component '" + w.name + "' is open: the crossing count is phi only for closed W");
+  std::string last;
+  for (int dir = 0; dir < opt.max_directions; ++dir) {
+    try {
+      ExactResult r;
+      const auto per = shadow_crossings(w, s, dir, &r);
+      for (std::size_t i = 0; i < per.size(); ++i) r.value += w.coefficients[i] * per[i];
+      return r;
+    } catch (const DegenerateDirection& e) {
+      last = e.what();
+    }
+  }
+  throw DegenerateGeometry("no generic shadow direction among " + std::to_string(opt.max_directions) +
+                           " tried (W touches S or lies in special position): " + last);
+}
+
+void check_contact(const Component& w, const Component& s, const ExactOptions& opt) {
+  std::string last;
+  for (int dir = 0; dir < opt.max_directions; ++dir) {
+    try {
+      shadow_crossings(w, s, dir);
+      return;
+    } catch (const DegenerateDirection& e) {
+      last = e.what();
+    }
+  }
+  throw DegenerateGeometry("W touches S (no generic shadow direction among " + std::to_string(opt.max_directions) +
+                           "): " + last);
+}
+
+}  // namespace hsig

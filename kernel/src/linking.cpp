@@ -1,0 +1,256 @@
+#include "hsig/kernel/linking.hpp"
+
+#include "hsig/kernel/box_tree.hpp"
+#include "hsig/kernel/closed_forms.hpp"
+#include "hsig/kernel/exact.hpp"
+
+#include <Eigen/Dense>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numeric>
+
+namespace hsig {
+namespace {
+
+struct Segment {
+  Eigen::Vector3d a, b;
+  int loop;
+};
+
+std::vector<Segment> segments_of(const std::vector<Component>& loops) {
+  std::vector<Segment> out;
+  for (std::size_t l = 0; l < loops.size(); ++l) {
+    const Component& c = loops[l];
+    if (c.dimension() != 3 || c.simplex_order != 2)
+      throw InputError("loop " + std::to_string(l) + " ('" + c.name + "') is not a 1-chain in R^3");
+    if (!is_closed(c)) throw InputError("loop " + std::to_string(l) + " ('" + c.name + "') is not closed");
+    for (std::size_t s = 0; s < c.simplex_count(); ++s) {
+      if (c.coefficients[s] != 1)
+        throw InputError("loop " + std::to_string(l) + ": linking matrices take unit coefficients");
+      out.push_back({c.vertices.col(c.simplex(s)[0]), c.vertices.col(c.simplex(s)[1]), static_cast<int>(l)});
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+LinkingResult linking_matrix_exact(const std::vector<Component>& loops) {
+  const auto segs = segments_of(loops);
+  const std::size_t L = loops.size();
+  ExactOptions opt;
+  std::string last;
+  for (int dir = 0; dir < opt.max_directions; ++dir) {
+    const std::vector<double> v = shadow_direction(3, dir);
+    const double eps = 8 * std::numeric_limits<double>::epsilon();
+    auto box = [&](const Segment& s, bool shadow, double* b) {
+      for (int d = 0; d < 2; ++d) {
+        const double pa = s.a(d) - v[d] * s.a(2), pb = s.b(d) - v[d] * s.b(2);
+        const double slack = eps * (std::abs(s.a(d)) + std::abs(s.b(d)) + std::abs(s.a(2)) + std::abs(s.b(2))) +
+                             std::numeric_limits<double>::denorm_min();
+        b[2 * d] = std::min(pa, pb) - slack;
+        b[2 * d + 1] = std::max(pa, pb) + slack;
+      }
+      b[4] = std::min(s.a(2), s.b(2));
+      b[5] = shadow ? INFINITY : std::max(s.a(2), s.b(2));
+    };
+    std::vector<double> boxes(segs.size() * 6);
+    for (std::size_t i = 0; i < segs.size(); ++i) box(segs[i], true, &boxes[i * 6]);
+    BoxTree tree(3, std::move(boxes));
+    Eigen::MatrixXd M = Eigen::MatrixXd::Zero(L, L);
+    LinkingResult r;
+    r.direction = dir;
+    try {
+      double q[6];
+      for (std::size_t i = 0; i < segs.size(); ++i) {
+        box(segs[i], false, q);
+        const double* ap[2] = {segs[i].a.data(), segs[i].b.data()};
+        tree.query_fast(q, [&](std::size_t j) {
+          if (segs[j].loop == segs[i].loop) return;
+          ++r.candidates;
+          const double* bp[2] = {segs[j].a.data(), segs[j].b.data()};
+          switch (shadow_crossing(ap, 1, bp, 1, 3, v.data())) {
+            case CrossingKind::None: break;
+            case CrossingKind::Positive: M(segs[i].loop, segs[j].loop) += 1; break;
+            case CrossingKind::Negative: M(segs[i].loop, segs[j].loop) -= 1; break;
+            case CrossingKind::Meets:
+              throw DegenerateGeometry("loops " + std::to_string(segs[i].loop) + " and " +
+                                       std::to_string(segs[j].loop) + " meet");
+            case CrossingKind::Degenerate: throw DegenerateDirection("direction not generic");
+          }
+        });
+      }
+    } catch (const DegenerateDirection& e) {
+      last = e.what();
+      continue;
+    }
+    r.matrix = M;
+    return r;
+  }
+  throw DegenerateGeometry("no generic shadow direction for the loop collection: " + last);
+}
+
+LinkingResult linking_matrix_direct(const std::vector<Component>& loops) {
+  const auto segs = segments_of(loops);
+  const std::size_t L = loops.size();
+  LinkingResult r;
+  r.matrix = Eigen::MatrixXd::Zero(L, L);
+  for (std::size_t i = 0; i < segs.size(); ++i)
+    for (std::size_t j = 0; j < segs.size(); ++j) {
+      if (segs[i].loop >= segs[j].loop) continue;  // upper triangle, mirrored below
+      r.matrix(segs[i].loop, segs[j].loop) +=
+          segment_pair_3d(segs[i].a.data(), segs[i].b.data(), segs[j].a.data(), segs[j].b.data());
+      ++r.near_pairs;
+    }
+  for (std::size_t a = 0; a < L; ++a)
+    for (std::size_t b = 0; b < a; ++b) r.matrix(a, b) = r.matrix(b, a);
+  return r;
+}
+
+namespace {
+
+constexpr double kInv4Pi = 0.079577471545947667884441881686257;
+
+// Segment tree of one loop with monopole and dipole moments about each node's centre.
+class SegmentTree {
+ public:
+  explicit SegmentTree(std::vector<Segment> segs) : segs_(std::move(segs)) {
+    order_.resize(segs_.size());
+    std::iota(order_.begin(), order_.end(), 0);
+    if (!segs_.empty()) build(0, segs_.size());
+  }
+
+  // Adds (1/4pi) * integral over [p1, p2] of dx . B(x) into *value and its error bound into *bound.
+  void evaluate(const Eigen::Vector3d& p1, const Eigen::Vector3d& p2, double theta, double* value, double* bound,
+                std::size_t* near, std::size_t* far) const {
+    if (nodes_.empty()) return;
+    const Eigen::Vector3d mid = 0.5 * (p1 + p2), dx = p2 - p1;
+    const double h = 0.5 * dx.norm();
+    std::size_t stack[128];
+    int top = 0;
+    stack[top++] = 0;
+    while (top) {
+      const Node& n = nodes_[stack[--top]];
+      const double dist = (mid - n.centre).norm();
+      if (n.radius + h < theta * dist) {
+        // Far field at the two Gauss–Legendre points of the w segment.
+        const double g = 0.5 / std::sqrt(3.0);
+        double s = 0;
+        for (double t : {0.5 - g, 0.5 + g}) s += 0.5 * dx.dot(field(n, p1 + t * dx));
+        *value += kInv4Pi * s;
+        const double dmin = dist - n.radius - h;
+        const double lw = dx.norm();
+        *bound += kInv4Pi * (lw * 3.0 * n.length * n.radius * n.radius / std::pow(dmin, 4) +
+                             std::pow(lw, 5) * n.length * 120.0 / (4320.0 * std::pow(dmin, 6)));
+        ++*far;
+      } else if (n.count) {
+        for (std::size_t k = n.first; k < n.first + n.count; ++k) {
+          const Segment& q = segs_[order_[k]];
+          *value += segment_pair_3d(p1.data(), p2.data(), q.a.data(), q.b.data());
+          ++*near;
+        }
+      } else {
+        stack[top++] = n.left;
+        stack[top++] = n.right;
+      }
+    }
+  }
+
+ private:
+  struct Node {
+    Eigen::Vector3d centre, monopole;
+    Eigen::Matrix3d dipole;  // sum_j d_j (m_j)^T, m_j = midpoint_j - centre
+    double radius = 0, length = 0;
+    std::size_t first = 0, count = 0, left = 0, right = 0;
+  };
+
+  // B(x) = sum_j d_j x K(x - y_j) expanded to first order: K(r - m) ~ K(r) - J(r) m, J = (I r^2 - 3 r r^T) / r^5.
+  static Eigen::Vector3d field(const Node& n, const Eigen::Vector3d& x) {
+    const Eigen::Vector3d r = x - n.centre;
+    const double r2 = r.squaredNorm(), rn = std::sqrt(r2);
+    const double ir3 = 1.0 / (r2 * rn), ir5 = ir3 / r2;
+    const Eigen::Vector3d K = r * ir3;
+    const Eigen::Matrix3d J = Eigen::Matrix3d::Identity() * ir3 - 3.0 * ir5 * r * r.transpose();
+    Eigen::Vector3d B = n.monopole.cross(K);
+    // sum_j d_j x (J m_j): component k = eps_kab J_bc T_ac with T = dipole.
+    const Eigen::Matrix3d JT = n.dipole * J.transpose();  // (JT)_ab = sum_c T_ac J_bc
+    B(0) -= JT(1, 2) - JT(2, 1);
+    B(1) -= JT(2, 0) - JT(0, 2);
+    B(2) -= JT(0, 1) - JT(1, 0);
+    return B;
+  }
+
+  std::size_t build(std::size_t first, std::size_t count) {
+    const std::size_t id = nodes_.size();
+    nodes_.emplace_back();
+    Node n;
+    n.centre.setZero();
+    for (std::size_t k = first; k < first + count; ++k) {
+      const Segment& s = segs_[order_[k]];
+      n.centre += 0.5 * (s.a + s.b);
+    }
+    n.centre /= static_cast<double>(count);
+    n.monopole.setZero();
+    n.dipole.setZero();
+    Eigen::Vector3d lo = Eigen::Vector3d::Constant(INFINITY), hi = -lo;
+    for (std::size_t k = first; k < first + count; ++k) {
+      const Segment& s = segs_[order_[k]];
+      const Eigen::Vector3d d = s.b - s.a, m = 0.5 * (s.a + s.b) - n.centre;
+      n.monopole += d;
+      n.dipole += d * m.transpose();
+      n.length += d.norm();
+      n.radius = std::max({n.radius, (s.a - n.centre).norm(), (s.b - n.centre).norm()});
+      lo = lo.cwiseMin(s.a.cwiseMin(s.b));
+      hi = hi.cwiseMax(s.a.cwiseMax(s.b));
+    }
+    if (count <= 8) {
+      n.first = first;
+      n.count = count;
+      nodes_[id] = n;
+      return id;
+    }
+    int axis;
+    (hi - lo).maxCoeff(&axis);
+    const std::size_t half = count / 2;
+    std::nth_element(order_.begin() + first, order_.begin() + first + half, order_.begin() + first + count,
+                     [&](std::size_t a, std::size_t b) {
+                       return segs_[a].a(axis) + segs_[a].b(axis) < segs_[b].a(axis) + segs_[b].b(axis);
+                     });
+    n.left = build(first, half);
+    n.right = build(first + half, count - half);
+    nodes_[id] = n;
+    return id;
+  }
+
+  std::vector<Segment> segs_;
+  std::vector<std::size_t> order_;
+  std::vector<Node> nodes_;
+};
+
+}  // namespace
+
+LinkingResult linking_matrix_barnes_hut(const std::vector<Component>& loops, double theta) {
+  const auto segs = segments_of(loops);
+  const std::size_t L = loops.size();
+  std::vector<std::vector<Segment>> per(L);
+  for (const auto& s : segs) per[s.loop].push_back(s);
+  std::vector<SegmentTree> trees;
+  trees.reserve(L);
+  for (auto& p : per) trees.emplace_back(p);
+  LinkingResult r;
+  r.matrix = Eigen::MatrixXd::Zero(L, L);
+  Eigen::MatrixXd bounds = Eigen::MatrixXd::Zero(L, L);
+  for (std::size_t a = 0; a < L; ++a)
+    for (std::size_t b = a + 1; b < L; ++b) {
+      double v = 0, e = 0;
+      for (const auto& s : per[a]) trees[b].evaluate(s.a, s.b, theta, &v, &e, &r.near_pairs, &r.far_pairs);
+      r.matrix(a, b) = r.matrix(b, a) = v;
+      bounds(a, b) = bounds(b, a) = e;
+    }
+  r.error_bound = L ? bounds.maxCoeff() : 0.0;
+  return r;
+}
+
+}  // namespace hsig

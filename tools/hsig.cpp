@@ -1,0 +1,301 @@
+// The hsig command line: `signature` evaluates phi_S(W) (or linking matrices of loop collections), `generate`
+// writes the parametric example chains.  Errors exit with status 2 and write nothing.
+#include "hsig/io/atomic_file.hpp"
+#include "hsig/io/chain_json.hpp"
+#include "hsig/kernel/generators.hpp"
+#include "hsig/kernel/linking.hpp"
+#include "hsig/kernel/signature.hpp"
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include <chrono>
+#include <cmath>
+#include <iostream>
+#include <sstream>
+
+using nlohmann::json;
+
+namespace {
+
+json matrix_json(const Eigen::MatrixXd& m) {
+  json rows = json::array();
+  for (Eigen::Index i = 0; i < m.rows(); ++i) {
+    json r = json::array();
+    for (Eigen::Index j = 0; j < m.cols(); ++j) r.push_back(m(i, j));
+    rows.push_back(r);
+  }
+  return rows;
+}
+
+void emit(const json& j, const std::string& out_path) {
+  const std::string text = j.dump(2) + "\n";
+  if (out_path.empty())
+    std::cout << text;
+  else
+    hsig::io::write_file_atomic(out_path, text);
+}
+
+// The paper's section 6.1 example: S the 2-torus (r = 0.8, R_T = 1.6), W the spheres omega(1), omega(2), omega'(1).
+void paper_example(hsig::Chain& S, hsig::Chain& W) {
+  S.dimension = W.dimension = 5;
+  S.components = {hsig::paper5d_torus()};
+  W.components = {hsig::paper5d_sphere(1.0), hsig::paper5d_sphere(2.0), hsig::paper5d_sphere(std::sqrt(2.0), 1.0)};
+  W.components[0].name = "omega(1)";
+  W.components[1].name = "omega(2)";
+  W.components[2].name = "omega'(1)";
+}
+
+int run_signature(const std::string& s_path, const std::string& w_path, const std::string& method, double tol,
+                  std::size_t max_pieces, int bcc_samples, double theta, const std::string& out) {
+  const auto t0 = std::chrono::steady_clock::now();
+  json j;
+  if (!w_path.empty() && s_path.empty()) {
+    // A loop collection against itself: the linking matrix.
+    hsig::Chain W = hsig::io::read_chain_any(w_path, bcc_samples);
+    if (W.dimension != 3) throw hsig::InputError(w_path + ": linking matrices need loops in R^3");
+    hsig::LinkingResult r;
+    std::string used = method == "auto" ? "exact" : method;
+    if (used == "exact")
+      r = hsig::linking_matrix_exact(W.components);
+    else if (used == "closed-form")
+      r = hsig::linking_matrix_direct(W.components);
+    else if (used == "barnes-hut")
+      r = hsig::linking_matrix_barnes_hut(W.components, theta);
+    else
+      throw hsig::InputError("linking matrices take --method auto, exact, closed-form or barnes-hut, not '" + method + "'");
+    std::size_t segments = 0;
+    for (const auto& c : W.components) segments += c.simplex_count();
+    j["dimension"] = 3;
+    j["N"] = 2;
+    j["method"] = used;
+    j["loops"] = W.components.size();
+    j["segments"] = segments;
+    j["phi"] = matrix_json(r.matrix);
+    Eigen::MatrixXd rounded = r.matrix.array().round();
+    j["integer"] = matrix_json(rounded);
+    j["max_deviation"] = (r.matrix - rounded).cwiseAbs().maxCoeff();
+    if (used == "barnes-hut") j["error_bound"] = r.error_bound;
+    json nz = json::array();
+    for (Eigen::Index a = 0; a < rounded.rows(); ++a)
+      for (Eigen::Index b = a + 1; b < rounded.cols(); ++b)
+        if (rounded(a, b) != 0) nz.push_back({a, b, static_cast<long>(rounded(a, b))});
+    j["nonzero"] = nz;
+  } else {
+    hsig::Chain S, W;
+    std::string s_name = s_path, w_name = w_path;
+    if (s_path.empty() && w_path.empty()) {
+      paper_example(S, W);
+      s_name = "paper torus";
+      w_name = "paper spheres";
+      j["example"] = "paper section 6.1: D = 5, N = 3, torus r = 0.8, R_T = 1.6";
+    } else {
+      if (s_path.empty() || w_path.empty()) throw hsig::InputError("give both --singular and --cycle (or neither)");
+      S = hsig::io::read_chain_any(s_path, bcc_samples);
+      W = hsig::io::read_chain_any(w_path, bcc_samples);
+    }
+    hsig::SignatureOptions opt;
+    opt.method = hsig::method_from_string(method);
+    opt.tolerance = tol;
+    opt.max_pieces = max_pieces;
+    const hsig::SignatureResult r = hsig::signature(S, W, opt, s_name, w_name);
+    j["dimension"] = r.dimension;
+    j["N"] = r.N;
+    bool uniform = true;
+    for (auto m : r.row_method) uniform = uniform && m == r.row_method.front();
+    if (uniform) {
+      j["method"] = hsig::to_string(r.row_method.front());
+    } else {
+      j["method"] = "mixed";
+      json per = json::array();
+      for (auto m : r.row_method) per.push_back(hsig::to_string(m));
+      j["row_methods"] = per;
+    }
+    json rows = json::array(), cols = json::array();
+    for (const auto& c : W.components) rows.push_back(c.name);
+    for (const auto& c : S.components) cols.push_back(c.name);
+    j["rows"] = rows;
+    j["columns"] = cols;
+    j["phi"] = matrix_json(r.phi);
+    j["error_estimate"] = matrix_json(r.error_estimate);
+    json integer = json::array();
+    double max_dev = 0;
+    bool any_closed = false;
+    for (Eigen::Index i = 0; i < r.phi.rows(); ++i) {
+      if (!r.closed[i]) {
+        integer.push_back(nullptr);
+        continue;
+      }
+      any_closed = true;
+      json row = json::array();
+      for (Eigen::Index k = 0; k < r.phi.cols(); ++k) {
+        const double v = std::round(r.phi(i, k));
+        row.push_back(static_cast<long long>(v));
+        max_dev = std::max(max_dev, std::abs(r.phi(i, k) - v));
+      }
+      integer.push_back(row);
+    }
+    json closed = json::array();
+    for (bool c : r.closed) closed.push_back(c);
+    j["closed"] = closed;
+    if (any_closed) {
+      j["integer"] = integer;
+      j["max_deviation"] = max_dev;
+    }
+    if (r.evaluations) j["evaluations"] = r.evaluations;
+  }
+  j["seconds"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  emit(j, out);
+  return 0;
+}
+
+std::vector<double> parse_vector(const std::string& s, const std::string& what) {
+  std::vector<double> v;
+  std::stringstream ss(s);
+  std::string tok;
+  while (std::getline(ss, tok, ',')) {
+    try {
+      std::size_t used = 0;
+      v.push_back(std::stod(tok, &used));
+      if (used != tok.size()) throw std::invalid_argument(tok);
+    } catch (const std::exception&) {
+      throw hsig::InputError(what + ": '" + tok + "' is not a number");
+    }
+  }
+  return v;
+}
+
+int run_generate(const std::string& kind, int n, int m, double radius, double R, double r, int p, int q, int D,
+                 const std::string& center_s, const std::string& axes_s, double shift, bool parameter_order,
+                 bool reverse, const std::string& out) {
+  hsig::Chain ch;
+  Eigen::VectorXd center;
+  auto need_center = [&](int dim) {
+    center = Eigen::VectorXd::Zero(dim);
+    if (!center_s.empty()) {
+      auto c = parse_vector(center_s, "--center");
+      if (static_cast<int>(c.size()) != dim)
+        throw hsig::InputError("--center needs " + std::to_string(dim) + " coordinates");
+      for (int i = 0; i < dim; ++i) center(i) = c[i];
+    }
+  };
+  std::vector<int> axes;
+  if (!axes_s.empty())
+    for (double a : parse_vector(axes_s, "--axes")) axes.push_back(static_cast<int>(a));
+  auto axes_or = [&](std::vector<int> def, int dim) {
+    auto a = axes.empty() ? def : axes;
+    if (a.size() != def.size()) throw hsig::InputError("--axes needs " + std::to_string(def.size()) + " entries");
+    for (int x : a)
+      if (x < 0 || x >= dim) throw hsig::InputError("--axes entry " + std::to_string(x) + " outside 0.." + std::to_string(dim - 1));
+    return a;
+  };
+  if (kind == "circle") {
+    ch.dimension = D;
+    need_center(D);
+    auto a = axes_or({0, 1}, D);
+    ch.components.push_back(hsig::polygon_circle(D, n, radius, center, a[0], a[1]));
+  } else if (kind == "point") {
+    ch.dimension = D;
+    need_center(D);
+    ch.components.push_back(hsig::point_cycle(center));
+  } else if (kind == "torus-knot") {
+    ch.dimension = 3;
+    ch.components.push_back(hsig::torus_knot(p, q, n, R, r));
+  } else if (kind == "hopf") {
+    ch = hsig::hopf_link(n);
+  } else if (kind == "whitehead") {
+    ch = hsig::whitehead_link(n);
+  } else if (kind == "borromean") {
+    ch = hsig::borromean_rings(n);
+  } else if (kind == "sphere") {
+    ch.dimension = D;
+    need_center(D);
+    auto a = axes_or({0, 1, 2}, D);
+    ch.components.push_back(hsig::sphere_surface(D, radius, center, {a[0], a[1], a[2]}, n, m, parameter_order));
+  } else if (kind == "torus") {
+    ch.dimension = D;
+    need_center(D);
+    auto a = axes_or({0, 1, 2}, D);
+    ch.components.push_back(hsig::torus_surface(D, R, r, center, {a[0], a[1], a[2]}, n, m, !parameter_order));
+  } else if (kind == "paper5d-sphere") {
+    ch.dimension = 5;
+    ch.components.push_back(hsig::paper5d_sphere(radius, shift, n, m));
+  } else if (kind == "paper5d-torus") {
+    ch.dimension = 5;
+    ch.components.push_back(hsig::paper5d_torus(r, R, n, m));
+  } else {
+    throw hsig::InputError("unknown kind '" + kind +
+                           "' (circle, point, torus-knot, hopf, whitehead, borromean, sphere, torus, paper5d-sphere, "
+                           "paper5d-torus)");
+  }
+  if (reverse)
+    for (auto& c : ch.components) c = hsig::negated(c);
+  hsig::validate(ch, "generated " + kind);
+  hsig::io::write_chain_json(out, ch);
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"hsig: homology-class invariants of cycles in punctured Euclidean spaces"};
+  app.require_subcommand(1);
+
+  auto* sig = app.add_subcommand("signature", "phi_S(W) for chain files; without inputs, the paper's 5-D example; "
+                                              "with --cycle LOOPS only, the linking matrix of the loops");
+  std::string s_path, w_path, method = "auto", out;
+  double tol = 1e-9, theta = 0.5;
+  int bcc_samples = 4;
+  std::size_t max_pieces = 4000000;
+  sig->add_option("--singular,-s", s_path, "skeleton chain S (JSON chain file, OBJ)");
+  sig->add_option("--cycle,-w", w_path, "cycle chain W (JSON chain file, OBJ, BCC loops)");
+  sig->add_option("--method,-m", method, "auto | exact | closed-form | quadrature (loops: barnes-hut too)");
+  sig->add_option("--tolerance,-t", tol, "quadrature target for each entry's error estimate")->check(CLI::PositiveNumber);
+  sig->add_option("--max-pieces", max_pieces, "quadrature budget of simplex-pair pieces per entry");
+  sig->add_option("--bcc-samples", bcc_samples, "points per spline span when sampling BCC curves")->check(CLI::PositiveNumber);
+  sig->add_option("--theta", theta, "Barnes–Hut opening ratio")->check(CLI::Range(1e-3, 0.99));
+  sig->add_option("--json,-o", out, "write the JSON result here (atomically) instead of standard output");
+
+  auto* gen = app.add_subcommand("generate", "write a parametric example chain");
+  std::string kind, gout, center_s, axes_s;
+  int n = 64, m = 32, p = 2, q = 3, D = 3;
+  double radius = 1.0, R = 2.0, r = 1.0, shift = 0.0;
+  bool parameter_order = false, reverse = false;
+  gen->add_option("kind", kind, "circle, point, torus-knot, hopf, whitehead, borromean, sphere, torus, "
+                                "paper5d-sphere, paper5d-torus")->required();
+  gen->add_option("-o,--output", gout, "output chain file (JSON)")->required();
+  gen->add_option("-n", n, "segments (first grid resolution)")->check(CLI::Range(3, 1 << 22));
+  gen->add_option("-m", m, "second grid resolution (surfaces)")->check(CLI::Range(3, 1 << 22));
+  gen->add_option("--radius", radius, "radius (circle, sphere, paper5d-sphere R_C)");
+  gen->add_option("--R", R, "major radius (torus, torus knot, paper5d-torus R_T)");
+  gen->add_option("--r", r, "minor radius");
+  gen->add_option("--p", p, "torus knot: turns about the z axis");
+  gen->add_option("--q", q, "torus knot: turns about the core circle");
+  gen->add_option("--dimension,-D", D, "ambient dimension")->check(CLI::Range(2, 16));
+  gen->add_option("--center", center_s, "centre, comma separated");
+  gen->add_option("--axes", axes_s, "coordinate axes of the plane / 3-space, comma separated");
+  gen->add_option("--shift", shift, "paper5d-sphere: x5 offset");
+  gen->add_flag("--parameter-order", parameter_order, "surfaces: orient by parameter order instead of outward");
+  gen->add_flag("--reverse", reverse, "reverse the orientation");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : 2;
+  }
+  try {
+    if (*sig) return run_signature(s_path, w_path, method, tol, max_pieces, bcc_samples, theta, out);
+    if (*gen)
+      return run_generate(kind, n, m, radius, R, r, p, q, D, center_s, axes_s, shift, parameter_order, reverse, gout);
+  } catch (const hsig::InputError& e) {
+    std::cerr << "hsig: error: " << e.what() << "\n";
+    return 2;
+  } catch (const hsig::DegenerateGeometry& e) {
+    std::cerr << "hsig: degenerate geometry: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "hsig: error: " << e.what() << "\n";
+    return 2;
+  }
+  return 0;
+}

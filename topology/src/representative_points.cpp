@@ -1,0 +1,59 @@
+#include "hsig/topology/representative_points.hpp"
+
+#include "hsig/kernel/generators.hpp"
+
+#include <deque>
+
+namespace hsig::topology {
+
+std::vector<int> label_obstacles(const Grid2D& g, int* count) {
+  std::vector<int> label(g.occupied.size(), -1);
+  int n = 0;
+  std::deque<std::pair<int, int>> queue;
+  for (int y = 0; y < g.height; ++y)
+    for (int x = 0; x < g.width; ++x) {
+      if (!g.at(x, y) || label[y * g.width + x] >= 0) continue;
+      label[y * g.width + x] = n;
+      queue.emplace_back(x, y);
+      while (!queue.empty()) {
+        auto [cx, cy] = queue.front();
+        queue.pop_front();
+        for (int dy = -1; dy <= 1; ++dy)
+          for (int dx = -1; dx <= 1; ++dx) {
+            const int nx = cx + dx, ny = cy + dy;
+            if (nx < 0 || ny < 0 || nx >= g.width || ny >= g.height || !g.at(nx, ny)) continue;
+            int& l = label[ny * g.width + nx];
+            if (l < 0) {
+              l = n;
+              queue.emplace_back(nx, ny);
+            }
+          }
+      }
+      ++n;
+    }
+  if (count) *count = n;
+  return label;
+}
+
+Chain representative_points(const Grid2D& g) {
+  int n = 0;
+  const auto label = label_obstacles(g, &n);
+  std::vector<bool> touches(n, false), seen(n, false);
+  for (int y = 0; y < g.height; ++y)
+    for (int x = 0; x < g.width; ++x) {
+      const int l = label[y * g.width + x];
+      if (l >= 0 && (x == 0 || y == 0 || x == g.width - 1 || y == g.height - 1)) touches[l] = true;
+    }
+  Chain ch;
+  ch.dimension = 2;
+  for (int y = 0; y < g.height; ++y)
+    for (int x = 0; x < g.width; ++x) {
+      const int l = label[y * g.width + x];
+      if (l < 0 || touches[l] || seen[l]) continue;
+      seen[l] = true;
+      ch.components.push_back(point_cycle(Eigen::Vector2d(x + 0.5, y + 0.5), "obstacle" + std::to_string(l)));
+    }
+  return ch;
+}
+
+}  // namespace hsig::topology
