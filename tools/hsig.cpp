@@ -1,6 +1,7 @@
 // The hsig command line: `signature` evaluates phi_S(W) (or linking matrices of loop collections), `generate`
 // writes the parametric example chains.  Errors exit with status 2 and write nothing.
 #include "hsig/io/atomic_file.hpp"
+#include "hsig/io/bcc.hpp"
 #include "hsig/io/chain_json.hpp"
 #include "hsig/kernel/generators.hpp"
 #include "hsig/kernel/linking.hpp"
@@ -52,13 +53,26 @@ int run_signature(const std::string& s_path, const std::string& w_path, const st
   json j;
   if (!w_path.empty() && s_path.empty()) {
     // A loop collection against itself: the linking matrix.
-    hsig::Chain W = hsig::io::read_chain_any(w_path, bcc_samples);
-    if (W.dimension != 3) throw hsig::InputError(w_path + ": linking matrices need loops in R^3");
+    const bool bcc = w_path.size() > 4 && w_path.compare(w_path.size() - 4, 4, ".bcc") == 0;
+    hsig::Chain W;
     hsig::LinkingResult r;
     std::string used = method == "auto" ? "exact" : method;
-    if (used == "exact")
-      r = hsig::linking_matrix_exact(W.components);
-    else if (used == "closed-form")
+    if (bcc && bcc_samples == 0) {
+      // Sampling chosen so that doubling it changes no linking number (exact counts decide).
+      auto conv = hsig::io::bcc_linking_converged(hsig::io::read_bcc(w_path), w_path);
+      W.dimension = 3;
+      W.components = std::move(conv.loops);
+      j["bcc_samples"] = conv.samples;
+      j["bcc_samples_tried"] = conv.tried;
+      if (used == "exact") r = conv.linking;
+    } else {
+      W = hsig::io::read_chain_any(w_path, bcc_samples == 0 ? 4 : bcc_samples);
+      if (bcc) j["bcc_samples"] = bcc_samples;
+    }
+    if (W.dimension != 3) throw hsig::InputError(w_path + ": linking matrices need loops in R^3");
+    if (used == "exact") {
+      if (r.matrix.size() == 0) r = hsig::linking_matrix_exact(W.components);
+    } else if (used == "closed-form")
       r = hsig::linking_matrix_direct(W.components);
     else if (used == "barnes-hut")
       r = hsig::linking_matrix_barnes_hut(W.components, theta);
@@ -91,8 +105,8 @@ int run_signature(const std::string& s_path, const std::string& w_path, const st
       j["example"] = "paper section 6.1: D = 5, N = 3, torus r = 0.8, R_T = 1.6";
     } else {
       if (s_path.empty() || w_path.empty()) throw hsig::InputError("give both --singular and --cycle (or neither)");
-      S = hsig::io::read_chain_any(s_path, bcc_samples);
-      W = hsig::io::read_chain_any(w_path, bcc_samples);
+      S = hsig::io::read_chain_any(s_path, bcc_samples == 0 ? 4 : bcc_samples);
+      W = hsig::io::read_chain_any(w_path, bcc_samples == 0 ? 4 : bcc_samples);
     }
     hsig::SignatureOptions opt;
     opt.method = hsig::method_from_string(method);
@@ -165,7 +179,8 @@ std::vector<double> parse_vector(const std::string& s, const std::string& what) 
   return v;
 }
 
-int run_generate(const std::string& kind, int n, int m, double radius, double R, double r, int p, int q, int D,
+int run_generate(const std::string& kind, int n, int m, double radius, double R, bool R_given, double r, bool r_given,
+                 int p, int q, int D,
                  const std::string& center_s, const std::string& axes_s, double shift, bool parameter_order,
                  bool reverse, const std::string& out) {
   hsig::Chain ch;
@@ -222,7 +237,8 @@ int run_generate(const std::string& kind, int n, int m, double radius, double R,
     ch.components.push_back(hsig::paper5d_sphere(radius, shift, n, m));
   } else if (kind == "paper5d-torus") {
     ch.dimension = 5;
-    ch.components.push_back(hsig::paper5d_torus(r, R, n, m));
+    // The paper's radii unless given: r = 0.8, R_T = 1.6.
+    ch.components.push_back(hsig::paper5d_torus(r_given ? r : 0.8, R_given ? R : 1.6, n, m));
   } else {
     throw hsig::InputError("unknown kind '" + kind +
                            "' (circle, point, torus-knot, hopf, whitehead, borromean, sphere, torus, paper5d-sphere, "
@@ -245,14 +261,16 @@ int main(int argc, char** argv) {
                                               "with --cycle LOOPS only, the linking matrix of the loops");
   std::string s_path, w_path, method = "auto", out;
   double tol = 1e-9, theta = 0.5;
-  int bcc_samples = 4;
+  int bcc_samples = 0;
   std::size_t max_pieces = 4000000;
   sig->add_option("--singular,-s", s_path, "skeleton chain S (JSON chain file, OBJ)");
   sig->add_option("--cycle,-w", w_path, "cycle chain W (JSON chain file, OBJ, BCC loops)");
   sig->add_option("--method,-m", method, "auto | exact | closed-form | quadrature (loops: barnes-hut too)");
   sig->add_option("--tolerance,-t", tol, "quadrature target for each entry's error estimate")->check(CLI::PositiveNumber);
   sig->add_option("--max-pieces", max_pieces, "quadrature budget of simplex-pair pieces per entry");
-  sig->add_option("--bcc-samples", bcc_samples, "points per spline span when sampling BCC curves")->check(CLI::PositiveNumber);
+  sig->add_option("--bcc-samples", bcc_samples,
+                  "points per spline span when sampling BCC curves (0: the coarsest whose doubling changes no "
+                  "linking number)")->check(CLI::NonNegativeNumber);
   sig->add_option("--theta", theta, "Barnes–Hut opening ratio")->check(CLI::Range(1e-3, 0.99));
   sig->add_option("--json,-o", out, "write the JSON result here (atomically) instead of standard output");
 
@@ -267,8 +285,8 @@ int main(int argc, char** argv) {
   gen->add_option("-n", n, "segments (first grid resolution)")->check(CLI::Range(3, 1 << 22));
   gen->add_option("-m", m, "second grid resolution (surfaces)")->check(CLI::Range(3, 1 << 22));
   gen->add_option("--radius", radius, "radius (circle, sphere, paper5d-sphere R_C)");
-  gen->add_option("--R", R, "major radius (torus, torus knot, paper5d-torus R_T)");
-  gen->add_option("--r", r, "minor radius");
+  auto* R_opt = gen->add_option("--R", R, "major radius (torus, torus knot: default 2; paper5d-torus R_T: 1.6)");
+  auto* r_opt = gen->add_option("--r", r, "minor radius (default 1; paper5d-torus: 0.8)");
   gen->add_option("--p", p, "torus knot: turns about the z axis");
   gen->add_option("--q", q, "torus knot: turns about the core circle");
   gen->add_option("--dimension,-D", D, "ambient dimension")->check(CLI::Range(2, 16));
@@ -286,7 +304,8 @@ int main(int argc, char** argv) {
   try {
     if (*sig) return run_signature(s_path, w_path, method, tol, max_pieces, bcc_samples, theta, out);
     if (*gen)
-      return run_generate(kind, n, m, radius, R, r, p, q, D, center_s, axes_s, shift, parameter_order, reverse, gout);
+      return run_generate(kind, n, m, radius, R, R_opt->count() > 0, r, r_opt->count() > 0, p, q, D, center_s, axes_s,
+                          shift, parameter_order, reverse, gout);
   } catch (const hsig::InputError& e) {
     std::cerr << "hsig: error: " << e.what() << "\n";
     return 2;

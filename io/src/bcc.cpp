@@ -97,4 +97,26 @@ std::vector<Component> read_bcc_loops(const std::string& path, int samples_per_s
   return sample_bcc(read_bcc(path), samples_per_segment, path);
 }
 
+ConvergedLinking bcc_linking_converged(const BccFile& file, const std::string& source, int max_samples) {
+  ConvergedLinking out;
+  auto loops = sample_bcc(file, 1, source);
+  LinkingResult current = linking_matrix_exact(loops);
+  out.tried.push_back(1);
+  for (int s = 1; 2 * s <= max_samples; s *= 2) {
+    auto finer_loops = sample_bcc(file, 2 * s, source);
+    LinkingResult finer = linking_matrix_exact(finer_loops);
+    out.tried.push_back(2 * s);
+    if (finer.matrix == current.matrix) {
+      out.loops = std::move(loops);
+      out.linking = std::move(current);
+      out.samples = s;
+      return out;
+    }
+    loops = std::move(finer_loops);
+    current = std::move(finer);
+  }
+  throw InputError(source + ": linking numbers still change between " + std::to_string(max_samples / 2) + " and " +
+                   std::to_string(max_samples) + " samples per span (loops too close to resolve)");
+}
+
 }  // namespace hsig::io

@@ -269,8 +269,8 @@ ExactResult exact_phi(const Component& w, const Component& s, const ExactOptions
       last = e.what();
     }
   }
-  throw DegenerateGeometry("no generic shadow direction among " + std::to_string(opt.max_directions) +
-                           " tried (W touches S or lies in special position): " + last);
+  throw DegenerateGeometry("W meets S (no generic shadow direction among " + std::to_string(opt.max_directions) +
+                           " tried; the cycle touches the skeleton): " + last);
 }
 
 void check_contact(const Component& w, const Component& s, const ExactOptions& opt) {
@@ -283,8 +283,8 @@ void check_contact(const Component& w, const Component& s, const ExactOptions& o
       last = e.what();
     }
   }
-  throw DegenerateGeometry("W touches S (no generic shadow direction among " + std::to_string(opt.max_directions) +
-                           "): " + last);
+  throw DegenerateGeometry("W meets S (no generic shadow direction among " + std::to_string(opt.max_directions) +
+                           " tried; the chain touches the skeleton): " + last);
 }
 
 }  // namespace hsig

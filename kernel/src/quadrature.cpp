@@ -552,8 +552,18 @@ class Integrator {
       ce.offset = off;
       ce.level = e.level;
       ce.C = 0.5 * e.C;  // C is multilinear and alternating: half the simplex, half the join volume
-      process(ce, pool_.data() + off, true);
+      pending_.push_back(ce);
     }
+    // Children are processed by the outermost split in a loop, not by recursion: close pairs can need very
+    // many nested splits before the piece budget stops them.
+    if (splitting_) return;
+    splitting_ = true;
+    while (!pending_.empty()) {
+      Element c = pending_.back();
+      pending_.pop_back();
+      process(c, pool_.data() + c.offset, true);
+    }
+    splitting_ = false;
   }
 
   int D_, k1_, k2_;
@@ -563,6 +573,8 @@ class Integrator {
   const SimplexRule* rules2_[kMaxLevel + 1];
   std::vector<double> xs_, ys_, dist2_, pool_, scratch_;
   std::vector<Deferred> deferred_;
+  std::vector<Element> pending_;  // split children not yet processed
+  bool splitting_ = false;
   std::function<void(std::uint64_t, double*)> rebuild_;
   std::priority_queue<Element, std::vector<Element>, ByError> heap_;
   double value_ = 0, error_ = 0, conservative_ = 0, unrefined_ = 0;

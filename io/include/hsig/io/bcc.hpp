@@ -3,6 +3,7 @@
 #pragma once
 
 #include "hsig/kernel/chain.hpp"
+#include "hsig/kernel/linking.hpp"
 
 #include <string>
 #include <vector>
@@ -25,5 +26,15 @@ BccFile read_bcc(const std::string& path);
 // polygons (1-cycles), open ones open polylines.
 std::vector<Component> sample_bcc(const BccFile& file, int samples_per_segment, const std::string& source);
 std::vector<Component> read_bcc_loops(const std::string& path, int samples_per_segment);
+
+// Exact linking matrix of the file's closed loops at a sampling fine enough that doubling it changes no entry:
+// samples per span 1, 2, 4, ... up to max_samples (InputError if it never settles).
+struct ConvergedLinking {
+  std::vector<Component> loops;  // at the accepted sampling
+  LinkingResult linking;
+  int samples = 0;
+  std::vector<int> tried;        // the samplings computed on the way
+};
+ConvergedLinking bcc_linking_converged(const BccFile& file, const std::string& source, int max_samples = 256);
 
 }  // namespace hsig::io

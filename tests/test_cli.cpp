@@ -1,0 +1,143 @@
+// The command line, driven by data/kernel/cases.json: expected values from mathematics, every listed evaluator;
+// bad input exits 2 with a message naming the file, and writes nothing.
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <array>
+#include <cstdio>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <sys/wait.h>
+
+using nlohmann::json;
+namespace fs = std::filesystem;
+
+namespace {
+
+struct CliRun {
+  int status = -1;
+  std::string out, err;
+};
+
+CliRun run(const std::string& args) {
+  const fs::path err_file = fs::temp_directory_path() / ("hsig_test_err_" + std::to_string(::getpid()));
+  const std::string cmd = std::string(HSIG_BINARY) + " " + args + " 2>" + err_file.string();
+  CliRun r;
+  FILE* p = ::popen(cmd.c_str(), "r");
+  if (!p) return r;
+  std::array<char, 4096> buf;
+  std::size_t n;
+  while ((n = std::fread(buf.data(), 1, buf.size(), p)) > 0) r.out.append(buf.data(), n);
+  const int st = ::pclose(p);
+  r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+  std::ifstream e(err_file);
+  r.err.assign(std::istreambuf_iterator<char>(e), {});
+  fs::remove(err_file);
+  return r;
+}
+
+const std::string kData = std::string(HSIG_SOURCE_DIR) + "/data/kernel/";
+
+json cases() {
+  std::ifstream in(kData + "cases.json");
+  return json::parse(in);
+}
+
+}  // namespace
+
+TEST(Cli, PaperExampleIsTheDefaultJob) {
+  const CliRun r = run("signature");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const json j = json::parse(r.out);
+  EXPECT_EQ(j["dimension"], 5);
+  EXPECT_EQ(j["N"], 3);
+  EXPECT_EQ(j["integer"], json::parse("[[-1], [0], [0]]"));
+  EXPECT_EQ(j["max_deviation"], 0.0);
+}
+
+TEST(Cli, DataDrivenCases) {
+  const json c = cases();
+  ASSERT_GE(c["cases"].size(), 10u);
+  for (const auto& k : c["cases"]) {
+    const std::string io = "-s " + kData + k["singular"].get<std::string>() + " -w " + kData + k["cycle"].get<std::string>();
+    const double qtol = k.value("quadrature_tolerance", 1e-9);
+    const bool sign_free = k.value("sign_free", false);
+    json first_integer;
+    for (const auto& m : k["methods"]) {
+      const std::string method = m.get<std::string>();
+      std::string args = "signature " + io + " -m " + method;
+      if (method == "quadrature") {
+        char t[32];
+        std::snprintf(t, sizeof t, " -t %.3g", qtol / 4);
+        args += t;
+      }
+      const CliRun r = run(args);
+      ASSERT_EQ(r.status, 0) << k["name"] << " " << method << ": " << r.err;
+      const json j = json::parse(r.out);
+      EXPECT_EQ(j["method"], method) << k["name"];
+      const json& phi = j["phi"];
+      const json& expected = k["expected"];
+      ASSERT_EQ(phi.size(), expected.size()) << k["name"];
+      for (std::size_t i = 0; i < expected.size(); ++i)
+        for (std::size_t col = 0; col < expected[i].size(); ++col) {
+          const double v = phi[i][col].get<double>();
+          const double e = expected[i][col].get<double>();
+          const double got = sign_free ? std::abs(v) : v;
+          EXPECT_NEAR(got, e, method == "quadrature" ? qtol : 1e-9) << k["name"] << " " << method;
+        }
+      if (first_integer.is_null())
+        first_integer = j["integer"];
+      else
+        EXPECT_EQ(j["integer"], first_integer) << k["name"] << ": " << method << " disagrees with the first method";
+    }
+  }
+}
+
+TEST(Cli, BadInputExitsTwoNamingTheFileAndWritesNothing) {
+  const json c = cases();
+  const fs::path out = fs::temp_directory_path() / "hsig_cli_should_not_exist.json";
+  fs::remove(out);
+  for (const auto& k : c["errors"]) {
+    const std::string s = kData + k["singular"].get<std::string>(), w = kData + k["cycle"].get<std::string>();
+    const CliRun r = run("signature -s " + s + " -w " + w + " -o " + out.string());
+    EXPECT_EQ(r.status, 2) << k["name"];
+    EXPECT_NE(r.err.find(k["message"].get<std::string>()), std::string::npos) << k["name"] << ": " << r.err;
+    EXPECT_TRUE(r.out.empty()) << k["name"];
+    EXPECT_FALSE(fs::exists(out)) << k["name"];
+  }
+  const CliRun missing = run("signature -s /nonexistent/s.json -w " + kData + "circle2d_ccw.json");
+  EXPECT_EQ(missing.status, 2);
+  EXPECT_NE(missing.err.find("/nonexistent/s.json"), std::string::npos);
+  const CliRun badopt = run("signature --method fancy -s " + kData + "points2d.json -w " + kData + "circle2d_ccw.json");
+  EXPECT_EQ(badopt.status, 2);
+  EXPECT_NE(badopt.err.find("fancy"), std::string::npos);
+  // The file-naming rule covers the bad cycle too.
+  const CliRun badw = run("signature -s " + kData + "points2d.json -w " + kData + "bad_index.json");
+  EXPECT_NE(badw.err.find("bad_index.json"), std::string::npos);
+}
+
+TEST(Cli, GenerateWritesChainFiles) {
+  const fs::path out = fs::temp_directory_path() / "hsig_gen_knot.json";
+  const CliRun r = run("generate torus-knot --p 3 --q 2 -n 300 -o " + out.string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  std::ifstream in(out);
+  const json j = json::parse(in);
+  EXPECT_EQ(j["dimension"], 3);
+  EXPECT_EQ(j["components"][0]["simplices"].size(), 300u);
+  fs::remove(out);
+  const CliRun bad = run("generate nonsense -o " + out.string());
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_FALSE(fs::exists(out));
+}
+
+TEST(Cli, LinkingMatrixOfYarnLoops) {
+  const std::string bcc = std::string(HSIG_SHARED_DATA) + "/curves/knittubebroken.bcc";
+  if (!fs::exists(bcc)) GTEST_SKIP() << "shared data not present";
+  const CliRun r = run("signature -w " + bcc);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const json j = json::parse(r.out);
+  EXPECT_EQ(j["loops"], 39);
+  EXPECT_EQ(j["nonzero"], json::parse("[[5, 6, -2]]"));  // the certificate knittubebroken.linking.txt
+}
