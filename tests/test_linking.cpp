@@ -54,6 +54,17 @@ TEST_P(YarnCertificates, ExactLinkingMatchesCertificateAtConvergedSampling) {
 INSTANTIATE_TEST_SUITE_P(SharedData, YarnCertificates,
                          ::testing::Values("glove", "knittubeinit", "knittubebroken"));
 
+TEST(Linking, ThousandsOfLoops) {
+  // 2000 rings of 50 segments (10^5 segments): neighbours link, with the sign worked out in generators.hpp.
+  const auto rings = ring_chain(2000, 50);
+  const LinkingResult r = linking_matrix_exact(rings);
+  for (int a = 0; a < 2000; ++a)
+    for (int b = 0; b < 2000; ++b) {
+      const double expected = (b == a + 1) ? (a % 2 ? 1 : -1) : (a == b + 1) ? (b % 2 ? 1 : -1) : 0;
+      ASSERT_EQ(r.matrix(a, b), expected) << a << ", " << b;
+    }
+}
+
 TEST(Linking, BarnesHutWithinItsBoundAndDirectAgrees) {
   // Generated links: Hopf (+-1), Borromean (0), torus knot and its core (-q).
   std::vector<Component> loops;

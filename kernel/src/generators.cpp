@@ -92,6 +92,15 @@ Chain borromean_rings(int n) {
   return ch;
 }
 
+std::vector<Component> ring_chain(int rings, int n) {
+  std::vector<Component> out;
+  out.reserve(rings);
+  for (int k = 0; k < rings; ++k)
+    out.push_back(polygon_circle(3, n, 1.0, Eigen::Vector3d(1.5 * k, 0, 0), 0, k % 2 ? 2 : 1,
+                                 "ring" + std::to_string(k)));
+  return out;
+}
+
 namespace {
 
 // Triangulates a (u, v) grid; `vertex(i, j)` returns a vertex index (grids may share vertices at poles/seams).

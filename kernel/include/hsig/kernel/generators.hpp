@@ -22,6 +22,10 @@ Chain whitehead_link(int n);
 // Borromean rings: three ellipses (semi-axes 1 and 0.5) in the three coordinate planes, cyclically placed.
 Chain borromean_rings(int n);
 
+// A chain of `rings` unit circles (n segments each) centred at (1.5 k, 0, 0), alternately in the xy and xz planes:
+// neighbours link once, Lk(k, k+1) = -1 for even k and +1 for odd k; all other pairs are unlinked.
+std::vector<Component> ring_chain(int rings, int n);
+
 // 2-sphere {|x - c| = radius} in the coordinate 3-space of `axes` in R^D, triangulated on an
 // n_theta x n_phi latitude–longitude grid (poles shared).  `parameter_order` orients triangles by (theta, phi),
 // as the paper does; otherwise by (phi, theta), which is outward in R^3.

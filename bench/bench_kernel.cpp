@@ -1,0 +1,195 @@
+// Kernel benchmark: ns per simplex pair and error of each evaluator (closed forms, adaptive quadrature, the paper's
+// nested GSL quadrature, the exact count), and the large-link path on the glove model with the direct double sum
+// as the baseline measured in the same run.  Errors are against the exact integers (closed cycles) or against a
+// tight quadrature (single open pairs).  Run: build/bench/hsig_bench [--benchmark_filter=...]
+#include "hsig/io/bcc.hpp"
+#include "hsig/kernel/closed_forms.hpp"
+#include "hsig/kernel/exact.hpp"
+#include "hsig/kernel/generators.hpp"
+#include "hsig/kernel/linking.hpp"
+#include "hsig/kernel/partition_sum.hpp"
+#include "hsig/kernel/quadrature.hpp"
+
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+#include <filesystem>
+
+using namespace hsig;
+
+namespace {
+
+benchmark::Counter per_pair(double pairs) {
+  return benchmark::Counter(pairs, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
+
+// D = 3, N = 2: a torus knot T(3,5) (1000 segments) against its core circle (1000 segments): linking -5.
+struct Knot {
+  Component w = torus_knot(3, 5, 1000, 2.0, 0.7);
+  Component s = polygon_circle(3, 1000, 2.0, Eigen::Vector3d::Zero());
+  static constexpr double expected = -5;
+};
+
+// D = 3, N = 3: an outward sphere of 2 x 40 x 80 triangles against a point inside.
+struct Surface {
+  Component w = sphere_surface(3, 1.0, Eigen::Vector3d::Zero(), {0, 1, 2}, 40, 80, false);
+  Component s = point_cycle(Eigen::Vector3d(0.1, 0.2, 0.3));
+  static constexpr double expected = 1;
+};
+
+// D = 5, N = 3: the paper's example, 960 x 1024 triangles, omega(1): -1.
+struct Paper5D {
+  Component w = paper5d_sphere(1.0);
+  Component s = paper5d_torus();
+  static constexpr double expected = -1;
+};
+
+template <class Case>
+void BM_ClosedForm(benchmark::State& state) {
+  Case c;
+  double v = 0;
+  for (auto _ : state) benchmark::DoNotOptimize(v = closed_form_phi(c.w, c.s));
+  state.counters["ns_per_pair"] = per_pair(static_cast<double>(c.w.simplex_count() * c.s.simplex_count()));
+  state.counters["error"] = std::abs(v - Case::expected);
+}
+
+template <class Case>
+void BM_Quadrature(benchmark::State& state) {
+  Case c;
+  QuadratureOptions o;
+  o.tolerance = state.range(0) ? std::pow(10.0, -static_cast<double>(state.range(0))) : 1e-3;
+  QuadratureResult r;
+  for (auto _ : state) benchmark::DoNotOptimize(r = quadrature_phi(c.w, c.s, o));
+  state.counters["ns_per_pair"] = per_pair(static_cast<double>(c.w.simplex_count() * c.s.simplex_count()));
+  state.counters["error"] = std::abs(r.value - Case::expected);
+  state.counters["estimate"] = r.error_estimate;
+  state.counters["evals_per_pair"] = static_cast<double>(r.evaluations) / (c.w.simplex_count() * c.s.simplex_count());
+}
+
+template <class Case>
+void BM_Exact(benchmark::State& state) {
+  Case c;
+  ExactResult r;
+  for (auto _ : state) benchmark::DoNotOptimize(r = exact_phi(c.w, c.s));
+  state.counters["ns_per_pair"] = per_pair(static_cast<double>(c.w.simplex_count() * c.s.simplex_count()));
+  state.counters["error"] = std::abs(static_cast<double>(r.value) - Case::expected);
+}
+
+// The paper's method on single pairs of the 5-D case: nested adaptive 1-D GSL quadrature of its partition-sum
+// integrand (relative tolerance 1e-6), error against our quadrature at 1e-13.
+template <int D>
+void BM_PaperNestedGsl(benchmark::State& state) {
+  Component w, s;
+  if (D == 5) {
+    w = paper5d_sphere(1.0);
+    s = paper5d_torus();
+  } else {
+    Knot k;
+    w = k.w;
+    s = k.s;
+  }
+  const int N = w.simplex_order;
+  const double sign = ((D - N) * (N - 1)) % 2 ? -1.0 : 1.0;
+  std::vector<std::pair<Eigen::MatrixXd, Eigen::MatrixXd>> pairs;
+  for (int k = 0; k < 8; ++k) {
+    const std::size_t i = (k * 97) % w.simplex_count(), j = (k * 131 + 7) % s.simplex_count();
+    Eigen::MatrixXd a(D, w.simplex_order), b(D, s.simplex_order);
+    for (int l = 0; l < w.simplex_order; ++l) a.col(l) = w.vertices.col(w.simplex(i)[l]);
+    for (int l = 0; l < s.simplex_order; ++l) b.col(l) = s.vertices.col(s.simplex(j)[l]);
+    pairs.emplace_back(a, b);
+  }
+  double err = 0;
+  long evals = 0;
+  for (auto _ : state)
+    for (const auto& [a, b] : pairs) {
+      long e = 0;
+      const double v = paper_nested_quadrature_pair(a, b, 1e-6, &e);
+      evals += e;
+      state.PauseTiming();
+      QuadratureOptions o;
+      o.tolerance = 1e-13;
+      err = std::max(err, std::abs(sign * v - quadrature_pair(a, b, o).value));
+      state.ResumeTiming();
+    }
+  state.counters["ns_per_pair"] = per_pair(static_cast<double>(pairs.size()));
+  state.counters["error"] = err;
+  state.counters["evals_per_pair"] = static_cast<double>(evals) / (pairs.size() * state.iterations());
+}
+
+const std::string kGlove = std::string(HSIG_SHARED_DATA) + "/curves/glove.bcc";
+
+std::vector<Component> glove_loops() {
+  static std::vector<Component> loops = io::sample_bcc(io::read_bcc(kGlove), 1, kGlove);
+  return loops;
+}
+
+std::size_t segments(const std::vector<Component>& loops) {
+  std::size_t n = 0;
+  for (const auto& c : loops) n += c.simplex_count();
+  return n;
+}
+
+// The glove's 70 loops must be pairwise unlinked: the error is the largest |entry|.
+void BM_GloveExact(benchmark::State& state) {
+  if (!std::filesystem::exists(kGlove)) return state.SkipWithError("shared data not present");
+  const auto loops = glove_loops();
+  LinkingResult r;
+  for (auto _ : state) benchmark::DoNotOptimize(r = linking_matrix_exact(loops));
+  state.counters["segments"] = static_cast<double>(segments(loops));
+  state.counters["max_error"] = r.matrix.cwiseAbs().maxCoeff();
+  state.counters["candidates"] = static_cast<double>(r.candidates);
+}
+
+// 2000 linked rings, 10^5 segments: error = largest deviation from the known matrix (neighbours +-1).
+void BM_RingChainExact(benchmark::State& state) {
+  const auto rings = ring_chain(2000, 50);
+  LinkingResult r;
+  for (auto _ : state) benchmark::DoNotOptimize(r = linking_matrix_exact(rings));
+  double err = 0;
+  for (int a = 0; a < 2000; ++a)
+    for (int b = 0; b < 2000; ++b) {
+      const double e = (b == a + 1) ? (a % 2 ? 1 : -1) : (a == b + 1) ? (b % 2 ? 1 : -1) : 0;
+      err = std::max(err, std::abs(r.matrix(a, b) - e));
+    }
+  state.counters["segments"] = static_cast<double>(segments(rings));
+  state.counters["max_error"] = err;
+}
+
+void BM_GloveBarnesHut(benchmark::State& state) {
+  if (!std::filesystem::exists(kGlove)) return state.SkipWithError("shared data not present");
+  const auto loops = glove_loops();
+  LinkingResult r;
+  const double theta = state.range(0) / 10.0;
+  for (auto _ : state) benchmark::DoNotOptimize(r = linking_matrix_barnes_hut(loops, theta));
+  state.counters["max_error"] = r.matrix.cwiseAbs().maxCoeff();
+  state.counters["stated_bound"] = r.error_bound;
+}
+
+void BM_GloveDirect(benchmark::State& state) {
+  if (!std::filesystem::exists(kGlove)) return state.SkipWithError("shared data not present");
+  const auto loops = glove_loops();
+  LinkingResult r;
+  for (auto _ : state) benchmark::DoNotOptimize(r = linking_matrix_direct(loops));
+  state.counters["max_error"] = r.matrix.cwiseAbs().maxCoeff();
+  state.counters["ns_per_pair"] = per_pair(static_cast<double>(r.near_pairs));
+}
+
+}  // namespace
+
+BENCHMARK(BM_ClosedForm<Knot>)->Name("closed_form/D3N2")->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ClosedForm<Surface>)->Name("closed_form/D3N3")->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Quadrature<Knot>)->Name("quadrature/D3N2/tol1e-9")->Arg(9)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Quadrature<Surface>)->Name("quadrature/D3N3/tol1e-9")->Arg(9)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Quadrature<Paper5D>)->Name("quadrature/D5N3/base-rules")->Arg(0)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Quadrature<Paper5D>)->Name("quadrature/D5N3/tol1e-6")->Arg(6)->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK(BM_PaperNestedGsl<3>)->Name("paper_nested_gsl/D3N2")->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_PaperNestedGsl<5>)->Name("paper_nested_gsl/D5N3")->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK(BM_Exact<Knot>)->Name("exact/D3N2")->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Exact<Surface>)->Name("exact/D3N3")->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Exact<Paper5D>)->Name("exact/D5N3")->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_GloveExact)->Name("glove/exact")->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_RingChainExact)->Name("ring_chain_2000/exact")->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_GloveBarnesHut)->Name("glove/barnes_hut/theta")->Arg(5)->Arg(3)->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK(BM_GloveDirect)->Name("glove/direct_baseline")->Unit(benchmark::kMillisecond)->Iterations(1);
+
+BENCHMARK_MAIN();
