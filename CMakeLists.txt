@@ -38,8 +38,11 @@ add_library(hsig_kernel
   kernel/src/linking.cpp
   kernel/src/box_tree.cpp)
 target_include_directories(hsig_kernel PUBLIC kernel/include)
-# sqrt without errno lets the quadrature kernel vectorize; nothing here reads errno.
-target_compile_options(hsig_kernel PRIVATE -fno-math-errno -fopenmp-simd)
+# The floating-point kernels (quadrature, closed forms) vectorize only with sqrt free of errno and selects free of
+# FP-trap semantics; nothing there reads errno or exception flags.  The exact predicates (exact.cpp) keep the
+# default floating-point semantics that CGAL's interval arithmetic relies on.
+set_source_files_properties(kernel/src/quadrature.cpp kernel/src/closed_forms.cpp PROPERTIES
+  COMPILE_OPTIONS "-fno-math-errno;-fno-trapping-math;-fopenmp-simd")
 target_link_libraries(hsig_kernel PUBLIC Eigen3::Eigen PRIVATE CGAL::CGAL GSL::gsl Threads::Threads)
 
 # io: chain JSON, BCC curves, atomic output files.

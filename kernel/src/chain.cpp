@@ -4,7 +4,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <map>
 #include <sstream>
 
 namespace hsig {
@@ -87,9 +86,13 @@ Component boundary(const Component& c) {
   Component b = make_component(c.dimension(), std::max(0, c.simplex_order - 2), c.name);
   b.vertices = c.vertices;
   if (c.simplex_order <= 1) return b;
-  // Key: sorted face; value: coefficient with the sign of the sorting permutation folded in.
-  std::map<std::vector<int>, std::int64_t> faces;
-  std::vector<int> face(c.simplex_order - 1);
+  // Faces as sorted vertex tuples with the sign of the sorting permutation folded into the coefficient; sorting
+  // the list brings like faces together (cheaper than a map for the large surfaces this runs on).
+  const int k = c.simplex_order - 1;
+  std::vector<int> faces;
+  std::vector<std::int64_t> coefs;
+  faces.reserve(c.simplex_count() * c.simplex_order * k);
+  std::vector<int> face(k);
   for (std::size_t s = 0; s < c.simplex_count(); ++s) {
     const int* v = c.simplex(s);
     for (int i = 0; i < c.simplex_order; ++i) {
@@ -97,21 +100,48 @@ Component boundary(const Component& c) {
       for (int j = 0; j < c.simplex_order; ++j)
         if (j != i) face[n++] = v[j];
       int sign = (i % 2 == 0) ? 1 : -1;
-      // Sort with parity tracking (insertion sort: faces are tiny).
-      for (std::size_t a = 1; a < face.size(); ++a)
-        for (std::size_t q = a; q > 0 && face[q - 1] > face[q]; --q) {
+      for (int a = 1; a < k; ++a)
+        for (int q = a; q > 0 && face[q - 1] > face[q]; --q) {
           std::swap(face[q - 1], face[q]);
           sign = -sign;
         }
-      faces[face] += sign * c.coefficients[s];
+      faces.insert(faces.end(), face.begin(), face.end());
+      coefs.push_back(sign * c.coefficients[s]);
     }
   }
-  for (const auto& [f, coef] : faces)
-    if (coef != 0) b.add_simplex(f, coef);
+  std::vector<std::size_t> order(coefs.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  auto less = [&](std::size_t x, std::size_t y) {
+    return std::lexicographical_compare(faces.begin() + x * k, faces.begin() + (x + 1) * k, faces.begin() + y * k,
+                                        faces.begin() + (y + 1) * k);
+  };
+  std::sort(order.begin(), order.end(), less);
+  for (std::size_t i = 0; i < order.size();) {
+    std::size_t j = i;
+    std::int64_t total = 0;
+    while (j < order.size() && !less(order[i], order[j]) && !less(order[j], order[i])) total += coefs[order[j++]];
+    if (total != 0)
+      b.add_simplex(std::vector<int>(faces.begin() + order[i] * k, faces.begin() + (order[i] + 1) * k), total);
+    i = j;
+  }
   return b;
 }
 
-bool is_closed(const Component& c) { return c.simplex_order <= 1 || boundary(c).simplex_count() == 0; }
+bool is_closed(const Component& c) {
+  if (c.simplex_order <= 1) return true;
+  if (c.simplex_order == 2) {
+    // 1-chains: the boundary at each vertex is (coefficients ending there) - (coefficients starting there).
+    std::vector<std::int64_t> net(static_cast<std::size_t>(c.vertices.cols()), 0);
+    for (std::size_t s = 0; s < c.simplex_count(); ++s) {
+      net[c.simplex(s)[1]] += c.coefficients[s];
+      net[c.simplex(s)[0]] -= c.coefficients[s];
+    }
+    for (auto x : net)
+      if (x != 0) return false;
+    return true;
+  }
+  return boundary(c).simplex_count() == 0;
+}
 
 Component negated(Component c) {
   for (auto& x : c.coefficients) x = -x;

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <string>
+#include <vector>
 
 namespace hsig {
 namespace {
@@ -95,6 +96,107 @@ double triangle_solid_angle_3d(const double* A, const double* B, const double* C
   return triangle_rec(A, B, C, P, 0);
 }
 
+void SegmentSoA::push(const double* a, const double* b, double c) {
+  ax.push_back(a[0]);
+  ay.push_back(a[1]);
+  az.push_back(a[2]);
+  bx.push_back(b[0]);
+  by.push_back(b[1]);
+  bz.push_back(b[2]);
+  coef.push_back(c);
+}
+
+SegmentSoA segments_of(const Component& s) {
+  SegmentSoA out;
+  for (std::size_t j = 0; j < s.simplex_count(); ++j)
+    out.push(s.vertices.data() + 3 * s.simplex(j)[0], s.vertices.data() + 3 * s.simplex(j)[1],
+             static_cast<double>(s.coefficients[j]));
+  return out;
+}
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kMoreBits = 6.123233995736765886130E-17;  // pi/2 - double(pi/2)
+
+inline double atan_core(double x) {
+  const double ax = std::abs(x);
+  const bool big = ax > 2.41421356237309504880;  // tan(3 pi / 8)
+  const bool mid = !big & (ax > 0.66);
+  // Numerator and denominator are selected, then divided once: no branch, so the loops calling this vectorize.
+  const double num = big ? -1.0 : mid ? ax - 1.0 : ax;
+  const double den = big ? ax : mid ? ax + 1.0 : 1.0;
+  const double xr = num / den;
+  const double y0 = big ? 0.5 * kPi : mid ? 0.25 * kPi : 0.0;
+  const double corr = big ? kMoreBits : mid ? 0.5 * kMoreBits : 0.0;
+  const double z = xr * xr;
+  const double p = (((-8.750608600031904122785E-1 * z - 1.615753718733365076637E1) * z - 7.500855792314704667340E1) * z -
+                    1.228866684490136173410E2) * z - 6.485021904942025371773E1;
+  const double q = ((((z + 2.485846490142306297962E1) * z + 1.650270098316988542046E2) * z +
+                     4.328810604912902668951E2) * z + 4.853903996359136964868E2) * z + 1.945506571482613964425E2;
+  const double r = y0 + ((xr * z * p / q + xr) + corr);
+  return std::copysign(r, x);
+}
+
+// Vector part of segment_row_sum: per pair value and a flag for pairs that need the careful scalar path.
+__attribute__((target_clones("avx2", "default"))) void segment_row_kernel(
+    double p1x, double p1y, double p1z, double p2x, double p2y, double p2z, const double* __restrict ax,
+    const double* __restrict ay, const double* __restrict az, const double* __restrict bx,
+    const double* __restrict by, const double* __restrict bz, std::size_t n, double* __restrict out,
+    unsigned char* __restrict bad) {
+#pragma omp simd
+  for (std::size_t j = 0; j < n; ++j) {
+    // a = q1 - p1, b = q1 - p2, c = q2 - p2, d = q2 - p1
+    const double a0 = ax[j] - p1x, a1 = ay[j] - p1y, a2 = az[j] - p1z;
+    const double b0 = ax[j] - p2x, b1 = ay[j] - p2y, b2 = az[j] - p2z;
+    const double c0 = bx[j] - p2x, c1 = by[j] - p2y, c2 = bz[j] - p2z;
+    const double d0 = bx[j] - p1x, d1 = by[j] - p1y, d2 = bz[j] - p1z;
+    const double la = std::sqrt(a0 * a0 + a1 * a1 + a2 * a2), lb = std::sqrt(b0 * b0 + b1 * b1 + b2 * b2);
+    const double lc = std::sqrt(c0 * c0 + c1 * c1 + c2 * c2), ld = std::sqrt(d0 * d0 + d1 * d1 + d2 * d2);
+    const double det = a0 * (b1 * c2 - b2 * c1) - a1 * (b0 * c2 - b2 * c0) + a2 * (b0 * c1 - b1 * c0);
+    const double ab = a0 * b0 + a1 * b1 + a2 * b2, bc = b0 * c0 + b1 * c1 + b2 * c2, ca = c0 * a0 + c1 * a1 + c2 * a2;
+    const double ad = a0 * d0 + a1 * d1 + a2 * d2, dc = d0 * c0 + d1 * c1 + d2 * c2;
+    const double t1 = la * lb * lc, t2 = ab * lc, t3 = bc * la, t4 = ca * lb;
+    const double u1 = la * ld * lc, u2 = ad * lc, u3 = dc * la, u4 = ca * ld;
+    const double den1 = t1 + t2 + t3 + t4, den2 = u1 + u2 + u3 + u4;
+    const double s1 = std::abs(t1) + std::abs(t2) + std::abs(t3) + std::abs(t4);
+    const double s2 = std::abs(u1) + std::abs(u2) + std::abs(u3) + std::abs(u4);
+    // Both half-angles in (-pi/2, pi/2) (den > 0): their sum is one atan2 of the angle-addition pair.
+    const double Y = det * (den1 + den2), X = den1 * den2 - det * det;
+    const double base = atan_core(Y / X);
+    const double angle = base + (X < 0 ? std::copysign(kPi, Y) : 0.0);
+    out[j] = angle * (0.5 / kPi);
+    const bool ok = (den1 > 1e-3 * s1) & (den2 > 1e-3 * s2) & (X != 0);
+    bad[j] = ok ? 0 : 1;
+  }
+}
+
+}  // namespace
+
+double atan_branchless(double x) { return atan_core(x); }
+
+double segment_row_sum(const double* p1, const double* p2, const SegmentSoA& s) {
+  const std::size_t n = s.size();
+  thread_local std::vector<double> vals;
+  thread_local std::vector<unsigned char> bad;
+  if (vals.size() < n) {
+    vals.resize(n);
+    bad.resize(n);
+  }
+  segment_row_kernel(p1[0], p1[1], p1[2], p2[0], p2[1], p2[2], s.ax.data(), s.ay.data(), s.az.data(), s.bx.data(),
+                     s.by.data(), s.bz.data(), n, vals.data(), bad.data());
+  double total = 0;
+  for (std::size_t j = 0; j < n; ++j) {
+    double v = vals[j];
+    if (bad[j]) {
+      const double q1[3] = {s.ax[j], s.ay[j], s.az[j]}, q2[3] = {s.bx[j], s.by[j], s.bz[j]};
+      v = segment_pair_3d(p1, p2, q1, q2);
+    }
+    total += s.coef[j] * v;
+  }
+  return total;
+}
+
 double closed_form_phi(const Component& w, const Component& s) {
   const int D = w.dimension();
   const int N = w.simplex_order;
@@ -104,6 +206,16 @@ double closed_form_phi(const Component& w, const Component& s) {
   const double* Y = s.vertices.data();
   double total = 0.0;
   bool singular = false;
+  if (D == 3 && N == 2) {
+    const SegmentSoA soa = segments_of(s);
+    for (std::size_t i = 0; i < w.simplex_count(); ++i) {
+      const double row = segment_row_sum(X + 3 * w.simplex(i)[0], X + 3 * w.simplex(i)[1], soa);
+      if (!std::isfinite(row)) singular = true;
+      total += static_cast<double>(w.coefficients[i]) * row;
+    }
+    if (singular) throw DegenerateGeometry("W meets S: the closed form is singular");
+    return total;
+  }
   for (std::size_t i = 0; i < w.simplex_count(); ++i) {
     const int* a = w.simplex(i);
     double row = 0.0;

@@ -4,6 +4,8 @@
 
 #include "hsig/kernel/chain.hpp"
 
+#include <vector>
+
 namespace hsig {
 
 // True for (D, N) in {(2, 2), (3, 2), (3, 3)}.
@@ -15,6 +17,21 @@ double winding_angle_2d(const double* a, const double* b, const double* p);
 double segment_pair_3d(const double* p1, const double* p2, const double* q1, const double* q2);
 // D = 3, N = 3: w triangle [A, B, C] against point P, normalized (solid angle / 4 pi).
 double triangle_solid_angle_3d(const double* A, const double* B, const double* C, const double* P);
+
+// Segments of a 1-chain in R^3 laid out for the vectorized segment-pair sum (structure of arrays).
+struct SegmentSoA {
+  std::vector<double> ax, ay, az, bx, by, bz, coef;
+  std::size_t size() const { return ax.size(); }
+  void push(const double* a, const double* b, double c);
+};
+SegmentSoA segments_of(const Component& s);
+
+// sum_j coef_j * segment_pair_3d(p1, p2, q1_j, q2_j), vectorized (AVX2 where available); pairs whose half-angle
+// formula would lose digits fall back to the subdividing scalar path.
+double segment_row_sum(const double* p1, const double* p2, const SegmentSoA& s);
+
+// atan(x) to full double precision without branches (Cephes' rational approximation), vectorizable.
+double atan_branchless(double x);
 
 // Sum over all simplex pairs with coefficients: phi_s(w) in closed form.  Throws DegenerateGeometry when a pair
 // meets (the closed form is singular there).

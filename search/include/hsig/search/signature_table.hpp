@@ -1,0 +1,48 @@
+// Interned homology signatures for the lifted search: sparse integer vectors (obstacle -> crossing count) stored
+// once and named by a 32-bit id, with a cache of "signature + edge increment" transitions, so that a lifted state
+// is (vertex, id) and equal classes compare as equal integers — no tolerance anywhere.
+#pragma once
+
+#include <cstdint>
+#include <unordered_map>
+#include <utility>
+#include <vector>
+
+namespace hsig::search {
+
+using SparseSignature = std::vector<std::pair<std::uint32_t, std::int32_t>>;  // sorted by obstacle, no zeros
+
+class SignatureTable {
+ public:
+  SignatureTable() { intern({}); }
+  static constexpr std::uint32_t kZero = 0;
+
+  std::uint32_t intern(const SparseSignature& s);
+  const SparseSignature& get(std::uint32_t id) const { return sigs_[id]; }
+  std::size_t size() const { return sigs_.size(); }
+
+  // Registers an edge increment (a sparse vector) and returns its id; 0 is "crosses nothing".
+  std::uint32_t add_increment(const SparseSignature& inc);
+  // id of get(sig) + increment(inc), cached.
+  std::uint32_t apply(std::uint32_t sig, std::uint32_t inc);
+  // Dense form over `m` obstacles.
+  std::vector<std::int64_t> dense(std::uint32_t id, std::size_t m) const;
+
+ private:
+  struct Hash {
+    std::size_t operator()(const SparseSignature& s) const {
+      std::uint64_t h = 1469598103934665603ull;
+      for (const auto& [k, v] : s) {
+        h = (h ^ k) * 1099511628211ull;
+        h = (h ^ static_cast<std::uint32_t>(v)) * 1099511628211ull;
+      }
+      return static_cast<std::size_t>(h);
+    }
+  };
+  std::vector<SparseSignature> sigs_;
+  std::unordered_map<SparseSignature, std::uint32_t, Hash> index_;
+  std::vector<SparseSignature> increments_{SparseSignature{}};
+  std::unordered_map<std::uint64_t, std::uint32_t> transitions_;
+};
+
+}  // namespace hsig::search

@@ -1,0 +1,57 @@
+#include "hsig/search/signature_table.hpp"
+
+#include <stdexcept>
+
+namespace hsig::search {
+
+std::uint32_t SignatureTable::intern(const SparseSignature& s) {
+  auto it = index_.find(s);
+  if (it != index_.end()) return it->second;
+  if (sigs_.size() >= 0xFFFFFFFFu) throw std::length_error("too many homology signatures");
+  const auto id = static_cast<std::uint32_t>(sigs_.size());
+  sigs_.push_back(s);
+  index_.emplace(s, id);
+  return id;
+}
+
+std::uint32_t SignatureTable::add_increment(const SparseSignature& inc) {
+  if (inc.empty()) return 0;
+  increments_.push_back(inc);
+  return static_cast<std::uint32_t>(increments_.size() - 1);
+}
+
+std::uint32_t SignatureTable::apply(std::uint32_t sig, std::uint32_t inc) {
+  if (inc == 0) return sig;
+  const std::uint64_t key = (static_cast<std::uint64_t>(sig) << 32) | inc;
+  auto it = transitions_.find(key);
+  if (it != transitions_.end()) return it->second;
+  // Merge two sorted sparse vectors, dropping zeros.
+  const SparseSignature& a = sigs_[sig];
+  const SparseSignature& b = increments_[inc];
+  SparseSignature out;
+  out.reserve(a.size() + b.size());
+  std::size_t i = 0, j = 0;
+  while (i < a.size() || j < b.size()) {
+    if (j == b.size() || (i < a.size() && a[i].first < b[j].first)) {
+      out.push_back(a[i++]);
+    } else if (i == a.size() || b[j].first < a[i].first) {
+      out.push_back(b[j++]);
+    } else {
+      const std::int32_t v = a[i].second + b[j].second;
+      if (v) out.emplace_back(a[i].first, v);
+      ++i;
+      ++j;
+    }
+  }
+  const std::uint32_t id = intern(out);
+  transitions_.emplace(key, id);
+  return id;
+}
+
+std::vector<std::int64_t> SignatureTable::dense(std::uint32_t id, std::size_t m) const {
+  std::vector<std::int64_t> d(m, 0);
+  for (const auto& [k, v] : sigs_[id]) d[k] = v;
+  return d;
+}
+
+}  // namespace hsig::search
