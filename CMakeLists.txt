@@ -25,6 +25,8 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Boost 1.74 REQUIRED COMPONENTS graph)
 find_package(Threads REQUIRED)
+find_package(PNG REQUIRED)
+find_package(yaml-cpp REQUIRED)
 
 # kernel: the signature evaluator phi_S(w); depends on nothing of ours.
 add_library(hsig_kernel
@@ -45,20 +47,20 @@ set_source_files_properties(kernel/src/quadrature.cpp kernel/src/closed_forms.cp
   COMPILE_OPTIONS "-fno-math-errno;-fno-trapping-math;-fopenmp-simd")
 target_link_libraries(hsig_kernel PUBLIC Eigen3::Eigen PRIVATE CGAL::CGAL GSL::gsl Threads::Threads)
 
-# io: chain JSON, BCC curves, atomic output files.
-add_library(hsig_io io/src/chain_json.cpp io/src/bcc.cpp io/src/atomic_file.cpp)
+# io: chain JSON, BCC curves, 2-D maps (MovingAI, PGM, PNG, ROS YAML), SVG, atomic output files.
+add_library(hsig_io io/src/chain_json.cpp io/src/bcc.cpp io/src/atomic_file.cpp io/src/grid_map.cpp io/src/svg.cpp)
 target_include_directories(hsig_io PUBLIC io/include)
-target_link_libraries(hsig_io PUBLIC hsig_kernel nlohmann_json::nlohmann_json)
+target_link_libraries(hsig_io PUBLIC hsig_kernel hsig_topology nlohmann_json::nlohmann_json PRIVATE PNG::PNG yaml-cpp)
 
 # topology: obstacles -> skeleta (representative points of 2-D obstacles so far).
 add_library(hsig_topology topology/src/representative_points.cpp)
 target_include_directories(hsig_topology PUBLIC topology/include)
 target_link_libraries(hsig_topology PUBLIC hsig_kernel)
 
-# search: H-augmented graph search (edge signatures so far).
-add_library(hsig_search search/src/edge_signatures.cpp)
+# search: H-augmented graph search (lifted A*, 2-D grid space, edge signatures).
+add_library(hsig_search search/src/edge_signatures.cpp search/src/signature_table.cpp search/src/grid_space_2d.cpp)
 target_include_directories(hsig_search PUBLIC search/include)
-target_link_libraries(hsig_search PUBLIC hsig_kernel Boost::graph)
+target_link_libraries(hsig_search PUBLIC hsig_kernel hsig_topology Boost::graph)
 
 add_executable(hsig tools/hsig.cpp)
 target_link_libraries(hsig PRIVATE hsig_kernel hsig_io hsig_topology hsig_search CLI11::CLI11)

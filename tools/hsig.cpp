@@ -3,6 +3,10 @@
 #include "hsig/io/atomic_file.hpp"
 #include "hsig/io/bcc.hpp"
 #include "hsig/io/chain_json.hpp"
+#include "hsig/io/grid_map.hpp"
+#include "hsig/io/svg.hpp"
+#include "hsig/search/grid_space_2d.hpp"
+#include "hsig/search/lifted_astar.hpp"
 #include "hsig/kernel/generators.hpp"
 #include "hsig/kernel/linking.hpp"
 #include "hsig/kernel/signature.hpp"
@@ -14,6 +18,7 @@
 #include <cmath>
 #include <iostream>
 #include <sstream>
+#include <unistd.h>
 
 using nlohmann::json;
 
@@ -251,6 +256,174 @@ int run_generate(const std::string& kind, int n, int m, double radius, double R,
   return 0;
 }
 
+
+// The embedded default map: 200 x 200, a rectangle and a disk between start (10, 100) and goal (190, 100).
+hsig::io::GridMap2D demo_map() {
+  hsig::io::GridMap2D m;
+  m.source = "embedded demo map (200 x 200, two obstacles)";
+  m.grid.width = m.grid.height = 200;
+  m.grid.occupied.assign(200 * 200, 0);
+  for (int y = 0; y < 200; ++y)
+    for (int x = 0; x < 200; ++x) {
+      const bool rect = x >= 60 && x < 90 && y >= 40 && y < 150;
+      const bool disk = (x - 140) * (x - 140) + (y - 110) * (y - 110) < 25 * 25;
+      m.grid.occupied[y * 200 + x] = rect || disk;
+    }
+  return m;
+}
+
+std::pair<int, int> parse_point(const std::string& s, const hsig::io::GridMap2D& m, const std::string& what) {
+  const auto v = parse_vector(s, what);
+  if (v.size() != 2) throw hsig::InputError(what + ": expected X,Y");
+  int x, y;
+  if (m.world_coordinates) {
+    if (!m.world_to_cell(v[0], v[1], &x, &y))
+      throw hsig::InputError(what + " (" + s + ") is outside the map " + m.source);
+  } else {
+    if (v[0] != std::floor(v[0]) || v[1] != std::floor(v[1]))
+      throw hsig::InputError(what + ": cell coordinates must be integers");
+    x = static_cast<int>(v[0]);
+    y = static_cast<int>(v[1]);
+    if (x < 0 || y < 0 || x >= m.grid.width || y >= m.grid.height)
+      throw hsig::InputError(what + " (" + s + ") is outside the " + std::to_string(m.grid.width) + " x " +
+                             std::to_string(m.grid.height) + " map " + m.source);
+  }
+  if (m.grid.at(x, y))
+    throw hsig::InputError(what + " (" + s + ") is inside an obstacle of " + m.source);
+  return {x, y};
+}
+
+std::vector<std::int64_t> parse_signature(const std::string& s, std::size_t m, const std::string& what) {
+  std::vector<std::int64_t> out;
+  for (double d : parse_vector(s, what)) out.push_back(static_cast<std::int64_t>(d));
+  if (out.size() != m)
+    throw hsig::InputError(what + ": a signature needs " + std::to_string(m) + " entries (one per obstacle)");
+  return out;
+}
+
+struct PlanArgs {
+  std::string map, start, goal, skeleton, json_out, svg_out, target, blocked, heuristic = "exact";
+  std::size_t classes = 1, max_expansions = 200000000, max_states = 200000000;
+  int connectivity = 8;
+  double max_cost_factor = INFINITY, weight = 1.0;
+};
+
+int run_plan(const PlanArgs& a) {
+  const hsig::io::GridMap2D map = a.map.empty() ? demo_map() : hsig::io::read_map_any(a.map);
+  const std::string start_s = a.start.empty() && a.map.empty() ? "10,100" : a.start;
+  const std::string goal_s = a.goal.empty() && a.map.empty() ? "190,100" : a.goal;
+  if (start_s.empty() || goal_s.empty()) throw hsig::InputError("--start and --goal are required with --map");
+  const auto start = parse_point(start_s, map, "--start");
+  const auto goal = parse_point(goal_s, map, "--goal");
+  if (a.connectivity != 4 && a.connectivity != 8)
+    throw hsig::InputError("--connectivity must be 4 or 8 on 2-D maps");
+  std::vector<std::pair<int, int>> points;
+  if (!a.skeleton.empty()) {
+    const hsig::Chain sk = hsig::io::read_chain_any(a.skeleton);
+    if (sk.dimension != 2)
+      throw hsig::InputError(a.skeleton + ": the skeleton is in R^" + std::to_string(sk.dimension) +
+                             " but the map is 2-D");
+    for (const auto& c : sk.components) {
+      if (c.simplex_order != 1) throw hsig::InputError(a.skeleton + ": 2-D skeleta are points (0-simplices)");
+      const int x = static_cast<int>(std::floor(c.vertices(0, 0))), y = static_cast<int>(std::floor(c.vertices(1, 0)));
+      if (x < 0 || y < 0 || x >= map.grid.width || y >= map.grid.height || !map.grid.at(x, y))
+        throw hsig::InputError(a.skeleton + ": component '" + c.name + "' is not inside an obstacle cell");
+      points.emplace_back(x, y);
+    }
+  } else {
+    points = hsig::search::representative_cells(map.grid);
+  }
+  hsig::search::SignatureTable table;
+  hsig::search::GridSpace2D space(map.grid, points, table, a.connectivity == 8, map.resolution);
+  if (a.heuristic == "exact")
+    space.use_exact_heuristic(space.vertex(goal.first, goal.second));
+  else if (a.heuristic != "octile")
+    throw hsig::InputError("--heuristic must be exact or octile, not '" + a.heuristic + "'");
+  hsig::search::ClassQuery query;
+  query.k = a.classes;
+  query.heuristic_weight = a.weight;
+  auto intern_dense = [&](const std::vector<std::int64_t>& d) {
+    hsig::search::SparseSignature s;
+    for (std::size_t k = 0; k < d.size(); ++k)
+      if (d[k]) s.emplace_back(static_cast<std::uint32_t>(k), static_cast<std::int32_t>(d[k]));
+    return table.intern(s);
+  };
+  auto split = [](const std::string& s) {
+    std::vector<std::string> parts;
+    std::stringstream ss(s);
+    std::string p;
+    while (std::getline(ss, p, ';'))
+      if (!p.empty()) parts.push_back(p);
+    return parts;
+  };
+  for (const auto& p : split(a.target)) query.target.insert(intern_dense(parse_signature(p, points.size(), "--target")));
+  for (const auto& p : split(a.blocked)) query.blocked.insert(intern_dense(parse_signature(p, points.size(), "--block")));
+  hsig::search::SearchBounds bounds;
+  bounds.max_expansions = a.max_expansions;
+  bounds.max_cost_factor = a.max_cost_factor;
+  bounds.max_states = a.max_states;
+  const bool tty = ::isatty(2);
+  struct Progress {
+    bool tty;
+    void class_found(const hsig::search::ClassPath<std::uint32_t>& c) {
+      if (tty) std::fprintf(stderr, "\rhsig plan: class %zu found, cost %.3f   ", c.rank, c.cost);
+    }
+  } progress{tty};
+  const auto r = hsig::search::lifted_astar(space, table, space.vertex(start.first, start.second),
+                                            space.vertex(goal.first, goal.second), query, bounds, progress);
+  if (tty) std::fprintf(stderr, "\n");
+  json j;
+  j["map"] = map.source;
+  j["width"] = map.grid.width;
+  j["height"] = map.grid.height;
+  j["resolution"] = map.resolution;
+  j["connectivity"] = a.connectivity;
+  j["heuristic"] = a.heuristic;
+  j["start"] = {start.first, start.second};
+  j["goal"] = {goal.first, goal.second};
+  json pts = json::array();
+  for (const auto& [x, y] : points) pts.push_back({x, y});
+  j["representative_points"] = pts;
+  j["obstacles"] = points.size();
+  json classes = json::array();
+  std::vector<hsig::io::SvgPath> svg_paths;
+  for (const auto& c : r.classes) {
+    json jc;
+    jc["rank"] = c.rank;
+    jc["cost"] = c.cost;
+    jc["signature"] = table.dense(c.signature, points.size());
+    json path = json::array(), world = json::array();
+    hsig::io::SvgPath sp;
+    for (auto v : c.path) {
+      const int x = space.x_of(v), y = space.y_of(v);
+      path.push_back({x, y});
+      sp.cells.emplace_back(x, y);
+      if (map.world_coordinates) {
+        double wx, wy;
+        map.cell_to_world(x, y, &wx, &wy);
+        world.push_back({wx, wy});
+      }
+    }
+    jc["path"] = path;
+    if (map.world_coordinates) jc["path_world"] = world;
+    sp.label = "class " + std::to_string(c.rank) + ", cost " + std::to_string(c.cost);
+    svg_paths.push_back(std::move(sp));
+    classes.push_back(jc);
+  }
+  j["classes"] = classes;
+  if (r.classes.empty()) j["unreachable"] = r.stop == hsig::search::StopReason::Exhausted;
+  j["expanded"] = r.expanded;
+  j["generated"] = r.generated;
+  j["states"] = r.states;
+  j["stopped_by"] = hsig::search::to_string(r.stop);
+  j["seconds"] = r.seconds;
+  if (r.classes.empty() && r.stop == hsig::search::StopReason::Exhausted)
+    std::cerr << "hsig plan: the goal is unreachable from the start\n";
+  if (!a.svg_out.empty())
+    hsig::io::write_file_atomic(a.svg_out, hsig::io::grid_paths_svg(map.grid, points, svg_paths, start, goal));
+  emit(j, a.json_out);
+  return 0;
+}
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -296,6 +469,26 @@ int main(int argc, char** argv) {
   gen->add_flag("--parameter-order", parameter_order, "surfaces: orient by parameter order instead of outward");
   gen->add_flag("--reverse", reverse, "reverse the orientation");
 
+  auto* plan = app.add_subcommand("plan", "least-cost paths in the k best homology classes on a 2-D map "
+                                         "(without --map: the embedded 200 x 200 demo)");
+  PlanArgs pa;
+  plan->add_option("--map", pa.map, "map: MovingAI .map, .pgm, .png, ROS .yaml");
+  plan->add_option("--start", pa.start, "X,Y (cells; world coordinates for YAML maps)");
+  plan->add_option("--goal", pa.goal, "X,Y (cells; world coordinates for YAML maps)");
+  plan->add_option("--classes,-k", pa.classes, "number of homology classes")->check(CLI::PositiveNumber);
+  plan->add_option("--connectivity", pa.connectivity, "4 or 8");
+  plan->add_option("--skeleton", pa.skeleton, "chain file of representative points instead of automatic ones");
+  plan->add_option("--json", pa.json_out, "write the JSON result here (atomically) instead of standard output");
+  plan->add_option("--svg", pa.svg_out, "write an SVG picture of the classes");
+  plan->add_option("--max-expansions", pa.max_expansions, "bound on expanded states");
+  plan->add_option("--max-states", pa.max_states, "bound on stored states (memory)");
+  plan->add_option("--max-cost-factor", pa.max_cost_factor, "stop beyond this factor over the shortest path's cost");
+  plan->add_option("--weight", pa.weight, "heuristic weight (weighted A*; 1 is optimal)")->check(CLI::Range(1.0, 100.0));
+  plan->add_option("--heuristic", pa.heuristic,
+                   "exact (cost-to-go of the base grid, one backward Dijkstra) or octile (Manhattan when 4-connected)");
+  plan->add_option("--target", pa.target, "only these classes: signatures 's1,s2,...' separated by ';'");
+  plan->add_option("--block", pa.blocked, "never these classes: signatures separated by ';'");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -303,6 +496,7 @@ int main(int argc, char** argv) {
   }
   try {
     if (*sig) return run_signature(s_path, w_path, method, tol, max_pieces, bcc_samples, theta, out);
+    if (*plan) return run_plan(pa);
     if (*gen)
       return run_generate(kind, n, m, radius, R, R_opt->count() > 0, r, r_opt->count() > 0, p, q, D, center_s, axes_s,
                           shift, parameter_order, reverse, gout);

@@ -1,0 +1,22 @@
+// SVG pictures of 2-D planning results: the occupancy grid, the obstacles' representative points and each
+// homology class's path in its own colour.
+#pragma once
+
+#include "hsig/topology/representative_points.hpp"
+
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace hsig::io {
+
+struct SvgPath {
+  std::vector<std::pair<int, int>> cells;  // (x, y) cells
+  std::string label;
+};
+
+// Returns the SVG text; one SVG pixel per cell scaled to fit about 800 px.
+std::string grid_paths_svg(const topology::Grid2D& grid, const std::vector<std::pair<int, int>>& points,
+                           const std::vector<SvgPath>& paths, std::pair<int, int> start, std::pair<int, int> goal);
+
+}  // namespace hsig::io

@@ -1,0 +1,84 @@
+// The 2-D occupancy grid as a base graph for the lifted search: 4- or 8-connected moves under the box rule
+// (DESIGN.md §4), cost = Euclidean length x resolution, octile/Manhattan heuristic, and exact integer edge
+// signatures against one representative point per interior obstacle.
+//
+// Signatures: the shadow of obstacle k's point p_k (cell centre) is the ray p_k + t (q, -1), t > 0, going up
+// (towards row 0) with an infinitesimal slant q > 0.  Cell centres share p_k's column exactly, so the slant decides
+// every tie the same way: a move from column c to c + 1 (or c + 1 to c) crosses the rays of the points in column c
+// lying below the move's end in column c, +1 when moving right, -1 when moving left.  Vertical moves cross
+// nothing.  Summed around any closed loop this is its winding number about p_k (the tests check it against the
+// kernel's exact evaluator), so equal signatures are equal homology classes.
+#pragma once
+
+#include "hsig/search/signature_table.hpp"
+#include "hsig/topology/representative_points.hpp"
+
+#include <cmath>
+#include <cstdint>
+#include <vector>
+
+namespace hsig::search {
+
+class GridSpace2D {
+ public:
+  using Vertex = std::uint32_t;
+
+  // `points` are the representative cells (column, row) of the obstacles, in skeleton order.
+  GridSpace2D(const topology::Grid2D& grid, std::vector<std::pair<int, int>> points, SignatureTable& table,
+              bool eight_connected = true, double resolution = 1.0);
+
+  int width() const { return grid_.width; }
+  int height() const { return grid_.height; }
+  Vertex vertex(int x, int y) const { return static_cast<Vertex>(y) * grid_.width + x; }
+  int x_of(Vertex v) const { return static_cast<int>(v % grid_.width); }
+  int y_of(Vertex v) const { return static_cast<int>(v / grid_.width); }
+  bool free(int x, int y) const { return x >= 0 && y >= 0 && x < grid_.width && y < grid_.height && !grid_.at(x, y); }
+  std::size_t obstacle_count() const { return points_.size(); }
+  const std::vector<std::pair<int, int>>& points() const { return points_; }
+  double resolution() const { return resolution_; }
+  bool eight_connected() const { return eight_; }
+
+  // Increment id of the move (x1, y1) -> (x2, y2) (adjacent cells).
+  std::uint32_t move_increment(int x1, int y1, int x2, int y2) const;
+
+  template <class F>
+  void for_each_neighbor(Vertex v, F&& f) const {
+    const int x = x_of(v), y = y_of(v);
+    static const int dx8[8] = {1, 1, 0, -1, -1, -1, 0, 1}, dy8[8] = {0, 1, 1, 1, 0, -1, -1, -1};
+    for (int d = 0; d < 8; ++d) {
+      const int nx = x + dx8[d], ny = y + dy8[d];
+      const bool diagonal = dx8[d] != 0 && dy8[d] != 0;
+      if (diagonal && !eight_) continue;
+      if (!free(nx, ny)) continue;
+      if (diagonal && (!free(nx, y) || !free(x, ny))) continue;  // box rule: no corner cutting
+      f(vertex(nx, ny), (diagonal ? M_SQRT2 : 1.0) * resolution_, move_increment(x, y, nx, ny));
+    }
+  }
+
+  // Replaces the octile/Manhattan heuristic by the exact cost-to-go of the base grid (one backward Dijkstra from
+  // `goal`, run by BGL on the grid's adjacency): admissible and consistent, and it keeps the lifted search near
+  // the least-cost paths of each class.  Unreachable cells get +inf.
+  void use_exact_heuristic(Vertex goal);
+
+  double heuristic(Vertex v, Vertex goal) const {
+    if (!exact_.empty()) return exact_[v];
+    const double dx = std::abs(x_of(v) - x_of(goal)), dy = std::abs(y_of(v) - y_of(goal));
+    if (!eight_) return (dx + dy) * resolution_;
+    return (std::max(dx, dy) + (M_SQRT2 - 1.0) * std::min(dx, dy)) * resolution_;
+  }
+
+ private:
+  const topology::Grid2D& grid_;
+  std::vector<std::pair<int, int>> points_;
+  bool eight_;
+  double resolution_;
+  // Per column: points sorted by row (row, obstacle id), and the increment ids of each suffix for +1 and -1.
+  std::vector<std::vector<std::pair<int, std::uint32_t>>> columns_;
+  std::vector<std::vector<std::uint32_t>> inc_right_, inc_left_;
+  std::vector<double> exact_;  // cost-to-go per cell when the exact heuristic is on
+};
+
+// The representative cells of topology::representative_points(grid), in the same order.
+std::vector<std::pair<int, int>> representative_cells(const topology::Grid2D& grid);
+
+}  // namespace hsig::search

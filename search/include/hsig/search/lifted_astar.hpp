@@ -1,0 +1,195 @@
+// H-augmented A* (paper section 6.2) on an implicit base graph: states (vertex, homology signature), expanded in
+// order of f = g + w h; the first expansion of the goal in each signature is the least-cost path of that class.
+// Generic over a Space (the base graph, its costs, heuristic and edge signature increments), with a BGL-style
+// visitor that sees each class as it is found.  Bounded by expansions, cost and states; reports what stopped it.
+#pragma once
+
+#include "hsig/search/signature_table.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <queue>
+#include <set>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+namespace hsig::search {
+
+// Space concept:
+//   using Vertex = std::uint32_t;
+//   template <class F> void for_each_neighbor(Vertex v, F&& f) const;   // f(Vertex u, double cost, uint32 inc)
+//   double heuristic(Vertex v, Vertex goal) const;                       // admissible, consistent
+// `inc` is an increment id registered in the SignatureTable (0: the edge crosses nothing).
+
+struct SearchBounds {
+  std::size_t max_expansions = 200000000;
+  double max_cost = std::numeric_limits<double>::infinity();         // absolute
+  double max_cost_factor = std::numeric_limits<double>::infinity();  // over the shortest path's cost
+  std::size_t max_states = 200000000;                                // memory bound (lifted states stored)
+};
+
+struct ClassQuery {
+  std::size_t k = 1;                        // how many classes (k best), or 1 with `target`
+  std::set<std::uint32_t> target;           // if non-empty: only these signature ids are accepted
+  std::set<std::uint32_t> blocked;          // never accepted
+  double heuristic_weight = 1.0;            // weighted A* (> 1: faster, costs within the weight of optimal)
+};
+
+enum class StopReason { FoundAll, Exhausted, MaxExpansions, MaxCost, MaxStates };
+
+inline std::string to_string(StopReason r) {
+  switch (r) {
+    case StopReason::FoundAll: return "found-all";
+    case StopReason::Exhausted: return "exhausted";
+    case StopReason::MaxExpansions: return "max-expansions";
+    case StopReason::MaxCost: return "max-cost";
+    case StopReason::MaxStates: return "max-states";
+  }
+  return "?";
+}
+
+template <class Vertex>
+struct ClassPath {
+  std::size_t rank = 0;
+  double cost = 0;
+  std::uint32_t signature = 0;
+  std::vector<Vertex> path;
+};
+
+template <class Vertex>
+struct SearchResult {
+  std::vector<ClassPath<Vertex>> classes;
+  std::size_t expanded = 0, generated = 0, states = 0;
+  double shortest_cost = std::numeric_limits<double>::infinity();  // cost of the first goal expansion (any class)
+  StopReason stop = StopReason::Exhausted;
+  double seconds = 0;
+};
+
+struct NullSearchVisitor {
+  template <class C>
+  void class_found(const C&) {}
+};
+
+template <class Space, class Visitor = NullSearchVisitor>
+SearchResult<typename Space::Vertex> lifted_astar(const Space& space, SignatureTable& table,
+                                                  typename Space::Vertex start, typename Space::Vertex goal,
+                                                  const ClassQuery& query, const SearchBounds& bounds,
+                                                  Visitor&& visitor = Visitor{}) {
+  using Vertex = typename Space::Vertex;
+  const auto t0 = std::chrono::steady_clock::now();
+  struct Node {
+    double g;
+    std::uint32_t parent;
+    Vertex vertex;
+    std::uint32_t sig;
+    bool closed;
+  };
+  struct Open {
+    double f, g;
+    std::uint32_t node;
+  };
+  // Smallest f first; among equal f the larger g (deeper), then the older node: a total order, so ties and
+  // symmetric maps give the same output on every run.
+  struct Worse {
+    bool operator()(const Open& a, const Open& b) const {
+      if (a.f != b.f) return a.f > b.f;
+      if (a.g != b.g) return a.g < b.g;
+      return a.node > b.node;
+    }
+  };
+  std::vector<Node> nodes;
+  std::unordered_map<std::uint64_t, std::uint32_t> index;
+  std::priority_queue<Open, std::vector<Open>, Worse> open;
+  SearchResult<Vertex> result;
+  std::set<std::uint32_t> found;
+  const double w = query.heuristic_weight;
+  auto key = [](Vertex v, std::uint32_t s) { return (static_cast<std::uint64_t>(s) << 32) | v; };
+
+  nodes.push_back({0.0, std::numeric_limits<std::uint32_t>::max(), start, SignatureTable::kZero, false});
+  index.emplace(key(start, SignatureTable::kZero), 0);
+  open.push({w * space.heuristic(start, goal), 0.0, 0});
+  result.generated = 1;
+  result.stop = StopReason::Exhausted;
+  while (!open.empty()) {
+    const Open top = open.top();
+    open.pop();
+    Node& n = nodes[top.node];
+    if (n.closed || top.g > n.g) continue;  // stale entry
+    if (top.f > bounds.max_cost) {
+      result.stop = StopReason::MaxCost;
+      break;
+    }
+    if (std::isfinite(result.shortest_cost) && top.f > bounds.max_cost_factor * result.shortest_cost) {
+      result.stop = StopReason::MaxCost;
+      break;
+    }
+    if (result.expanded >= bounds.max_expansions) {
+      result.stop = StopReason::MaxExpansions;
+      break;
+    }
+    n.closed = true;
+    ++result.expanded;
+    if (n.vertex == goal) {
+      if (!std::isfinite(result.shortest_cost)) result.shortest_cost = n.g;
+      const std::uint32_t s = n.sig;
+      const bool accept = !query.blocked.count(s) && (query.target.empty() || query.target.count(s)) && !found.count(s);
+      if (accept) {
+        found.insert(s);
+        ClassPath<Vertex> cp;
+        cp.rank = result.classes.size() + 1;
+        cp.cost = n.g;
+        cp.signature = s;
+        for (std::uint32_t i = top.node; i != std::numeric_limits<std::uint32_t>::max(); i = nodes[i].parent)
+          cp.path.push_back(nodes[i].vertex);
+        std::reverse(cp.path.begin(), cp.path.end());
+        visitor.class_found(cp);
+        result.classes.push_back(std::move(cp));
+        const std::size_t wanted = query.target.empty() ? query.k : std::min(query.k, query.target.size());
+        if (result.classes.size() >= wanted) {
+          result.stop = StopReason::FoundAll;
+          break;
+        }
+      }
+      // Paths through the goal are not extended: a class is a set of start-goal paths, and the least-cost
+      // path of any class through the goal is found without passing it.
+      continue;
+    }
+    const Vertex v = n.vertex;
+    const double g = n.g;
+    const std::uint32_t sig = n.sig;
+    const std::uint32_t self = top.node;
+    bool full = false;
+    space.for_each_neighbor(v, [&](Vertex u, double cost, std::uint32_t inc) {
+      const std::uint32_t s2 = table.apply(sig, inc);
+      const double g2 = g + cost;
+      auto [it, inserted] = index.try_emplace(key(u, s2), static_cast<std::uint32_t>(nodes.size()));
+      if (inserted) {
+        if (nodes.size() >= bounds.max_states) {
+          index.erase(it);
+          full = true;
+          return;
+        }
+        nodes.push_back({g2, self, u, s2, false});
+      } else {
+        Node& m = nodes[it->second];
+        if (m.closed || g2 >= m.g) return;
+        m.g = g2;
+        m.parent = self;
+      }
+      ++result.generated;
+      open.push({g2 + w * space.heuristic(u, goal), g2, it->second});
+    });
+    if (full) {
+      result.stop = StopReason::MaxStates;
+      break;
+    }
+  }
+  result.states = nodes.size();
+  result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return result;
+}
+
+}  // namespace hsig::search
