@@ -141,3 +141,79 @@ TEST(Cli, LinkingMatrixOfYarnLoops) {
   EXPECT_EQ(j["loops"], 39);
   EXPECT_EQ(j["nonzero"], json::parse("[[5, 6, -2]]"));  // the certificate knittubebroken.linking.txt
 }
+
+TEST(CliPlan, DefaultDemoWritesJsonAndSvg) {
+  const fs::path json_out = fs::temp_directory_path() / "hsig_plan_demo.json";
+  const fs::path svg_out = fs::temp_directory_path() / "hsig_plan_demo.svg";
+  const CliRun r = run("plan -k 10 --json " + json_out.string() + " --svg " + svg_out.string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  std::ifstream in(json_out);
+  const json j = json::parse(in);
+  ASSERT_EQ(j["classes"].size(), 10u);
+  EXPECT_EQ(j["obstacles"], 2);
+  EXPECT_EQ(j["stopped_by"], "found-all");
+  std::ifstream svg(svg_out);
+  const std::string text((std::istreambuf_iterator<char>(svg)), {});
+  EXPECT_NE(text.find("<svg"), std::string::npos);
+  std::size_t polylines = 0;
+  for (std::size_t p = text.find("<polyline"); p != std::string::npos; p = text.find("<polyline", p + 1)) ++polylines;
+  EXPECT_EQ(polylines, 10u);
+  fs::remove(json_out);
+  fs::remove(svg_out);
+}
+
+TEST(CliPlan, SameOutputOnEveryRun) {
+  // Ties and symmetric maps: a symmetric map with two identical obstacles, run twice.
+  const std::string args = "plan --map " + std::string(HSIG_SOURCE_DIR) + "/data/search/demo200.pgm --start 10,100 "
+                           "--goal 190,100 -k 6";
+  json a = json::parse(run(args).out), b = json::parse(run(args).out);
+  a.erase("seconds");
+  b.erase("seconds");
+  EXPECT_EQ(a, b);
+}
+
+TEST(CliPlan, ErrorsExitTwoAndWriteNothing) {
+  const std::string map = std::string(HSIG_SOURCE_DIR) + "/data/search/demo200.pgm";
+  const fs::path out = fs::temp_directory_path() / "hsig_plan_should_not_exist.json";
+  fs::remove(out);
+  for (const char* args :
+       {"--start 70,100 --goal 190,100",    // start inside the rectangle obstacle
+        "--start 10,100 --goal 250,100",    // goal outside the map
+        "--start 10,100",                   // no goal
+        "--start 1.5,100 --goal 190,100"}) {
+    const CliRun r = run("plan --map " + map + " " + std::string(args) + " --json " + out.string());
+    EXPECT_EQ(r.status, 2) << args;
+    EXPECT_FALSE(r.err.empty()) << args;
+    EXPECT_FALSE(fs::exists(out)) << args;
+  }
+  const CliRun bad_map = run("plan --map " + kData + "bad_invalid.json --start 0,0 --goal 1,1");
+  EXPECT_EQ(bad_map.status, 2);
+  const CliRun bad_skel = run("plan --map " + map + " --start 10,100 --goal 190,100 --skeleton " + kData + "points3d.json");
+  EXPECT_EQ(bad_skel.status, 2);
+  EXPECT_NE(bad_skel.err.find("R^3"), std::string::npos) << bad_skel.err;
+  // A malformed MovingAI map names the line.
+  const fs::path broken = fs::temp_directory_path() / "hsig_broken.map";
+  {
+    std::ofstream o(broken);
+    o << "type octile\nheight 3\nwidth 4\nmap\n....\n..X.\n....\n";
+  }
+  const CliRun m = run("plan --map " + broken.string() + " --start 0,0 --goal 3,2");
+  EXPECT_EQ(m.status, 2);
+  EXPECT_NE(m.err.find("line 6"), std::string::npos) << m.err;
+  fs::remove(broken);
+}
+
+TEST(CliPlan, UnreachableGoalGivesNoClassesAndSaysSo) {
+  const fs::path walled = fs::temp_directory_path() / "hsig_walled.map";
+  {
+    std::ofstream o(walled);
+    o << "type octile\nheight 3\nwidth 5\nmap\n..@..\n..@..\n..@..\n";
+  }
+  const CliRun r = run("plan --map " + walled.string() + " --start 0,1 --goal 4,1 -k 3");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const json j = json::parse(r.out);
+  EXPECT_TRUE(j["classes"].empty());
+  EXPECT_EQ(j["unreachable"], true);
+  EXPECT_NE(r.err.find("unreachable"), std::string::npos);
+  fs::remove(walled);
+}

@@ -14,7 +14,7 @@ std::string grid_paths_svg(const topology::Grid2D& grid, const std::vector<std::
     << grid.height * scale << "\" viewBox=\"0 0 " << grid.width << " " << grid.height << "\">\n";
   s << "<rect width=\"" << grid.width << "\" height=\"" << grid.height << "\" fill=\"white\"/>\n";
   // Obstacles as horizontal runs of occupied cells (one rect per run keeps large maps small).
-  s << "<g fill=\"#444\">\n";
+  s << "<g fill=\"#444\" shape-rendering=\"crispEdges\">\n";
   for (int y = 0; y < grid.height; ++y)
     for (int x = 0; x < grid.width;) {
       if (!grid.at(x, y)) {

@@ -97,12 +97,13 @@ LinkingResult linking_matrix_direct(const std::vector<Component>& loops) {
   const std::size_t L = loops.size();
   LinkingResult r;
   r.matrix = Eigen::MatrixXd::Zero(L, L);
-  for (std::size_t i = 0; i < segs.size(); ++i)
-    for (std::size_t j = 0; j < segs.size(); ++j) {
-      if (segs[i].loop >= segs[j].loop) continue;  // upper triangle, mirrored below
-      r.matrix(segs[i].loop, segs[j].loop) +=
-          segment_pair_3d(segs[i].a.data(), segs[i].b.data(), segs[j].a.data(), segs[j].b.data());
-      ++r.near_pairs;
+  // One structure-of-arrays per loop feeds the vectorized closed-form row sum.
+  std::vector<SegmentSoA> soa(L);
+  for (const auto& s : segs) soa[s.loop].push(s.a.data(), s.b.data(), 1.0);
+  for (const auto& s : segs)
+    for (std::size_t b = static_cast<std::size_t>(s.loop) + 1; b < L; ++b) {  // upper triangle, mirrored below
+      r.matrix(s.loop, b) += segment_row_sum(s.a.data(), s.b.data(), soa[b]);
+      r.near_pairs += soa[b].size();
     }
   for (std::size_t a = 0; a < L; ++a)
     for (std::size_t b = 0; b < a; ++b) r.matrix(a, b) = r.matrix(b, a);

@@ -6,6 +6,7 @@
 
 #include "hsig/search/signature_table.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdint>
@@ -13,7 +14,6 @@
 #include <queue>
 #include <set>
 #include <string>
-#include <unordered_map>
 #include <vector>
 
 namespace hsig::search {
@@ -63,9 +63,65 @@ template <class Vertex>
 struct SearchResult {
   std::vector<ClassPath<Vertex>> classes;
   std::size_t expanded = 0, generated = 0, states = 0;
+  std::size_t memory_bytes = 0;  // nodes + state index + peak open list, at the end of the search
   double shortest_cost = std::numeric_limits<double>::infinity();  // cost of the first goal expansion (any class)
   StopReason stop = StopReason::Exhausted;
   double seconds = 0;
+};
+
+// Open-addressing map from lifted state keys (vertex, signature) to node indices: one probe sequence in a flat
+// array, no allocation per state (std::unordered_map spends most of the lifted search's time here).
+class StateIndex {
+ public:
+  StateIndex() { rehash(1u << 12); }
+  // Returns the stored value for `key`, inserting `value` if absent; *inserted tells which.
+  std::uint32_t find_or_insert(std::uint64_t key, std::uint32_t value, bool* inserted) {
+    if (2 * (size_ + 1) > slots_.size()) rehash(2 * slots_.size());
+    std::size_t i = mix(key) & mask_;
+    while (true) {
+      Slot& s = slots_[i];
+      if (s.value == kEmpty) {
+        s.key = key;
+        s.value = value;
+        ++size_;
+        *inserted = true;
+        return value;
+      }
+      if (s.key == key) {
+        *inserted = false;
+        return s.value;
+      }
+      i = (i + 1) & mask_;
+    }
+  }
+  std::size_t bytes() const { return slots_.size() * sizeof(Slot); }
+
+ private:
+  static constexpr std::uint32_t kEmpty = 0xFFFFFFFFu;
+  struct Slot {
+    std::uint64_t key;
+    std::uint32_t value;
+  };
+  static std::size_t mix(std::uint64_t k) {
+    k ^= k >> 33;
+    k *= 0xff51afd7ed558ccdull;
+    k ^= k >> 33;
+    return static_cast<std::size_t>(k);
+  }
+  void rehash(std::size_t n) {
+    std::vector<Slot> old;
+    old.swap(slots_);
+    slots_.assign(n, Slot{0, kEmpty});
+    mask_ = n - 1;
+    size_ = 0;
+    for (const Slot& s : old)
+      if (s.value != kEmpty) {
+        bool ins;
+        find_or_insert(s.key, s.value, &ins);
+      }
+  }
+  std::vector<Slot> slots_;
+  std::size_t mask_ = 0, size_ = 0;
 };
 
 struct NullSearchVisitor {
@@ -101,7 +157,8 @@ SearchResult<typename Space::Vertex> lifted_astar(const Space& space, SignatureT
     }
   };
   std::vector<Node> nodes;
-  std::unordered_map<std::uint64_t, std::uint32_t> index;
+  StateIndex index;
+  std::size_t peak_open = 0;
   std::priority_queue<Open, std::vector<Open>, Worse> open;
   SearchResult<Vertex> result;
   std::set<std::uint32_t> found;
@@ -109,7 +166,8 @@ SearchResult<typename Space::Vertex> lifted_astar(const Space& space, SignatureT
   auto key = [](Vertex v, std::uint32_t s) { return (static_cast<std::uint64_t>(s) << 32) | v; };
 
   nodes.push_back({0.0, std::numeric_limits<std::uint32_t>::max(), start, SignatureTable::kZero, false});
-  index.emplace(key(start, SignatureTable::kZero), 0);
+  bool ins = false;
+  index.find_or_insert(key(start, SignatureTable::kZero), 0, &ins);
   open.push({w * space.heuristic(start, goal), 0.0, 0});
   result.generated = 1;
   result.stop = StopReason::Exhausted;
@@ -165,22 +223,25 @@ SearchResult<typename Space::Vertex> lifted_astar(const Space& space, SignatureT
     space.for_each_neighbor(v, [&](Vertex u, double cost, std::uint32_t inc) {
       const std::uint32_t s2 = table.apply(sig, inc);
       const double g2 = g + cost;
-      auto [it, inserted] = index.try_emplace(key(u, s2), static_cast<std::uint32_t>(nodes.size()));
+      if (nodes.size() >= bounds.max_states) {
+        full = true;
+        return;
+      }
+      bool inserted = false;
+      const std::uint32_t id = index.find_or_insert(key(u, s2), static_cast<std::uint32_t>(nodes.size()), &inserted);
       if (inserted) {
-        if (nodes.size() >= bounds.max_states) {
-          index.erase(it);
-          full = true;
-          return;
-        }
         nodes.push_back({g2, self, u, s2, false});
       } else {
-        Node& m = nodes[it->second];
+        Node& m = nodes[id];
         if (m.closed || g2 >= m.g) return;
         m.g = g2;
         m.parent = self;
       }
       ++result.generated;
-      open.push({g2 + w * space.heuristic(u, goal), g2, it->second});
+      const double hv = space.heuristic(u, goal);
+      if (!std::isfinite(hv)) return;  // the goal cannot be reached from u
+      open.push({g2 + w * hv, g2, id});
+      peak_open = std::max(peak_open, open.size());
     });
     if (full) {
       result.stop = StopReason::MaxStates;
@@ -188,6 +249,7 @@ SearchResult<typename Space::Vertex> lifted_astar(const Space& space, SignatureT
     }
   }
   result.states = nodes.size();
+  result.memory_bytes = nodes.capacity() * sizeof(Node) + index.bytes() + peak_open * sizeof(Open);
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return result;
 }

@@ -1,0 +1,161 @@
+// Search benchmark: the lifted (H-augmented) A* for 10 classes against plain A* (BGL astar_search) on the same
+// base grid, measured in the same run: time per expanded state and its ratio, expansions, total time, peak memory
+// per stored state (nodes, state index and open list).  Instances: the 200 x 200 demo, the hardest (last) scenario of MovingAI ost003d, lak303d,
+// brc202d, and a 1000 x 1000 map with 20 disk obstacles.  Run: build/bench/hsig_search_bench
+#include "hsig/io/grid_map.hpp"
+#include "hsig/search/grid_space_2d.hpp"
+#include "hsig/search/lifted_astar.hpp"
+
+#include <benchmark/benchmark.h>
+#include <boost/graph/adjacency_list.hpp>
+#include <boost/graph/astar_search.hpp>
+
+#include <filesystem>
+#include <fstream>
+#include <random>
+
+using namespace hsig;
+using namespace hsig::search;
+
+namespace {
+
+struct Instance {
+  io::GridMap2D map;
+  int sx, sy, gx, gy;
+};
+
+Instance demo() {
+  Instance in;
+  in.map = io::read_pgm(std::string(HSIG_SOURCE_DIR) + "/data/search/demo200.pgm");
+  in.sx = 10, in.sy = 100, in.gx = 190, in.gy = 100;
+  return in;
+}
+
+Instance movingai(const std::string& name) {
+  const std::string base = std::string(HSIG_SHARED_DATA) + "/movingai/" + name + ".map";
+  Instance in;
+  in.map = io::read_movingai_map(base);
+  std::ifstream scen(base + ".scen");
+  std::string line, last;
+  while (std::getline(scen, line))
+    if (!line.empty()) last = line;
+  std::stringstream ss(last);
+  int bucket, w, h;
+  std::string map;
+  ss >> bucket >> map >> w >> h >> in.sx >> in.sy >> in.gx >> in.gy;
+  return in;
+}
+
+Instance big() {
+  Instance in;
+  auto& g = in.map.grid;
+  g.width = g.height = 1000;
+  g.occupied.assign(1000000, 0);
+  std::mt19937 rng(5);
+  for (int k = 0; k < 20; ++k) {
+    const int cx = 100 + rng() % 800, cy = 100 + rng() % 800, r = 20 + rng() % 40;
+    for (int y = cy - r; y <= cy + r; ++y)
+      for (int x = cx - r; x <= cx + r; ++x)
+        if ((x - cx) * (x - cx) + (y - cy) * (y - cy) <= r * r) g.occupied[y * 1000 + x] = 1;
+  }
+  in.sx = 5, in.sy = 5, in.gx = 994, in.gy = 994;
+  return in;
+}
+
+Instance load(int which) {
+  switch (which) {
+    case 0: return demo();
+    case 1: return movingai("ost003d");
+    case 2: return movingai("lak303d");
+    case 3: return movingai("brc202d");
+    default: return big();
+  }
+}
+
+const char* names[] = {"demo200", "ost003d", "lak303d", "brc202d", "map1000_20obst"};
+
+// Plain A* on the same grid with BGL (explicit adjacency list, octile heuristic).
+void BM_PlainAstar(benchmark::State& state) {
+  const Instance in = load(static_cast<int>(state.range(0)));
+  state.SetLabel(names[state.range(0)]);
+  SignatureTable table;
+  GridSpace2D space(in.map.grid, {}, table, true);
+  using Graph = boost::adjacency_list<boost::vecS, boost::vecS, boost::directedS, boost::no_property,
+                                      boost::property<boost::edge_weight_t, double>>;
+  Graph g(static_cast<std::size_t>(space.width()) * space.height());
+  for (int y = 0; y < space.height(); ++y)
+    for (int x = 0; x < space.width(); ++x)
+      if (space.free(x, y))
+        space.for_each_neighbor(space.vertex(x, y), [&](std::uint32_t u, double c, std::uint32_t) {
+          boost::add_edge(space.vertex(x, y), u, c, g);
+        });
+  const std::uint32_t s = space.vertex(in.sx, in.sy), t = space.vertex(in.gx, in.gy);
+  struct Found {};
+  struct Visitor : boost::default_astar_visitor {
+    std::uint32_t goal;
+    std::size_t* expanded;
+    void examine_vertex(std::uint32_t v, const Graph&) {
+      ++*expanded;
+      if (v == goal) throw Found{};
+    }
+  };
+  struct Heuristic : boost::astar_heuristic<Graph, double> {
+    const GridSpace2D* space;
+    std::uint32_t goal;
+    double operator()(std::uint32_t v) const { return space->heuristic(v, goal); }
+  };
+  std::size_t expanded = 0;
+  std::vector<double> dist(boost::num_vertices(g)), cost(boost::num_vertices(g));
+  for (auto _ : state) {
+    expanded = 0;
+    Visitor vis;
+    vis.goal = t;
+    vis.expanded = &expanded;
+    Heuristic h;
+    h.space = &space;
+    h.goal = t;
+    try {
+      boost::astar_search(g, s, h, boost::visitor(vis).distance_map(dist.data()).rank_map(cost.data()));
+    } catch (const Found&) {
+    }
+  }
+  state.counters["expanded"] = static_cast<double>(expanded);
+  state.counters["cost"] = dist[t];
+  state.counters["ns_per_expansion"] =
+      benchmark::Counter(static_cast<double>(expanded), benchmark::Counter::kIsIterationInvariantRate |
+                                                           benchmark::Counter::kInvert);
+}
+
+void BM_Lifted(benchmark::State& state) {
+  const Instance in = load(static_cast<int>(state.range(0)));
+  const bool exact = state.range(1) != 0;
+  state.SetLabel(std::string(names[state.range(0)]) + (exact ? " exact-h" : " octile-h"));
+  SignatureTable table;
+  GridSpace2D space(in.map.grid, representative_cells(in.map.grid), table, true);
+  const std::uint32_t s = space.vertex(in.sx, in.sy), t = space.vertex(in.gx, in.gy);
+  ClassQuery q;
+  q.k = 10;
+  SearchResult<std::uint32_t> r;
+  for (auto _ : state) {
+    if (exact) space.use_exact_heuristic(t);  // its cost is part of the search's time
+    r = lifted_astar(space, table, s, t, q, SearchBounds{});
+  }
+  state.counters["classes"] = static_cast<double>(r.classes.size());
+  state.counters["expanded"] = static_cast<double>(r.expanded);
+  state.counters["obstacles"] = static_cast<double>(space.obstacle_count());
+  state.counters["cost1"] = r.classes.empty() ? 0 : r.classes[0].cost;
+  state.counters["cost10"] = r.classes.empty() ? 0 : r.classes.back().cost;
+  state.counters["ns_per_expansion"] =
+      benchmark::Counter(static_cast<double>(r.expanded), benchmark::Counter::kIsIterationInvariantRate |
+                                                             benchmark::Counter::kInvert);
+  state.counters["search_ns_per_expansion"] = 1e9 * r.seconds / std::max<std::size_t>(1, r.expanded);
+  state.counters["bytes_per_state"] = static_cast<double>(r.memory_bytes) / std::max<std::size_t>(1, r.states);
+}
+
+}  // namespace
+
+BENCHMARK(BM_PlainAstar)->DenseRange(0, 4)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Lifted)->ArgsProduct({{0, 1, 2, 3, 4}, {1}})->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Lifted)->ArgsProduct({{0, 1, 2, 3}, {0}})->Unit(benchmark::kMillisecond)->Iterations(1);
+
+BENCHMARK_MAIN();
