@@ -11,7 +11,8 @@ add_executable(hsig_tests
   test_linking.cpp
   test_io.cpp
   test_cli.cpp
-  test_search.cpp)
+  test_search.cpp
+  test_search_nd.cpp)
 target_link_libraries(hsig_tests PRIVATE hsig_kernel hsig_io hsig_topology hsig_search GTest::gtest_main)
 target_compile_definitions(hsig_tests PRIVATE
   HSIG_BINARY="$<TARGET_FILE:hsig>"

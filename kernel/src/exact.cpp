@@ -255,6 +255,74 @@ std::vector<std::int64_t> shadow_crossings(const Component& w, const Component& 
   return out;
 }
 
+struct ShadowIndex::Impl {
+  int D = 0, k2 = 0;
+  std::vector<double> v;
+  std::vector<const double*> verts;  // k2 + 1 pointers per skeleton simplex
+  std::vector<std::uint32_t> component;
+  std::vector<std::int64_t> coefficient;
+  std::unique_ptr<BoxTree> tree;
+  Chain skeleton;  // owns the coordinates the pointers refer to
+};
+
+ShadowIndex::ShadowIndex(const Chain& skeleton, int direction_index)
+    : impl_(new Impl), direction_(direction_index), components_(skeleton.components.size()) {
+  Impl& m = *impl_;
+  m.skeleton = skeleton;
+  m.D = skeleton.dimension;
+  m.k2 = skeleton.components.empty() ? 0 : skeleton.components.front().simplex_order - 1;
+  m.v = shadow_direction(m.D, direction_index);
+  std::vector<double> boxes;
+  for (std::size_t k = 0; k < m.skeleton.components.size(); ++k) {
+    const Component& c = m.skeleton.components[k];
+    if (c.simplex_order - 1 != m.k2) throw InputError("skeleton components mix simplex dimensions");
+    for (std::size_t j = 0; j < c.simplex_count(); ++j) {
+      for (int l = 0; l < c.simplex_order; ++l)
+        m.verts.push_back(c.vertices.data() + static_cast<std::size_t>(c.simplex(j)[l]) * m.D);
+      m.component.push_back(static_cast<std::uint32_t>(k));
+      m.coefficient.push_back(c.coefficients[j]);
+      boxes.resize(boxes.size() + 2 * m.D);
+      projected_box(c, j, m.v, true, boxes.data() + boxes.size() - 2 * m.D);
+    }
+  }
+  m.tree = std::make_unique<BoxTree>(m.D, std::move(boxes));
+}
+
+ShadowIndex::~ShadowIndex() { delete impl_; }
+
+void ShadowIndex::crossings(const double* const* a, int k1, std::int64_t* counts) const {
+  const Impl& m = *impl_;
+  const int D = m.D;
+  if (k1 + m.k2 != D - 1) throw InputError("simplex dimensions do not add up to D - 1");
+  double box[32];
+  for (int d = 0; d < D; ++d) {
+    box[2 * d] = INFINITY;
+    box[2 * d + 1] = -INFINITY;
+  }
+  const double eps = 8 * std::numeric_limits<double>::epsilon();
+  for (int l = 0; l <= k1; ++l) {
+    const double* x = a[l];
+    for (int d = 0; d < D - 1; ++d) {
+      const double p = x[d] - m.v[d] * x[D - 1];
+      const double slack = eps * (std::abs(x[d]) + std::abs(m.v[d] * x[D - 1])) + std::numeric_limits<double>::denorm_min();
+      box[2 * d] = std::min(box[2 * d], p - slack);
+      box[2 * d + 1] = std::max(box[2 * d + 1], p + slack);
+    }
+    box[2 * (D - 1)] = std::min(box[2 * (D - 1)], x[D - 1]);
+    box[2 * (D - 1) + 1] = std::max(box[2 * (D - 1) + 1], x[D - 1]);
+  }
+  m.tree->query_fast(box, [&](std::size_t j) {
+    const double* const* b = m.verts.data() + j * (m.k2 + 1);
+    switch (shadow_crossing(a, k1, b, m.k2, D, m.v.data())) {
+      case CrossingKind::None: break;
+      case CrossingKind::Positive: counts[m.component[j]] += m.coefficient[j]; break;
+      case CrossingKind::Negative: counts[m.component[j]] -= m.coefficient[j]; break;
+      case CrossingKind::Meets: throw DegenerateGeometry("the edge meets the skeleton");
+      case CrossingKind::Degenerate: throw DegenerateDirection("shadow direction not generic for an edge");
+    }
+  });
+}
+
 ExactResult exact_phi(const Component& w, const Component& s, const ExactOptions& opt) {
   if (!is_closed(w))
     throw InputError("component '" + w.name + "' is open: the crossing count is phi only for closed W");

@@ -16,8 +16,12 @@ std::uint32_t SignatureTable::intern(const SparseSignature& s) {
 
 std::uint32_t SignatureTable::add_increment(const SparseSignature& inc) {
   if (inc.empty()) return 0;
+  auto it = increment_index_.find(inc);
+  if (it != increment_index_.end()) return it->second;
   increments_.push_back(inc);
-  return static_cast<std::uint32_t>(increments_.size() - 1);
+  const auto id = static_cast<std::uint32_t>(increments_.size() - 1);
+  increment_index_.emplace(inc, id);
+  return id;
 }
 
 std::uint32_t SignatureTable::apply(std::uint32_t sig, std::uint32_t inc) {

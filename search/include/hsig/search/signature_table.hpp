@@ -21,7 +21,8 @@ class SignatureTable {
   const SparseSignature& get(std::uint32_t id) const { return sigs_[id]; }
   std::size_t size() const { return sigs_.size(); }
 
-  // Registers an edge increment (a sparse vector) and returns its id; 0 is "crosses nothing".
+  // Registers an edge increment (a sparse vector; equal ones share an id) and returns its id; 0 is "crosses
+  // nothing".
   std::uint32_t add_increment(const SparseSignature& inc);
   // id of get(sig) + increment(inc), cached.
   std::uint32_t apply(std::uint32_t sig, std::uint32_t inc);
@@ -42,6 +43,7 @@ class SignatureTable {
   std::vector<SparseSignature> sigs_;
   std::unordered_map<SparseSignature, std::uint32_t, Hash> index_;
   std::vector<SparseSignature> increments_{SparseSignature{}};
+  std::unordered_map<SparseSignature, std::uint32_t, Hash> increment_index_;
   std::unordered_map<std::uint64_t, std::uint32_t> transitions_;
 };
 

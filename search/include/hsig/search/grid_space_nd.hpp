@@ -1,0 +1,118 @@
+// D-dimensional occupancy grids (any D >= 2) as base graphs for the lifted search: the 2D axis neighbours or all
+// 3^D - 1 Chebyshev neighbours under the box rule (DESIGN.md §4), cost = Euclidean length x resolution, Euclidean
+// heuristic, and exact integer edge signatures against a (D-2)-cycle skeleton from the kernel's ShadowIndex.
+// Coordinates: cell i spans [i, i + 1) on each axis; edges join cell centres, the skeleton is in the same units.
+#pragma once
+
+#include "hsig/kernel/exact.hpp"
+#include "hsig/search/lifted_astar.hpp"
+#include "hsig/search/signature_table.hpp"
+
+#include <cmath>
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+namespace hsig::search {
+
+struct GridND {
+  std::vector<int> shape;              // n_1, ..., n_D
+  std::vector<std::uint8_t> occupied;  // first axis fastest: index = i_1 + n_1 (i_2 + n_2 (...))
+  std::size_t size() const;
+};
+
+class GridSpaceND {
+ public:
+  using Vertex = std::uint32_t;
+
+  // Edge signatures use shadow direction `direction`; a search that meets an edge in special position for it
+  // throws DegenerateDirection, and the caller retries with the next direction (plan_nd does).
+  GridSpaceND(const GridND& grid, const Chain& skeleton, SignatureTable& table, bool chebyshev, double resolution,
+              int direction = 0);
+
+  int dims() const { return static_cast<int>(grid_.shape.size()); }
+  Vertex vertex(const std::vector<int>& cell) const;
+  std::vector<int> cell(Vertex v) const;
+  bool free(const std::vector<int>& cell) const;
+  std::size_t obstacle_count() const { return shadows_.components(); }
+
+  template <class F>
+  void for_each_neighbor(Vertex v, F&& f) const {
+    const std::vector<int> c = cell(v);
+    for (std::size_t o = 0; o < offsets_.size(); ++o) {
+      bool ok = true;
+      // Box rule: every cell of the box spanned by c and c + offset is free (sub-offsets include the target).
+      for (const auto& sub : boxes_[o]) {
+        std::int64_t idx = 0, stride = 1;
+        for (int d = 0; d < dims() && ok; ++d) {
+          const int x = c[d] + sub[d];
+          if (x < 0 || x >= grid_.shape[d]) ok = false;
+          idx += stride * x;
+          stride *= grid_.shape[d];
+        }
+        if (!ok || grid_.occupied[static_cast<std::size_t>(idx)]) {
+          ok = false;
+          break;
+        }
+      }
+      if (!ok) continue;
+      std::vector<int> u = c;
+      for (int d = 0; d < dims(); ++d) u[d] += offsets_[o][d];
+      f(vertex(u), lengths_[o] * resolution_, increment(v, o, c, u));
+    }
+  }
+
+  double heuristic(Vertex v, Vertex goal) const {
+    const auto a = cell(v), b = cell(goal);
+    double s = 0;
+    for (int d = 0; d < dims(); ++d) s += double(a[d] - b[d]) * double(a[d] - b[d]);
+    return std::sqrt(s) * resolution_;
+  }
+
+ private:
+  std::uint32_t increment(Vertex v, std::size_t o, const std::vector<int>& a, const std::vector<int>& b) const;
+
+  const GridND& grid_;
+  SignatureTable& table_;
+  ShadowIndex shadows_;
+  double resolution_;
+  std::vector<std::vector<int>> offsets_;
+  std::vector<std::vector<std::vector<int>>> boxes_;
+  std::vector<double> lengths_;
+  mutable std::unordered_map<std::uint64_t, std::uint32_t> cache_;  // (vertex, offset) -> increment id
+};
+
+// Runs the lifted search on a D-dimensional grid, retrying with the next shadow direction whenever an edge is in
+// special position for the current one (grid edges are axis-aligned, so e_D itself never serves).  `table` is
+// reset for each attempt; the space of the successful attempt is returned in *space_out.
+template <class Query, class Bounds>
+auto lifted_astar_grid(const GridND& grid, const Chain& skeleton, bool chebyshev, double resolution,
+                       const std::vector<int>& start, const std::vector<int>& goal, const Query& query,
+                       const Bounds& bounds, SignatureTable& table, std::unique_ptr<GridSpaceND>* space_out,
+                       int max_directions = 8) {
+  std::string last;
+  for (int dir = 0; dir < max_directions; ++dir) {
+    table = SignatureTable();
+    if (dir == 0) {
+      GridSpaceND probe(grid, skeleton, table, chebyshev, resolution, 0);
+      if (static_cast<int>(start.size()) != probe.dims() || static_cast<int>(goal.size()) != probe.dims())
+        throw InputError("start and goal need " + std::to_string(probe.dims()) + " coordinates");
+      if (!probe.free(start)) throw InputError("the start is outside the grid or inside an obstacle");
+      if (!probe.free(goal)) throw InputError("the goal is outside the grid or inside an obstacle");
+    }
+    auto space = std::make_unique<GridSpaceND>(grid, skeleton, table, chebyshev, resolution, dir);
+    try {
+      auto r = lifted_astar(*space, table, space->vertex(start), space->vertex(goal), query, bounds);
+      *space_out = std::move(space);
+      return r;
+    } catch (const DegenerateDirection& e) {
+      last = e.what();
+    }
+  }
+  throw DegenerateGeometry("no shadow direction among " + std::to_string(max_directions) +
+                           " is generic for the grid's edges: " + last);
+}
+
+}  // namespace hsig::search

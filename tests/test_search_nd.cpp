@@ -1,0 +1,139 @@
+// Lifted search on D-dimensional grids with chain-file skeleta: the 16^3 ring-and-pillar case, and a 4-D grid.
+#include "hsig/io/chain_json.hpp"
+#include "hsig/kernel/exact.hpp"
+#include "hsig/kernel/generators.hpp"
+#include "hsig/search/grid_space_nd.hpp"
+#include "hsig/search/lifted_astar.hpp"
+
+#include <gtest/gtest.h>
+
+using namespace hsig;
+using namespace hsig::search;
+
+namespace {
+
+// The closed loop a + reverse(b) through cell centres.
+Component loop_of(const GridSpaceND& space, const std::vector<std::uint32_t>& a, const std::vector<std::uint32_t>& b) {
+  const int D = space.dims();
+  Component c = make_component(D, 1, "loop");
+  std::vector<std::uint32_t> seq(a.begin(), a.end());
+  for (auto it = b.rbegin() + 1; it != b.rend() - 1; ++it) seq.push_back(*it);
+  for (auto v : seq) {
+    const auto cell = space.cell(v);
+    Eigen::VectorXd p(D);
+    for (int d = 0; d < D; ++d) p(d) = cell[d] + 0.5;
+    c.add_vertex(p);
+  }
+  const int n = static_cast<int>(seq.size());
+  for (int i = 0; i < n; ++i) c.add_simplex({i, (i + 1) % n});
+  return c;
+}
+
+void check_nd(const GridSpaceND& space, const SignatureTable& table, const Chain& skeleton,
+              const SearchResult<std::uint32_t>& r) {
+  double last = 0;
+  for (const auto& c : r.classes) {
+    EXPECT_GE(c.cost, last - 1e-12);
+    last = c.cost;
+    double cost = 0;
+    for (std::size_t i = 0; i + 1 < c.path.size(); ++i) {
+      const auto a = space.cell(c.path[i]), b = space.cell(c.path[i + 1]);
+      int nz = 0;
+      for (int d = 0; d < space.dims(); ++d) {
+        EXPECT_LE(std::abs(a[d] - b[d]), 1);
+        nz += a[d] != b[d];
+      }
+      EXPECT_TRUE(space.free(a) && space.free(b));
+      cost += std::sqrt(static_cast<double>(nz));
+    }
+    EXPECT_NEAR(cost, c.cost, 1e-9);
+  }
+  for (std::size_t i = 0; i < r.classes.size(); ++i)
+    for (std::size_t j = i + 1; j < r.classes.size(); ++j) {
+      const Component loop = loop_of(space, r.classes[i].path, r.classes[j].path);
+      const auto si = table.dense(r.classes[i].signature, skeleton.components.size());
+      const auto sj = table.dense(r.classes[j].signature, skeleton.components.size());
+      bool differs = false;
+      for (std::size_t k = 0; k < skeleton.components.size(); ++k) {
+        const std::int64_t lk = exact_phi(loop, skeleton.components[k]).value;
+        EXPECT_EQ(lk, si[k] - sj[k]) << "signature difference is not the linking number";
+        differs = differs || lk != 0;
+      }
+      EXPECT_TRUE(differs) << "classes " << i + 1 << " and " << j + 1 << " coincide";
+    }
+}
+
+}  // namespace
+
+TEST(SearchND, RingAndPillar16Cubed) {
+  GridND g;
+  g.shape = {16, 16, 16};
+  g.occupied.assign(g.size(), 0);
+  const Eigen::Vector3d ring_centre(5.5, 8.5, 8.5);
+  for (int z = 0; z < 16; ++z)
+    for (int y = 0; y < 16; ++y)
+      for (int x = 0; x < 16; ++x) {
+        const Eigen::Vector3d p(x + 0.5, y + 0.5, z + 0.5);
+        const Eigen::Vector2d q(p.x() - ring_centre.x(), p.y() - ring_centre.y());
+        const double tube = std::hypot(q.norm() - 3.0, p.z() - ring_centre.z());
+        const bool ring = tube <= 1.1;
+        const bool pillar = std::hypot(p.x() - 12.5, p.y() - 8.5) <= 1.2;
+        g.occupied[x + 16 * (y + 16 * z)] = ring || pillar;
+      }
+  // Skeleton (a chain file in data/search/): the ring's core circle, and the pillar's axis closed outside the grid.
+  const Chain skeleton = io::read_chain_json(std::string(HSIG_SOURCE_DIR) + "/data/search/ring_pillar_skeleton.json");
+  ASSERT_EQ(skeleton.components.size(), 2u);
+  SignatureTable table;
+  std::unique_ptr<GridSpaceND> space;
+  ClassQuery q;
+  q.k = 3;
+  const auto r = lifted_astar_grid(g, skeleton, true, 1.0, {0, 8, 8}, {15, 8, 8}, q, SearchBounds{}, table, &space);
+  ASSERT_EQ(r.classes.size(), 3u);
+  check_nd(*space, table, skeleton, r);
+  EXPECT_THROW(lifted_astar_grid(g, skeleton, true, 1.0, {1, 8, 8}, {15, 8, 8}, q, SearchBounds{}, table, &space),
+               InputError);  // (1, 8, 8) lies in the ring
+}
+
+TEST(SearchND, FourDimensionalGridAroundATwoSphere) {
+  // 8^4 grid, axis moves.  Obstacle: in the slice w = 3, the shell [2, 6)^3 minus [3, 5)^3; its H_2 generator is
+  // a 2-sphere inside the shell: a triangulated sphere pushed onto the cube surface at L-infinity distance 1.5
+  // from (4, 4, 4).  Loops link a 2-sphere in R^4, so paths from below the slice to the far corner fall into
+  // classes that wind around it in w.
+  GridND g;
+  g.shape = {8, 8, 8, 8};
+  g.occupied.assign(g.size(), 0);
+  auto in_shell = [](const Eigen::Vector4d& p) {
+    const bool inside = p.head<3>().minCoeff() >= 2 && p.head<3>().maxCoeff() < 6;
+    const bool core = p.head<3>().minCoeff() >= 3 && p.head<3>().maxCoeff() < 5;
+    return p(3) >= 3 && p(3) < 4 && inside && !core;
+  };
+  for (int w = 0; w < 8; ++w)
+    for (int z = 0; z < 8; ++z)
+      for (int y = 0; y < 8; ++y)
+        for (int x = 0; x < 8; ++x)
+          g.occupied[x + 8 * (y + 8 * (z + 8 * w))] = in_shell(Eigen::Vector4d(x + 0.5, y + 0.5, z + 0.5, w + 0.5));
+  Chain skeleton;
+  skeleton.dimension = 4;
+  const Eigen::Vector4d c(4, 4, 4, 3.5);
+  Component cube = sphere_surface(4, 1.0, Eigen::Vector4d::Zero(), {0, 1, 2}, 16, 24, false);
+  for (Eigen::Index v = 0; v < cube.vertices.cols(); ++v) {
+    Eigen::Vector4d p = cube.vertices.col(v);
+    p *= 1.5 / p.head<3>().cwiseAbs().maxCoeff();
+    cube.vertices.col(v) = p + c;
+  }
+  // The skeleton lies in the obstacle: every vertex and every triangle centroid is in an occupied cell.
+  for (Eigen::Index v = 0; v < cube.vertices.cols(); ++v) ASSERT_TRUE(in_shell(cube.vertices.col(v)));
+  for (std::size_t t = 0; t < cube.simplex_count(); ++t) {
+    const Eigen::Vector4d m = (cube.vertices.col(cube.simplex(t)[0]) + cube.vertices.col(cube.simplex(t)[1]) +
+                               cube.vertices.col(cube.simplex(t)[2])) / 3.0;
+    ASSERT_TRUE(in_shell(m)) << t;
+  }
+  skeleton.components.push_back(cube);
+  SignatureTable table;
+  std::unique_ptr<GridSpaceND> space;
+  ClassQuery q;
+  q.k = 2;
+  const auto r = lifted_astar_grid(g, skeleton, false, 1.0, {4, 4, 4, 2}, {0, 0, 0, 0}, q, SearchBounds{}, table, &space);
+  ASSERT_EQ(r.classes.size(), 2u);
+  check_nd(*space, table, skeleton, r);
+}
