@@ -48,9 +48,10 @@ set_source_files_properties(kernel/src/quadrature.cpp kernel/src/closed_forms.cp
 target_link_libraries(hsig_kernel PUBLIC Eigen3::Eigen PRIVATE CGAL::CGAL GSL::gsl Threads::Threads)
 
 # io: chain JSON, BCC curves, 2-D maps (MovingAI, PGM, PNG, ROS YAML), SVG, atomic output files.
-add_library(hsig_io io/src/chain_json.cpp io/src/bcc.cpp io/src/atomic_file.cpp io/src/grid_map.cpp io/src/svg.cpp)
+add_library(hsig_io io/src/chain_json.cpp io/src/bcc.cpp io/src/atomic_file.cpp io/src/grid_map.cpp io/src/svg.cpp
+  io/src/grid_nd.cpp)
 target_include_directories(hsig_io PUBLIC io/include)
-target_link_libraries(hsig_io PUBLIC hsig_kernel hsig_topology nlohmann_json::nlohmann_json PRIVATE PNG::PNG yaml-cpp)
+target_link_libraries(hsig_io PUBLIC hsig_kernel hsig_topology hsig_search nlohmann_json::nlohmann_json PRIVATE PNG::PNG yaml-cpp)
 
 # topology: obstacles -> skeleta (representative points of 2-D obstacles so far).
 add_library(hsig_topology topology/src/representative_points.cpp)

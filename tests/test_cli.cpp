@@ -3,7 +3,9 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <array>
+#include <set>
 #include <cstdio>
 #include <cmath>
 #include <filesystem>
@@ -216,4 +218,28 @@ TEST(CliPlan, UnreachableGoalGivesNoClassesAndSaysSo) {
   EXPECT_EQ(j["unreachable"], true);
   EXPECT_NE(r.err.find("unreachable"), std::string::npos);
   fs::remove(walled);
+}
+
+TEST(CliPlan, ThreeDimensionalGridWithSkeletonFile) {
+  const std::string dir = std::string(HSIG_SOURCE_DIR) + "/data/search/";
+  const fs::path obj = fs::temp_directory_path() / "hsig_rp.obj";
+  const CliRun r = run("plan --map " + dir + "ring_pillar_16.json --skeleton " + dir +
+                       "ring_pillar_skeleton.json --start 0,8,8 --goal 15,8,8 -k 3 --polylines " + obj.string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  const json j = json::parse(r.out);
+  ASSERT_EQ(j["classes"].size(), 3u);
+  std::set<std::string> sigs;
+  for (const auto& c : j["classes"]) sigs.insert(c["signature"].dump());
+  EXPECT_EQ(sigs.size(), 3u);
+  std::ifstream in(obj);
+  const std::string text((std::istreambuf_iterator<char>(in)), {});
+  std::size_t objects = 0;
+  for (std::size_t p = text.find("\no class"); p != std::string::npos; p = text.find("\no class", p + 1)) ++objects;
+  EXPECT_EQ(objects, 3u);
+  fs::remove(obj);
+  // A skeleton of the wrong dimension is refused.
+  const CliRun bad = run("plan --map " + dir + "ring_pillar_16.json --skeleton " + kData +
+                         "points2d.json --start 0,8,8 --goal 15,8,8");
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_NE(bad.err.find("R^2"), std::string::npos) << bad.err;
 }

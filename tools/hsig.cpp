@@ -4,6 +4,7 @@
 #include "hsig/io/bcc.hpp"
 #include "hsig/io/chain_json.hpp"
 #include "hsig/io/grid_map.hpp"
+#include "hsig/io/grid_nd.hpp"
 #include "hsig/io/svg.hpp"
 #include "hsig/search/grid_space_2d.hpp"
 #include "hsig/search/lifted_astar.hpp"
@@ -302,21 +303,101 @@ std::vector<std::int64_t> parse_signature(const std::string& s, std::size_t m, c
 }
 
 struct PlanArgs {
-  std::string map, start, goal, skeleton, json_out, svg_out, target, blocked, heuristic = "exact";
+  std::string map, start, goal, skeleton, json_out, svg_out, target, blocked, heuristic = "exact", polylines;
   std::size_t classes = 1, max_expansions = 200000000, max_states = 200000000;
-  int connectivity = 8;
+  int connectivity = 0;  // 0: the full Chebyshev neighbourhood (8 in 2-D, 26 in 3-D, ...)
   double max_cost_factor = INFINITY, weight = 1.0;
 };
 
+
+std::vector<int> parse_cell(const std::string& s, const hsig::search::GridND& g, const std::string& what) {
+  std::vector<int> c;
+  for (double d : parse_vector(s, what)) {
+    if (d != std::floor(d)) throw hsig::InputError(what + ": cell coordinates must be integers");
+    c.push_back(static_cast<int>(d));
+  }
+  if (c.size() != g.shape.size())
+    throw hsig::InputError(what + ": the grid is " + std::to_string(g.shape.size()) + "-dimensional");
+  return c;
+}
+
+// D-dimensional grid maps (grid JSON) with a skeleton chain file.
+int run_plan_nd(const PlanArgs& a) {
+  const hsig::search::GridND grid = hsig::io::read_grid_json(a.map);
+  const int D = static_cast<int>(grid.shape.size());
+  if (a.skeleton.empty()) throw hsig::InputError(a.map + ": grid JSON maps need --skeleton (a (D-2)-cycle chain file)");
+  const hsig::Chain skeleton = hsig::io::read_chain_any(a.skeleton);
+  if (skeleton.dimension != D)
+    throw hsig::InputError(a.skeleton + ": the skeleton is in R^" + std::to_string(skeleton.dimension) + " but the grid " +
+                           a.map + " is " + std::to_string(D) + "-dimensional");
+  for (const auto& c : skeleton.components)
+    if (c.simplex_order != D - 1)
+      throw hsig::InputError(a.skeleton + ": component '" + c.name + "' is not made of (D-2)-simplices");
+  int full = 1;
+  for (int d = 0; d < D; ++d) full *= 3;
+  --full;
+  if (a.connectivity != 0 && a.connectivity != 2 * D && a.connectivity != full)
+    throw hsig::InputError("--connectivity must be " + std::to_string(2 * D) + " or " + std::to_string(full) +
+                           " on a " + std::to_string(D) + "-dimensional grid");
+  const bool chebyshev = a.connectivity == 0 || a.connectivity == full;
+  const auto start = parse_cell(a.start, grid, "--start"), goal = parse_cell(a.goal, grid, "--goal");
+  hsig::search::ClassQuery query;
+  query.k = a.classes;
+  query.heuristic_weight = a.weight;
+  hsig::search::SearchBounds bounds;
+  bounds.max_expansions = a.max_expansions;
+  bounds.max_cost_factor = a.max_cost_factor;
+  bounds.max_states = a.max_states;
+  hsig::search::SignatureTable table;
+  std::unique_ptr<hsig::search::GridSpaceND> space;
+  const auto r = hsig::search::lifted_astar_grid(grid, skeleton, chebyshev, 1.0, start, goal, query, bounds, table, &space);
+  json j;
+  j["map"] = a.map;
+  j["shape"] = grid.shape;
+  j["start"] = start;
+  j["goal"] = goal;
+  j["obstacles"] = skeleton.components.size();
+  json classes = json::array();
+  std::vector<std::vector<std::vector<double>>> lines;
+  for (const auto& c : r.classes) {
+    json jc;
+    jc["rank"] = c.rank;
+    jc["cost"] = c.cost;
+    jc["signature"] = table.dense(c.signature, skeleton.components.size());
+    json path = json::array();
+    std::vector<std::vector<double>> line;
+    for (auto v : c.path) {
+      const auto cell = space->cell(v);
+      path.push_back(cell);
+      std::vector<double> p(cell.begin(), cell.end());
+      for (auto& x : p) x += 0.5;
+      line.push_back(p);
+    }
+    jc["path"] = path;
+    classes.push_back(jc);
+    lines.push_back(line);
+  }
+  j["classes"] = classes;
+  if (r.classes.empty()) j["unreachable"] = r.stop == hsig::search::StopReason::Exhausted;
+  j["expanded"] = r.expanded;
+  j["generated"] = r.generated;
+  j["states"] = r.states;
+  j["stopped_by"] = hsig::search::to_string(r.stop);
+  j["seconds"] = r.seconds;
+  if (!a.polylines.empty()) hsig::io::write_polylines(a.polylines, lines);
+  emit(j, a.json_out);
+  return 0;
+}
 int run_plan(const PlanArgs& a) {
+  if (a.map.size() > 5 && a.map.compare(a.map.size() - 5, 5, ".json") == 0) return run_plan_nd(a);
   const hsig::io::GridMap2D map = a.map.empty() ? demo_map() : hsig::io::read_map_any(a.map);
   const std::string start_s = a.start.empty() && a.map.empty() ? "10,100" : a.start;
   const std::string goal_s = a.goal.empty() && a.map.empty() ? "190,100" : a.goal;
   if (start_s.empty() || goal_s.empty()) throw hsig::InputError("--start and --goal are required with --map");
   const auto start = parse_point(start_s, map, "--start");
   const auto goal = parse_point(goal_s, map, "--goal");
-  if (a.connectivity != 4 && a.connectivity != 8)
-    throw hsig::InputError("--connectivity must be 4 or 8 on 2-D maps");
+  const int connectivity = a.connectivity == 0 ? 8 : a.connectivity;
+  if (connectivity != 4 && connectivity != 8) throw hsig::InputError("--connectivity must be 4 or 8 on 2-D maps");
   std::vector<std::pair<int, int>> points;
   if (!a.skeleton.empty()) {
     const hsig::Chain sk = hsig::io::read_chain_any(a.skeleton);
@@ -334,7 +415,7 @@ int run_plan(const PlanArgs& a) {
     points = hsig::search::representative_cells(map.grid);
   }
   hsig::search::SignatureTable table;
-  hsig::search::GridSpace2D space(map.grid, points, table, a.connectivity == 8, map.resolution);
+  hsig::search::GridSpace2D space(map.grid, points, table, connectivity == 8, map.resolution);
   if (a.heuristic == "exact")
     space.use_exact_heuristic(space.vertex(goal.first, goal.second));
   else if (a.heuristic != "octile")
@@ -377,7 +458,7 @@ int run_plan(const PlanArgs& a) {
   j["width"] = map.grid.width;
   j["height"] = map.grid.height;
   j["resolution"] = map.resolution;
-  j["connectivity"] = a.connectivity;
+  j["connectivity"] = connectivity;
   j["heuristic"] = a.heuristic;
   j["start"] = {start.first, start.second};
   j["goal"] = {goal.first, goal.second};
@@ -472,11 +553,12 @@ int main(int argc, char** argv) {
   auto* plan = app.add_subcommand("plan", "least-cost paths in the k best homology classes on a 2-D map "
                                          "(without --map: the embedded 200 x 200 demo)");
   PlanArgs pa;
-  plan->add_option("--map", pa.map, "map: MovingAI .map, .pgm, .png, ROS .yaml");
+  plan->add_option("--map", pa.map, "map: MovingAI .map, .pgm, .png, ROS .yaml, or a D-dimensional grid .json");
   plan->add_option("--start", pa.start, "X,Y (cells; world coordinates for YAML maps)");
   plan->add_option("--goal", pa.goal, "X,Y (cells; world coordinates for YAML maps)");
   plan->add_option("--classes,-k", pa.classes, "number of homology classes")->check(CLI::PositiveNumber);
-  plan->add_option("--connectivity", pa.connectivity, "4 or 8");
+  plan->add_option("--connectivity", pa.connectivity, "4 or 8 in 2-D; 2D or 3^D - 1 on D-dimensional grids");
+  plan->add_option("--polylines", pa.polylines, "D-dimensional grids: write the paths as .obj or .ply polylines");
   plan->add_option("--skeleton", pa.skeleton, "chain file of representative points instead of automatic ones");
   plan->add_option("--json", pa.json_out, "write the JSON result here (atomically) instead of standard output");
   plan->add_option("--svg", pa.svg_out, "write an SVG picture of the classes");
