@@ -243,3 +243,15 @@ TEST(CliPlan, ThreeDimensionalGridWithSkeletonFile) {
   EXPECT_EQ(bad.status, 2);
   EXPECT_NE(bad.err.find("R^2"), std::string::npos) << bad.err;
 }
+
+TEST(CliPlan, GraphMLRoadmap) {
+  const std::string dir = std::string(HSIG_SOURCE_DIR) + "/data/search/";
+  const CliRun r = run("plan --map " + dir + "roadmap.graphml --skeleton " + dir +
+                       "roadmap_points.json --start 0,6 --goal 12,6 -k 4");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const json j = json::parse(r.out);
+  ASSERT_EQ(j["classes"].size(), 4u);
+  EXPECT_EQ(j["dimension"], 2);
+  const CliRun bad = run("plan --map " + kData + "bad_invalid.json.graphml --skeleton " + dir + "roadmap_points.json --start 0,6 --goal 12,6");
+  EXPECT_EQ(bad.status, 2);
+}

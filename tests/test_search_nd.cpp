@@ -4,6 +4,9 @@
 #include "hsig/kernel/generators.hpp"
 #include "hsig/search/grid_space_nd.hpp"
 #include "hsig/search/lifted_astar.hpp"
+#include "hsig/search/roadmap.hpp"
+
+#include <map>
 
 #include <gtest/gtest.h>
 
@@ -136,4 +139,55 @@ TEST(SearchND, FourDimensionalGridAroundATwoSphere) {
   const auto r = lifted_astar_grid(g, skeleton, false, 1.0, {4, 4, 4, 2}, {0, 0, 0, 0}, q, SearchBounds{}, table, &space);
   ASSERT_EQ(r.classes.size(), 2u);
   check_nd(*space, table, skeleton, r);
+}
+
+TEST(SearchRoadmap, GraphMLRoadmapClasses) {
+  const std::string dir = std::string(HSIG_SOURCE_DIR) + "/data/search/";
+  const Roadmap map = read_graphml_roadmap(dir + "roadmap.graphml");
+  ASSERT_EQ(map.dimension, 2);
+  const Chain skeleton = io::read_chain_json(dir + "roadmap_points.json");
+  // Start and goal: the vertices nearest (0, 6) and (12, 6).
+  auto nearest = [&](double x, double y) {
+    std::uint32_t best = 0;
+    for (Eigen::Index i = 0; i < map.coords.cols(); ++i)
+      if ((map.coords.col(i) - Eigen::Vector2d(x, y)).norm() < (map.coords.col(best) - Eigen::Vector2d(x, y)).norm())
+        best = static_cast<std::uint32_t>(i);
+    return best;
+  };
+  const std::uint32_t s = nearest(0, 6), t = nearest(12, 6);
+  SignatureTable table;
+  ClassQuery q;
+  q.k = 6;
+  const auto r = lifted_astar_roadmap(map, skeleton, s, t, q, SearchBounds{}, table);
+  ASSERT_EQ(r.classes.size(), 6u);
+  std::map<std::pair<std::uint32_t, std::uint32_t>, double> cost;
+  for (const auto& e : map.edges) cost[{e.a, e.b}] = cost[{e.b, e.a}] = e.cost;
+  double last = 0;
+  for (const auto& c : r.classes) {
+    double sum = 0;
+    for (std::size_t i = 0; i + 1 < c.path.size(); ++i) {
+      ASSERT_TRUE(cost.count({c.path[i], c.path[i + 1]})) << "path uses a non-edge";
+      sum += cost[{c.path[i], c.path[i + 1]}];
+    }
+    EXPECT_NEAR(sum, c.cost, 1e-9);
+    EXPECT_GE(c.cost, last - 1e-12);
+    last = c.cost;
+  }
+  // Distinct classes, independently: the loop between two returned paths winds around some obstacle point.
+  for (std::size_t i = 0; i < r.classes.size(); ++i)
+    for (std::size_t j = i + 1; j < r.classes.size(); ++j) {
+      Component loop = make_component(2, 1);
+      std::vector<std::uint32_t> seq(r.classes[i].path.begin(), r.classes[i].path.end());
+      for (auto it = r.classes[j].path.rbegin() + 1; it != r.classes[j].path.rend() - 1; ++it) seq.push_back(*it);
+      for (auto v : seq) loop.add_vertex(map.coords.col(v));
+      for (int k = 0; k < static_cast<int>(seq.size()); ++k) loop.add_simplex({k, (k + 1) % static_cast<int>(seq.size())});
+      const auto si = table.dense(r.classes[i].signature, 2), sj = table.dense(r.classes[j].signature, 2);
+      bool differs = false;
+      for (int k = 0; k < 2; ++k) {
+        const auto wn = exact_phi(loop, skeleton.components[k]).value;
+        EXPECT_EQ(wn, si[k] - sj[k]);
+        differs = differs || wn != 0;
+      }
+      EXPECT_TRUE(differs);
+    }
 }

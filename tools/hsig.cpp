@@ -8,6 +8,7 @@
 #include "hsig/io/svg.hpp"
 #include "hsig/search/grid_space_2d.hpp"
 #include "hsig/search/lifted_astar.hpp"
+#include "hsig/search/roadmap.hpp"
 #include "hsig/kernel/generators.hpp"
 #include "hsig/kernel/linking.hpp"
 #include "hsig/kernel/signature.hpp"
@@ -388,7 +389,74 @@ int run_plan_nd(const PlanArgs& a) {
   emit(j, a.json_out);
   return 0;
 }
+
+// GraphML roadmaps: start and goal are vertex coordinates (the nearest vertex is taken) or "#i" vertex indices.
+int run_plan_roadmap(const PlanArgs& a) {
+  const hsig::search::Roadmap map = hsig::search::read_graphml_roadmap(a.map);
+  if (a.skeleton.empty()) throw hsig::InputError(a.map + ": roadmaps need --skeleton (a (D-2)-cycle chain file)");
+  const hsig::Chain skeleton = hsig::io::read_chain_any(a.skeleton);
+  if (skeleton.dimension != map.dimension)
+    throw hsig::InputError(a.skeleton + ": the skeleton is in R^" + std::to_string(skeleton.dimension) +
+                           " but the roadmap " + a.map + " is in R^" + std::to_string(map.dimension));
+  auto pick = [&](const std::string& s, const std::string& what) -> std::uint32_t {
+    if (!s.empty() && s[0] == '#') {
+      const long i = std::stol(s.substr(1));
+      if (i < 0 || i >= map.coords.cols()) throw hsig::InputError(what + ": no vertex " + s);
+      return static_cast<std::uint32_t>(i);
+    }
+    const auto v = parse_vector(s, what);
+    if (static_cast<int>(v.size()) != map.dimension)
+      throw hsig::InputError(what + ": the roadmap is in R^" + std::to_string(map.dimension));
+    Eigen::VectorXd p(map.dimension);
+    for (int d = 0; d < map.dimension; ++d) p(d) = v[d];
+    std::uint32_t best = 0;
+    for (Eigen::Index i = 1; i < map.coords.cols(); ++i)
+      if ((map.coords.col(i) - p).squaredNorm() < (map.coords.col(best) - p).squaredNorm()) best = static_cast<std::uint32_t>(i);
+    return best;
+  };
+  const std::uint32_t s = pick(a.start, "--start"), g = pick(a.goal, "--goal");
+  hsig::search::ClassQuery query;
+  query.k = a.classes;
+  query.heuristic_weight = a.weight;
+  hsig::search::SearchBounds bounds;
+  bounds.max_expansions = a.max_expansions;
+  bounds.max_cost_factor = a.max_cost_factor;
+  bounds.max_states = a.max_states;
+  hsig::search::SignatureTable table;
+  const auto r = hsig::search::lifted_astar_roadmap(map, skeleton, s, g, query, bounds, table);
+  json j;
+  j["map"] = a.map;
+  j["dimension"] = map.dimension;
+  j["vertices"] = map.coords.cols();
+  j["edges"] = map.edges.size();
+  j["start_vertex"] = s;
+  j["goal_vertex"] = g;
+  json classes = json::array();
+  for (const auto& c : r.classes) {
+    json jc;
+    jc["rank"] = c.rank;
+    jc["cost"] = c.cost;
+    jc["signature"] = table.dense(c.signature, skeleton.components.size());
+    json path = json::array(), ids = json::array();
+    for (auto v : c.path) {
+      ids.push_back(v);
+      path.push_back(std::vector<double>(map.coords.col(v).data(), map.coords.col(v).data() + map.dimension));
+    }
+    jc["path"] = path;
+    jc["vertices"] = ids;
+    classes.push_back(jc);
+  }
+  j["classes"] = classes;
+  if (r.classes.empty()) j["unreachable"] = r.stop == hsig::search::StopReason::Exhausted;
+  j["expanded"] = r.expanded;
+  j["generated"] = r.generated;
+  j["stopped_by"] = hsig::search::to_string(r.stop);
+  j["seconds"] = r.seconds;
+  emit(j, a.json_out);
+  return 0;
+}
 int run_plan(const PlanArgs& a) {
+  if (a.map.size() > 8 && a.map.compare(a.map.size() - 8, 8, ".graphml") == 0) return run_plan_roadmap(a);
   if (a.map.size() > 5 && a.map.compare(a.map.size() - 5, 5, ".json") == 0) return run_plan_nd(a);
   const hsig::io::GridMap2D map = a.map.empty() ? demo_map() : hsig::io::read_map_any(a.map);
   const std::string start_s = a.start.empty() && a.map.empty() ? "10,100" : a.start;
@@ -553,7 +621,7 @@ int main(int argc, char** argv) {
   auto* plan = app.add_subcommand("plan", "least-cost paths in the k best homology classes on a 2-D map "
                                          "(without --map: the embedded 200 x 200 demo)");
   PlanArgs pa;
-  plan->add_option("--map", pa.map, "map: MovingAI .map, .pgm, .png, ROS .yaml, or a D-dimensional grid .json");
+  plan->add_option("--map", pa.map, "map: MovingAI .map, .pgm, .png, ROS .yaml, a D-dimensional grid .json, or a .graphml roadmap");
   plan->add_option("--start", pa.start, "X,Y (cells; world coordinates for YAML maps)");
   plan->add_option("--goal", pa.goal, "X,Y (cells; world coordinates for YAML maps)");
   plan->add_option("--classes,-k", pa.classes, "number of homology classes")->check(CLI::PositiveNumber);

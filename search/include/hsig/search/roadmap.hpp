@@ -1,0 +1,63 @@
+// General geometric graphs (roadmaps) as base graphs for the lifted search: read with BGL's GraphML reader
+// (vertex keys x, y and optionally z, t for coordinates in R^2..R^4; optional edge key weight), edge costs =
+// weight or Euclidean length, a consistent Euclidean heuristic, and exact edge signatures from the kernel.
+#pragma once
+
+#include "hsig/kernel/exact.hpp"
+#include "hsig/search/lifted_astar.hpp"
+#include "hsig/search/signature_table.hpp"
+
+#include <Eigen/Core>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace hsig::search {
+
+struct Roadmap {
+  int dimension = 2;
+  Eigen::MatrixXd coords;  // D x n
+  struct Edge {
+    std::uint32_t a, b;
+    double cost;
+  };
+  std::vector<Edge> edges;  // undirected
+};
+
+// Throws InputError naming the file on malformed GraphML or missing coordinates.
+Roadmap read_graphml_roadmap(const std::string& path);
+
+class RoadmapSpace {
+ public:
+  using Vertex = std::uint32_t;
+  // Precomputes every edge's signature with the given shadow direction (throws DegenerateDirection).
+  RoadmapSpace(const Roadmap& map, const Chain& skeleton, SignatureTable& table, int direction);
+
+  template <class F>
+  void for_each_neighbor(Vertex v, F&& f) const {
+    for (std::size_t i = first_[v]; i < first_[v + 1]; ++i) f(adj_[i].to, adj_[i].cost, adj_[i].inc);
+  }
+  double heuristic(Vertex v, Vertex goal) const {
+    return scale_ * (map_.coords.col(v) - map_.coords.col(goal)).norm();
+  }
+  std::size_t vertex_count() const { return static_cast<std::size_t>(map_.coords.cols()); }
+
+ private:
+  struct Arc {
+    Vertex to;
+    double cost;
+    std::uint32_t inc;
+  };
+  const Roadmap& map_;
+  std::vector<std::size_t> first_;
+  std::vector<Arc> adj_;
+  double scale_ = 1.0;  // min cost / length over edges: keeps the Euclidean heuristic admissible and consistent
+};
+
+// The lifted search on a roadmap with shadow-direction retry (as lifted_astar_grid).
+SearchResult<std::uint32_t> lifted_astar_roadmap(const Roadmap& map, const Chain& skeleton, std::uint32_t start,
+                                                 std::uint32_t goal, const ClassQuery& query,
+                                                 const SearchBounds& bounds, SignatureTable& table);
+
+}  // namespace hsig::search
