@@ -61,7 +61,8 @@ target_link_libraries(hsig_topology PUBLIC hsig_kernel)
 # search: H-augmented graph search (lifted A*, 2-D grid space, edge signatures).
 add_library(hsig_search search/src/edge_signatures.cpp search/src/signature_table.cpp search/src/grid_space_2d.cpp
   search/src/grid_space_nd.cpp
-  search/src/roadmap.cpp)
+  search/src/roadmap.cpp
+  search/src/time_grid.cpp)
 target_include_directories(hsig_search PUBLIC search/include)
 target_link_libraries(hsig_search PUBLIC hsig_kernel hsig_topology Boost::graph)
 

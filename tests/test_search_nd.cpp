@@ -5,6 +5,7 @@
 #include "hsig/search/grid_space_nd.hpp"
 #include "hsig/search/lifted_astar.hpp"
 #include "hsig/search/roadmap.hpp"
+#include "hsig/search/time_grid.hpp"
 
 #include <map>
 
@@ -189,5 +190,94 @@ TEST(SearchRoadmap, GraphMLRoadmapClasses) {
         differs = differs || wn != 0;
       }
       EXPECT_TRUE(differs);
+    }
+}
+
+TEST(SearchTime, RotatingLoopXYZT) {
+  // 12^3 space over T = 24 steps; a loop of radius 3 in a vertical plane through (6, 6, 6) turns about the z axis
+  // by half a turn over the run.  Cells within 0.9 of the loop at their time are occupied.
+  const int T = 24;
+  const double omega = M_PI / 48.0, radius = 3.0;
+  const Eigen::Vector3d c(6, 6, 6);
+  GridND g;
+  g.shape = {12, 12, 12, T};
+  g.occupied.assign(g.size(), 0);
+  auto tube = [&](const Eigen::Vector3d& p, double s) {
+    const Eigen::Vector3d q = p - c;
+    const double a = -omega * s;
+    const Eigen::Vector3d r(std::cos(a) * q.x() - std::sin(a) * q.y(), std::sin(a) * q.x() + std::cos(a) * q.y(), q.z());
+    return std::hypot(std::hypot(r.x(), r.z()) - radius, r.y());
+  };
+  for (int t = 0; t < T; ++t)
+    for (int z = 0; z < 12; ++z)
+      for (int y = 0; y < 12; ++y)
+        for (int x = 0; x < 12; ++x)
+          g.occupied[x + 12 * (y + 12 * (z + 12 * t))] = tube(Eigen::Vector3d(x + 0.5, y + 0.5, z + 0.5), t + 0.5) < 0.9;
+  // Skeleton: the loop swept over time s in [-1, T + 1], capped by disks beyond the time range (outside the
+  // workspace), a closed oriented 2-cycle in R^4.
+  Component S = make_component(4, 2, "swept loop");
+  const int n = 24, m = 2 * (T + 2);
+  auto at = [&](double th, double s) {
+    const double a = omega * s;
+    const Eigen::Vector3d loc(radius * std::cos(th), 0, radius * std::sin(th));
+    const Eigen::Vector3d p = c + Eigen::Vector3d(std::cos(a) * loc.x() - std::sin(a) * loc.y(),
+                                                  std::sin(a) * loc.x() + std::cos(a) * loc.y(), loc.z());
+    return Eigen::Vector4d(p.x(), p.y(), p.z(), s);
+  };
+  for (int j = 0; j <= m; ++j)
+    // theta offset by half a step: no skeleton vertex sits on the rotation axis, where consecutive time samples
+    // would coincide in space and make skeleton edges exactly parallel to waiting moves.
+    for (int i = 0; i < n; ++i) S.add_vertex(at(2 * M_PI * (i + 0.5) / n, -1.0 + (T + 2.0) * j / m));
+  const int bottom = S.add_vertex(Eigen::Vector4d(c.x(), c.y(), c.z(), -1.0));
+  const int top = S.add_vertex(Eigen::Vector4d(c.x(), c.y(), c.z(), T + 1.0));
+  auto id = [&](int i, int j) { return j * n + (i % n); };
+  for (int j = 0; j < m; ++j)
+    for (int i = 0; i < n; ++i) {
+      S.add_simplex({id(i, j), id(i + 1, j), id(i + 1, j + 1)});
+      S.add_simplex({id(i, j), id(i + 1, j + 1), id(i, j + 1)});
+    }
+  for (int i = 0; i < n; ++i) {
+    S.add_simplex({bottom, id(i + 1, 0), id(i, 0)});
+    S.add_simplex({top, id(i, m), id(i + 1, m)});
+  }
+  ASSERT_TRUE(is_closed(S));
+  Chain skeleton;
+  skeleton.dimension = 4;
+  skeleton.components.push_back(S);
+  SignatureTable table;
+  std::unique_ptr<TimeGridSpace> space;
+  ClassQuery q;
+  q.k = 3;
+  const auto r = lifted_astar_time(g, skeleton, 0.1, {1, 6, 6, 0}, {10, 6, 6, 0}, q, SearchBounds{}, table, &space);
+  ASSERT_EQ(r.classes.size(), 3u);
+  auto closed_path = [&](const std::vector<std::uint32_t>& p) {
+    std::vector<std::vector<int>> cells;
+    for (auto v : p) cells.push_back(space->cell(v));
+    auto last = cells.back();
+    for (int t = last[3] + 1; t < T; ++t) {
+      last[3] = t;
+      cells.push_back(last);
+    }
+    return cells;
+  };
+  for (const auto& cl : r.classes) {
+    const auto cells = closed_path(cl.path);
+    for (std::size_t i = 0; i + 1 < cl.path.size(); ++i) {
+      EXPECT_EQ(cells[i + 1][3], cells[i][3] + 1) << "every move advances time by one step";
+      for (int d = 0; d < 3; ++d) EXPECT_LE(std::abs(cells[i + 1][d] - cells[i][d]), 1);
+      EXPECT_TRUE(space->free(cells[i]) && space->free(cells[i + 1]));
+    }
+  }
+  for (std::size_t i = 0; i < r.classes.size(); ++i)
+    for (std::size_t j = i + 1; j < r.classes.size(); ++j) {
+      auto a = closed_path(r.classes[i].path), b = closed_path(r.classes[j].path);
+      Component loop = make_component(4, 1, "loop");
+      std::vector<std::vector<int>> seq(a.begin(), a.end());
+      for (auto it = b.rbegin() + 1; it != b.rend() - 1; ++it) seq.push_back(*it);
+      for (const auto& cc : seq) loop.add_vertex(Eigen::Vector4d(cc[0] + 0.5, cc[1] + 0.5, cc[2] + 0.5, cc[3] + 0.5));
+      for (int k = 0; k < static_cast<int>(seq.size()); ++k) loop.add_simplex({k, (k + 1) % static_cast<int>(seq.size())});
+      const std::int64_t lk = exact_phi(loop, S).value;
+      EXPECT_EQ(lk, table.dense(r.classes[i].signature, 1)[0] - table.dense(r.classes[j].signature, 1)[0]);
+      EXPECT_NE(lk, 0) << "classes " << i + 1 << " and " << j + 1 << " coincide";
     }
 }

@@ -318,7 +318,13 @@ void ShadowIndex::crossings(const double* const* a, int k1, std::int64_t* counts
       case CrossingKind::Positive: counts[m.component[j]] += m.coefficient[j]; break;
       case CrossingKind::Negative: counts[m.component[j]] -= m.coefficient[j]; break;
       case CrossingKind::Meets: throw DegenerateGeometry("the edge meets the skeleton");
-      case CrossingKind::Degenerate: throw DegenerateDirection("shadow direction not generic for an edge");
+      case CrossingKind::Degenerate: {
+        std::string msg = "shadow direction " + std::to_string(direction_) + " not generic for the edge (";
+        for (int l = 0; l <= k1; ++l)
+          for (int d = 0; d < D; ++d) msg += std::to_string(a[l][d]) + (d + 1 < D ? "," : l < k1 ? ")-(" : ")");
+        msg += " and skeleton simplex " + std::to_string(j);
+        throw DegenerateDirection(msg);
+      }
     }
   });
 }

@@ -124,6 +124,28 @@ class StateIndex {
   std::size_t mask_ = 0, size_ = 0;
 };
 
+namespace detail {
+// Optional Space hooks: is_goal(v, goal) (default v == goal) and goal_increment(v) (default 0), used by spaces whose
+// goal is a set of vertices (a position at any time) and whose goal states must be closed to one reference point
+// before their signatures are compared.
+template <class S, class V>
+auto is_goal(const S& s, V v, V g, int) -> decltype(s.is_goal(v, g)) {
+  return s.is_goal(v, g);
+}
+template <class S, class V>
+bool is_goal(const S&, V v, V g, long) {
+  return v == g;
+}
+template <class S, class V>
+auto goal_increment(const S& s, V v, int) -> decltype(s.goal_increment(v)) {
+  return s.goal_increment(v);
+}
+template <class S, class V>
+std::uint32_t goal_increment(const S&, V, long) {
+  return 0;
+}
+}  // namespace detail
+
 struct NullSearchVisitor {
   template <class C>
   void class_found(const C&) {}
@@ -190,9 +212,9 @@ SearchResult<typename Space::Vertex> lifted_astar(const Space& space, SignatureT
     }
     n.closed = true;
     ++result.expanded;
-    if (n.vertex == goal) {
+    if (detail::is_goal(space, n.vertex, goal, 0)) {
       if (!std::isfinite(result.shortest_cost)) result.shortest_cost = n.g;
-      const std::uint32_t s = n.sig;
+      const std::uint32_t s = table.apply(n.sig, detail::goal_increment(space, n.vertex, 0));
       const bool accept = !query.blocked.count(s) && (query.target.empty() || query.target.count(s)) && !found.count(s);
       if (accept) {
         found.insert(s);

@@ -1,0 +1,94 @@
+// Time-directed grids (X-Y-T, X-Y-Z-T): a spatial grid over T time steps with moving obstacles.  Every move
+// advances time by one step (staying put is waiting); a move is allowed when the spatial box it spans is free at
+// both its times.  The goal is a position reached at any time: goal states are closed along time to the last step
+// at the goal position, so signatures of paths arriving at different times compare as homology classes.
+// Coordinates: cell centres (i + 0.5) on every axis, time last; the skeleton (a (D-2)-cycle in R^D, D = S + 1) is
+// in the same units and closes outside the time range (DESIGN.md §3).
+#pragma once
+
+#include "hsig/kernel/exact.hpp"
+#include "hsig/search/grid_space_nd.hpp"
+#include "hsig/search/signature_table.hpp"
+
+#include <cmath>
+#include <unordered_map>
+#include <vector>
+
+namespace hsig::search {
+
+class TimeGridSpace {
+ public:
+  using Vertex = std::uint32_t;
+
+  // grid.shape = spatial shape + {T}; time_cost is added to every step (waiting included).
+  TimeGridSpace(const GridND& grid, const Chain& skeleton, SignatureTable& table, double time_cost, int direction);
+
+  int dims() const { return static_cast<int>(grid_.shape.size()); }
+  Vertex vertex(const std::vector<int>& cell) const;
+  std::vector<int> cell(Vertex v) const;
+  bool free(const std::vector<int>& cell) const;
+
+  template <class F>
+  void for_each_neighbor(Vertex v, F&& f) const {
+    const std::vector<int> c = cell(v);
+    const int S = dims() - 1;
+    if (c[S] + 1 >= grid_.shape[S]) return;
+    for (std::size_t o = 0; o < offsets_.size(); ++o) {
+      bool ok = true;
+      for (const auto& sub : boxes_[o]) {
+        std::vector<int> p = c;
+        for (int d = 0; d < S; ++d) p[d] += sub[d];
+        if (!free(p)) ok = false;  // at time t
+        p[S] += 1;
+        if (!free(p)) ok = false;  // at time t + 1
+        if (!ok) break;
+      }
+      if (!ok) continue;
+      std::vector<int> u = c;
+      for (int d = 0; d < S; ++d) u[d] += offsets_[o][d];
+      u[S] += 1;
+      f(vertex(u), lengths_[o] + time_cost_, increment(v, u));
+    }
+  }
+
+  // Lower bound: the spatial distance plus the time cost of the fewest steps.
+  double heuristic(Vertex v, Vertex goal) const {
+    const auto a = cell(v), b = cell(goal);
+    double s = 0;
+    int cheb = 0;
+    for (int d = 0; d + 1 < dims(); ++d) {
+      s += double(a[d] - b[d]) * double(a[d] - b[d]);
+      cheb = std::max(cheb, std::abs(a[d] - b[d]));
+    }
+    return std::sqrt(s) + time_cost_ * cheb;
+  }
+  bool is_goal(Vertex v, Vertex goal) const {
+    const auto a = cell(v), b = cell(goal);
+    for (int d = 0; d + 1 < dims(); ++d)
+      if (a[d] != b[d]) return false;
+    return true;
+  }
+  // The closing segment from the goal state's time to the last time step at the same position.
+  std::uint32_t goal_increment(Vertex v) const;
+
+ private:
+  std::uint32_t segment_increment(const std::vector<int>& a, const std::vector<int>& b) const;
+  std::uint32_t increment(Vertex v, const std::vector<int>& b) const;
+
+  const GridND& grid_;
+  SignatureTable& table_;
+  ShadowIndex shadows_;
+  double time_cost_;
+  std::vector<std::vector<int>> offsets_;  // spatial offsets, waiting (all zero) included
+  std::vector<std::vector<std::vector<int>>> boxes_;
+  std::vector<double> lengths_;
+  mutable std::unordered_map<std::uint64_t, std::uint32_t> cache_;
+};
+
+// Lifted search on a time-directed grid with shadow-direction retry; the goal cell's time is ignored.
+SearchResult<std::uint32_t> lifted_astar_time(const GridND& grid, const Chain& skeleton, double time_cost,
+                                              const std::vector<int>& start, const std::vector<int>& goal,
+                                              const ClassQuery& query, const SearchBounds& bounds,
+                                              SignatureTable& table, std::unique_ptr<TimeGridSpace>* space_out);
+
+}  // namespace hsig::search
