@@ -255,3 +255,47 @@ TEST(CliPlan, GraphMLRoadmap) {
   const CliRun bad = run("plan --map " + kData + "bad_invalid.json.graphml --skeleton " + dir + "roadmap_points.json --start 0,6 --goal 12,6");
   EXPECT_EQ(bad.status, 2);
 }
+
+TEST(CliPlan, TargetClassOfAGivenPath) {
+  // The third class's own path, given back as the target, returns exactly that class and cost.
+  const json all = json::parse(run("plan -k 3").out);
+  const auto& third = all["classes"][2];
+  std::string cells;
+  for (const auto& c : third["path"]) cells += (cells.empty() ? "" : ";") + std::to_string(c[0].get<int>()) + "," +
+                                               std::to_string(c[1].get<int>());
+  const CliRun r = run("plan --target-path '" + cells + "'");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const json j = json::parse(r.out);
+  ASSERT_EQ(j["classes"].size(), 1u);
+  EXPECT_EQ(j["classes"][0]["signature"], third["signature"]);
+  EXPECT_NEAR(j["classes"][0]["cost"].get<double>(), third["cost"].get<double>(), 1e-9);
+  EXPECT_EQ(run("plan --target-path '10,100;12,100'").status, 2);  // not adjacent
+}
+
+TEST(CliPlan, GraphvizRoadmap) {
+  // A square ring of 8 vertices around one point obstacle at (1, 1): two classes from (0, 0) to (2, 2).
+  const fs::path dot = fs::temp_directory_path() / "hsig_ring.dot";
+  {
+    std::ofstream o(dot);
+    o << "graph G {\n";
+    const double xy[8][2] = {{0, 0}, {1, 0}, {2, 0}, {2, 1}, {2, 2}, {1, 2}, {0, 2}, {0, 1}};
+    for (int i = 0; i < 8; ++i) o << "  v" << i << " [x=" << xy[i][0] << ", y=" << xy[i][1] << "];\n";
+    for (int i = 0; i < 8; ++i) o << "  v" << i << " -- v" << (i + 1) % 8 << ";\n";
+    o << "}\n";
+  }
+  const fs::path skel = fs::temp_directory_path() / "hsig_ring_point.json";
+  {
+    std::ofstream o(skel);
+    o << R"({"dimension": 2, "components": [{"vertices": [[1, 1]], "simplices": [[0]]}]})";
+  }
+  const CliRun r = run("plan --map " + dot.string() + " --skeleton " + skel.string() + " --start 0,0 --goal 2,2 -k 3");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const json j = json::parse(r.out);
+  // Both ways round cost 4; winding further round costs 12 more.
+  ASSERT_EQ(j["classes"].size(), 3u);
+  EXPECT_NEAR(j["classes"][0]["cost"].get<double>(), 4.0, 1e-12);
+  EXPECT_NEAR(j["classes"][1]["cost"].get<double>(), 4.0, 1e-12);
+  EXPECT_NEAR(j["classes"][2]["cost"].get<double>(), 12.0, 1e-12);
+  fs::remove(dot);
+  fs::remove(skel);
+}

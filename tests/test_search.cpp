@@ -162,10 +162,7 @@ TEST(Search, LeastCostPerClassAgainstBruteForce) {
     auto [d, st] = pq.top();
     pq.pop();
     if (d > dist[st] + 1e-12 || d > horizon) continue;
-    if (st.first == t) {
-      goal_costs.emplace(st.second, d);
-      continue;
-    }
+    if (st.first == t) goal_costs.emplace(st.second, d);  // and keep going: classes may pass the goal
     space.for_each_neighbor(st.first, [&](std::uint32_t u, double c, std::uint32_t) {
       Sig s2 = st.second;
       const auto& h = es.h[edge_id[{st.first, u}]];

@@ -304,7 +304,8 @@ std::vector<std::int64_t> parse_signature(const std::string& s, std::size_t m, c
 }
 
 struct PlanArgs {
-  std::string map, start, goal, skeleton, json_out, svg_out, target, blocked, heuristic = "exact", polylines;
+  std::string map, start, goal, skeleton, json_out, svg_out, target, blocked, heuristic = "exact", polylines,
+      target_path;
   std::size_t classes = 1, max_expansions = 200000000, max_states = 200000000;
   int connectivity = 0;  // 0: the full Chebyshev neighbourhood (8 in 2-D, 26 in 3-D, ...)
   double max_cost_factor = INFINITY, weight = 1.0;
@@ -456,7 +457,11 @@ int run_plan_roadmap(const PlanArgs& a) {
   return 0;
 }
 int run_plan(const PlanArgs& a) {
-  if (a.map.size() > 8 && a.map.compare(a.map.size() - 8, 8, ".graphml") == 0) return run_plan_roadmap(a);
+  auto ends = [&](const char* s) {
+    const std::string x(s);
+    return a.map.size() > x.size() && a.map.compare(a.map.size() - x.size(), x.size(), x) == 0;
+  };
+  if (ends(".graphml") || ends(".dot") || ends(".gv")) return run_plan_roadmap(a);
   if (a.map.size() > 5 && a.map.compare(a.map.size() - 5, 5, ".json") == 0) return run_plan_nd(a);
   const hsig::io::GridMap2D map = a.map.empty() ? demo_map() : hsig::io::read_map_any(a.map);
   const std::string start_s = a.start.empty() && a.map.empty() ? "10,100" : a.start;
@@ -506,6 +511,30 @@ int run_plan(const PlanArgs& a) {
     return parts;
   };
   for (const auto& p : split(a.target)) query.target.insert(intern_dense(parse_signature(p, points.size(), "--target")));
+  if (!a.target_path.empty()) {
+    // The class of a given path: its cells must be adjacent, free, start at --start and end at --goal.
+    std::vector<std::pair<int, int>> cells;
+    for (const auto& p : split(a.target_path)) {
+      const auto v = parse_vector(p, "--target-path");
+      if (v.size() != 2) throw hsig::InputError("--target-path: cells are X,Y");
+      cells.emplace_back(static_cast<int>(v[0]), static_cast<int>(v[1]));
+    }
+    if (cells.size() < 2 || cells.front() != start || cells.back() != goal)
+      throw hsig::InputError("--target-path must run from --start to --goal");
+    std::uint32_t sig = hsig::search::SignatureTable::kZero;
+    for (std::size_t i = 0; i + 1 < cells.size(); ++i) {
+      const auto [x1, y1] = cells[i];
+      const auto [x2, y2] = cells[i + 1];
+      bool adjacent = false;
+      space.for_each_neighbor(space.vertex(x1, y1), [&](std::uint32_t u, double, std::uint32_t) {
+        adjacent = adjacent || u == space.vertex(x2, y2);
+      });
+      if (!space.free(x1, y1) || !adjacent)
+        throw hsig::InputError("--target-path: the move " + std::to_string(i + 1) + " is not a legal move on the map");
+      sig = table.apply(sig, space.move_increment(x1, y1, x2, y2));
+    }
+    query.target.insert(sig);
+  }
   for (const auto& p : split(a.blocked)) query.blocked.insert(intern_dense(parse_signature(p, points.size(), "--block")));
   hsig::search::SearchBounds bounds;
   bounds.max_expansions = a.max_expansions;
@@ -637,6 +666,7 @@ int main(int argc, char** argv) {
   plan->add_option("--heuristic", pa.heuristic,
                    "exact (cost-to-go of the base grid, one backward Dijkstra) or octile (Manhattan when 4-connected)");
   plan->add_option("--target", pa.target, "only these classes: signatures 's1,s2,...' separated by ';'");
+  plan->add_option("--target-path", pa.target_path, "2-D maps: only the class of this path, cells 'x,y;x,y;...'");
   plan->add_option("--block", pa.blocked, "never these classes: signatures separated by ';'");
 
   try {

@@ -2,10 +2,12 @@
 
 #include <boost/graph/adjacency_list.hpp>
 #include <boost/graph/graphml.hpp>
+#include <boost/graph/graphviz.hpp>
 #include <boost/property_map/dynamic_property_map.hpp>
 
 #include <cmath>
 #include <fstream>
+#include <map>
 #include <limits>
 
 namespace hsig::search {
@@ -27,10 +29,20 @@ Roadmap read_graphml_roadmap(const std::string& path) {
   dp.property("weight", boost::get(&E::weight, g));
   std::ifstream in(path);
   if (!in) throw InputError(path + ": cannot open");
+  const bool dot = path.size() > 4 && (path.compare(path.size() - 4, 4, ".dot") == 0 ||
+                                       path.compare(path.size() - 3, 3, ".gv") == 0);
   try {
-    boost::read_graphml(in, g, dp);
+    if (dot) {
+      // Graphviz needs a node-id property; the ids are the file's names, the order is the file's order.
+      std::map<G::vertex_descriptor, std::string> names;
+      boost::associative_property_map<std::map<G::vertex_descriptor, std::string>> name_map(names);
+      dp.property("node_id", name_map);
+      boost::read_graphviz(in, g, dp, "node_id");
+    } else {
+      boost::read_graphml(in, g, dp);
+    }
   } catch (const std::exception& e) {
-    throw InputError(path + ": malformed GraphML: " + e.what());
+    throw InputError(path + ": malformed " + std::string(dot ? "Graphviz" : "GraphML") + ": " + e.what());
   }
   Roadmap m;
   const std::size_t n = boost::num_vertices(g);

@@ -233,9 +233,8 @@ SearchResult<typename Space::Vertex> lifted_astar(const Space& space, SignatureT
           break;
         }
       }
-      // Paths through the goal are not extended: a class is a set of start-goal paths, and the least-cost
-      // path of any class through the goal is found without passing it.
-      continue;
+      // Goal states are expanded too: a class may need paths through the goal (on a ring roadmap every class
+      // but the two direct ones winds past it).
     }
     const Vertex v = n.vertex;
     const double g = n.g;

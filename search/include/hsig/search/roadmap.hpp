@@ -25,7 +25,8 @@ struct Roadmap {
   std::vector<Edge> edges;  // undirected
 };
 
-// Throws InputError naming the file on malformed GraphML or missing coordinates.
+// Reads GraphML, or Graphviz (.dot / .gv, node attributes x, y[, z, t], edge attribute weight).  Throws
+// InputError naming the file on malformed input or missing coordinates.
 Roadmap read_graphml_roadmap(const std::string& path);
 
 class RoadmapSpace {
