@@ -312,6 +312,34 @@ struct PlanArgs {
 };
 
 
+
+// The search statistics every `plan` result carries, and the unreachable-goal report.
+void add_search_stats(json& j, const hsig::search::SearchResult<std::uint32_t>& r) {
+  const bool unreachable = r.classes.empty() && r.stop == hsig::search::StopReason::Exhausted;
+  if (r.classes.empty()) j["unreachable"] = unreachable;
+  j["expanded"] = r.expanded;
+  j["generated"] = r.generated;
+  j["states"] = r.states;
+  j["stopped_by"] = hsig::search::to_string(r.stop);
+  j["seconds"] = r.seconds;
+  if (unreachable) std::cerr << "hsig plan: the goal is unreachable from the start\n";
+}
+
+hsig::search::ClassQuery query_of(const PlanArgs& a) {
+  hsig::search::ClassQuery query;
+  query.k = a.classes;
+  query.heuristic_weight = a.weight;
+  return query;
+}
+
+hsig::search::SearchBounds bounds_of(const PlanArgs& a) {
+  hsig::search::SearchBounds bounds;
+  bounds.max_expansions = a.max_expansions;
+  bounds.max_cost_factor = a.max_cost_factor;
+  bounds.max_states = a.max_states;
+  return bounds;
+}
+
 std::vector<int> parse_cell(const std::string& s, const hsig::search::GridND& g, const std::string& what) {
   std::vector<int> c;
   for (double d : parse_vector(s, what)) {
@@ -343,13 +371,8 @@ int run_plan_nd(const PlanArgs& a) {
                            " on a " + std::to_string(D) + "-dimensional grid");
   const bool chebyshev = a.connectivity == 0 || a.connectivity == full;
   const auto start = parse_cell(a.start, grid, "--start"), goal = parse_cell(a.goal, grid, "--goal");
-  hsig::search::ClassQuery query;
-  query.k = a.classes;
-  query.heuristic_weight = a.weight;
-  hsig::search::SearchBounds bounds;
-  bounds.max_expansions = a.max_expansions;
-  bounds.max_cost_factor = a.max_cost_factor;
-  bounds.max_states = a.max_states;
+  const hsig::search::ClassQuery query = query_of(a);
+  const hsig::search::SearchBounds bounds = bounds_of(a);
   hsig::search::SignatureTable table;
   std::unique_ptr<hsig::search::GridSpaceND> space;
   const auto r = hsig::search::lifted_astar_grid(grid, skeleton, chebyshev, 1.0, start, goal, query, bounds, table, &space);
@@ -380,12 +403,7 @@ int run_plan_nd(const PlanArgs& a) {
     lines.push_back(line);
   }
   j["classes"] = classes;
-  if (r.classes.empty()) j["unreachable"] = r.stop == hsig::search::StopReason::Exhausted;
-  j["expanded"] = r.expanded;
-  j["generated"] = r.generated;
-  j["states"] = r.states;
-  j["stopped_by"] = hsig::search::to_string(r.stop);
-  j["seconds"] = r.seconds;
+  add_search_stats(j, r);
   if (!a.polylines.empty()) hsig::io::write_polylines(a.polylines, lines);
   emit(j, a.json_out);
   return 0;
@@ -416,13 +434,8 @@ int run_plan_roadmap(const PlanArgs& a) {
     return best;
   };
   const std::uint32_t s = pick(a.start, "--start"), g = pick(a.goal, "--goal");
-  hsig::search::ClassQuery query;
-  query.k = a.classes;
-  query.heuristic_weight = a.weight;
-  hsig::search::SearchBounds bounds;
-  bounds.max_expansions = a.max_expansions;
-  bounds.max_cost_factor = a.max_cost_factor;
-  bounds.max_states = a.max_states;
+  const hsig::search::ClassQuery query = query_of(a);
+  const hsig::search::SearchBounds bounds = bounds_of(a);
   hsig::search::SignatureTable table;
   const auto r = hsig::search::lifted_astar_roadmap(map, skeleton, s, g, query, bounds, table);
   json j;
@@ -448,11 +461,7 @@ int run_plan_roadmap(const PlanArgs& a) {
     classes.push_back(jc);
   }
   j["classes"] = classes;
-  if (r.classes.empty()) j["unreachable"] = r.stop == hsig::search::StopReason::Exhausted;
-  j["expanded"] = r.expanded;
-  j["generated"] = r.generated;
-  j["stopped_by"] = hsig::search::to_string(r.stop);
-  j["seconds"] = r.seconds;
+  add_search_stats(j, r);
   emit(j, a.json_out);
   return 0;
 }
@@ -493,9 +502,7 @@ int run_plan(const PlanArgs& a) {
     space.use_exact_heuristic(space.vertex(goal.first, goal.second));
   else if (a.heuristic != "octile")
     throw hsig::InputError("--heuristic must be exact or octile, not '" + a.heuristic + "'");
-  hsig::search::ClassQuery query;
-  query.k = a.classes;
-  query.heuristic_weight = a.weight;
+  hsig::search::ClassQuery query = query_of(a);
   auto intern_dense = [&](const std::vector<std::int64_t>& d) {
     hsig::search::SparseSignature s;
     for (std::size_t k = 0; k < d.size(); ++k)
@@ -536,10 +543,7 @@ int run_plan(const PlanArgs& a) {
     query.target.insert(sig);
   }
   for (const auto& p : split(a.blocked)) query.blocked.insert(intern_dense(parse_signature(p, points.size(), "--block")));
-  hsig::search::SearchBounds bounds;
-  bounds.max_expansions = a.max_expansions;
-  bounds.max_cost_factor = a.max_cost_factor;
-  bounds.max_states = a.max_states;
+  const hsig::search::SearchBounds bounds = bounds_of(a);
   const bool tty = ::isatty(2);
   struct Progress {
     bool tty;
@@ -589,14 +593,7 @@ int run_plan(const PlanArgs& a) {
     classes.push_back(jc);
   }
   j["classes"] = classes;
-  if (r.classes.empty()) j["unreachable"] = r.stop == hsig::search::StopReason::Exhausted;
-  j["expanded"] = r.expanded;
-  j["generated"] = r.generated;
-  j["states"] = r.states;
-  j["stopped_by"] = hsig::search::to_string(r.stop);
-  j["seconds"] = r.seconds;
-  if (r.classes.empty() && r.stop == hsig::search::StopReason::Exhausted)
-    std::cerr << "hsig plan: the goal is unreachable from the start\n";
+  add_search_stats(j, r);
   if (!a.svg_out.empty())
     hsig::io::write_file_atomic(a.svg_out, hsig::io::grid_paths_svg(map.grid, points, svg_paths, start, goal));
   emit(j, a.json_out);

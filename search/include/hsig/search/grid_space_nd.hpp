@@ -21,7 +21,24 @@ struct GridND {
   std::vector<int> shape;              // n_1, ..., n_D
   std::vector<std::uint8_t> occupied;  // first axis fastest: index = i_1 + n_1 (i_2 + n_2 (...))
   std::size_t size() const;
+  std::uint32_t index(const std::vector<int>& cell) const;
+  std::vector<int> cell(std::uint32_t index) const;
+  bool free(const std::vector<int>& cell) const;  // inside and not occupied
 };
+
+// Grid moves in {-1, 0, 1}^S: axis moves only, or all of them (Chebyshev); `with_wait` adds the zero move.
+// boxes[o] lists the offsets of the cells the box rule checks for move o (the origin included when
+// `with_origin`), lengths[o] its Euclidean length.
+struct GridMoves {
+  std::vector<std::vector<int>> offsets;
+  std::vector<std::vector<std::vector<int>>> boxes;
+  std::vector<double> lengths;
+};
+GridMoves grid_moves(int S, bool chebyshev, bool with_wait, bool with_origin);
+
+// Signed shadow crossings of the segment between the centres of cells a and b (cell i's centre is i + 0.5), as a
+// sparse signature increment.
+SparseSignature cell_segment_crossings(const ShadowIndex& shadows, const std::vector<int>& a, const std::vector<int>& b);
 
 class GridSpaceND {
  public:
@@ -33,18 +50,18 @@ class GridSpaceND {
               int direction = 0);
 
   int dims() const { return static_cast<int>(grid_.shape.size()); }
-  Vertex vertex(const std::vector<int>& cell) const;
-  std::vector<int> cell(Vertex v) const;
-  bool free(const std::vector<int>& cell) const;
+  Vertex vertex(const std::vector<int>& c) const { return grid_.index(c); }
+  std::vector<int> cell(Vertex v) const { return grid_.cell(v); }
+  bool free(const std::vector<int>& c) const { return grid_.free(c); }
   std::size_t obstacle_count() const { return shadows_.components(); }
 
   template <class F>
   void for_each_neighbor(Vertex v, F&& f) const {
     const std::vector<int> c = cell(v);
-    for (std::size_t o = 0; o < offsets_.size(); ++o) {
+    for (std::size_t o = 0; o < moves_.offsets.size(); ++o) {
       bool ok = true;
       // Box rule: every cell of the box spanned by c and c + offset is free (sub-offsets include the target).
-      for (const auto& sub : boxes_[o]) {
+      for (const auto& sub : moves_.boxes[o]) {
         std::int64_t idx = 0, stride = 1;
         for (int d = 0; d < dims() && ok; ++d) {
           const int x = c[d] + sub[d];
@@ -59,8 +76,8 @@ class GridSpaceND {
       }
       if (!ok) continue;
       std::vector<int> u = c;
-      for (int d = 0; d < dims(); ++d) u[d] += offsets_[o][d];
-      f(vertex(u), lengths_[o] * resolution_, increment(v, o, c, u));
+      for (int d = 0; d < dims(); ++d) u[d] += moves_.offsets[o][d];
+      f(vertex(u), moves_.lengths[o] * resolution_, increment(v, o, c, u));
     }
   }
 
@@ -78,9 +95,7 @@ class GridSpaceND {
   SignatureTable& table_;
   ShadowIndex shadows_;
   double resolution_;
-  std::vector<std::vector<int>> offsets_;
-  std::vector<std::vector<std::vector<int>>> boxes_;
-  std::vector<double> lengths_;
+  GridMoves moves_;
   mutable std::unordered_map<std::uint64_t, std::uint32_t> cache_;  // (vertex, offset) -> increment id
 };
 

@@ -24,18 +24,18 @@ class TimeGridSpace {
   TimeGridSpace(const GridND& grid, const Chain& skeleton, SignatureTable& table, double time_cost, int direction);
 
   int dims() const { return static_cast<int>(grid_.shape.size()); }
-  Vertex vertex(const std::vector<int>& cell) const;
-  std::vector<int> cell(Vertex v) const;
-  bool free(const std::vector<int>& cell) const;
+  Vertex vertex(const std::vector<int>& c) const { return grid_.index(c); }
+  std::vector<int> cell(Vertex v) const { return grid_.cell(v); }
+  bool free(const std::vector<int>& c) const { return grid_.free(c); }
 
   template <class F>
   void for_each_neighbor(Vertex v, F&& f) const {
     const std::vector<int> c = cell(v);
     const int S = dims() - 1;
     if (c[S] + 1 >= grid_.shape[S]) return;
-    for (std::size_t o = 0; o < offsets_.size(); ++o) {
+    for (std::size_t o = 0; o < moves_.offsets.size(); ++o) {
       bool ok = true;
-      for (const auto& sub : boxes_[o]) {
+      for (const auto& sub : moves_.boxes[o]) {
         std::vector<int> p = c;
         for (int d = 0; d < S; ++d) p[d] += sub[d];
         if (!free(p)) ok = false;  // at time t
@@ -45,9 +45,9 @@ class TimeGridSpace {
       }
       if (!ok) continue;
       std::vector<int> u = c;
-      for (int d = 0; d < S; ++d) u[d] += offsets_[o][d];
+      for (int d = 0; d < S; ++d) u[d] += moves_.offsets[o][d];
       u[S] += 1;
-      f(vertex(u), lengths_[o] + time_cost_, increment(v, u));
+      f(vertex(u), moves_.lengths[o] + time_cost_, increment(v, u));
     }
   }
 
@@ -79,9 +79,7 @@ class TimeGridSpace {
   SignatureTable& table_;
   ShadowIndex shadows_;
   double time_cost_;
-  std::vector<std::vector<int>> offsets_;  // spatial offsets, waiting (all zero) included
-  std::vector<std::vector<std::vector<int>>> boxes_;
-  std::vector<double> lengths_;
+  GridMoves moves_;  // spatial moves, waiting (all zero) included; boxes include the origin (checked at t + 1)
   mutable std::unordered_map<std::uint64_t, std::uint32_t> cache_;
 };
 
