@@ -299,3 +299,17 @@ TEST(CliPlan, GraphvizRoadmap) {
   fs::remove(dot);
   fs::remove(skel);
 }
+
+TEST(CliPlan, RealValuedPhiOfClassPaths) {
+  // phi of each path is real-valued; the difference between two classes' phi is their loop's winding number,
+  // an integer equal to the difference of the exact signatures.
+  const json j = json::parse(run("plan -k 4 --phi").out);
+  ASSERT_EQ(j["classes"].size(), 4u);
+  const auto& c0 = j["classes"][0];
+  for (const auto& c : j["classes"])
+    for (int k = 0; k < 2; ++k) {
+      const double d = c["phi"][k].get<double>() - c0["phi"][k].get<double>();
+      const double e = c["signature"][k].get<double>() - c0["signature"][k].get<double>();
+      EXPECT_NEAR(d, e, 1e-9);  // same sign: the grid rays follow the kernel's orientation convention
+    }
+}

@@ -306,12 +306,31 @@ std::vector<std::int64_t> parse_signature(const std::string& s, std::size_t m, c
 struct PlanArgs {
   std::string map, start, goal, skeleton, json_out, svg_out, target, blocked, heuristic = "exact", polylines,
       target_path;
+  bool phi = false;
   std::size_t classes = 1, max_expansions = 200000000, max_states = 200000000;
   int connectivity = 0;  // 0: the full Chebyshev neighbourhood (8 in 2-D, 26 in 3-D, ...)
   double max_cost_factor = INFINITY, weight = 1.0;
 };
 
 
+
+
+// Real-valued phi of each class's path (an open 1-chain) against each skeleton component, from the kernel's
+// closed forms or quadrature: the paper's signature, reported next to the exact integer class labels.
+json path_phi(const std::vector<std::vector<double>>& points, const hsig::Chain& skeleton) {
+  hsig::Component w = hsig::make_component(skeleton.dimension, 1, "path");
+  for (const auto& p : points) w.add_vertex(Eigen::Map<const Eigen::VectorXd>(p.data(), static_cast<Eigen::Index>(p.size())));
+  for (int i = 0; i + 1 < static_cast<int>(points.size()); ++i) w.add_simplex({i, i + 1});
+  if (w.simplex_count() == 0) return json::array();
+  hsig::Chain W;
+  W.dimension = skeleton.dimension;
+  W.components = {w};
+  hsig::SignatureOptions opt;
+  opt.tolerance = 1e-9;
+  opt.check_contact = false;  // the search's exact signatures have already shown the path misses the skeleton
+  const auto r = hsig::signature(skeleton, W, opt, "skeleton", "path");
+  return std::vector<double>(r.phi.data(), r.phi.data() + r.phi.size());
+}
 
 // The search statistics every `plan` result carries, and the unreachable-goal report.
 void add_search_stats(json& j, const hsig::search::SearchResult<std::uint32_t>& r) {
@@ -399,6 +418,7 @@ int run_plan_nd(const PlanArgs& a) {
       line.push_back(p);
     }
     jc["path"] = path;
+    if (a.phi) jc["phi"] = path_phi(line, skeleton);
     classes.push_back(jc);
     lines.push_back(line);
   }
@@ -588,6 +608,14 @@ int run_plan(const PlanArgs& a) {
     }
     jc["path"] = path;
     if (map.world_coordinates) jc["path_world"] = world;
+    if (a.phi) {
+      hsig::Chain sk;
+      sk.dimension = 2;
+      for (const auto& [px, py] : points) sk.components.push_back(hsig::point_cycle(Eigen::Vector2d(px + 0.5, py + 0.5)));
+      std::vector<std::vector<double>> centres;
+      for (const auto& [x, y] : sp.cells) centres.push_back({x + 0.5, y + 0.5});
+      if (!sk.components.empty()) jc["phi"] = path_phi(centres, sk);
+    }
     sp.label = "class " + std::to_string(c.rank) + ", cost " + std::to_string(c.cost);
     svg_paths.push_back(std::move(sp));
     classes.push_back(jc);
@@ -663,6 +691,7 @@ int main(int argc, char** argv) {
   plan->add_option("--heuristic", pa.heuristic,
                    "exact (cost-to-go of the base grid, one backward Dijkstra) or octile (Manhattan when 4-connected)");
   plan->add_option("--target", pa.target, "only these classes: signatures 's1,s2,...' separated by ';'");
+  plan->add_flag("--phi", pa.phi, "also report each class path's real-valued phi (closed forms or quadrature)");
   plan->add_option("--target-path", pa.target_path, "2-D maps: only the class of this path, cells 'x,y;x,y;...'");
   plan->add_option("--block", pa.blocked, "never these classes: signatures separated by ';'");
 
