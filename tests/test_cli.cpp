@@ -313,3 +313,23 @@ TEST(CliPlan, RealValuedPhiOfClassPaths) {
       EXPECT_NEAR(d, e, 1e-9);  // same sign: the grid rays follow the kernel's orientation convention
     }
 }
+
+TEST(CliPlan, MovingObstacleXYT) {
+  // One cell moving right at one cell per step across the line from (5, 1) to (5, 7): cross before it arrives or
+  // after it has passed; circling it is impossible at equal top speed, so a third class does not exist and the
+  // search says it ran out of states.
+  const std::string dir = std::string(HSIG_SOURCE_DIR) + "/data/search/";
+  const CliRun r = run("plan --map " + dir + "xyt_crossing.time.json --skeleton " + dir +
+                       "xyt_crossing_skeleton.json --start 5,1 --goal 5,7 -k 3");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const json j = json::parse(r.out);
+  ASSERT_EQ(j["classes"].size(), 2u);
+  EXPECT_EQ(j["stopped_by"], "exhausted");
+  EXPECT_NE(j["classes"][0]["signature"], j["classes"][1]["signature"]);
+  EXPECT_LT(j["classes"][0]["arrival_step"].get<int>(), 6 + 1);   // ahead of the obstacle (it reaches x = 5 at step 5)
+  EXPECT_GT(j["classes"][1]["arrival_step"].get<int>(), 6);       // behind it
+  for (const auto& c : j["classes"]) {
+    const auto& p = c["path"];
+    for (std::size_t i = 0; i + 1 < p.size(); ++i) EXPECT_EQ(p[i + 1][2].get<int>(), p[i][2].get<int>() + 1);
+  }
+}

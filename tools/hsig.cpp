@@ -9,6 +9,7 @@
 #include "hsig/search/grid_space_2d.hpp"
 #include "hsig/search/lifted_astar.hpp"
 #include "hsig/search/roadmap.hpp"
+#include "hsig/search/time_grid.hpp"
 #include "hsig/kernel/generators.hpp"
 #include "hsig/kernel/linking.hpp"
 #include "hsig/kernel/signature.hpp"
@@ -307,6 +308,7 @@ struct PlanArgs {
   std::string map, start, goal, skeleton, json_out, svg_out, target, blocked, heuristic = "exact", polylines,
       target_path;
   bool phi = false;
+  double time_cost = 0.1;
   std::size_t classes = 1, max_expansions = 200000000, max_states = 200000000;
   int connectivity = 0;  // 0: the full Chebyshev neighbourhood (8 in 2-D, 26 in 3-D, ...)
   double max_cost_factor = INFINITY, weight = 1.0;
@@ -485,12 +487,65 @@ int run_plan_roadmap(const PlanArgs& a) {
   emit(j, a.json_out);
   return 0;
 }
+
+// Time-directed grids from a moving-obstacle description: start and goal are spatial cells (start at step 0, the
+// goal at any step); the skeleton is a (D-2)-cycle in space-time (cell units, time last).
+int run_plan_time(const PlanArgs& a) {
+  const hsig::search::GridND grid = hsig::io::read_moving_obstacles_json(a.map);
+  const int D = static_cast<int>(grid.shape.size());
+  if (a.skeleton.empty()) throw hsig::InputError(a.map + ": time-directed maps need --skeleton (a (D-2)-cycle in space-time)");
+  const hsig::Chain skeleton = hsig::io::read_chain_any(a.skeleton);
+  if (skeleton.dimension != D)
+    throw hsig::InputError(a.skeleton + ": the skeleton is in R^" + std::to_string(skeleton.dimension) +
+                           " but the space-time grid " + a.map + " is " + std::to_string(D) + "-dimensional");
+  hsig::search::GridND spatial;
+  spatial.shape.assign(grid.shape.begin(), grid.shape.end() - 1);
+  auto start = parse_cell(a.start, spatial, "--start"), goal = parse_cell(a.goal, spatial, "--goal");
+  start.push_back(0);
+  goal.push_back(0);
+  hsig::search::SignatureTable table;
+  std::unique_ptr<hsig::search::TimeGridSpace> space;
+  const auto r = hsig::search::lifted_astar_time(grid, skeleton, a.time_cost, start, goal, query_of(a), bounds_of(a),
+                                                 table, &space);
+  json j;
+  j["map"] = a.map;
+  j["shape"] = grid.shape;
+  j["time_cost"] = a.time_cost;
+  j["obstacles"] = skeleton.components.size();
+  json classes = json::array();
+  std::vector<std::vector<std::vector<double>>> lines;
+  for (const auto& c : r.classes) {
+    json jc;
+    jc["rank"] = c.rank;
+    jc["cost"] = c.cost;
+    jc["signature"] = table.dense(c.signature, skeleton.components.size());
+    json path = json::array();
+    std::vector<std::vector<double>> line;
+    for (auto v : c.path) {
+      const auto cell = space->cell(v);
+      path.push_back(cell);
+      std::vector<double> p(cell.begin(), cell.end());
+      for (auto& x : p) x += 0.5;
+      line.push_back(p);
+    }
+    jc["path"] = path;  // cells with the time step last
+    jc["arrival_step"] = space->cell(c.path.back()).back();
+    classes.push_back(jc);
+    lines.push_back(line);
+  }
+  j["classes"] = classes;
+  add_search_stats(j, r);
+  if (!a.polylines.empty()) hsig::io::write_polylines(a.polylines, lines);
+  emit(j, a.json_out);
+  return 0;
+}
 int run_plan(const PlanArgs& a) {
   auto ends = [&](const char* s) {
     const std::string x(s);
     return a.map.size() > x.size() && a.map.compare(a.map.size() - x.size(), x.size(), x) == 0;
   };
   if (ends(".graphml") || ends(".dot") || ends(".gv")) return run_plan_roadmap(a);
+  if (ends(".time.json")) return run_plan_time(a);
   if (a.map.size() > 5 && a.map.compare(a.map.size() - 5, 5, ".json") == 0) return run_plan_nd(a);
   const hsig::io::GridMap2D map = a.map.empty() ? demo_map() : hsig::io::read_map_any(a.map);
   const std::string start_s = a.start.empty() && a.map.empty() ? "10,100" : a.start;
@@ -675,7 +730,7 @@ int main(int argc, char** argv) {
   auto* plan = app.add_subcommand("plan", "least-cost paths in the k best homology classes on a 2-D map "
                                          "(without --map: the embedded 200 x 200 demo)");
   PlanArgs pa;
-  plan->add_option("--map", pa.map, "map: MovingAI .map, .pgm, .png, ROS .yaml, a D-dimensional grid .json, or a .graphml roadmap");
+  plan->add_option("--map", pa.map, "map: MovingAI .map, .pgm, .png, ROS .yaml, a D-dimensional grid .json, moving obstacles .time.json, or a .graphml/.dot roadmap");
   plan->add_option("--start", pa.start, "X,Y (cells; world coordinates for YAML maps)");
   plan->add_option("--goal", pa.goal, "X,Y (cells; world coordinates for YAML maps)");
   plan->add_option("--classes,-k", pa.classes, "number of homology classes")->check(CLI::PositiveNumber);
@@ -691,6 +746,7 @@ int main(int argc, char** argv) {
   plan->add_option("--heuristic", pa.heuristic,
                    "exact (cost-to-go of the base grid, one backward Dijkstra) or octile (Manhattan when 4-connected)");
   plan->add_option("--target", pa.target, "only these classes: signatures 's1,s2,...' separated by ';'");
+  plan->add_option("--time-cost", pa.time_cost, "time-directed maps (.time.json): cost added to every step");
   plan->add_flag("--phi", pa.phi, "also report each class path's real-valued phi (closed forms or quadrature)");
   plan->add_option("--target-path", pa.target_path, "2-D maps: only the class of this path, cells 'x,y;x,y;...'");
   plan->add_option("--block", pa.blocked, "never these classes: signatures separated by ';'");

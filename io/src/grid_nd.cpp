@@ -64,6 +64,66 @@ search::GridND read_grid_json(const std::string& path) {
   return g;
 }
 
+search::GridND read_moving_obstacles_json(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw InputError(path + ": cannot open");
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(in);
+  } catch (const nlohmann::json::parse_error& e) {
+    throw InputError(path + ": invalid JSON at byte " + std::to_string(e.byte));
+  }
+  if (!j.contains("space") || !j["space"].is_array() || j["space"].size() < 1 || j["space"].size() > 3)
+    throw InputError(path + ": \"space\" must list 1 to 3 axis lengths");
+  if (!j.contains("steps") || !j["steps"].is_number_integer() || j["steps"].get<int>() < 2)
+    throw InputError(path + ": \"steps\" must be an integer >= 2");
+  search::GridND g;
+  for (const auto& n : j["space"]) {
+    if (!n.is_number_integer() || n.get<int>() < 1) throw InputError(path + ": \"space\" entries must be positive integers");
+    g.shape.push_back(n.get<int>());
+  }
+  const int S = static_cast<int>(g.shape.size()), T = j["steps"].get<int>();
+  g.shape.push_back(T);
+  if (g.size() > 400000000) throw InputError(path + ": space-time grid has too many cells");
+  g.occupied.assign(g.size(), 0);
+  auto cell_of = [&](const nlohmann::json& c, const std::string& where) {
+    if (!c.is_array() || static_cast<int>(c.size()) != S) throw InputError(path + ": " + where + " must have " + std::to_string(S) + " indices");
+    std::vector<int> v;
+    for (const auto& x : c) {
+      if (!x.is_number_integer()) throw InputError(path + ": " + where + " indices must be integers");
+      v.push_back(x.get<int>());
+    }
+    return v;
+  };
+  auto mark = [&](std::vector<int> c, int t) {
+    for (int d = 0; d < S; ++d)
+      if (c[d] < 0 || c[d] >= g.shape[d]) return;  // moved out of the space
+    c.push_back(t);
+    g.occupied[g.index(c)] = 1;
+  };
+  if (j.contains("static"))
+    for (std::size_t k = 0; k < j["static"].size(); ++k) {
+      const auto c = cell_of(j["static"][k], "static[" + std::to_string(k) + "]");
+      for (int t = 0; t < T; ++t) mark(c, t);
+    }
+  if (j.contains("moving"))
+    for (std::size_t m = 0; m < j["moving"].size(); ++m) {
+      const auto& o = j["moving"][m];
+      const std::string where = "moving[" + std::to_string(m) + "]";
+      if (!o.contains("cells") || !o.contains("velocity")) throw InputError(path + ": " + where + " needs cells and velocity");
+      const auto vel = cell_of(o["velocity"], where + ".velocity");
+      for (std::size_t k = 0; k < o["cells"].size(); ++k) {
+        const auto c = cell_of(o["cells"][k], where + ".cells[" + std::to_string(k) + "]");
+        for (int t = 0; t < T; ++t) {
+          std::vector<int> p = c;
+          for (int d = 0; d < S; ++d) p[d] += vel[d] * t;
+          mark(p, t);
+        }
+      }
+    }
+  return g;
+}
+
 void write_polylines(const std::string& path, const std::vector<std::vector<std::vector<double>>>& paths) {
   const bool ply = path.size() > 4 && path.compare(path.size() - 4, 4, ".ply") == 0;
   std::ostringstream s;
