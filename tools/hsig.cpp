@@ -334,6 +334,42 @@ json path_phi(const std::vector<std::vector<double>>& points, const hsig::Chain&
   return std::vector<double>(r.phi.data(), r.phi.data() + r.phi.size());
 }
 
+// rank, cost and dense signature of one class: the start of every class object `plan` prints.
+json class_json(const hsig::search::ClassPath<std::uint32_t>& c, const hsig::search::SignatureTable& table,
+                std::size_t obstacles) {
+  json jc;
+  jc["rank"] = c.rank;
+  jc["cost"] = c.cost;
+  jc["signature"] = table.dense(c.signature, obstacles);
+  return jc;
+}
+
+// Per-class JSON for grid-like spaces: rank, cost, signature, path of cells (and phi on request); the cell-centre
+// polylines go to *lines.
+template <class CellOf>
+json grid_classes_json(const hsig::search::SearchResult<std::uint32_t>& r, const hsig::search::SignatureTable& table,
+                       const hsig::Chain& skeleton, CellOf cell_of, bool with_phi,
+                       std::vector<std::vector<std::vector<double>>>* lines) {
+  json classes = json::array();
+  for (const auto& c : r.classes) {
+    json jc = class_json(c, table, skeleton.components.size());
+    json path = json::array();
+    std::vector<std::vector<double>> line;
+    for (auto v : c.path) {
+      const std::vector<int> cell = cell_of(v);
+      path.push_back(cell);
+      std::vector<double> p(cell.begin(), cell.end());
+      for (auto& x : p) x += 0.5;
+      line.push_back(p);
+    }
+    jc["path"] = path;
+    if (with_phi) jc["phi"] = path_phi(line, skeleton);
+    classes.push_back(jc);
+    lines->push_back(line);
+  }
+  return classes;
+}
+
 // The search statistics every `plan` result carries, and the unreachable-goal report.
 void add_search_stats(json& j, const hsig::search::SearchResult<std::uint32_t>& r) {
   const bool unreachable = r.classes.empty() && r.stop == hsig::search::StopReason::Exhausted;
@@ -403,28 +439,8 @@ int run_plan_nd(const PlanArgs& a) {
   j["start"] = start;
   j["goal"] = goal;
   j["obstacles"] = skeleton.components.size();
-  json classes = json::array();
   std::vector<std::vector<std::vector<double>>> lines;
-  for (const auto& c : r.classes) {
-    json jc;
-    jc["rank"] = c.rank;
-    jc["cost"] = c.cost;
-    jc["signature"] = table.dense(c.signature, skeleton.components.size());
-    json path = json::array();
-    std::vector<std::vector<double>> line;
-    for (auto v : c.path) {
-      const auto cell = space->cell(v);
-      path.push_back(cell);
-      std::vector<double> p(cell.begin(), cell.end());
-      for (auto& x : p) x += 0.5;
-      line.push_back(p);
-    }
-    jc["path"] = path;
-    if (a.phi) jc["phi"] = path_phi(line, skeleton);
-    classes.push_back(jc);
-    lines.push_back(line);
-  }
-  j["classes"] = classes;
+  j["classes"] = grid_classes_json(r, table, skeleton, [&](std::uint32_t v) { return space->cell(v); }, a.phi, &lines);
   add_search_stats(j, r);
   if (!a.polylines.empty()) hsig::io::write_polylines(a.polylines, lines);
   emit(j, a.json_out);
@@ -469,10 +485,7 @@ int run_plan_roadmap(const PlanArgs& a) {
   j["goal_vertex"] = g;
   json classes = json::array();
   for (const auto& c : r.classes) {
-    json jc;
-    jc["rank"] = c.rank;
-    jc["cost"] = c.cost;
-    jc["signature"] = table.dense(c.signature, skeleton.components.size());
+    json jc = class_json(c, table, skeleton.components.size());
     json path = json::array(), ids = json::array();
     for (auto v : c.path) {
       ids.push_back(v);
@@ -512,28 +525,10 @@ int run_plan_time(const PlanArgs& a) {
   j["shape"] = grid.shape;
   j["time_cost"] = a.time_cost;
   j["obstacles"] = skeleton.components.size();
-  json classes = json::array();
   std::vector<std::vector<std::vector<double>>> lines;
-  for (const auto& c : r.classes) {
-    json jc;
-    jc["rank"] = c.rank;
-    jc["cost"] = c.cost;
-    jc["signature"] = table.dense(c.signature, skeleton.components.size());
-    json path = json::array();
-    std::vector<std::vector<double>> line;
-    for (auto v : c.path) {
-      const auto cell = space->cell(v);
-      path.push_back(cell);
-      std::vector<double> p(cell.begin(), cell.end());
-      for (auto& x : p) x += 0.5;
-      line.push_back(p);
-    }
-    jc["path"] = path;  // cells with the time step last
-    jc["arrival_step"] = space->cell(c.path.back()).back();
-    classes.push_back(jc);
-    lines.push_back(line);
-  }
-  j["classes"] = classes;
+  // Paths are cells with the time step last.
+  j["classes"] = grid_classes_json(r, table, skeleton, [&](std::uint32_t v) { return space->cell(v); }, a.phi, &lines);
+  for (auto& jc : j["classes"]) jc["arrival_step"] = jc["path"].back().back();
   add_search_stats(j, r);
   if (!a.polylines.empty()) hsig::io::write_polylines(a.polylines, lines);
   emit(j, a.json_out);
@@ -645,10 +640,7 @@ int run_plan(const PlanArgs& a) {
   json classes = json::array();
   std::vector<hsig::io::SvgPath> svg_paths;
   for (const auto& c : r.classes) {
-    json jc;
-    jc["rank"] = c.rank;
-    jc["cost"] = c.cost;
-    jc["signature"] = table.dense(c.signature, points.size());
+    json jc = class_json(c, table, points.size());
     json path = json::array(), world = json::array();
     hsig::io::SvgPath sp;
     for (auto v : c.path) {

@@ -9,15 +9,22 @@
 
 namespace hsig::io {
 
-search::GridND read_grid_json(const std::string& path) {
+namespace {
+
+nlohmann::json parse_json_file(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw InputError(path + ": cannot open");
-  nlohmann::json j;
   try {
-    j = nlohmann::json::parse(in);
+    return nlohmann::json::parse(in);
   } catch (const nlohmann::json::parse_error& e) {
     throw InputError(path + ": invalid JSON at byte " + std::to_string(e.byte));
   }
+}
+
+}  // namespace
+
+search::GridND read_grid_json(const std::string& path) {
+  const nlohmann::json j = parse_json_file(path);
   search::GridND g;
   if (!j.contains("shape") || !j["shape"].is_array() || j["shape"].size() < 2)
     throw InputError(path + ": \"shape\" must list at least two axis lengths");
@@ -65,14 +72,7 @@ search::GridND read_grid_json(const std::string& path) {
 }
 
 search::GridND read_moving_obstacles_json(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path + ": cannot open");
-  nlohmann::json j;
-  try {
-    j = nlohmann::json::parse(in);
-  } catch (const nlohmann::json::parse_error& e) {
-    throw InputError(path + ": invalid JSON at byte " + std::to_string(e.byte));
-  }
+  const nlohmann::json j = parse_json_file(path);
   if (!j.contains("space") || !j["space"].is_array() || j["space"].size() < 1 || j["space"].size() > 3)
     throw InputError(path + ": \"space\" must list 1 to 3 axis lengths");
   if (!j.contains("steps") || !j["steps"].is_number_integer() || j["steps"].get<int>() < 2)
