@@ -120,7 +120,9 @@ int run_signature(const std::string& s_path, const std::string& w_path, const st
     opt.method = hsig::method_from_string(method);
     opt.tolerance = tol;
     opt.max_pieces = max_pieces;
+    if (::isatty(2)) opt.progress = [](const std::string& s) { std::fprintf(stderr, "\rhsig signature: %s   ", s.c_str()); };
     const hsig::SignatureResult r = hsig::signature(S, W, opt, s_name, w_name);
+    if (opt.progress) std::fprintf(stderr, "\n");
     j["dimension"] = r.dimension;
     j["N"] = r.N;
     bool uniform = true;

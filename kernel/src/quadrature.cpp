@@ -615,6 +615,7 @@ QuadratureResult quadrature_phi(const Component& w, const Component& s, const Qu
       sdata.push_back(integ.prepare(tp.data(), false));
     }
     for (std::size_t i = 0; i < w.simplex_count(); ++i) {
+      if (opt.progress && i % 64 == 0) opt.progress(static_cast<double>(i) / w.simplex_count());
       vertex_ptrs(w, i, sp);
       const Integrator::SimplexData wd = integ.prepare(sp.data(), true);
       for (std::size_t j = 0; j < s.simplex_count(); ++j) {

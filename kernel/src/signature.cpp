@@ -93,6 +93,11 @@ SignatureResult signature(const Chain& S, const Chain& W, const SignatureOptions
         QuadratureOptions qo;
         qo.tolerance = opt.tolerance;
         qo.max_elements = opt.max_pieces;
+        if (opt.progress)
+          qo.progress = [&](double f) {
+            opt.progress("quadrature, entry (" + std::to_string(i) + ", " + std::to_string(j) + "): " +
+                         std::to_string(static_cast<int>(100 * f)) + "% of pairs");
+          };
         const QuadratureResult q = quadrature_phi(w, s, qo);
         r.phi(i, j) = q.value;
         r.error_estimate(i, j) = q.error_estimate;

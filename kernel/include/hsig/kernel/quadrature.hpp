@@ -5,6 +5,7 @@
 #include "hsig/kernel/chain.hpp"
 
 #include <cstddef>
+#include <functional>
 #include <vector>
 
 namespace hsig {
@@ -28,6 +29,8 @@ struct QuadratureOptions {
   double tolerance = 1e-9;              // target for the summed error estimate (absolute, per matrix entry)
   std::size_t max_elements = 4000000;   // bound on subdivided simplex pairs; exceeding it means W is too close to S
   double opening_ratio = 0.7;           // (radius sum)/(centroid distance) above which a pair is always split
+  // Called now and then with the fraction of simplex pairs integrated (0..1), for progress displays.
+  std::function<void(double)> progress;
 };
 
 struct QuadratureResult {

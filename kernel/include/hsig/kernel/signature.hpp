@@ -5,6 +5,7 @@
 
 #include <Eigen/Core>
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -20,6 +21,7 @@ struct SignatureOptions {
   double tolerance = 1e-9;   // quadrature: absolute target per matrix entry
   std::size_t max_pieces = 4000000;  // quadrature: bound on simplex-pair pieces per entry
   bool check_contact = true;  // run the exact contact test (W meeting S) before floating-point evaluators
+  std::function<void(const std::string&)> progress;  // optional: short status lines for long evaluations
 };
 
 struct SignatureResult {
