@@ -410,15 +410,21 @@ std::vector<int> parse_cell(const std::string& s, const hsig::search::GridND& g,
   return c;
 }
 
+// The skeleton chain of --skeleton for a map of dimension D; `what` names the map kind in the message.
+hsig::Chain load_skeleton(const PlanArgs& a, int D, const std::string& what) {
+  if (a.skeleton.empty()) throw hsig::InputError(a.map + ": " + what + " maps need --skeleton (a (D-2)-cycle chain file)");
+  hsig::Chain skeleton = hsig::io::read_chain_any(a.skeleton);
+  if (skeleton.dimension != D)
+    throw hsig::InputError(a.skeleton + ": the skeleton is in R^" + std::to_string(skeleton.dimension) + " but the " +
+                           what + " " + a.map + " is in R^" + std::to_string(D));
+  return skeleton;
+}
+
 // D-dimensional grid maps (grid JSON) with a skeleton chain file.
 int run_plan_nd(const PlanArgs& a) {
   const hsig::search::GridND grid = hsig::io::read_grid_json(a.map);
   const int D = static_cast<int>(grid.shape.size());
-  if (a.skeleton.empty()) throw hsig::InputError(a.map + ": grid JSON maps need --skeleton (a (D-2)-cycle chain file)");
-  const hsig::Chain skeleton = hsig::io::read_chain_any(a.skeleton);
-  if (skeleton.dimension != D)
-    throw hsig::InputError(a.skeleton + ": the skeleton is in R^" + std::to_string(skeleton.dimension) + " but the grid " +
-                           a.map + " is " + std::to_string(D) + "-dimensional");
+  const hsig::Chain skeleton = load_skeleton(a, D, "grid");
   for (const auto& c : skeleton.components)
     if (c.simplex_order != D - 1)
       throw hsig::InputError(a.skeleton + ": component '" + c.name + "' is not made of (D-2)-simplices");
@@ -452,11 +458,7 @@ int run_plan_nd(const PlanArgs& a) {
 // GraphML roadmaps: start and goal are vertex coordinates (the nearest vertex is taken) or "#i" vertex indices.
 int run_plan_roadmap(const PlanArgs& a) {
   const hsig::search::Roadmap map = hsig::search::read_graphml_roadmap(a.map);
-  if (a.skeleton.empty()) throw hsig::InputError(a.map + ": roadmaps need --skeleton (a (D-2)-cycle chain file)");
-  const hsig::Chain skeleton = hsig::io::read_chain_any(a.skeleton);
-  if (skeleton.dimension != map.dimension)
-    throw hsig::InputError(a.skeleton + ": the skeleton is in R^" + std::to_string(skeleton.dimension) +
-                           " but the roadmap " + a.map + " is in R^" + std::to_string(map.dimension));
+  const hsig::Chain skeleton = load_skeleton(a, map.dimension, "roadmap");
   auto pick = [&](const std::string& s, const std::string& what) -> std::uint32_t {
     if (!s.empty() && s[0] == '#') {
       const long i = std::stol(s.substr(1));
@@ -508,11 +510,7 @@ int run_plan_roadmap(const PlanArgs& a) {
 int run_plan_time(const PlanArgs& a) {
   const hsig::search::GridND grid = hsig::io::read_moving_obstacles_json(a.map);
   const int D = static_cast<int>(grid.shape.size());
-  if (a.skeleton.empty()) throw hsig::InputError(a.map + ": time-directed maps need --skeleton (a (D-2)-cycle in space-time)");
-  const hsig::Chain skeleton = hsig::io::read_chain_any(a.skeleton);
-  if (skeleton.dimension != D)
-    throw hsig::InputError(a.skeleton + ": the skeleton is in R^" + std::to_string(skeleton.dimension) +
-                           " but the space-time grid " + a.map + " is " + std::to_string(D) + "-dimensional");
+  const hsig::Chain skeleton = load_skeleton(a, D, "space-time grid");
   hsig::search::GridND spatial;
   spatial.shape.assign(grid.shape.begin(), grid.shape.end() - 1);
   auto start = parse_cell(a.start, spatial, "--start"), goal = parse_cell(a.goal, spatial, "--goal");

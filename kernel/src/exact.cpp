@@ -172,20 +172,14 @@ CrossingKind shadow_crossing(const double* const* a, int k1, const double* const
   return ((N % 2 ? -s0 : s0) > 0) ? CrossingKind::Positive : CrossingKind::Negative;
 }
 
-namespace {
-
-// Conservative boxes in the projected coordinates P(x)_i = x_i - q_i x_D plus the height x_D; for S the height
-// interval is [min, +inf) because the shadow rises without bound.
-void projected_box(const Component& c, std::size_t s, const std::vector<double>& v, bool shadow, double* box) {
-  const int D = c.dimension();
+void shadow_box(const double* const* vertices, int count, int D, const double* v, bool shadow, double* box) {
   for (int d = 0; d < D; ++d) {
     box[2 * d] = INFINITY;
     box[2 * d + 1] = -INFINITY;
   }
-  const int* idx = c.simplex(s);
   const double eps = 8 * std::numeric_limits<double>::epsilon();
-  for (int l = 0; l < c.simplex_order; ++l) {
-    const double* x = c.vertices.data() + static_cast<std::size_t>(idx[l]) * D;
+  for (int l = 0; l < count; ++l) {
+    const double* x = vertices[l];
     for (int d = 0; d < D - 1; ++d) {
       const double p = x[d] - v[d] * x[D - 1];
       const double slack = eps * (std::abs(x[d]) + std::abs(v[d] * x[D - 1])) + std::numeric_limits<double>::denorm_min();
@@ -196,6 +190,16 @@ void projected_box(const Component& c, std::size_t s, const std::vector<double>&
     box[2 * (D - 1) + 1] = std::max(box[2 * (D - 1) + 1], x[D - 1]);
   }
   if (shadow) box[2 * (D - 1) + 1] = INFINITY;
+}
+
+namespace {
+
+void projected_box(const Component& c, std::size_t s, const std::vector<double>& v, bool shadow, double* box) {
+  if (c.dimension() > 16) throw InputError("the exact evaluator supports D <= 16");
+  const double* verts[17];  // simplex_order <= D + 1
+  for (int l = 0; l < c.simplex_order; ++l)
+    verts[l] = c.vertices.data() + static_cast<std::size_t>(c.simplex(s)[l]) * c.dimension();
+  shadow_box(verts, c.simplex_order, c.dimension(), v.data(), shadow, box);
 }
 
 }  // namespace
@@ -295,22 +299,7 @@ void ShadowIndex::crossings(const double* const* a, int k1, std::int64_t* counts
   const int D = m.D;
   if (k1 + m.k2 != D - 1) throw InputError("simplex dimensions do not add up to D - 1");
   double box[32];
-  for (int d = 0; d < D; ++d) {
-    box[2 * d] = INFINITY;
-    box[2 * d + 1] = -INFINITY;
-  }
-  const double eps = 8 * std::numeric_limits<double>::epsilon();
-  for (int l = 0; l <= k1; ++l) {
-    const double* x = a[l];
-    for (int d = 0; d < D - 1; ++d) {
-      const double p = x[d] - m.v[d] * x[D - 1];
-      const double slack = eps * (std::abs(x[d]) + std::abs(m.v[d] * x[D - 1])) + std::numeric_limits<double>::denorm_min();
-      box[2 * d] = std::min(box[2 * d], p - slack);
-      box[2 * d + 1] = std::max(box[2 * d + 1], p + slack);
-    }
-    box[2 * (D - 1)] = std::min(box[2 * (D - 1)], x[D - 1]);
-    box[2 * (D - 1) + 1] = std::max(box[2 * (D - 1) + 1], x[D - 1]);
-  }
+  shadow_box(a, k1 + 1, D, m.v.data(), false, box);
   m.tree->query_fast(box, [&](std::size_t j) {
     const double* const* b = m.verts.data() + j * (m.k2 + 1);
     switch (shadow_crossing(a, k1, b, m.k2, D, m.v.data())) {

@@ -44,17 +44,9 @@ LinkingResult linking_matrix_exact(const std::vector<Component>& loops) {
   std::string last;
   for (int dir = 0; dir < opt.max_directions; ++dir) {
     const std::vector<double> v = shadow_direction(3, dir);
-    const double eps = 8 * std::numeric_limits<double>::epsilon();
     auto box = [&](const Segment& s, bool shadow, double* b) {
-      for (int d = 0; d < 2; ++d) {
-        const double pa = s.a(d) - v[d] * s.a(2), pb = s.b(d) - v[d] * s.b(2);
-        const double slack = eps * (std::abs(s.a(d)) + std::abs(s.b(d)) + std::abs(s.a(2)) + std::abs(s.b(2))) +
-                             std::numeric_limits<double>::denorm_min();
-        b[2 * d] = std::min(pa, pb) - slack;
-        b[2 * d + 1] = std::max(pa, pb) + slack;
-      }
-      b[4] = std::min(s.a(2), s.b(2));
-      b[5] = shadow ? INFINITY : std::max(s.a(2), s.b(2));
+      const double* ends[2] = {s.a.data(), s.b.data()};
+      shadow_box(ends, 2, 3, v.data(), shadow, b);
     };
     std::vector<double> boxes(segs.size() * 6);
     for (std::size_t i = 0; i < segs.size(); ++i) box(segs[i], true, &boxes[i * 6]);

@@ -19,6 +19,11 @@ class DegenerateDirection : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// Conservative box of a simplex (count vertices, D coordinates each) in the projected coordinates
+// P(x)_i = x_i - q_i x_D of direction v = (q, 1), plus the height x_D; with `shadow` the height interval is
+// [min, +inf), since the shadow rises without bound.  Widened by a few ulps: only the predicates decide.
+void shadow_box(const double* const* vertices, int count, int D, const double* v, bool shadow, double* box);
+
 enum class CrossingKind { None, Positive, Negative, Meets, Degenerate };
 
 // Does sigma (N-1 simplex, columns = vertices) cross the shadow of tau ((D-N) simplex) along v?
