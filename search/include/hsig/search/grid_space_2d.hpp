@@ -27,6 +27,7 @@ class GridSpace2D {
   GridSpace2D(const topology::Grid2D& grid, std::vector<std::pair<int, int>> points, SignatureTable& table,
               bool eight_connected = true, double resolution = 1.0);
 
+  std::size_t vertex_count() const { return static_cast<std::size_t>(grid_.width) * grid_.height; }
   int width() const { return grid_.width; }
   int height() const { return grid_.height; }
   Vertex vertex(int x, int y) const { return static_cast<Vertex>(y) * grid_.width + x; }

@@ -49,6 +49,7 @@ class GridSpaceND {
   GridSpaceND(const GridND& grid, const Chain& skeleton, SignatureTable& table, bool chebyshev, double resolution,
               int direction = 0);
 
+  std::size_t vertex_count() const { return grid_.size(); }
   int dims() const { return static_cast<int>(grid_.shape.size()); }
   Vertex vertex(const std::vector<int>& c) const { return grid_.index(c); }
   std::vector<int> cell(Vertex v) const { return grid_.cell(v); }

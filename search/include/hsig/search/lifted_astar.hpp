@@ -11,7 +11,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
-#include <queue>
+#include <stdexcept>
 #include <set>
 #include <string>
 #include <vector>
@@ -22,6 +22,7 @@ namespace hsig::search {
 //   using Vertex = std::uint32_t;
 //   template <class F> void for_each_neighbor(Vertex v, F&& f) const;   // f(Vertex u, double cost, uint32 inc)
 //   double heuristic(Vertex v, Vertex goal) const;                       // admissible, consistent
+//   std::size_t vertex_count() const;          // optional: vertices are 0 .. count-1 (dense per-vertex storage)
 // `inc` is an increment id registered in the SignatureTable (0: the edge crosses nothing).
 
 struct SearchBounds {
@@ -151,53 +152,144 @@ struct NullSearchVisitor {
   void class_found(const C&) {}
 };
 
+// Lifted states stored per base vertex: head[v] starts a chain through the nodes of v's states (newest first).
+// Neighbouring vertices have neighbouring heads, so a lookup touches one nearby word, then the nodes it needs
+// anyway; used when the Space tells its vertex count (a hash of (vertex, signature) serves the others).
+class VertexChains {
+ public:
+  explicit VertexChains(std::size_t n) : head_(n, kNone) {}
+  static constexpr std::uint32_t kNone = 0xFFFFFFFFu;
+  std::uint32_t& head(std::uint32_t v) { return head_[v]; }
+  std::size_t bytes() const { return head_.size() * sizeof(std::uint32_t); }
+
+ private:
+  std::vector<std::uint32_t> head_;
+};
+
+namespace detail {
+template <class S>
+auto vertex_count(const S& s, int) -> decltype(static_cast<std::size_t>(s.vertex_count())) {
+  return static_cast<std::size_t>(s.vertex_count());
+}
+template <class S>
+std::size_t vertex_count(const S&, long) {
+  return 0;
+}
+
+// Binary min-heap would do; a 4-ary heap halves its depth, and 16-byte entries keep four children in one cache
+// line.  Entries order by f, then larger g (deeper first), then older node: a total order.
+struct OpenEntry {
+  double f;
+  float g;  // tie-break only; the node holds the exact g
+  std::uint32_t node;
+};
+inline bool open_before(const OpenEntry& a, const OpenEntry& b) {
+  if (a.f != b.f) return a.f < b.f;
+  if (a.g != b.g) return a.g > b.g;
+  return a.node < b.node;
+}
+class OpenList {
+ public:
+  bool empty() const { return h_.empty(); }
+  std::size_t size() const { return h_.size(); }
+  const OpenEntry& top() const { return h_.front(); }
+  void push(const OpenEntry& e) {
+    std::size_t i = h_.size();
+    h_.push_back(e);
+    while (i > 0) {
+      const std::size_t p = (i - 1) / 4;
+      if (!open_before(e, h_[p])) break;
+      h_[i] = h_[p];
+      i = p;
+    }
+    h_[i] = e;
+  }
+  void pop() {
+    const OpenEntry last = h_.back();
+    h_.pop_back();
+    if (h_.empty()) return;
+    const std::size_t n = h_.size();
+    std::size_t i = 0;
+    while (true) {
+      const std::size_t c = 4 * i + 1;
+      if (c >= n) break;
+      std::size_t best = c;
+      const std::size_t e = std::min(c + 4, n);
+      for (std::size_t j = c + 1; j < e; ++j)
+        if (open_before(h_[j], h_[best])) best = j;
+      if (!open_before(h_[best], last)) break;
+      h_[i] = h_[best];
+      i = best;
+    }
+    h_[i] = last;
+  }
+
+ private:
+  std::vector<OpenEntry> h_;
+};
+}  // namespace detail
+
 template <class Space, class Visitor = NullSearchVisitor>
 SearchResult<typename Space::Vertex> lifted_astar(const Space& space, SignatureTable& table,
                                                   typename Space::Vertex start, typename Space::Vertex goal,
                                                   const ClassQuery& query, const SearchBounds& bounds,
                                                   Visitor&& visitor = Visitor{}) {
   using Vertex = typename Space::Vertex;
+  static_assert(sizeof(Vertex) <= 4, "lifted states key vertices by 32-bit ids");
   const auto t0 = std::chrono::steady_clock::now();
+  constexpr std::uint32_t kNone = 0xFFFFFFFFu;
   struct Node {
     double g;
     std::uint32_t parent;
     Vertex vertex;
-    std::uint32_t sig;
-    bool closed;
-  };
-  struct Open {
-    double f, g;
-    std::uint32_t node;
-  };
-  // Smallest f first; among equal f the larger g (deeper), then the older node: a total order, so ties and
-  // symmetric maps give the same output on every run.
-  struct Worse {
-    bool operator()(const Open& a, const Open& b) const {
-      if (a.f != b.f) return a.f > b.f;
-      if (a.g != b.g) return a.g < b.g;
-      return a.node > b.node;
-    }
+    std::uint32_t sig : 31;
+    std::uint32_t closed : 1;
+    std::uint32_t next;  // next state of the same vertex (VertexChains)
   };
   std::vector<Node> nodes;
+  const std::size_t n_vertices = detail::vertex_count(space, 0);
+  VertexChains chains(n_vertices);
   StateIndex index;
+  const bool use_chains = n_vertices > 0;
+  detail::OpenList open;
   std::size_t peak_open = 0;
-  std::priority_queue<Open, std::vector<Open>, Worse> open;
   SearchResult<Vertex> result;
   std::set<std::uint32_t> found;
   const double w = query.heuristic_weight;
-  auto key = [](Vertex v, std::uint32_t s) { return (static_cast<std::uint64_t>(s) << 32) | v; };
 
-  nodes.push_back({0.0, std::numeric_limits<std::uint32_t>::max(), start, SignatureTable::kZero, false});
+  // The node of state (u, s), created with cost g2 and parent `from` if new; *inserted tells which.
+  auto find_or_insert = [&](Vertex u, std::uint32_t s, double g2, std::uint32_t from, bool* inserted) {
+    const auto id_new = static_cast<std::uint32_t>(nodes.size());
+    std::uint32_t id;
+    if (use_chains) {
+      std::uint32_t& h = chains.head(static_cast<std::uint32_t>(u));
+      for (id = h; id != kNone; id = nodes[id].next)
+        if (nodes[id].sig == s) {
+          *inserted = false;
+          return id;
+        }
+      nodes.push_back({g2, from, u, s, 0u, h});
+      h = id_new;
+      *inserted = true;
+      return id_new;
+    }
+    id = index.find_or_insert((static_cast<std::uint64_t>(s) << 32) | static_cast<std::uint32_t>(u), id_new,
+                              inserted);
+    if (*inserted) nodes.push_back({g2, from, u, s, 0u, kNone});
+    return id;
+  };
+
   bool ins = false;
-  index.find_or_insert(key(start, SignatureTable::kZero), 0, &ins);
-  open.push({w * space.heuristic(start, goal), 0.0, 0});
+  find_or_insert(start, SignatureTable::kZero, 0.0, kNone, &ins);
+  open.push({w * space.heuristic(start, goal), 0.0f, 0});
   result.generated = 1;
   result.stop = StopReason::Exhausted;
   while (!open.empty()) {
-    const Open top = open.top();
+    const detail::OpenEntry top = open.top();
     open.pop();
-    Node& n = nodes[top.node];
-    if (n.closed || top.g > n.g) continue;  // stale entry
+    // A node's g only improves before it is closed, and its h is fixed, so a re-pushed node's newer entry has the
+    // smaller f and is popped first: every other entry of it is met closed.
+    if (nodes[top.node].closed) continue;
     if (top.f > bounds.max_cost) {
       result.stop = StopReason::MaxCost;
       break;
@@ -210,20 +302,23 @@ SearchResult<typename Space::Vertex> lifted_astar(const Space& space, SignatureT
       result.stop = StopReason::MaxExpansions;
       break;
     }
-    n.closed = true;
+    nodes[top.node].closed = 1;
     ++result.expanded;
-    if (detail::is_goal(space, n.vertex, goal, 0)) {
-      if (!std::isfinite(result.shortest_cost)) result.shortest_cost = n.g;
-      const std::uint32_t s = table.apply(n.sig, detail::goal_increment(space, n.vertex, 0));
+    const Vertex v = nodes[top.node].vertex;
+    const double g = nodes[top.node].g;
+    const std::uint32_t sig = nodes[top.node].sig;
+    const std::uint32_t self = top.node;
+    if (detail::is_goal(space, v, goal, 0)) {
+      if (!std::isfinite(result.shortest_cost)) result.shortest_cost = g;
+      const std::uint32_t s = table.apply(sig, detail::goal_increment(space, v, 0));
       const bool accept = !query.blocked.count(s) && (query.target.empty() || query.target.count(s)) && !found.count(s);
       if (accept) {
         found.insert(s);
         ClassPath<Vertex> cp;
         cp.rank = result.classes.size() + 1;
-        cp.cost = n.g;
+        cp.cost = g;
         cp.signature = s;
-        for (std::uint32_t i = top.node; i != std::numeric_limits<std::uint32_t>::max(); i = nodes[i].parent)
-          cp.path.push_back(nodes[i].vertex);
+        for (std::uint32_t i = self; i != kNone; i = nodes[i].parent) cp.path.push_back(nodes[i].vertex);
         std::reverse(cp.path.begin(), cp.path.end());
         visitor.class_found(cp);
         result.classes.push_back(std::move(cp));
@@ -236,23 +331,19 @@ SearchResult<typename Space::Vertex> lifted_astar(const Space& space, SignatureT
       // Goal states are expanded too: a class may need paths through the goal (on a ring roadmap every class
       // but the two direct ones winds past it).
     }
-    const Vertex v = n.vertex;
-    const double g = n.g;
-    const std::uint32_t sig = n.sig;
-    const std::uint32_t self = top.node;
     bool full = false;
     space.for_each_neighbor(v, [&](Vertex u, double cost, std::uint32_t inc) {
-      const std::uint32_t s2 = table.apply(sig, inc);
+      if (full) return;
+      const std::uint32_t s2 = inc ? table.apply(sig, inc) : sig;
+      if (s2 >= 0x80000000u) throw std::length_error("too many homology signatures (2^31)");
       const double g2 = g + cost;
       if (nodes.size() >= bounds.max_states) {
         full = true;
         return;
       }
       bool inserted = false;
-      const std::uint32_t id = index.find_or_insert(key(u, s2), static_cast<std::uint32_t>(nodes.size()), &inserted);
-      if (inserted) {
-        nodes.push_back({g2, self, u, s2, false});
-      } else {
+      const std::uint32_t id = find_or_insert(u, s2, g2, self, &inserted);
+      if (!inserted) {
         Node& m = nodes[id];
         if (m.closed || g2 >= m.g) return;
         m.g = g2;
@@ -261,7 +352,7 @@ SearchResult<typename Space::Vertex> lifted_astar(const Space& space, SignatureT
       ++result.generated;
       const double hv = space.heuristic(u, goal);
       if (!std::isfinite(hv)) return;  // the goal cannot be reached from u
-      open.push({g2 + w * hv, g2, id});
+      open.push({g2 + w * hv, static_cast<float>(g2), id});
       peak_open = std::max(peak_open, open.size());
     });
     if (full) {
@@ -270,7 +361,8 @@ SearchResult<typename Space::Vertex> lifted_astar(const Space& space, SignatureT
     }
   }
   result.states = nodes.size();
-  result.memory_bytes = nodes.capacity() * sizeof(Node) + index.bytes() + peak_open * sizeof(Open);
+  result.memory_bytes = nodes.capacity() * sizeof(Node) + (use_chains ? chains.bytes() : index.bytes()) +
+                        peak_open * sizeof(detail::OpenEntry);
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return result;
 }

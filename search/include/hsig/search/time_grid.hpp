@@ -23,6 +23,7 @@ class TimeGridSpace {
   // grid.shape = spatial shape + {T}; time_cost is added to every step (waiting included).
   TimeGridSpace(const GridND& grid, const Chain& skeleton, SignatureTable& table, double time_cost, int direction);
 
+  std::size_t vertex_count() const { return grid_.size(); }
   int dims() const { return static_cast<int>(grid_.shape.size()); }
   Vertex vertex(const std::vector<int>& c) const { return grid_.index(c); }
   std::vector<int> cell(Vertex v) const { return grid_.cell(v); }
