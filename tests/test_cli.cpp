@@ -237,6 +237,18 @@ TEST(CliPlan, ThreeDimensionalGridWithSkeletonFile) {
   for (std::size_t p = text.find("\no class"); p != std::string::npos; p = text.find("\no class", p + 1)) ++objects;
   EXPECT_EQ(objects, 3u);
   fs::remove(obj);
+  // The default heuristic is the exact cost-to-go; the Euclidean one finds the same costs with more expansions.
+  const CliRun eu = run("plan --map " + dir + "ring_pillar_16.json --skeleton " + dir +
+                        "ring_pillar_skeleton.json --start 0,8,8 --goal 15,8,8 -k 3 --heuristic euclidean");
+  ASSERT_EQ(eu.status, 0) << eu.err;
+  const json je = json::parse(eu.out);
+  ASSERT_EQ(je["classes"].size(), 3u);
+  for (int i = 0; i < 3; ++i) EXPECT_NEAR(je["classes"][i]["cost"].get<double>(), j["classes"][i]["cost"].get<double>(), 1e-9);
+  EXPECT_GT(je["expanded"].get<double>(), j["expanded"].get<double>());
+  const CliRun badh = run("plan --map " + dir + "ring_pillar_16.json --skeleton " + dir +
+                          "ring_pillar_skeleton.json --start 0,8,8 --goal 15,8,8 --heuristic zero");
+  EXPECT_EQ(badh.status, 2);
+  EXPECT_NE(badh.err.find("--heuristic"), std::string::npos) << badh.err;
   // A skeleton of the wrong dimension is refused.
   const CliRun bad = run("plan --map " + dir + "ring_pillar_16.json --skeleton " + kData +
                          "points2d.json --start 0,8,8 --goal 15,8,8");

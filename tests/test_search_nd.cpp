@@ -2,12 +2,15 @@
 #include "hsig/io/chain_json.hpp"
 #include "hsig/kernel/exact.hpp"
 #include "hsig/kernel/generators.hpp"
+#include "hsig/search/cost_to_go.hpp"
 #include "hsig/search/grid_space_nd.hpp"
 #include "hsig/search/lifted_astar.hpp"
 #include "hsig/search/roadmap.hpp"
 #include "hsig/search/time_grid.hpp"
 
+#include <limits>
 #include <map>
+#include <type_traits>
 
 #include <gtest/gtest.h>
 
@@ -67,6 +70,37 @@ void check_nd(const GridSpaceND& space, const SignatureTable& table, const Chain
     }
 }
 
+// The exact cost-to-go h solves Bellman's equations of the base graph: h = 0 on goal vertices, and elsewhere
+// h(v) = min over moves v -> u of cost + h(u) (+inf without a finite one).  With positive costs on a finite graph
+// the shortest distances are their only solution, so this checks h against the mathematics, not against itself.
+template <class Space>
+void expect_bellman(const Space& space, const std::vector<double>& h, std::uint32_t goal, std::size_t* finite) {
+  ASSERT_EQ(h.size(), space.vertex_count());
+  *finite = 0;
+  for (std::uint32_t v = 0; v < h.size(); ++v) {
+    bool is_goal = v == goal;
+    if constexpr (std::is_same_v<Space, TimeGridSpace>) is_goal = space.is_goal(v, goal);
+    double best = std::numeric_limits<double>::infinity();
+    space.for_each_move(v, [&](std::uint32_t u, double cost) {
+      EXPECT_GT(cost, 0.0);
+      best = std::min(best, cost + h[u]);
+    });
+    if (is_goal) best = 0;
+    if (std::isinf(best)) {
+      EXPECT_TRUE(std::isinf(h[v])) << v;
+    } else {
+      ++*finite;
+      EXPECT_NEAR(h[v], best, 1e-9 * (1 + best)) << v;
+    }
+  }
+}
+
+// Same cost rank by rank: two optimal searches may break ties between equal-cost classes differently, never costs.
+void expect_same_costs(const SearchResult<std::uint32_t>& a, const SearchResult<std::uint32_t>& b) {
+  ASSERT_EQ(a.classes.size(), b.classes.size());
+  for (std::size_t i = 0; i < a.classes.size(); ++i) EXPECT_NEAR(a.classes[i].cost, b.classes[i].cost, 1e-9) << i;
+}
+
 }  // namespace
 
 TEST(SearchND, RingAndPillar16Cubed) {
@@ -94,6 +128,19 @@ TEST(SearchND, RingAndPillar16Cubed) {
   const auto r = lifted_astar_grid(g, skeleton, true, 1.0, {0, 8, 8}, {15, 8, 8}, q, SearchBounds{}, table, &space);
   ASSERT_EQ(r.classes.size(), 3u);
   check_nd(*space, table, skeleton, r);
+  // The exact cost-to-go heuristic: Bellman's equations hold, and the search finds the same costs with fewer
+  // expansions.
+  const CostToGo h = exact_cost_to_go(*space, space->vertex({15, 8, 8}));
+  std::size_t finite = 0;
+  expect_bellman(*space, *h, space->vertex({15, 8, 8}), &finite);
+  EXPECT_GT(finite, g.size() / 2);
+  SignatureTable table2;
+  std::unique_ptr<GridSpaceND> space2;
+  const auto r2 =
+      lifted_astar_grid(g, skeleton, true, 1.0, {0, 8, 8}, {15, 8, 8}, q, SearchBounds{}, table2, &space2, true);
+  expect_same_costs(r, r2);
+  check_nd(*space2, table2, skeleton, r2);
+  EXPECT_LT(r2.expanded, r.expanded);
   EXPECT_THROW(lifted_astar_grid(g, skeleton, true, 1.0, {1, 8, 8}, {15, 8, 8}, q, SearchBounds{}, table, &space),
                InputError);  // (1, 8, 8) lies in the ring
 }
@@ -161,6 +208,14 @@ TEST(SearchRoadmap, GraphMLRoadmapClasses) {
   q.k = 6;
   const auto r = lifted_astar_roadmap(map, skeleton, s, t, q, SearchBounds{}, table);
   ASSERT_EQ(r.classes.size(), 6u);
+  {
+    SignatureTable t2;
+    const RoadmapSpace space(map, skeleton, t2, 0);
+    std::size_t finite = 0;
+    expect_bellman(space, *exact_cost_to_go(space, t), t, &finite);
+    EXPECT_EQ(finite, space.vertex_count());  // the roadmap is connected
+    expect_same_costs(r, lifted_astar_roadmap(map, skeleton, s, t, q, SearchBounds{}, t2, true));
+  }
   std::map<std::pair<std::uint32_t, std::uint32_t>, double> cost;
   for (const auto& e : map.edges) cost[{e.a, e.b}] = cost[{e.b, e.a}] = e.cost;
   double last = 0;
@@ -250,6 +305,19 @@ TEST(SearchTime, RotatingLoopXYZT) {
   q.k = 3;
   const auto r = lifted_astar_time(g, skeleton, 0.1, {1, 6, 6, 0}, {10, 6, 6, 0}, q, SearchBounds{}, table, &space);
   ASSERT_EQ(r.classes.size(), 3u);
+  {
+    // The exact cost-to-go to the goal position at any time (it sees the moving loop): Bellman's equations, and
+    // the same class costs with fewer expansions.
+    const auto goal = space->vertex({10, 6, 6, 0});
+    std::size_t finite = 0;
+    expect_bellman(*space, *exact_cost_to_go(*space, goal), goal, &finite);
+    EXPECT_GT(finite, g.size() / 2);
+    SignatureTable t2;
+    std::unique_ptr<TimeGridSpace> s2;
+    const auto r2 = lifted_astar_time(g, skeleton, 0.1, {1, 6, 6, 0}, {10, 6, 6, 0}, q, SearchBounds{}, t2, &s2, true);
+    expect_same_costs(r, r2);
+    EXPECT_LT(r2.expanded, r.expanded);
+  }
   auto closed_path = [&](const std::vector<std::uint32_t>& p) {
     std::vector<std::vector<int>> cells;
     for (auto v : p) cells.push_back(space->cell(v));

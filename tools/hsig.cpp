@@ -391,6 +391,14 @@ hsig::search::ClassQuery query_of(const PlanArgs& a) {
   return query;
 }
 
+// --heuristic: "exact" (the base graph's cost-to-go) or the geometric bound ("octile" on 2-D maps, "euclidean"
+// elsewhere; either name is accepted for either).
+bool exact_heuristic(const PlanArgs& a) {
+  if (a.heuristic == "exact") return true;
+  if (a.heuristic == "octile" || a.heuristic == "euclidean") return false;
+  throw hsig::InputError("--heuristic must be exact, octile or euclidean, not '" + a.heuristic + "'");
+}
+
 hsig::search::SearchBounds bounds_of(const PlanArgs& a) {
   hsig::search::SearchBounds bounds;
   bounds.max_expansions = a.max_expansions;
@@ -440,7 +448,8 @@ int run_plan_nd(const PlanArgs& a) {
   const hsig::search::SearchBounds bounds = bounds_of(a);
   hsig::search::SignatureTable table;
   std::unique_ptr<hsig::search::GridSpaceND> space;
-  const auto r = hsig::search::lifted_astar_grid(grid, skeleton, chebyshev, 1.0, start, goal, query, bounds, table, &space);
+  const auto r = hsig::search::lifted_astar_grid(grid, skeleton, chebyshev, 1.0, start, goal, query, bounds, table, &space,
+                                                 exact_heuristic(a));
   json j;
   j["map"] = a.map;
   j["shape"] = grid.shape;
@@ -479,7 +488,7 @@ int run_plan_roadmap(const PlanArgs& a) {
   const hsig::search::ClassQuery query = query_of(a);
   const hsig::search::SearchBounds bounds = bounds_of(a);
   hsig::search::SignatureTable table;
-  const auto r = hsig::search::lifted_astar_roadmap(map, skeleton, s, g, query, bounds, table);
+  const auto r = hsig::search::lifted_astar_roadmap(map, skeleton, s, g, query, bounds, table, exact_heuristic(a));
   json j;
   j["map"] = a.map;
   j["dimension"] = map.dimension;
@@ -519,7 +528,7 @@ int run_plan_time(const PlanArgs& a) {
   hsig::search::SignatureTable table;
   std::unique_ptr<hsig::search::TimeGridSpace> space;
   const auto r = hsig::search::lifted_astar_time(grid, skeleton, a.time_cost, start, goal, query_of(a), bounds_of(a),
-                                                 table, &space);
+                                                 table, &space, exact_heuristic(a));
   json j;
   j["map"] = a.map;
   j["shape"] = grid.shape;
@@ -568,10 +577,7 @@ int run_plan(const PlanArgs& a) {
   }
   hsig::search::SignatureTable table;
   hsig::search::GridSpace2D space(map.grid, points, table, connectivity == 8, map.resolution);
-  if (a.heuristic == "exact")
-    space.use_exact_heuristic(space.vertex(goal.first, goal.second));
-  else if (a.heuristic != "octile")
-    throw hsig::InputError("--heuristic must be exact or octile, not '" + a.heuristic + "'");
+  if (exact_heuristic(a)) space.use_exact_heuristic(space.vertex(goal.first, goal.second));
   hsig::search::ClassQuery query = query_of(a);
   auto intern_dense = [&](const std::vector<std::int64_t>& d) {
     hsig::search::SparseSignature s;
@@ -736,7 +742,8 @@ int main(int argc, char** argv) {
   plan->add_option("--max-cost-factor", pa.max_cost_factor, "stop beyond this factor over the shortest path's cost");
   plan->add_option("--weight", pa.weight, "heuristic weight (weighted A*; 1 is optimal)")->check(CLI::Range(1.0, 100.0));
   plan->add_option("--heuristic", pa.heuristic,
-                   "exact (cost-to-go of the base grid, one backward Dijkstra) or octile (Manhattan when 4-connected)");
+                   "exact (cost-to-go of the base graph, one backward Dijkstra; the default) or octile / euclidean "
+                   "(the geometric bound: octile, Manhattan when 4-connected, on 2-D maps, Euclidean elsewhere)");
   plan->add_option("--target", pa.target, "only these classes: signatures 's1,s2,...' separated by ';'");
   plan->add_option("--time-cost", pa.time_cost, "time-directed maps (.time.json): cost added to every step");
   plan->add_flag("--phi", pa.phi, "also report each class path's real-valued phi (closed forms or quadrature)");

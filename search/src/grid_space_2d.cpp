@@ -1,7 +1,6 @@
 #include "hsig/search/grid_space_2d.hpp"
 
-#include <boost/graph/adjacency_list.hpp>
-#include <boost/graph/dijkstra_shortest_paths.hpp>
+#include "hsig/search/cost_to_go.hpp"
 
 #include <algorithm>
 #include <limits>
@@ -47,19 +46,7 @@ std::uint32_t GridSpace2D::move_increment(int x1, int y1, int x2, int y2) const 
 }
 
 void GridSpace2D::use_exact_heuristic(Vertex goal) {
-  using Graph = boost::adjacency_list<boost::vecS, boost::vecS, boost::directedS, boost::no_property,
-                                      boost::property<boost::edge_weight_t, double>>;
-  const std::size_t n = static_cast<std::size_t>(grid_.width) * grid_.height;
-  Graph g(n);
-  for (int y = 0; y < grid_.height; ++y)
-    for (int x = 0; x < grid_.width; ++x)
-      if (free(x, y))
-        // Moves are symmetric (same cost both ways), so the forward graph serves the backward search.
-        for_each_neighbor(vertex(x, y), [&](Vertex u, double cost, std::uint32_t) {
-          boost::add_edge(vertex(x, y), u, cost, g);
-        });
-  exact_.assign(n, std::numeric_limits<double>::infinity());
-  boost::dijkstra_shortest_paths(g, goal, boost::distance_map(exact_.data()));
+  cost_to_go_ = exact_cost_to_go(*this, goal);
 }
 
 std::vector<std::pair<int, int>> representative_cells(const topology::Grid2D& grid) {

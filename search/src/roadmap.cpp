@@ -104,13 +104,17 @@ RoadmapSpace::RoadmapSpace(const Roadmap& map, const Chain& skeleton, SignatureT
 
 SearchResult<std::uint32_t> lifted_astar_roadmap(const Roadmap& map, const Chain& skeleton, std::uint32_t start,
                                                  std::uint32_t goal, const ClassQuery& query,
-                                                 const SearchBounds& bounds, SignatureTable& table) {
+                                                 const SearchBounds& bounds, SignatureTable& table,
+                                                 bool exact_heuristic) {
   if (start >= map.coords.cols() || goal >= map.coords.cols()) throw InputError("start or goal is not a roadmap vertex");
   std::string last;
+  CostToGo cost_to_go;  // the same for every shadow direction: computed once
   for (int dir = 0; dir < 8; ++dir) {
     table = SignatureTable();
     try {
       RoadmapSpace space(map, skeleton, table, dir);
+      if (exact_heuristic && !cost_to_go) cost_to_go = exact_cost_to_go(space, goal);
+      space.set_cost_to_go(cost_to_go);
       return lifted_astar(space, table, start, goal, query, bounds);
     } catch (const DegenerateDirection& e) {
       last = e.what();

@@ -39,12 +39,16 @@ std::uint32_t TimeGridSpace::goal_increment(Vertex v) const {
 SearchResult<std::uint32_t> lifted_astar_time(const GridND& grid, const Chain& skeleton, double time_cost,
                                               const std::vector<int>& start, const std::vector<int>& goal,
                                               const ClassQuery& query, const SearchBounds& bounds,
-                                              SignatureTable& table, std::unique_ptr<TimeGridSpace>* space_out) {
+                                              SignatureTable& table, std::unique_ptr<TimeGridSpace>* space_out,
+                                              bool exact_heuristic) {
   std::string last;
+  CostToGo cost_to_go;  // the same for every shadow direction: computed once
   for (int dir = 0; dir < 8; ++dir) {
     table = SignatureTable();
     auto space = std::make_unique<TimeGridSpace>(grid, skeleton, table, time_cost, dir);
     if (!space->free(start)) throw InputError("the start is outside the space-time grid or inside an obstacle");
+    if (exact_heuristic && !cost_to_go) cost_to_go = exact_cost_to_go(*space, space->vertex(goal));
+    space->set_cost_to_go(cost_to_go);
     try {
       auto r = lifted_astar(*space, table, space->vertex(start), space->vertex(goal), query, bounds);
       *space_out = std::move(space);

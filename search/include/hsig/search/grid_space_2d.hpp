@@ -15,6 +15,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 namespace hsig::search {
@@ -42,27 +43,24 @@ class GridSpace2D {
   // Increment id of the move (x1, y1) -> (x2, y2) (adjacent cells).
   std::uint32_t move_increment(int x1, int y1, int x2, int y2) const;
 
+  // The allowed moves from v: f(u, cost), without signatures.
+  template <class F>
+  void for_each_move(Vertex v, F&& f) const {
+    moves(v, [&](Vertex u, double cost, int, int) { f(u, cost); });
+  }
   template <class F>
   void for_each_neighbor(Vertex v, F&& f) const {
     const int x = x_of(v), y = y_of(v);
-    static const int dx8[8] = {1, 1, 0, -1, -1, -1, 0, 1}, dy8[8] = {0, 1, 1, 1, 0, -1, -1, -1};
-    for (int d = 0; d < 8; ++d) {
-      const int nx = x + dx8[d], ny = y + dy8[d];
-      const bool diagonal = dx8[d] != 0 && dy8[d] != 0;
-      if (diagonal && !eight_) continue;
-      if (!free(nx, ny)) continue;
-      if (diagonal && (!free(nx, y) || !free(x, ny))) continue;  // box rule: no corner cutting
-      f(vertex(nx, ny), (diagonal ? M_SQRT2 : 1.0) * resolution_, move_increment(x, y, nx, ny));
-    }
+    moves(v, [&](Vertex u, double cost, int nx, int ny) { f(u, cost, move_increment(x, y, nx, ny)); });
   }
 
-  // Replaces the octile/Manhattan heuristic by the exact cost-to-go of the base grid (one backward Dijkstra from
-  // `goal`, run by BGL on the grid's adjacency): admissible and consistent, and it keeps the lifted search near
-  // the least-cost paths of each class.  Unreachable cells get +inf.
+  // Replaces the octile/Manhattan heuristic by the exact cost-to-go of the base grid (exact_cost_to_go: one
+  // backward Dijkstra from `goal`); set_cost_to_go installs one computed elsewhere (nullptr: octile again).
   void use_exact_heuristic(Vertex goal);
+  void set_cost_to_go(std::shared_ptr<const std::vector<double>> h) { cost_to_go_ = std::move(h); }
 
   double heuristic(Vertex v, Vertex goal) const {
-    if (!exact_.empty()) return exact_[v];
+    if (cost_to_go_) return (*cost_to_go_)[v];
     const double dx = std::abs(x_of(v) - x_of(goal)), dy = std::abs(y_of(v) - y_of(goal));
     if (!eight_) return (dx + dy) * resolution_;
     return (std::max(dx, dy) + (M_SQRT2 - 1.0) * std::min(dx, dy)) * resolution_;
@@ -76,7 +74,21 @@ class GridSpace2D {
   // Per column: points sorted by row (row, obstacle id), and the increment ids of each suffix for +1 and -1.
   std::vector<std::vector<std::pair<int, std::uint32_t>>> columns_;
   std::vector<std::vector<std::uint32_t>> inc_right_, inc_left_;
-  std::vector<double> exact_;  // cost-to-go per cell when the exact heuristic is on
+  std::shared_ptr<const std::vector<double>> cost_to_go_;  // per cell, when the exact heuristic is on
+
+  template <class F>
+  void moves(Vertex v, F&& f) const {
+    const int x = x_of(v), y = y_of(v);
+    static const int dx8[8] = {1, 1, 0, -1, -1, -1, 0, 1}, dy8[8] = {0, 1, 1, 1, 0, -1, -1, -1};
+    for (int d = 0; d < 8; ++d) {
+      const int nx = x + dx8[d], ny = y + dy8[d];
+      const bool diagonal = dx8[d] != 0 && dy8[d] != 0;
+      if (diagonal && !eight_) continue;
+      if (!free(nx, ny)) continue;
+      if (diagonal && (!free(nx, y) || !free(x, ny))) continue;  // box rule: no corner cutting
+      f(vertex(nx, ny), (diagonal ? M_SQRT2 : 1.0) * resolution_, nx, ny);
+    }
+  }
 };
 
 // The representative cells of topology::representative_points(grid), in the same order.

@@ -5,6 +5,7 @@
 #pragma once
 
 #include "hsig/kernel/exact.hpp"
+#include "hsig/search/cost_to_go.hpp"
 #include "hsig/search/lifted_astar.hpp"
 #include "hsig/search/signature_table.hpp"
 
@@ -56,9 +57,34 @@ class GridSpaceND {
   bool free(const std::vector<int>& c) const { return grid_.free(c); }
   std::size_t obstacle_count() const { return shadows_.components(); }
 
+  // The allowed moves from v: f(u, cost), without signatures.
+  template <class F>
+  void for_each_move(Vertex v, F&& f) const {
+    moves(v, [&](Vertex u, double cost, std::size_t, const std::vector<int>&, const std::vector<int>&) { f(u, cost); });
+  }
   template <class F>
   void for_each_neighbor(Vertex v, F&& f) const {
+    moves(v, [&](Vertex u, double cost, std::size_t o, const std::vector<int>& c, const std::vector<int>& cu) {
+      f(u, cost, increment(v, o, c, cu));
+    });
+  }
+  // The exact cost-to-go (exact_cost_to_go) as heuristic; nullptr: Euclidean.
+  void set_cost_to_go(CostToGo h) { cost_to_go_ = std::move(h); }
+
+  double heuristic(Vertex v, Vertex goal) const {
+    if (cost_to_go_) return (*cost_to_go_)[v];
+    const auto a = cell(v), b = cell(goal);
+    double s = 0;
+    for (int d = 0; d < dims(); ++d) s += double(a[d] - b[d]) * double(a[d] - b[d]);
+    return std::sqrt(s) * resolution_;
+  }
+
+ private:
+  // f(u, cost, move index, cell of v, cell of u) for every move allowed by the box rule.
+  template <class F>
+  void moves(Vertex v, F&& f) const {
     const std::vector<int> c = cell(v);
+    std::vector<int> u(c.size());
     for (std::size_t o = 0; o < moves_.offsets.size(); ++o) {
       bool ok = true;
       // Box rule: every cell of the box spanned by c and c + offset is free (sub-offsets include the target).
@@ -76,20 +102,11 @@ class GridSpaceND {
         }
       }
       if (!ok) continue;
-      std::vector<int> u = c;
-      for (int d = 0; d < dims(); ++d) u[d] += moves_.offsets[o][d];
-      f(vertex(u), moves_.lengths[o] * resolution_, increment(v, o, c, u));
+      for (int d = 0; d < dims(); ++d) u[d] = c[d] + moves_.offsets[o][d];
+      f(vertex(u), moves_.lengths[o] * resolution_, o, c, u);
     }
   }
 
-  double heuristic(Vertex v, Vertex goal) const {
-    const auto a = cell(v), b = cell(goal);
-    double s = 0;
-    for (int d = 0; d < dims(); ++d) s += double(a[d] - b[d]) * double(a[d] - b[d]);
-    return std::sqrt(s) * resolution_;
-  }
-
- private:
   std::uint32_t increment(Vertex v, std::size_t o, const std::vector<int>& a, const std::vector<int>& b) const;
 
   const GridND& grid_;
@@ -98,17 +115,20 @@ class GridSpaceND {
   double resolution_;
   GridMoves moves_;
   mutable std::unordered_map<std::uint64_t, std::uint32_t> cache_;  // (vertex, offset) -> increment id
+  CostToGo cost_to_go_;
 };
 
 // Runs the lifted search on a D-dimensional grid, retrying with the next shadow direction whenever an edge is in
 // special position for the current one (grid edges are axis-aligned, so e_D itself never serves).  `table` is
-// reset for each attempt; the space of the successful attempt is returned in *space_out.
+// reset for each attempt; the space of the successful attempt is returned in *space_out.  `exact_heuristic`: the
+// exact cost-to-go instead of the Euclidean distance.
 template <class Query, class Bounds>
 auto lifted_astar_grid(const GridND& grid, const Chain& skeleton, bool chebyshev, double resolution,
                        const std::vector<int>& start, const std::vector<int>& goal, const Query& query,
                        const Bounds& bounds, SignatureTable& table, std::unique_ptr<GridSpaceND>* space_out,
-                       int max_directions = 8) {
+                       bool exact_heuristic = false, int max_directions = 8) {
   std::string last;
+  CostToGo cost_to_go;  // the same for every shadow direction: computed once
   for (int dir = 0; dir < max_directions; ++dir) {
     table = SignatureTable();
     if (dir == 0) {
@@ -119,6 +139,8 @@ auto lifted_astar_grid(const GridND& grid, const Chain& skeleton, bool chebyshev
       if (!probe.free(goal)) throw InputError("the goal is outside the grid or inside an obstacle");
     }
     auto space = std::make_unique<GridSpaceND>(grid, skeleton, table, chebyshev, resolution, dir);
+    if (exact_heuristic && !cost_to_go) cost_to_go = exact_cost_to_go(*space, space->vertex(goal));
+    space->set_cost_to_go(cost_to_go);
     try {
       auto r = lifted_astar(*space, table, space->vertex(start), space->vertex(goal), query, bounds);
       *space_out = std::move(space);

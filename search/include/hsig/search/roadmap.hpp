@@ -4,6 +4,7 @@
 #pragma once
 
 #include "hsig/kernel/exact.hpp"
+#include "hsig/search/cost_to_go.hpp"
 #include "hsig/search/lifted_astar.hpp"
 #include "hsig/search/signature_table.hpp"
 
@@ -36,10 +37,17 @@ class RoadmapSpace {
   RoadmapSpace(const Roadmap& map, const Chain& skeleton, SignatureTable& table, int direction);
 
   template <class F>
+  void for_each_move(Vertex v, F&& f) const {
+    for (std::size_t i = first_[v]; i < first_[v + 1]; ++i) f(adj_[i].to, adj_[i].cost);
+  }
+  template <class F>
   void for_each_neighbor(Vertex v, F&& f) const {
     for (std::size_t i = first_[v]; i < first_[v + 1]; ++i) f(adj_[i].to, adj_[i].cost, adj_[i].inc);
   }
+  // The exact cost-to-go (exact_cost_to_go) as heuristic; nullptr: the scaled Euclidean distance.
+  void set_cost_to_go(CostToGo h) { cost_to_go_ = std::move(h); }
   double heuristic(Vertex v, Vertex goal) const {
+    if (cost_to_go_) return (*cost_to_go_)[v];
     return scale_ * (map_.coords.col(v) - map_.coords.col(goal)).norm();
   }
   std::size_t vertex_count() const { return static_cast<std::size_t>(map_.coords.cols()); }
@@ -54,11 +62,14 @@ class RoadmapSpace {
   std::vector<std::size_t> first_;
   std::vector<Arc> adj_;
   double scale_ = 1.0;  // min cost / length over edges: keeps the Euclidean heuristic admissible and consistent
+  CostToGo cost_to_go_;
 };
 
-// The lifted search on a roadmap with shadow-direction retry (as lifted_astar_grid).
+// The lifted search on a roadmap with shadow-direction retry (as lifted_astar_grid).  `exact_heuristic`: the
+// exact cost-to-go instead of the Euclidean distance.
 SearchResult<std::uint32_t> lifted_astar_roadmap(const Roadmap& map, const Chain& skeleton, std::uint32_t start,
                                                  std::uint32_t goal, const ClassQuery& query,
-                                                 const SearchBounds& bounds, SignatureTable& table);
+                                                 const SearchBounds& bounds, SignatureTable& table,
+                                                 bool exact_heuristic = false);
 
 }  // namespace hsig::search

@@ -7,6 +7,7 @@
 #pragma once
 
 #include "hsig/kernel/exact.hpp"
+#include "hsig/search/cost_to_go.hpp"
 #include "hsig/search/grid_space_nd.hpp"
 #include "hsig/search/signature_table.hpp"
 
@@ -29,31 +30,22 @@ class TimeGridSpace {
   std::vector<int> cell(Vertex v) const { return grid_.cell(v); }
   bool free(const std::vector<int>& c) const { return grid_.free(c); }
 
+  // The allowed moves from v: f(u, cost), without signatures.
+  template <class F>
+  void for_each_move(Vertex v, F&& f) const {
+    moves(v, [&](Vertex u, double cost, const std::vector<int>&) { f(u, cost); });
+  }
   template <class F>
   void for_each_neighbor(Vertex v, F&& f) const {
-    const std::vector<int> c = cell(v);
-    const int S = dims() - 1;
-    if (c[S] + 1 >= grid_.shape[S]) return;
-    for (std::size_t o = 0; o < moves_.offsets.size(); ++o) {
-      bool ok = true;
-      for (const auto& sub : moves_.boxes[o]) {
-        std::vector<int> p = c;
-        for (int d = 0; d < S; ++d) p[d] += sub[d];
-        if (!free(p)) ok = false;  // at time t
-        p[S] += 1;
-        if (!free(p)) ok = false;  // at time t + 1
-        if (!ok) break;
-      }
-      if (!ok) continue;
-      std::vector<int> u = c;
-      for (int d = 0; d < S; ++d) u[d] += moves_.offsets[o][d];
-      u[S] += 1;
-      f(vertex(u), moves_.lengths[o] + time_cost_, increment(v, u));
-    }
+    moves(v, [&](Vertex u, double cost, const std::vector<int>& cu) { f(u, cost, increment(v, cu)); });
   }
+  // The exact cost-to-go to the goal position at any time (exact_cost_to_go; it sees the moving obstacles) as
+  // heuristic; nullptr: the lower bound below.
+  void set_cost_to_go(CostToGo h) { cost_to_go_ = std::move(h); }
 
   // Lower bound: the spatial distance plus the time cost of the fewest steps.
   double heuristic(Vertex v, Vertex goal) const {
+    if (cost_to_go_) return (*cost_to_go_)[v];
     const auto a = cell(v), b = cell(goal);
     double s = 0;
     int cheb = 0;
@@ -73,6 +65,30 @@ class TimeGridSpace {
   std::uint32_t goal_increment(Vertex v) const;
 
  private:
+  // f(u, cost, cell of u) for every allowed step (waiting included).
+  template <class F>
+  void moves(Vertex v, F&& f) const {
+    const std::vector<int> c = cell(v);
+    const int S = dims() - 1;
+    if (c[S] + 1 >= grid_.shape[S]) return;
+    std::vector<int> p(c.size()), u(c.size());
+    for (std::size_t o = 0; o < moves_.offsets.size(); ++o) {
+      bool ok = true;
+      for (const auto& sub : moves_.boxes[o]) {
+        p = c;
+        for (int d = 0; d < S; ++d) p[d] += sub[d];
+        if (!free(p)) ok = false;  // at time t
+        p[S] += 1;
+        if (!free(p)) ok = false;  // at time t + 1
+        if (!ok) break;
+      }
+      if (!ok) continue;
+      u = c;
+      for (int d = 0; d < S; ++d) u[d] += moves_.offsets[o][d];
+      u[S] += 1;
+      f(vertex(u), moves_.lengths[o] + time_cost_, u);
+    }
+  }
   std::uint32_t segment_increment(const std::vector<int>& a, const std::vector<int>& b) const;
   std::uint32_t increment(Vertex v, const std::vector<int>& b) const;
 
@@ -82,12 +98,15 @@ class TimeGridSpace {
   double time_cost_;
   GridMoves moves_;  // spatial moves, waiting (all zero) included; boxes include the origin (checked at t + 1)
   mutable std::unordered_map<std::uint64_t, std::uint32_t> cache_;
+  CostToGo cost_to_go_;
 };
 
 // Lifted search on a time-directed grid with shadow-direction retry; the goal cell's time is ignored.
+// `exact_heuristic`: the exact cost-to-go instead of the lower bound.
 SearchResult<std::uint32_t> lifted_astar_time(const GridND& grid, const Chain& skeleton, double time_cost,
                                               const std::vector<int>& start, const std::vector<int>& goal,
                                               const ClassQuery& query, const SearchBounds& bounds,
-                                              SignatureTable& table, std::unique_ptr<TimeGridSpace>* space_out);
+                                              SignatureTable& table, std::unique_ptr<TimeGridSpace>* space_out,
+                                              bool exact_heuristic = false);
 
 }  // namespace hsig::search
