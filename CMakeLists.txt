@@ -59,7 +59,7 @@ target_include_directories(hsig_topology PUBLIC topology/include)
 target_link_libraries(hsig_topology PUBLIC hsig_kernel)
 
 # search: H-augmented graph search (lifted A*, 2-D grid space, edge signatures).
-add_library(hsig_search search/src/edge_signatures.cpp search/src/signature_table.cpp search/src/grid_space_2d.cpp
+add_library(hsig_search search/src/edge_signatures.cpp search/src/edge_increments.cpp search/src/signature_table.cpp search/src/grid_space_2d.cpp
   search/src/grid_space_nd.cpp
   search/src/roadmap.cpp
   search/src/time_grid.cpp)

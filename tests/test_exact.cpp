@@ -47,6 +47,31 @@ TEST(Exact, SpecialPositionOnIntegerGrid) {
   EXPECT_EQ(exact_phi(polygon_loop(ring), polygon_loop(pillar)).value, 1);
 }
 
+TEST(Exact, EdgesParallelToTheSkeletonAreNotDegenerate) {
+  // Two linked quadrilaterals whose first edges are parallel (direction (5, 2, 5)) and 0.5 apart, their projected
+  // boxes overlapping: for every shadow direction this pair is a singular system.  Its hulls are disjoint, so it
+  // crosses nothing; the count proceeds on the first direction and gives the closed form's linking number.
+  Eigen::MatrixXd pa(3, 4), pb(3, 4), pt(3, 4);
+  pa << 0, 5, 8, 0, -1, 1, 1, -1, 0, 5, -3, -4;
+  pb << 0, 5, 4, 3, -0.9, 1.1, -4, 4, 0.5, 5.5, 1, 1;
+  const Component a = polygon_loop(pa), b = polygon_loop(pb);
+  for (int dir = 0; dir < 8; ++dir) {
+    const auto v = shadow_direction(3, dir);
+    const double* sigma[2] = {b.vertices.col(0).data(), b.vertices.col(1).data()};
+    const double* tau[2] = {a.vertices.col(0).data(), a.vertices.col(1).data()};
+    EXPECT_EQ(shadow_crossing(sigma, 1, tau, 1, 3, v.data()), CrossingKind::None) << dir;
+  }
+  const double cf = closed_form_phi(b, a);
+  EXPECT_NEAR(std::abs(cf), 1.0, 1e-12);
+  const ExactResult r = exact_phi(b, a);
+  EXPECT_EQ(r.value, std::llround(cf));
+  EXPECT_EQ(r.direction, 0);
+  EXPECT_EQ(exact_phi(a, b).value, std::llround(closed_form_phi(a, b)));
+  // A parallel pair in special position stays reported: an edge along a's first edge's line touches it.
+  pt << -5, 10, 10, -5, -3, 3, 9, 9, -5, 10, 10, -5;
+  EXPECT_THROW(exact_phi(polygon_loop(pt), a), DegenerateGeometry);
+}
+
 TEST(Exact, ContactIsReported) {
   const Component loop = polygon_circle(2, 8, 1.0, Eigen::Vector2d::Zero());
   const Component on_vertex = point_cycle(loop.vertices.col(3));

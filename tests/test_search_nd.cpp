@@ -136,11 +136,41 @@ TEST(SearchND, RingAndPillar16Cubed) {
   EXPECT_GT(finite, g.size() / 2);
   SignatureTable table2;
   std::unique_ptr<GridSpaceND> space2;
+  BaseGraphOptions exact_h;
+  exact_h.exact_heuristic = true;
   const auto r2 =
-      lifted_astar_grid(g, skeleton, true, 1.0, {0, 8, 8}, {15, 8, 8}, q, SearchBounds{}, table2, &space2, true);
+      lifted_astar_grid(g, skeleton, true, 1.0, {0, 8, 8}, {15, 8, 8}, q, SearchBounds{}, table2, &space2, exact_h);
   expect_same_costs(r, r2);
   check_nd(*space2, table2, skeleton, r2);
   EXPECT_LT(r2.expanded, r.expanded);
+  // Edge signatures precomputed on two threads: the same result as on first use, path by path.
+  {
+    SignatureTable t3;
+    std::unique_ptr<GridSpaceND> s3;
+    BaseGraphOptions pre;
+    pre.precompute_threads = 2;
+    const auto r3 = lifted_astar_grid(g, skeleton, true, 1.0, {0, 8, 8}, {15, 8, 8}, q, SearchBounds{}, t3, &s3, pre);
+    ASSERT_EQ(r3.classes.size(), r.classes.size());
+    for (std::size_t i = 0; i < r.classes.size(); ++i) {
+      EXPECT_EQ(r3.classes[i].path, r.classes[i].path);
+      EXPECT_EQ(t3.dense(r3.classes[i].signature, 2), table.dense(r.classes[i].signature, 2));
+    }
+    EXPECT_EQ(r3.expanded, r.expanded);
+  }
+  // Phi edge signatures (closed forms of edge triangles through a base point, rounded): class labels differ from
+  // the exact ones by a constant, so check_nd's linking numbers of the loops between classes still hold, and the
+  // costs are the same.
+  {
+    SignatureTable t4;
+    std::unique_ptr<GridSpaceND> s4;
+    BaseGraphOptions phi;
+    phi.signatures = EdgeSignatureKind::Phi;
+    phi.exact_heuristic = true;
+    phi.precompute_threads = 2;
+    const auto r4 = lifted_astar_grid(g, skeleton, true, 1.0, {0, 8, 8}, {15, 8, 8}, q, SearchBounds{}, t4, &s4, phi);
+    expect_same_costs(r, r4);
+    check_nd(*s4, t4, skeleton, r4);
+  }
   EXPECT_THROW(lifted_astar_grid(g, skeleton, true, 1.0, {1, 8, 8}, {15, 8, 8}, q, SearchBounds{}, table, &space),
                InputError);  // (1, 8, 8) lies in the ring
 }
@@ -214,7 +244,26 @@ TEST(SearchRoadmap, GraphMLRoadmapClasses) {
     std::size_t finite = 0;
     expect_bellman(space, *exact_cost_to_go(space, t), t, &finite);
     EXPECT_EQ(finite, space.vertex_count());  // the roadmap is connected
-    expect_same_costs(r, lifted_astar_roadmap(map, skeleton, s, t, q, SearchBounds{}, t2, true));
+    BaseGraphOptions exact_h;
+    exact_h.exact_heuristic = true;
+    expect_same_costs(r, lifted_astar_roadmap(map, skeleton, s, t, q, SearchBounds{}, t2, exact_h));
+  }
+  // Phi edge signatures on two threads: the same costs, and the same signature differences between classes.
+  {
+    SignatureTable t5;
+    BaseGraphOptions phi;
+    phi.signatures = EdgeSignatureKind::Phi;
+    phi.precompute_threads = 2;
+    const auto r5 = lifted_astar_roadmap(map, skeleton, s, t, q, SearchBounds{}, t5, phi);
+    expect_same_costs(r, r5);
+    // Unique costs pick out the same classes in both runs.
+    for (std::size_t i = 1; i < r.classes.size(); ++i) {
+      if (std::abs(r.classes[i].cost - r.classes[i - 1].cost) < 1e-9) continue;
+      if (i + 1 < r.classes.size() && std::abs(r.classes[i + 1].cost - r.classes[i].cost) < 1e-9) continue;
+      const auto e0 = table.dense(r.classes[0].signature, 2), ei = table.dense(r.classes[i].signature, 2);
+      const auto p0 = t5.dense(r5.classes[0].signature, 2), pi = t5.dense(r5.classes[i].signature, 2);
+      for (int k = 0; k < 2; ++k) EXPECT_EQ(ei[k] - e0[k], pi[k] - p0[k]) << i;
+    }
   }
   std::map<std::pair<std::uint32_t, std::uint32_t>, double> cost;
   for (const auto& e : map.edges) cost[{e.a, e.b}] = cost[{e.b, e.a}] = e.cost;
@@ -314,7 +363,9 @@ TEST(SearchTime, RotatingLoopXYZT) {
     EXPECT_GT(finite, g.size() / 2);
     SignatureTable t2;
     std::unique_ptr<TimeGridSpace> s2;
-    const auto r2 = lifted_astar_time(g, skeleton, 0.1, {1, 6, 6, 0}, {10, 6, 6, 0}, q, SearchBounds{}, t2, &s2, true);
+    BaseGraphOptions exact_h;
+    exact_h.exact_heuristic = true;
+    const auto r2 = lifted_astar_time(g, skeleton, 0.1, {1, 6, 6, 0}, {10, 6, 6, 0}, q, SearchBounds{}, t2, &s2, exact_h);
     expect_same_costs(r, r2);
     EXPECT_LT(r2.expanded, r.expanded);
   }

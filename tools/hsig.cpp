@@ -308,11 +308,12 @@ std::vector<std::int64_t> parse_signature(const std::string& s, std::size_t m, c
 
 struct PlanArgs {
   std::string map, start, goal, skeleton, json_out, svg_out, target, blocked, heuristic = "exact", polylines,
-      target_path;
+      signatures = "exact", target_path;
   bool phi = false;
   double time_cost = 0.1;
   std::size_t classes = 1, max_expansions = 200000000, max_states = 200000000;
   int connectivity = 0;  // 0: the full Chebyshev neighbourhood (8 in 2-D, 26 in 3-D, ...)
+  int threads = 0;       // 0: edge signatures on first use
   double max_cost_factor = INFINITY, weight = 1.0;
 };
 
@@ -399,6 +400,15 @@ bool exact_heuristic(const PlanArgs& a) {
   throw hsig::InputError("--heuristic must be exact, octile or euclidean, not '" + a.heuristic + "'");
 }
 
+// Options of the chain-file spaces (D-dimensional grids, time grids, roadmaps).
+hsig::search::BaseGraphOptions base_options(const PlanArgs& a) {
+  hsig::search::BaseGraphOptions o;
+  o.exact_heuristic = exact_heuristic(a);
+  o.signatures = hsig::search::edge_signature_kind_from_string(a.signatures);
+  o.precompute_threads = a.threads;
+  return o;
+}
+
 hsig::search::SearchBounds bounds_of(const PlanArgs& a) {
   hsig::search::SearchBounds bounds;
   bounds.max_expansions = a.max_expansions;
@@ -449,7 +459,7 @@ int run_plan_nd(const PlanArgs& a) {
   hsig::search::SignatureTable table;
   std::unique_ptr<hsig::search::GridSpaceND> space;
   const auto r = hsig::search::lifted_astar_grid(grid, skeleton, chebyshev, 1.0, start, goal, query, bounds, table, &space,
-                                                 exact_heuristic(a));
+                                                 base_options(a));
   json j;
   j["map"] = a.map;
   j["shape"] = grid.shape;
@@ -488,7 +498,7 @@ int run_plan_roadmap(const PlanArgs& a) {
   const hsig::search::ClassQuery query = query_of(a);
   const hsig::search::SearchBounds bounds = bounds_of(a);
   hsig::search::SignatureTable table;
-  const auto r = hsig::search::lifted_astar_roadmap(map, skeleton, s, g, query, bounds, table, exact_heuristic(a));
+  const auto r = hsig::search::lifted_astar_roadmap(map, skeleton, s, g, query, bounds, table, base_options(a));
   json j;
   j["map"] = a.map;
   j["dimension"] = map.dimension;
@@ -528,7 +538,7 @@ int run_plan_time(const PlanArgs& a) {
   hsig::search::SignatureTable table;
   std::unique_ptr<hsig::search::TimeGridSpace> space;
   const auto r = hsig::search::lifted_astar_time(grid, skeleton, a.time_cost, start, goal, query_of(a), bounds_of(a),
-                                                 table, &space, exact_heuristic(a));
+                                                 table, &space, base_options(a));
   json j;
   j["map"] = a.map;
   j["shape"] = grid.shape;
@@ -577,6 +587,9 @@ int run_plan(const PlanArgs& a) {
   }
   hsig::search::SignatureTable table;
   hsig::search::GridSpace2D space(map.grid, points, table, connectivity == 8, map.resolution);
+  if (a.signatures != "exact")
+    throw hsig::InputError("--signatures " + a.signatures + ": 2-D maps use the exact column-ray signatures; give the "
+                           "map as a grid JSON with a --skeleton of points for phi signatures");
   if (exact_heuristic(a)) space.use_exact_heuristic(space.vertex(goal.first, goal.second));
   hsig::search::ClassQuery query = query_of(a);
   auto intern_dense = [&](const std::vector<std::int64_t>& d) {
@@ -744,6 +757,12 @@ int main(int argc, char** argv) {
   plan->add_option("--heuristic", pa.heuristic,
                    "exact (cost-to-go of the base graph, one backward Dijkstra; the default) or octile / euclidean "
                    "(the geometric bound: octile, Manhattan when 4-connected, on 2-D maps, Euclidean elsewhere)");
+  plan->add_option("--signatures", pa.signatures,
+                   "edge signatures of grid JSON, time and roadmap maps: exact (shadow crossings; the default) or phi "
+                   "(real-valued phi of edge triangles from the kernel's closed forms / quadrature, rounded)");
+  plan->add_option("--threads", pa.threads,
+                   "label all edges up front on this many threads (grid JSON, time and roadmap maps; 0: on first use)")
+      ->check(CLI::Range(0, 256));
   plan->add_option("--target", pa.target, "only these classes: signatures 's1,s2,...' separated by ';'");
   plan->add_option("--time-cost", pa.time_cost, "time-directed maps (.time.json): cost added to every step");
   plan->add_flag("--phi", pa.phi, "also report each class path's real-valued phi (closed forms or quadrature)");

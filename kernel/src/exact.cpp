@@ -104,6 +104,34 @@ int exact_sign(const Column* cols, int D) {
   return sign;
 }
 
+// Rank of the D x n matrix of columns, exactly (rational elimination): the rare singular systems only.
+int exact_rank(const Column* cols, int n, int D) {
+  std::vector<std::vector<CGAL::Gmpq>> a(D, std::vector<CGAL::Gmpq>(n));
+  for (int c = 0; c < n; ++c)
+    for (int r = 0; r < D; ++r) {
+      CGAL::Gmpq x = cols[c].q ? CGAL::Gmpq(cols[c].p[r]) - CGAL::Gmpq(cols[c].q[r]) : CGAL::Gmpq(cols[c].p[r]);
+      a[r][c] = cols[c].negate ? -x : x;
+    }
+  int rank = 0;
+  for (int c = 0; c < n && rank < D; ++c) {
+    int piv = -1;
+    for (int r = rank; r < D; ++r)
+      if (CGAL::sign(a[r][c]) != CGAL::ZERO) {
+        piv = r;
+        break;
+      }
+    if (piv < 0) continue;
+    std::swap(a[rank], a[piv]);
+    for (int r = rank + 1; r < D; ++r) {
+      if (CGAL::sign(a[r][c]) == CGAL::ZERO) continue;
+      const CGAL::Gmpq f = a[r][c] / a[rank][c];
+      for (int cc = c; cc < n; ++cc) a[r][cc] -= f * a[rank][cc];
+    }
+    ++rank;
+  }
+  return rank;
+}
+
 int det_sign(const Column* cols, int D) {
   int s;
   {
@@ -118,7 +146,7 @@ int det_sign(const Column* cols, int D) {
 CrossingKind shadow_crossing(const double* const* a, int k1, const double* const* b, int k2, int D, const double* v) {
   if (D > 16) throw InputError("the exact evaluator supports D <= 16");
   // System: E lambda - F mu - t v = b0 - a0 with M = [E, -F, -v]; Cramer signs against det M.
-  Column M[16];
+  Column M[17];
   auto base_matrix = [&](Column* m, int abase, int bbase) {
     int c = 0;
     for (int i = 0; i <= k1; ++i)
@@ -129,7 +157,13 @@ CrossingKind shadow_crossing(const double* const* a, int k1, const double* const
   };
   base_matrix(M, 0, 0);
   const int s0 = det_sign(M, D);
-  if (s0 == 0) return CrossingKind::Degenerate;
+  if (s0 == 0) {
+    // Singular system: sigma is parallel to the shadow of tau (say a grid edge parallel to a skeleton edge, for
+    // every direction).  If b0 - a0 is outside the column span, the affine hulls are disjoint and so are the
+    // simplices: no crossing, and none under any small perturbation.  Otherwise the position is truly special.
+    M[D] = {b[0], a[0], false};
+    return exact_rank(M, D + 1, D) > exact_rank(M, D, D) ? CrossingKind::None : CrossingKind::Degenerate;
+  }
   bool zero = false;
   bool t_zero = false;
   // Replace column `col` of the matrix built on bases (abase, bbase) by r = b[bbase] - a[abase]; return the sign of

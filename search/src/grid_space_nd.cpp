@@ -1,5 +1,6 @@
 #include "hsig/search/grid_space_nd.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 
 namespace hsig::search {
@@ -65,8 +66,8 @@ GridMoves grid_moves(int S, bool chebyshev, bool with_wait, bool with_origin) {
 }
 
 GridSpaceND::GridSpaceND(const GridND& grid, const Chain& skeleton, SignatureTable& table, bool chebyshev,
-                         double resolution, int direction)
-    : grid_(grid), table_(table), shadows_(skeleton, direction), resolution_(resolution) {
+                         double resolution, int attempt, EdgeSignatureKind kind)
+    : grid_(grid), table_(table), edges_(skeleton, kind, attempt), resolution_(resolution) {
   const int D = dims();
   if (D < 2) throw InputError("grids need at least 2 dimensions");
   if (skeleton.dimension != D)
@@ -81,25 +82,43 @@ std::uint32_t GridSpaceND::increment(Vertex v, std::size_t o, const std::vector<
   const std::uint64_t key = static_cast<std::uint64_t>(v) * moves_.offsets.size() + o;
   auto it = cache_.find(key);
   if (it != cache_.end()) return it->second;
-  const std::uint32_t id = table_.add_increment(cell_segment_crossings(shadows_, a, b));
+  if (precomputed_) return 0;
+  const std::uint32_t id = table_.add_increment(cell_segment_increment(edges_, a, b));
   cache_.emplace(key, id);
   return id;
 }
 
-SparseSignature cell_segment_crossings(const ShadowIndex& shadows, const std::vector<int>& a, const std::vector<int>& b) {
+void GridSpaceND::precompute_increments(int threads) {
+  const std::size_t n = grid_.size();
+  const std::size_t chunks = std::max<std::size_t>(1, std::min<std::size_t>(n, 64 * static_cast<std::size_t>(threads)));
+  std::vector<std::vector<std::pair<std::uint64_t, SparseSignature>>> found(chunks);
+  parallel_for_chunks(chunks, threads, [&](std::size_t c0, std::size_t c1) {
+    for (std::size_t c = c0; c < c1; ++c)
+      for (std::size_t i = n * c / chunks; i < n * (c + 1) / chunks; ++i) {
+        const auto v = static_cast<Vertex>(i);
+        if (grid_.occupied[i]) continue;
+        moves(v, [&](Vertex, double, std::size_t o, const std::vector<int>& a, const std::vector<int>& b) {
+          SparseSignature inc = cell_segment_increment(edges_, a, b);
+          if (!inc.empty())
+            found[c].emplace_back(static_cast<std::uint64_t>(v) * moves_.offsets.size() + o, std::move(inc));
+        });
+      }
+  });
+  // Serial and in vertex order: the table's ids do not depend on the thread count.
+  cache_.clear();
+  for (const auto& part : found)
+    for (const auto& [key, inc] : part) cache_.emplace(key, table_.add_increment(inc));
+  precomputed_ = true;
+}
+
+SparseSignature cell_segment_increment(const EdgeIncrements& edges, const std::vector<int>& a, const std::vector<int>& b) {
   const std::size_t D = a.size();
   std::vector<double> pa(D), pb(D);
   for (std::size_t d = 0; d < D; ++d) {
     pa[d] = a[d] + 0.5;
     pb[d] = b[d] + 0.5;
   }
-  const double* ends[2] = {pa.data(), pb.data()};
-  std::vector<std::int64_t> counts(shadows.components(), 0);
-  shadows.crossings(ends, 1, counts.data());
-  SparseSignature inc;
-  for (std::size_t k = 0; k < counts.size(); ++k)
-    if (counts[k]) inc.emplace_back(static_cast<std::uint32_t>(k), static_cast<std::int32_t>(counts[k]));
-  return inc;
+  return edges.segment(pa.data(), pb.data());
 }
 
 }  // namespace hsig::search

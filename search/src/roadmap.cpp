@@ -70,28 +70,27 @@ Roadmap read_graphml_roadmap(const std::string& path) {
   return m;
 }
 
-RoadmapSpace::RoadmapSpace(const Roadmap& map, const Chain& skeleton, SignatureTable& table, int direction)
+RoadmapSpace::RoadmapSpace(const Roadmap& map, const Chain& skeleton, SignatureTable& table, int attempt,
+                           EdgeSignatureKind kind, int threads)
     : map_(map) {
   if (skeleton.dimension != map.dimension)
     throw InputError("the skeleton is in R^" + std::to_string(skeleton.dimension) + " but the roadmap is in R^" +
                      std::to_string(map.dimension));
-  const ShadowIndex shadows(skeleton, direction);
+  const EdgeIncrements labels(skeleton, kind, attempt);
   const std::size_t n = vertex_count();
+  std::vector<SparseSignature> fwd(map.edges.size());
+  parallel_for_chunks(map.edges.size(), threads, [&](std::size_t e0, std::size_t e1) {
+    for (std::size_t e = e0; e < e1; ++e)
+      fwd[e] = labels.segment(map.coords.col(map.edges[e].a).data(), map.coords.col(map.edges[e].b).data());
+  });
   std::vector<std::vector<Arc>> out(n);
   scale_ = std::numeric_limits<double>::infinity();
-  std::vector<std::int64_t> counts(skeleton.components.size());
-  for (const auto& e : map.edges) {
-    std::fill(counts.begin(), counts.end(), 0);
-    const double* ends[2] = {map.coords.col(e.a).data(), map.coords.col(e.b).data()};
-    shadows.crossings(ends, 1, counts.data());
-    SparseSignature fwd, back;
-    for (std::size_t k = 0; k < counts.size(); ++k)
-      if (counts[k]) {
-        fwd.emplace_back(static_cast<std::uint32_t>(k), static_cast<std::int32_t>(counts[k]));
-        back.emplace_back(static_cast<std::uint32_t>(k), static_cast<std::int32_t>(-counts[k]));
-      }
+  for (std::size_t i = 0; i < map.edges.size(); ++i) {
+    const auto& e = map.edges[i];
     // The reversed edge crosses the same shadows with the opposite orientation.
-    out[e.a].push_back({e.b, e.cost, table.add_increment(fwd)});
+    SparseSignature back = fwd[i];
+    for (auto& kv : back) kv.second = -kv.second;
+    out[e.a].push_back({e.b, e.cost, table.add_increment(fwd[i])});
     out[e.b].push_back({e.a, e.cost, table.add_increment(back)});
     const double len = (map.coords.col(e.a) - map.coords.col(e.b)).norm();
     if (len > 0) scale_ = std::min(scale_, e.cost / len);
@@ -105,22 +104,24 @@ RoadmapSpace::RoadmapSpace(const Roadmap& map, const Chain& skeleton, SignatureT
 SearchResult<std::uint32_t> lifted_astar_roadmap(const Roadmap& map, const Chain& skeleton, std::uint32_t start,
                                                  std::uint32_t goal, const ClassQuery& query,
                                                  const SearchBounds& bounds, SignatureTable& table,
-                                                 bool exact_heuristic) {
+                                                 const BaseGraphOptions& options) {
   if (start >= map.coords.cols() || goal >= map.coords.cols()) throw InputError("start or goal is not a roadmap vertex");
   std::string last;
-  CostToGo cost_to_go;  // the same for every shadow direction: computed once
-  for (int dir = 0; dir < 8; ++dir) {
+  CostToGo cost_to_go;  // the same for every attempt: computed once
+  for (int attempt = 0; attempt < options.max_attempts; ++attempt) {
     table = SignatureTable();
     try {
-      RoadmapSpace space(map, skeleton, table, dir);
-      if (exact_heuristic && !cost_to_go) cost_to_go = exact_cost_to_go(space, goal);
+      RoadmapSpace space(map, skeleton, table, attempt, options.signatures, std::max(1, options.precompute_threads));
+      if (options.exact_heuristic && !cost_to_go) cost_to_go = exact_cost_to_go(space, goal);
       space.set_cost_to_go(cost_to_go);
       return lifted_astar(space, table, start, goal, query, bounds);
     } catch (const DegenerateDirection& e) {
       last = e.what();
     }
   }
-  throw DegenerateGeometry("no shadow direction is generic for the roadmap's edges: " + last);
+  throw DegenerateGeometry("no attempt among " + std::to_string(options.max_attempts) + " (" +
+                           to_string(options.signatures) + " edge signatures) is generic for the roadmap's edges: " +
+                           last);
 }
 
 }  // namespace hsig::search

@@ -5,6 +5,7 @@
 #pragma once
 
 #include "hsig/kernel/exact.hpp"
+#include "hsig/search/base_graph_options.hpp"
 #include "hsig/search/cost_to_go.hpp"
 #include "hsig/search/lifted_astar.hpp"
 #include "hsig/search/signature_table.hpp"
@@ -37,25 +38,28 @@ struct GridMoves {
 };
 GridMoves grid_moves(int S, bool chebyshev, bool with_wait, bool with_origin);
 
-// Signed shadow crossings of the segment between the centres of cells a and b (cell i's centre is i + 0.5), as a
-// sparse signature increment.
-SparseSignature cell_segment_crossings(const ShadowIndex& shadows, const std::vector<int>& a, const std::vector<int>& b);
+// The signature increment of the segment between the centres of cells a and b (cell i's centre is i + 0.5).
+SparseSignature cell_segment_increment(const EdgeIncrements& edges, const std::vector<int>& a, const std::vector<int>& b);
 
 class GridSpaceND {
  public:
   using Vertex = std::uint32_t;
 
-  // Edge signatures use shadow direction `direction`; a search that meets an edge in special position for it
-  // throws DegenerateDirection, and the caller retries with the next direction (plan_nd does).
+  // Edge signatures by `kind` with attempt `attempt` (shadow direction or base point); a search that meets an
+  // edge in special position for it throws DegenerateDirection, and the caller retries with the next attempt
+  // (lifted_astar_grid does).
   GridSpaceND(const GridND& grid, const Chain& skeleton, SignatureTable& table, bool chebyshev, double resolution,
-              int direction = 0);
+              int attempt = 0, EdgeSignatureKind kind = EdgeSignatureKind::Exact);
 
   std::size_t vertex_count() const { return grid_.size(); }
   int dims() const { return static_cast<int>(grid_.shape.size()); }
   Vertex vertex(const std::vector<int>& c) const { return grid_.index(c); }
   std::vector<int> cell(Vertex v) const { return grid_.cell(v); }
   bool free(const std::vector<int>& c) const { return grid_.free(c); }
-  std::size_t obstacle_count() const { return shadows_.components(); }
+  std::size_t obstacle_count() const { return edges_.components(); }
+  // Labels every edge now, on `threads` threads (the table is filled serially afterwards, so ids stay
+  // deterministic); only edges that cross something are stored.
+  void precompute_increments(int threads);
 
   // The allowed moves from v: f(u, cost), without signatures.
   template <class F>
@@ -111,37 +115,38 @@ class GridSpaceND {
 
   const GridND& grid_;
   SignatureTable& table_;
-  ShadowIndex shadows_;
+  EdgeIncrements edges_;
   double resolution_;
   GridMoves moves_;
   mutable std::unordered_map<std::uint64_t, std::uint32_t> cache_;  // (vertex, offset) -> increment id
+  bool precomputed_ = false;  // then cache_ holds exactly the edges that cross something
   CostToGo cost_to_go_;
 };
 
 // Runs the lifted search on a D-dimensional grid, retrying with the next shadow direction whenever an edge is in
-// special position for the current one (grid edges are axis-aligned, so e_D itself never serves).  `table` is
-// reset for each attempt; the space of the successful attempt is returned in *space_out.  `exact_heuristic`: the
-// exact cost-to-go instead of the Euclidean distance.
+// special position for the current one (grid edges are axis-aligned, so e_D itself never serves), or with the next
+// base point for phi signatures.  `table` is reset for each attempt; the space of the successful attempt is
+// returned in *space_out.
 template <class Query, class Bounds>
 auto lifted_astar_grid(const GridND& grid, const Chain& skeleton, bool chebyshev, double resolution,
                        const std::vector<int>& start, const std::vector<int>& goal, const Query& query,
                        const Bounds& bounds, SignatureTable& table, std::unique_ptr<GridSpaceND>* space_out,
-                       bool exact_heuristic = false, int max_directions = 8) {
+                       const BaseGraphOptions& options = {}) {
   std::string last;
-  CostToGo cost_to_go;  // the same for every shadow direction: computed once
-  for (int dir = 0; dir < max_directions; ++dir) {
+  CostToGo cost_to_go;  // the same for every attempt: computed once
+  for (int attempt = 0; attempt < options.max_attempts; ++attempt) {
     table = SignatureTable();
-    if (dir == 0) {
-      GridSpaceND probe(grid, skeleton, table, chebyshev, resolution, 0);
-      if (static_cast<int>(start.size()) != probe.dims() || static_cast<int>(goal.size()) != probe.dims())
-        throw InputError("start and goal need " + std::to_string(probe.dims()) + " coordinates");
-      if (!probe.free(start)) throw InputError("the start is outside the grid or inside an obstacle");
-      if (!probe.free(goal)) throw InputError("the goal is outside the grid or inside an obstacle");
+    auto space = std::make_unique<GridSpaceND>(grid, skeleton, table, chebyshev, resolution, attempt, options.signatures);
+    if (attempt == 0) {
+      if (static_cast<int>(start.size()) != space->dims() || static_cast<int>(goal.size()) != space->dims())
+        throw InputError("start and goal need " + std::to_string(space->dims()) + " coordinates");
+      if (!space->free(start)) throw InputError("the start is outside the grid or inside an obstacle");
+      if (!space->free(goal)) throw InputError("the goal is outside the grid or inside an obstacle");
     }
-    auto space = std::make_unique<GridSpaceND>(grid, skeleton, table, chebyshev, resolution, dir);
-    if (exact_heuristic && !cost_to_go) cost_to_go = exact_cost_to_go(*space, space->vertex(goal));
+    if (options.exact_heuristic && !cost_to_go) cost_to_go = exact_cost_to_go(*space, space->vertex(goal));
     space->set_cost_to_go(cost_to_go);
     try {
+      if (options.precompute_threads > 0) space->precompute_increments(options.precompute_threads);
       auto r = lifted_astar(*space, table, space->vertex(start), space->vertex(goal), query, bounds);
       *space_out = std::move(space);
       return r;
@@ -149,8 +154,8 @@ auto lifted_astar_grid(const GridND& grid, const Chain& skeleton, bool chebyshev
       last = e.what();
     }
   }
-  throw DegenerateGeometry("no shadow direction among " + std::to_string(max_directions) +
-                           " is generic for the grid's edges: " + last);
+  throw DegenerateGeometry("no attempt among " + std::to_string(options.max_attempts) + " (" +
+                           to_string(options.signatures) + " edge signatures) is generic for the grid's edges: " + last);
 }
 
 }  // namespace hsig::search

@@ -4,6 +4,7 @@
 #pragma once
 
 #include "hsig/kernel/exact.hpp"
+#include "hsig/search/base_graph_options.hpp"
 #include "hsig/search/cost_to_go.hpp"
 #include "hsig/search/lifted_astar.hpp"
 #include "hsig/search/signature_table.hpp"
@@ -33,8 +34,10 @@ Roadmap read_graphml_roadmap(const std::string& path);
 class RoadmapSpace {
  public:
   using Vertex = std::uint32_t;
-  // Precomputes every edge's signature with the given shadow direction (throws DegenerateDirection).
-  RoadmapSpace(const Roadmap& map, const Chain& skeleton, SignatureTable& table, int direction);
+  // Precomputes every edge's signature (shadow direction or phi base point `attempt`; throws
+  // DegenerateDirection) on `threads` threads; the table is filled in edge order, whatever the thread count.
+  RoadmapSpace(const Roadmap& map, const Chain& skeleton, SignatureTable& table, int attempt,
+               EdgeSignatureKind kind = EdgeSignatureKind::Exact, int threads = 1);
 
   template <class F>
   void for_each_move(Vertex v, F&& f) const {
@@ -65,11 +68,11 @@ class RoadmapSpace {
   CostToGo cost_to_go_;
 };
 
-// The lifted search on a roadmap with shadow-direction retry (as lifted_astar_grid).  `exact_heuristic`: the
-// exact cost-to-go instead of the Euclidean distance.
+// The lifted search on a roadmap with retry over attempts (as lifted_astar_grid); edges are always labelled up
+// front, on options.precompute_threads threads (at least one).
 SearchResult<std::uint32_t> lifted_astar_roadmap(const Roadmap& map, const Chain& skeleton, std::uint32_t start,
                                                  std::uint32_t goal, const ClassQuery& query,
                                                  const SearchBounds& bounds, SignatureTable& table,
-                                                 bool exact_heuristic = false);
+                                                 const BaseGraphOptions& options = {});
 
 }  // namespace hsig::search

@@ -7,6 +7,7 @@
 #pragma once
 
 #include "hsig/kernel/exact.hpp"
+#include "hsig/search/base_graph_options.hpp"
 #include "hsig/search/cost_to_go.hpp"
 #include "hsig/search/grid_space_nd.hpp"
 #include "hsig/search/signature_table.hpp"
@@ -22,13 +23,17 @@ class TimeGridSpace {
   using Vertex = std::uint32_t;
 
   // grid.shape = spatial shape + {T}; time_cost is added to every step (waiting included).
-  TimeGridSpace(const GridND& grid, const Chain& skeleton, SignatureTable& table, double time_cost, int direction);
+  // `attempt`: shadow direction (exact signatures) or base point (phi), as for GridSpaceND.
+  TimeGridSpace(const GridND& grid, const Chain& skeleton, SignatureTable& table, double time_cost, int attempt,
+                EdgeSignatureKind kind = EdgeSignatureKind::Exact);
 
   std::size_t vertex_count() const { return grid_.size(); }
   int dims() const { return static_cast<int>(grid_.shape.size()); }
   Vertex vertex(const std::vector<int>& c) const { return grid_.index(c); }
   std::vector<int> cell(Vertex v) const { return grid_.cell(v); }
   bool free(const std::vector<int>& c) const { return grid_.free(c); }
+  // Labels every step now, on `threads` threads; only steps that cross something are stored.
+  void precompute_increments(int threads);
 
   // The allowed moves from v: f(u, cost), without signatures.
   template <class F>
@@ -94,19 +99,19 @@ class TimeGridSpace {
 
   const GridND& grid_;
   SignatureTable& table_;
-  ShadowIndex shadows_;
+  EdgeIncrements edges_;
   double time_cost_;
   GridMoves moves_;  // spatial moves, waiting (all zero) included; boxes include the origin (checked at t + 1)
-  mutable std::unordered_map<std::uint64_t, std::uint32_t> cache_;
+  mutable std::unordered_map<std::uint64_t, std::uint32_t> cache_;  // (from, to) -> increment id
+  bool precomputed_ = false;  // then cache_ holds exactly the steps that cross something
   CostToGo cost_to_go_;
 };
 
 // Lifted search on a time-directed grid with shadow-direction retry; the goal cell's time is ignored.
-// `exact_heuristic`: the exact cost-to-go instead of the lower bound.
 SearchResult<std::uint32_t> lifted_astar_time(const GridND& grid, const Chain& skeleton, double time_cost,
                                               const std::vector<int>& start, const std::vector<int>& goal,
                                               const ClassQuery& query, const SearchBounds& bounds,
                                               SignatureTable& table, std::unique_ptr<TimeGridSpace>* space_out,
-                                              bool exact_heuristic = false);
+                                              const BaseGraphOptions& options = {});
 
 }  // namespace hsig::search

@@ -1,0 +1,53 @@
+// Integer signature increments of straight graph edges against a skeleton, by either of two kernel evaluators:
+//  - Exact: signed crossings with the skeleton's shadows (ShadowIndex; exact predicates, no tolerance);
+//  - Phi:   the real-valued phi (closed forms in R^2 and R^3, quadrature beyond) of the closed triangle
+//           b -> a -> c -> b through a base point b, rounded to the nearest integer.  The triangles of a path
+//           telescope to the loop b -> start -> path -> goal -> b, so two paths' sums differ by the phi of the loop
+//           they bound: the same class labels as Exact up to a constant.  Values farther than 1/4 from an integer
+//           (a triangle too close to the skeleton for the evaluator) throw DegenerateDirection: the caller retries
+//           with the next attempt, which moves b.  Phi has no special directions, so it also serves where the
+//           exact count finds every shadow direction degenerate.
+// Both are const and thread-safe, so spaces can precompute their edges in parallel.
+#pragma once
+
+#include "hsig/kernel/exact.hpp"
+#include "hsig/search/signature_table.hpp"
+
+#include <Eigen/Core>
+
+#include <functional>
+#include <memory>
+#include <string>
+
+namespace hsig::search {
+
+enum class EdgeSignatureKind { Exact, Phi };
+std::string to_string(EdgeSignatureKind k);
+EdgeSignatureKind edge_signature_kind_from_string(const std::string& s);  // "exact" | "phi"; throws InputError
+
+class EdgeIncrements {
+ public:
+  // `attempt` picks the shadow direction (Exact) or the base point (Phi).
+  EdgeIncrements(const Chain& skeleton, EdgeSignatureKind kind, int attempt);
+  ~EdgeIncrements();
+  EdgeIncrements(const EdgeIncrements&) = delete;
+  EdgeIncrements& operator=(const EdgeIncrements&) = delete;
+
+  EdgeSignatureKind kind() const { return kind_; }
+  std::size_t components() const { return components_; }
+  // The increment of the segment a -> b (D coordinates each).
+  SparseSignature segment(const double* a, const double* b) const;
+
+ private:
+  EdgeSignatureKind kind_;
+  std::size_t components_;
+  std::unique_ptr<ShadowIndex> shadows_;  // Exact
+  const Chain* skeleton_ = nullptr;       // Phi
+  Eigen::VectorXd base_;                  // Phi: b
+};
+
+// Runs f(begin, end) on `threads` threads over consecutive chunks of [0, n) (inline when threads <= 1); the first
+// exception thrown in any chunk is re-thrown here after all threads have finished.
+void parallel_for_chunks(std::size_t n, int threads, const std::function<void(std::size_t, std::size_t)>& f);
+
+}  // namespace hsig::search
