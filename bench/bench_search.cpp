@@ -4,6 +4,7 @@
 // brc202d, and a 1000 x 1000 map with 20 disk obstacles.  Run: build/bench/hsig_search_bench
 #include "hsig/io/grid_map.hpp"
 #include "hsig/search/grid_space_2d.hpp"
+#include "hsig/search/grid_space_nd.hpp"
 #include "hsig/search/lifted_astar.hpp"
 
 #include <benchmark/benchmark.h>
@@ -136,10 +137,13 @@ void BM_Lifted(benchmark::State& state) {
   ClassQuery q;
   q.k = 10;
   SearchResult<std::uint32_t> r;
+  SearchBounds bounds;
+  bounds.max_states = 30000000;  // the octile runs on the large maps would otherwise fill the memory
   for (auto _ : state) {
     if (exact) space.use_exact_heuristic(t);  // its cost is part of the search's time
-    r = lifted_astar(space, table, s, t, q, SearchBounds{});
+    r = lifted_astar(space, table, s, t, q, bounds);
   }
+  state.counters["stopped_by_max_states"] = r.stop == StopReason::MaxStates;
   state.counters["classes"] = static_cast<double>(r.classes.size());
   state.counters["expanded"] = static_cast<double>(r.expanded);
   state.counters["obstacles"] = static_cast<double>(space.obstacle_count());
@@ -152,8 +156,41 @@ void BM_Lifted(benchmark::State& state) {
   state.counters["bytes_per_state"] = static_cast<double>(r.memory_bytes) / std::max<std::size_t>(1, r.states);
 }
 
+// Labelling every edge of a 26-connected grid against a ring skeleton on 1 or 2 threads: exact shadow crossings
+// on 32^3, phi (closed forms of edge triangles) on 12^3.  The parallel precomputation's speed-up is the ratio of
+// the rows with 1 and 2 threads.
+void BM_PrecomputeEdgesND(benchmark::State& state) {
+  const bool phi = state.range(0) != 0;
+  const int threads = static_cast<int>(state.range(1));
+  state.SetLabel(phi ? "phi 12^3" : "exact 32^3");
+  GridND g;
+  const int side = phi ? 12 : 32;
+  g.shape = {side, side, side};
+  g.occupied.assign(g.size(), 0);
+  Chain skeleton;
+  skeleton.dimension = 3;
+  Component ring = make_component(3, 1, "ring");
+  const int n = 64;
+  for (int i = 0; i < n; ++i)
+    ring.add_vertex(Eigen::Vector3d(side / 2 + 0.2 + side / 4 * std::cos(2 * M_PI * i / n),
+                                    side / 2 + 0.3 + side / 4 * std::sin(2 * M_PI * i / n), side / 2 + 0.1));
+  for (int i = 0; i < n; ++i) ring.add_simplex({i, (i + 1) % n});
+  skeleton.components.push_back(ring);
+  std::size_t stored = 0;
+  for (auto _ : state) {
+    SignatureTable table;
+    GridSpaceND space(g, skeleton, table, true, 1.0, 0, phi ? EdgeSignatureKind::Phi : EdgeSignatureKind::Exact);
+    space.precompute_increments(threads);
+    stored = space.labelled_edges();
+  }
+  state.counters["threads"] = threads;
+  state.counters["edges"] = static_cast<double>(g.size()) * 26;
+  state.counters["crossing_edges"] = static_cast<double>(stored);
+}
+
 }  // namespace
 
+BENCHMARK(BM_PrecomputeEdgesND)->ArgsProduct({{0, 1}, {1, 2}})->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_PlainAstar)->DenseRange(0, 4)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Lifted)->ArgsProduct({{0, 1, 2, 3, 4}, {1}})->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Lifted)->ArgsProduct({{0, 1, 2, 3}, {0}})->Unit(benchmark::kMillisecond)->Iterations(1);

@@ -245,6 +245,17 @@ TEST(CliPlan, ThreeDimensionalGridWithSkeletonFile) {
   ASSERT_EQ(je["classes"].size(), 3u);
   for (int i = 0; i < 3; ++i) EXPECT_NEAR(je["classes"][i]["cost"].get<double>(), j["classes"][i]["cost"].get<double>(), 1e-9);
   EXPECT_GT(je["expanded"].get<double>(), j["expanded"].get<double>());
+  // Phi edge signatures, labelled up front on two threads: the same costs.
+  const CliRun ph = run("plan --map " + dir + "ring_pillar_16.json --skeleton " + dir +
+                        "ring_pillar_skeleton.json --start 0,8,8 --goal 15,8,8 -k 3 --signatures phi --threads 2");
+  ASSERT_EQ(ph.status, 0) << ph.err;
+  const json jp = json::parse(ph.out);
+  ASSERT_EQ(jp["classes"].size(), 3u);
+  for (int i = 0; i < 3; ++i) EXPECT_NEAR(jp["classes"][i]["cost"].get<double>(), j["classes"][i]["cost"].get<double>(), 1e-9);
+  const CliRun bads = run("plan --map " + dir + "ring_pillar_16.json --skeleton " + dir +
+                          "ring_pillar_skeleton.json --start 0,8,8 --goal 15,8,8 --signatures fuzzy");
+  EXPECT_EQ(bads.status, 2);
+  EXPECT_NE(bads.err.find("--signatures"), std::string::npos) << bads.err;
   const CliRun badh = run("plan --map " + dir + "ring_pillar_16.json --skeleton " + dir +
                           "ring_pillar_skeleton.json --start 0,8,8 --goal 15,8,8 --heuristic zero");
   EXPECT_EQ(badh.status, 2);

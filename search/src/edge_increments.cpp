@@ -1,6 +1,7 @@
 #include "hsig/search/edge_increments.hpp"
 
-#include "hsig/kernel/signature.hpp"
+#include "hsig/kernel/closed_forms.hpp"
+#include "hsig/kernel/quadrature.hpp"
 
 #include <cmath>
 #include <exception>
@@ -24,6 +25,14 @@ EdgeIncrements::EdgeIncrements(const Chain& skeleton, EdgeSignatureKind kind, in
     return;
   }
   skeleton_ = &skeleton;
+  const int D0 = skeleton.dimension;
+  validate(skeleton, "skeleton");
+  for (const auto& c : skeleton.components) {
+    if (c.simplex_order != D0 - 1)
+      throw InputError("skeleton component '" + c.name + "' is not a (D-2)-chain in R^" + std::to_string(D0));
+  }
+  if (D0 == 3)
+    for (const auto& c : skeleton.components) soa_.push_back(segments_of(c));
   // b: outside the skeleton's bounding box, in a direction with irrational-looking coordinates that changes with
   // the attempt, so that no grid or roadmap vertex lines up with b and a skeleton vertex.
   const int D = skeleton.dimension;
@@ -54,29 +63,38 @@ SparseSignature EdgeIncrements::segment(const double* a, const double* b) const 
       if (counts[k]) inc.emplace_back(static_cast<std::uint32_t>(k), static_cast<std::int32_t>(counts[k]));
     return inc;
   }
+  // The closed triangle b -> a -> c -> b against each component: closed forms in R^2 and R^3 (with the skeleton's
+  // segments laid out once), quadrature beyond.
   const int D = skeleton_->dimension;
-  Chain w;
-  w.dimension = D;
-  Component tri = make_component(D, 1, "edge triangle");
-  tri.add_vertex(base_);
-  tri.add_vertex(Eigen::Map<const Eigen::VectorXd>(a, D));
-  tri.add_vertex(Eigen::Map<const Eigen::VectorXd>(b, D));
-  tri.add_simplex({0, 1});
-  tri.add_simplex({1, 2});
-  tri.add_simplex({2, 0});
-  w.components.push_back(std::move(tri));
-  SignatureOptions opt;
-  opt.method = D <= 3 ? Method::ClosedForm : Method::Quadrature;
-  opt.tolerance = 1e-6;
-  opt.check_contact = false;  // rounding below catches near contact; real contact of the edge fails every attempt
-  SignatureResult r;
+  const double* tri[4] = {base_.data(), a, b, base_.data()};
+  std::vector<double> phi(components_, 0.0);
   try {
-    r = signature(*skeleton_, w, opt);
+    for (std::size_t k = 0; k < components_; ++k) {
+      const Component& c = skeleton_->components[k];
+      double x = 0;
+      if (D == 2) {
+        for (std::size_t j = 0; j < c.simplex_count(); ++j)
+          for (int e = 0; e < 3; ++e)
+            x += c.coefficients[j] * winding_angle_2d(tri[e], tri[e + 1], c.vertices.col(c.simplex(j)[0]).data());
+      } else if (D == 3) {
+        for (int e = 0; e < 3; ++e) x += segment_row_sum(tri[e], tri[e + 1], soa_[k]);
+      } else {
+        Component t = make_component(D, 1, "edge triangle");
+        for (int e = 0; e < 3; ++e) t.add_vertex(Eigen::Map<const Eigen::VectorXd>(tri[e], D));
+        t.add_simplex({0, 1});
+        t.add_simplex({1, 2});
+        t.add_simplex({2, 0});
+        QuadratureOptions q;
+        q.tolerance = 1e-6;
+        x = quadrature_phi(t, c, q).value;
+      }
+      phi[k] = x;
+    }
   } catch (const DegenerateGeometry& e) {
     throw DegenerateDirection(std::string("edge triangle too close to the skeleton: ") + e.what());
   }
   for (std::size_t k = 0; k < components_; ++k) {
-    const double x = r.phi(0, static_cast<Eigen::Index>(k));
+    const double x = phi[k];
     const double n = std::round(x);
     if (!(std::abs(x - n) <= 0.25))
       throw DegenerateDirection("phi of an edge triangle is " + std::to_string(x) + ", not near an integer");

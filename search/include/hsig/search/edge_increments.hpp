@@ -10,6 +10,7 @@
 // Both are const and thread-safe, so spaces can precompute their edges in parallel.
 #pragma once
 
+#include "hsig/kernel/closed_forms.hpp"
 #include "hsig/kernel/exact.hpp"
 #include "hsig/search/signature_table.hpp"
 
@@ -44,6 +45,7 @@ class EdgeIncrements {
   std::unique_ptr<ShadowIndex> shadows_;  // Exact
   const Chain* skeleton_ = nullptr;       // Phi
   Eigen::VectorXd base_;                  // Phi: b
+  std::vector<SegmentSoA> soa_;           // Phi in R^3: each component's segments, laid out once
 };
 
 // Runs f(begin, end) on `threads` threads over consecutive chunks of [0, n) (inline when threads <= 1); the first

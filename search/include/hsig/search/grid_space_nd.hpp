@@ -60,6 +60,7 @@ class GridSpaceND {
   // Labels every edge now, on `threads` threads (the table is filled serially afterwards, so ids stay
   // deterministic); only edges that cross something are stored.
   void precompute_increments(int threads);
+  std::size_t labelled_edges() const { return cache_.size(); }  // edges labelled so far (after precompute: crossing)
 
   // The allowed moves from v: f(u, cost), without signatures.
   template <class F>
