@@ -130,12 +130,14 @@ void BM_PlainAstar(benchmark::State& state) {
 void BM_Lifted(benchmark::State& state) {
   const Instance in = load(static_cast<int>(state.range(0)));
   const bool exact = state.range(1) != 0;
-  state.SetLabel(std::string(names[state.range(0)]) + (exact ? " exact-h" : " octile-h"));
+  const bool radix = state.range(2) != 0;
+  state.SetLabel(std::string(names[state.range(0)]) + (exact ? " exact-h" : " octile-h") + (radix ? " radix" : " heap"));
   SignatureTable table;
   GridSpace2D space(in.map.grid, representative_cells(in.map.grid), table, true);
   const std::uint32_t s = space.vertex(in.sx, in.sy), t = space.vertex(in.gx, in.gy);
   ClassQuery q;
   q.k = 10;
+  q.radix_queue = radix;
   SearchResult<std::uint32_t> r;
   SearchBounds bounds;
   bounds.max_states = 30000000;  // the octile runs on the large maps would otherwise fill the memory
@@ -192,7 +194,7 @@ void BM_PrecomputeEdgesND(benchmark::State& state) {
 
 BENCHMARK(BM_PrecomputeEdgesND)->ArgsProduct({{0, 1}, {1, 2}})->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_PlainAstar)->DenseRange(0, 4)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_Lifted)->ArgsProduct({{0, 1, 2, 3, 4}, {1}})->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_Lifted)->ArgsProduct({{0, 1, 2, 3}, {0}})->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK(BM_Lifted)->ArgsProduct({{0, 1, 2, 3, 4}, {1}, {1, 0}})->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Lifted)->ArgsProduct({{0, 1, 2, 3}, {0}, {1}})->Unit(benchmark::kMillisecond)->Iterations(1);
 
 BENCHMARK_MAIN();

@@ -16,6 +16,7 @@
 #include <map>
 #include <queue>
 #include <random>
+#include <set>
 #include <sstream>
 
 using namespace hsig;
@@ -329,4 +330,51 @@ TEST(Maps, RosTestmapMatchesMapServer) {
   ASSERT_TRUE(m.world_to_cell(2.05, 3.05, &cx, &cy));  // origin corner cell: bottom-left
   EXPECT_EQ(cx, 0);
   EXPECT_EQ(cy, m.grid.height - 1);
+}
+
+TEST(OpenLists, RadixQueuePopsInOrderOfF) {
+  // Best-first usage: every push is at least the last popped f (monotone), as with a consistent heuristic.  The
+  // radix queue must pop the same non-decreasing sequence of f as a sorted reference.
+  std::mt19937_64 rng(7);
+  detail::RadixOpenList q;
+  std::multiset<double> ref;
+  double last = 0;
+  std::uint32_t id = 0;
+  for (int step = 0; step < 20000; ++step) {
+    const int pushes = static_cast<int>(rng() % 3);
+    for (int i = 0; i < pushes; ++i) {
+      // Keys just above the last popped one, some equal, some far: all bucket levels are used.
+      const double f = last + (rng() % 4 == 0 ? 0.0 : std::ldexp(static_cast<double>(rng() % 1000), -static_cast<int>(rng() % 40)));
+      q.push({f, 0.0f, id++});
+      ref.insert(f);
+    }
+    if (!ref.empty() && rng() % 2) {
+      const double f = q.top().f;
+      EXPECT_EQ(f, *ref.begin());
+      EXPECT_GE(f, last);
+      last = f;
+      ref.erase(ref.begin());
+      q.pop();
+    }
+    ASSERT_EQ(q.size(), ref.size());
+  }
+}
+
+TEST(OpenLists, RadixQueueAndHeapFindTheSameClasses) {
+  const auto map = io::read_pgm(std::string(HSIG_SOURCE_DIR) + "/data/search/demo200.pgm");
+  SignatureTable t1, t2;
+  GridSpace2D s1(map.grid, representative_cells(map.grid), t1, true), s2(map.grid, representative_cells(map.grid), t2, true);
+  s1.use_exact_heuristic(s1.vertex(190, 100));
+  s2.use_exact_heuristic(s2.vertex(190, 100));
+  ClassQuery q;
+  q.k = 10;
+  const auto radix = lifted_astar(s1, t1, s1.vertex(10, 100), s1.vertex(190, 100), q, SearchBounds{});
+  q.radix_queue = false;
+  const auto heap = lifted_astar(s2, t2, s2.vertex(10, 100), s2.vertex(190, 100), q, SearchBounds{});
+  ASSERT_EQ(radix.classes.size(), 10u);
+  ASSERT_EQ(heap.classes.size(), 10u);
+  for (std::size_t i = 0; i < 10; ++i) {
+    EXPECT_NEAR(radix.classes[i].cost, heap.classes[i].cost, 1e-9) << i;
+    EXPECT_EQ(t1.get(radix.classes[i].signature), t2.get(heap.classes[i].signature)) << i;
+  }
 }

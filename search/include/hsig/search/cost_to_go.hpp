@@ -42,6 +42,15 @@ CostToGo exact_cost_to_go(const Space& space, typename Space::Vertex goal) {
   const auto source = static_cast<std::uint32_t>(n);  // a virtual vertex joined to every goal vertex at cost 0
   std::vector<std::pair<std::uint32_t, std::uint32_t>> arcs;
   std::vector<double> weights;
+  // Counted first: growing these vectors would copy them and fault in their pages twice.
+  std::size_t count = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto v = static_cast<Vertex>(i);
+    count += detail::is_goal(space, v, goal, 0) ? 1 : 0;
+    detail::for_each_move(space, v, [&](Vertex, double) { ++count; }, 0);
+  }
+  arcs.reserve(count);
+  weights.reserve(count);
   for (std::size_t i = 0; i < n; ++i) {
     const auto v = static_cast<Vertex>(i);
     if (detail::is_goal(space, v, goal, 0)) {

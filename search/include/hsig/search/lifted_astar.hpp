@@ -10,6 +10,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <limits>
 #include <stdexcept>
 #include <set>
@@ -37,6 +38,10 @@ struct ClassQuery {
   std::set<std::uint32_t> target;           // if non-empty: only these signature ids are accepted
   std::set<std::uint32_t> blocked;          // never accepted
   double heuristic_weight = 1.0;            // weighted A* (> 1: faster, costs within the weight of optimal)
+  // Open list: a monotone radix queue when the weight is 1 (a consistent heuristic makes popped f non-decreasing;
+  // cheaper than a heap on the large open lists of multi-class searches), else a 4-ary heap.  false: always the
+  // heap (kept for comparison in the benchmark).
+  bool radix_queue = true;
 };
 
 enum class StopReason { FoundAll, Exhausted, MaxExpansions, MaxCost, MaxStates };
@@ -188,7 +193,7 @@ inline bool open_before(const OpenEntry& a, const OpenEntry& b) {
   if (a.g != b.g) return a.g > b.g;
   return a.node < b.node;
 }
-class OpenList {
+class HeapOpenList {
  public:
   bool empty() const { return h_.empty(); }
   std::size_t size() const { return h_.size(); }
@@ -227,6 +232,80 @@ class OpenList {
  private:
   std::vector<OpenEntry> h_;
 };
+// Monotone radix queue on the bit patterns of non-negative f (ordered like the doubles): an entry lives in the
+// bucket of the highest bit where its key differs from the last popped minimum, so pushes are appends and a pop
+// redistributes one bucket.  Keys below the last minimum (rounding in g + h, at the ulp level for a consistent
+// heuristic) are taken as equal to it.  Equal keys pop newest first: the deeper state, as the heap's tie-break.
+class RadixOpenList {
+ public:
+  bool empty() const { return size_ == 0; }
+  std::size_t size() const { return size_; }
+  void push(const OpenEntry& e) {
+    std::uint64_t k = key(e.f);
+    if (k < last_) k = last_;
+    buckets_[bucket(k)].push_back({k, e.node, e.g});
+    ++size_;
+  }
+  // The minimum entry (call only when not empty); pop() removes it.
+  OpenEntry top() {
+    settle();
+    const Item& it = buckets_[0].back();
+    double f;
+    std::memcpy(&f, &it.key, sizeof f);
+    return {f, it.g, it.node};
+  }
+  void pop() {
+    settle();
+    buckets_[0].pop_back();
+    --size_;
+  }
+
+ private:
+  struct Item {
+    std::uint64_t key;
+    std::uint32_t node;
+    float g;
+  };
+  static std::uint64_t key(double f) {
+    std::uint64_t k;
+    f = f > 0 ? f : 0.0;  // also maps -0.0 to +0.0
+    std::memcpy(&k, &f, sizeof k);
+    return k;
+  }
+  int bucket(std::uint64_t k) const { return k == last_ ? 0 : 64 - __builtin_clzll(k ^ last_); }
+  void settle() {
+    if (!buckets_[0].empty()) return;
+    int i = 1;
+    while (buckets_[i].empty()) ++i;
+    std::uint64_t m = buckets_[i][0].key;
+    for (const Item& it : buckets_[i]) m = std::min(m, it.key);
+    last_ = m;
+    std::vector<Item> moving;
+    moving.swap(buckets_[i]);
+    for (const Item& it : moving) buckets_[bucket(it.key)].push_back(it);
+    moving.clear();
+    moving.swap(buckets_[i]);  // keep the capacity
+  }
+  std::vector<Item> buckets_[65];
+  std::uint64_t last_ = 0;
+  std::size_t size_ = 0;
+};
+
+// One of the two open lists, chosen at run time.
+class OpenList {
+ public:
+  explicit OpenList(bool radix) : radix_(radix) {}
+  bool empty() const { return radix_ ? r_.empty() : h_.empty(); }
+  std::size_t size() const { return radix_ ? r_.size() : h_.size(); }
+  OpenEntry top() { return radix_ ? r_.top() : h_.top(); }
+  void pop() { radix_ ? r_.pop() : h_.pop(); }
+  void push(const OpenEntry& e) { radix_ ? r_.push(e) : h_.push(e); }
+
+ private:
+  bool radix_;
+  RadixOpenList r_;
+  HeapOpenList h_;
+};
 }  // namespace detail
 
 template <class Space, class Visitor = NullSearchVisitor>
@@ -251,7 +330,7 @@ SearchResult<typename Space::Vertex> lifted_astar(const Space& space, SignatureT
   VertexChains chains(n_vertices);
   StateIndex index;
   const bool use_chains = n_vertices > 0;
-  detail::OpenList open;
+  detail::OpenList open(query.radix_queue && query.heuristic_weight == 1.0);
   std::size_t peak_open = 0;
   SearchResult<Vertex> result;
   std::set<std::uint32_t> found;
