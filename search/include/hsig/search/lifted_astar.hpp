@@ -157,18 +157,23 @@ struct NullSearchVisitor {
   void class_found(const C&) {}
 };
 
-// Lifted states stored per base vertex: head[v] starts a chain through the nodes of v's states (newest first).
-// Neighbouring vertices have neighbouring heads, so a lookup touches one nearby word, then the nodes it needs
-// anyway; used when the Space tells its vertex count (a hash of (vertex, signature) serves the others).
+// Lifted states stored per base vertex: head[v] starts a chain through the nodes of v's first kMaxChain states
+// (newest first).  Neighbouring vertices have neighbouring heads, so a lookup touches one nearby word, then the
+// nodes it needs anyway.  A vertex with more states (weak heuristics on many classes: dozens per vertex) puts the
+// rest in a hash of (vertex, signature), so no lookup walks more than kMaxChain nodes.  Used when the Space
+// tells its vertex count (the hash alone serves the others).
 class VertexChains {
  public:
-  explicit VertexChains(std::size_t n) : head_(n, kNone) {}
+  explicit VertexChains(std::size_t n) : head_(n, kNone), length_(n, 0) {}
   static constexpr std::uint32_t kNone = 0xFFFFFFFFu;
+  static constexpr std::uint8_t kMaxChain = 6;
   std::uint32_t& head(std::uint32_t v) { return head_[v]; }
-  std::size_t bytes() const { return head_.size() * sizeof(std::uint32_t); }
+  std::uint8_t& length(std::uint32_t v) { return length_[v]; }
+  std::size_t bytes() const { return head_.size() * (sizeof(std::uint32_t) + sizeof(std::uint8_t)); }
 
  private:
   std::vector<std::uint32_t> head_;
+  std::vector<std::uint8_t> length_;
 };
 
 namespace detail {
@@ -347,10 +352,14 @@ SearchResult<typename Space::Vertex> lifted_astar(const Space& space, SignatureT
           *inserted = false;
           return id;
         }
-      nodes.push_back({g2, from, u, s, 0u, h});
-      h = id_new;
-      *inserted = true;
-      return id_new;
+      std::uint8_t& len = chains.length(static_cast<std::uint32_t>(u));
+      if (len < VertexChains::kMaxChain) {
+        nodes.push_back({g2, from, u, s, 0u, h});
+        h = id_new;
+        ++len;
+        *inserted = true;
+        return id_new;
+      }
     }
     id = index.find_or_insert((static_cast<std::uint64_t>(s) << 32) | static_cast<std::uint32_t>(u), id_new,
                               inserted);
@@ -440,7 +449,7 @@ SearchResult<typename Space::Vertex> lifted_astar(const Space& space, SignatureT
     }
   }
   result.states = nodes.size();
-  result.memory_bytes = nodes.capacity() * sizeof(Node) + (use_chains ? chains.bytes() : index.bytes()) +
+  result.memory_bytes = nodes.capacity() * sizeof(Node) + (use_chains ? chains.bytes() : 0) + index.bytes() +
                         peak_open * sizeof(detail::OpenEntry);
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return result;
