@@ -378,3 +378,44 @@ TEST(OpenLists, RadixQueueAndHeapFindTheSameClasses) {
     EXPECT_EQ(t1.get(radix.classes[i].signature), t2.get(heap.classes[i].signature)) << i;
   }
 }
+
+// The same space without vertex_count(): the lifted search then keys states by the hash alone.
+struct HashOnlySpace {
+  using Vertex = std::uint32_t;
+  const GridSpace2D* s;
+  template <class F>
+  void for_each_neighbor(Vertex v, F&& f) const {
+    s->for_each_neighbor(v, f);
+  }
+  double heuristic(Vertex v, Vertex g) const { return s->heuristic(v, g); }
+};
+
+TEST(StateStorage, VertexChainsAndHashGiveTheSameSearch) {
+  // Per-vertex chains (overflowing into the hash beyond VertexChains::kMaxChain states) against the hash alone.
+  // 30 classes around one obstacle on a small map store more than kMaxChain states per cell on average, so by
+  // pigeonhole the overflow path runs.
+  const topology::Grid2D g = grid_from({
+      "..........",
+      "..........",
+      "....##....",
+      "....##....",
+      "..........",
+      "..........",
+  });
+  SignatureTable t1, t2;
+  const GridSpace2D space(g, representative_cells(g), t1, true);
+  const GridSpace2D space2(g, representative_cells(g), t2, true);
+  ClassQuery q;
+  q.k = 30;
+  const auto a = lifted_astar(space, t1, space.vertex(0, 3), space.vertex(9, 3), q, SearchBounds{});
+  const auto b = lifted_astar(HashOnlySpace{&space2}, t2, space2.vertex(0, 3), space2.vertex(9, 3), q, SearchBounds{});
+  ASSERT_EQ(a.classes.size(), 30u);
+  ASSERT_EQ(b.classes.size(), 30u);
+  EXPECT_GT(a.states, (VertexChains::kMaxChain + 1u) * space.vertex_count());
+  EXPECT_EQ(a.expanded, b.expanded);
+  EXPECT_EQ(a.generated, b.generated);
+  for (std::size_t i = 0; i < 30; ++i) {
+    EXPECT_EQ(a.classes[i].path, b.classes[i].path) << i;
+    EXPECT_EQ(t1.get(a.classes[i].signature), t2.get(b.classes[i].signature)) << i;
+  }
+}
