@@ -322,15 +322,21 @@ SearchResult<typename Space::Vertex> lifted_astar(const Space& space, SignatureT
   static_assert(sizeof(Vertex) <= 4, "lifted states key vertices by 32-bit ids");
   const auto t0 = std::chrono::steady_clock::now();
   constexpr std::uint32_t kNone = 0xFFFFFFFFu;
+  // A state's data in two parallel arrays: the 8-byte links (signature, closed bit, next state of the same vertex)
+  // are all a chain walk reads, so they are kept apart from g, parent and vertex to make the walk's cache misses
+  // land in an array a third of the size.
   struct Node {
     double g;
     std::uint32_t parent;
     Vertex vertex;
+  };
+  struct Link {
     std::uint32_t sig : 31;
     std::uint32_t closed : 1;
     std::uint32_t next;  // next state of the same vertex (VertexChains)
   };
   std::vector<Node> nodes;
+  std::vector<Link> links;
   const std::size_t n_vertices = detail::vertex_count(space, 0);
   VertexChains chains(n_vertices);
   StateIndex index;
@@ -347,14 +353,15 @@ SearchResult<typename Space::Vertex> lifted_astar(const Space& space, SignatureT
     std::uint32_t id;
     if (use_chains) {
       std::uint32_t& h = chains.head(static_cast<std::uint32_t>(u));
-      for (id = h; id != kNone; id = nodes[id].next)
-        if (nodes[id].sig == s) {
+      for (id = h; id != kNone; id = links[id].next)
+        if (links[id].sig == s) {
           *inserted = false;
           return id;
         }
       std::uint8_t& len = chains.length(static_cast<std::uint32_t>(u));
       if (len < VertexChains::kMaxChain) {
-        nodes.push_back({g2, from, u, s, 0u, h});
+        nodes.push_back({g2, from, u});
+        links.push_back({s, 0u, h});
         h = id_new;
         ++len;
         *inserted = true;
@@ -363,7 +370,10 @@ SearchResult<typename Space::Vertex> lifted_astar(const Space& space, SignatureT
     }
     id = index.find_or_insert((static_cast<std::uint64_t>(s) << 32) | static_cast<std::uint32_t>(u), id_new,
                               inserted);
-    if (*inserted) nodes.push_back({g2, from, u, s, 0u, kNone});
+    if (*inserted) {
+      nodes.push_back({g2, from, u});
+      links.push_back({s, 0u, kNone});
+    }
     return id;
   };
 
@@ -377,7 +387,7 @@ SearchResult<typename Space::Vertex> lifted_astar(const Space& space, SignatureT
     open.pop();
     // A node's g only improves before it is closed, and its h is fixed, so a re-pushed node's newer entry has the
     // smaller f and is popped first: every other entry of it is met closed.
-    if (nodes[top.node].closed) continue;
+    if (links[top.node].closed) continue;
     if (top.f > bounds.max_cost) {
       result.stop = StopReason::MaxCost;
       break;
@@ -390,11 +400,11 @@ SearchResult<typename Space::Vertex> lifted_astar(const Space& space, SignatureT
       result.stop = StopReason::MaxExpansions;
       break;
     }
-    nodes[top.node].closed = 1;
+    links[top.node].closed = 1;
     ++result.expanded;
     const Vertex v = nodes[top.node].vertex;
     const double g = nodes[top.node].g;
-    const std::uint32_t sig = nodes[top.node].sig;
+    const std::uint32_t sig = links[top.node].sig;
     const std::uint32_t self = top.node;
     if (detail::is_goal(space, v, goal, 0)) {
       if (!std::isfinite(result.shortest_cost)) result.shortest_cost = g;
@@ -432,8 +442,9 @@ SearchResult<typename Space::Vertex> lifted_astar(const Space& space, SignatureT
       bool inserted = false;
       const std::uint32_t id = find_or_insert(u, s2, g2, self, &inserted);
       if (!inserted) {
+        if (links[id].closed) return;
         Node& m = nodes[id];
-        if (m.closed || g2 >= m.g) return;
+        if (g2 >= m.g) return;
         m.g = g2;
         m.parent = self;
       }
@@ -449,7 +460,7 @@ SearchResult<typename Space::Vertex> lifted_astar(const Space& space, SignatureT
     }
   }
   result.states = nodes.size();
-  result.memory_bytes = nodes.capacity() * sizeof(Node) + (use_chains ? chains.bytes() : 0) + index.bytes() +
+  result.memory_bytes = nodes.capacity() * sizeof(Node) + links.capacity() * sizeof(Link) + (use_chains ? chains.bytes() : 0) + index.bytes() +
                         peak_open * sizeof(detail::OpenEntry);
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return result;
