@@ -1,7 +1,9 @@
 // Search benchmark: the lifted (H-augmented) A* for 10 classes against plain A* (BGL astar_search) on the same
 // base grid, measured in the same run: time per expanded state and its ratio, expansions, total time, peak memory
-// per stored state (nodes, state index and open list).  Instances: the 200 x 200 demo, the hardest (last) scenario of MovingAI ost003d, lak303d,
-// brc202d, and a 1000 x 1000 map with 20 disk obstacles.  Run: build/bench/hsig_search_bench
+// per stored state (nodes, state index and open list), with the radix-queue and the heap open list, exact and
+// octile heuristics.  Instances: the 200 x 200 demo, the hardest (last) scenario of MovingAI ost003d, lak303d,
+// brc202d, and a 1000 x 1000 map with 20 disk obstacles.  Also: labelling all edges of a 3-D grid on 1 and 2
+// threads.  Run: build/bench/hsig_search_bench [--benchmark_repetitions=5]
 #include "hsig/io/grid_map.hpp"
 #include "hsig/search/grid_space_2d.hpp"
 #include "hsig/search/grid_space_nd.hpp"
