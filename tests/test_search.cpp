@@ -419,3 +419,28 @@ TEST(StateStorage, VertexChainsAndHashGiveTheSameSearch) {
     EXPECT_EQ(t1.get(a.classes[i].signature), t2.get(b.classes[i].signature)) << i;
   }
 }
+
+TEST(Search, ProgressVisitorSeesLongSearches) {
+  // The visitor's optional progress hook runs every 2^16 expansions with growing counts and a non-decreasing f
+  // (the lower bound on the classes still to come).
+  const auto map = io::read_pgm(std::string(HSIG_SOURCE_DIR) + "/data/search/demo200.pgm");
+  SignatureTable table;
+  GridSpace2D space(map.grid, representative_cells(map.grid), table, true);
+  struct Recorder {
+    std::vector<SearchProgress> seen;
+    std::size_t classes = 0;
+    void class_found(const ClassPath<std::uint32_t>&) { ++classes; }
+    void progress(const SearchProgress& p) { seen.push_back(p); }
+  } rec;
+  ClassQuery q;
+  q.k = 10;
+  const auto r = lifted_astar(space, table, space.vertex(10, 100), space.vertex(190, 100), q, SearchBounds{}, rec);
+  EXPECT_EQ(rec.classes, 10u);
+  ASSERT_EQ(rec.seen.size(), r.expanded / 0x10000);
+  ASSERT_GE(rec.seen.size(), 1u);
+  for (std::size_t i = 0; i < rec.seen.size(); ++i) {
+    EXPECT_EQ(rec.seen[i].expanded, (i + 1) * 0x10000);
+    EXPECT_LE(rec.seen[i].states, r.states);
+    if (i) EXPECT_GE(rec.seen[i].f, rec.seen[i - 1].f);
+  }
+}

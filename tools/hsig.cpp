@@ -382,6 +382,7 @@ void add_search_stats(json& j, const hsig::search::SearchResult<std::uint32_t>& 
   j["states"] = r.states;
   j["stopped_by"] = hsig::search::to_string(r.stop);
   j["seconds"] = r.seconds;
+  if (::isatty(2) && r.expanded >= 0x10000) std::fprintf(stderr, "\n");  // ends the progress line
   if (unreachable) std::cerr << "hsig plan: the goal is unreachable from the start\n";
 }
 
@@ -400,12 +401,21 @@ bool exact_heuristic(const PlanArgs& a) {
   throw hsig::InputError("--heuristic must be exact, octile or euclidean, not '" + a.heuristic + "'");
 }
 
+// A status line for long searches on a terminal (bounded by --max-expansions, --max-states, --max-cost-factor).
+void show_search_progress(bool tty, const hsig::search::SearchProgress& p) {
+  if (tty)
+    std::fprintf(stderr, "\rhsig plan: %zu expanded, %zu states, %zu classes, f %.3f   ", p.expanded, p.states,
+                 p.classes, p.f);
+}
+
 // Options of the chain-file spaces (D-dimensional grids, time grids, roadmaps).
 hsig::search::BaseGraphOptions base_options(const PlanArgs& a) {
   hsig::search::BaseGraphOptions o;
   o.exact_heuristic = exact_heuristic(a);
   o.signatures = hsig::search::edge_signature_kind_from_string(a.signatures);
   o.precompute_threads = a.threads;
+  const bool tty = ::isatty(2);
+  o.progress = [tty](const hsig::search::SearchProgress& p) { show_search_progress(tty, p); };
   return o;
 }
 
@@ -639,6 +649,7 @@ int run_plan(const PlanArgs& a) {
     void class_found(const hsig::search::ClassPath<std::uint32_t>& c) {
       if (tty) std::fprintf(stderr, "\rhsig plan: class %zu found, cost %.3f   ", c.rank, c.cost);
     }
+    void progress(const hsig::search::SearchProgress& p) { show_search_progress(tty, p); }
   } progress{tty};
   const auto r = hsig::search::lifted_astar(space, table, space.vertex(start.first, start.second),
                                             space.vertex(goal.first, goal.second), query, bounds, progress);

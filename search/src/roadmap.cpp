@@ -114,7 +114,7 @@ SearchResult<std::uint32_t> lifted_astar_roadmap(const Roadmap& map, const Chain
       RoadmapSpace space(map, skeleton, table, attempt, options.signatures, std::max(1, options.precompute_threads));
       if (options.exact_heuristic && !cost_to_go) cost_to_go = exact_cost_to_go(space, goal);
       space.set_cost_to_go(cost_to_go);
-      return lifted_astar(space, table, start, goal, query, bounds);
+      return lifted_astar(space, table, start, goal, query, bounds, OptionsVisitor{&options});
     } catch (const DegenerateDirection& e) {
       last = e.what();
     }

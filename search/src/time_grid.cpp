@@ -77,7 +77,8 @@ SearchResult<std::uint32_t> lifted_astar_time(const GridND& grid, const Chain& s
     space->set_cost_to_go(cost_to_go);
     try {
       if (options.precompute_threads > 0) space->precompute_increments(options.precompute_threads);
-      auto r = lifted_astar(*space, table, space->vertex(start), space->vertex(goal), query, bounds);
+      auto r = lifted_astar(*space, table, space->vertex(start), space->vertex(goal), query, bounds,
+                            OptionsVisitor{&options});
       *space_out = std::move(space);
       return r;
     } catch (const DegenerateDirection& e) {

@@ -148,7 +148,8 @@ auto lifted_astar_grid(const GridND& grid, const Chain& skeleton, bool chebyshev
     space->set_cost_to_go(cost_to_go);
     try {
       if (options.precompute_threads > 0) space->precompute_increments(options.precompute_threads);
-      auto r = lifted_astar(*space, table, space->vertex(start), space->vertex(goal), query, bounds);
+      auto r = lifted_astar(*space, table, space->vertex(start), space->vertex(goal), query, bounds,
+                            OptionsVisitor{&options});
       *space_out = std::move(space);
       return r;
     } catch (const DegenerateDirection& e) {

@@ -152,10 +152,26 @@ std::uint32_t goal_increment(const S&, V, long) {
 }
 }  // namespace detail
 
+// Visitor: class_found(ClassPath) as each class is found; optionally progress(SearchProgress) every 2^16
+// expansions, for displays of long searches.
+struct SearchProgress {
+  std::size_t expanded = 0, states = 0, open = 0, classes = 0;
+  double f = 0;  // the f of the state being expanded: a lower bound on the cost of every class still to come
+};
+
 struct NullSearchVisitor {
   template <class C>
   void class_found(const C&) {}
 };
+
+namespace detail {
+template <class V>
+auto progress(V& vis, const SearchProgress& p, int) -> decltype(vis.progress(p)) {
+  return vis.progress(p);
+}
+template <class V>
+void progress(V&, const SearchProgress&, long) {}
+}  // namespace detail
 
 // Lifted states stored per base vertex: head[v] starts a chain through the nodes of v's first kMaxChain states
 // (newest first).  Neighbouring vertices have neighbouring heads, so a lookup touches one nearby word, then the
@@ -402,6 +418,8 @@ SearchResult<typename Space::Vertex> lifted_astar(const Space& space, SignatureT
     }
     links[top.node].closed = 1;
     ++result.expanded;
+    if ((result.expanded & 0xFFFF) == 0)
+      detail::progress(visitor, SearchProgress{result.expanded, nodes.size(), open.size(), result.classes.size(), top.f}, 0);
     const Vertex v = nodes[top.node].vertex;
     const double g = nodes[top.node].g;
     const std::uint32_t sig = links[top.node].sig;
