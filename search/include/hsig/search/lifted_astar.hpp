@@ -419,7 +419,8 @@ SearchResult<typename Space::Vertex> lifted_astar(const Space& space, SignatureT
     links[top.node].closed = 1;
     ++result.expanded;
     if ((result.expanded & 0xFFFF) == 0)
-      detail::progress(visitor, SearchProgress{result.expanded, nodes.size(), open.size(), result.classes.size(), top.f}, 0);
+      detail::progress(visitor,
+                       SearchProgress{result.expanded, nodes.size(), open.size(), result.classes.size(), top.f}, 0);
     const Vertex v = nodes[top.node].vertex;
     const double g = nodes[top.node].g;
     const std::uint32_t sig = links[top.node].sig;
@@ -478,8 +479,8 @@ SearchResult<typename Space::Vertex> lifted_astar(const Space& space, SignatureT
     }
   }
   result.states = nodes.size();
-  result.memory_bytes = nodes.capacity() * sizeof(Node) + links.capacity() * sizeof(Link) + (use_chains ? chains.bytes() : 0) + index.bytes() +
-                        peak_open * sizeof(detail::OpenEntry);
+  result.memory_bytes = nodes.capacity() * sizeof(Node) + links.capacity() * sizeof(Link) +
+                        (use_chains ? chains.bytes() : 0) + index.bytes() + peak_open * sizeof(detail::OpenEntry);
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return result;
 }
