@@ -185,7 +185,7 @@ void BM_PrecomputeEdgesND(benchmark::State& state) {
     SignatureTable table;
     GridSpaceND space(g, skeleton, table, true, 1.0, 0, phi ? EdgeSignatureKind::Phi : EdgeSignatureKind::Exact);
     space.precompute_increments(threads);
-    stored = space.labelled_edges();
+    stored = space.crossing_edges();
   }
   state.counters["threads"] = threads;
   state.counters["edges"] = static_cast<double>(g.size()) * 26;

@@ -75,16 +75,16 @@ GridSpaceND::GridSpaceND(const GridND& grid, const Chain& skeleton, SignatureTab
                      std::to_string(D) + "-dimensional");
   if (grid.size() >= 0xFFFFFFFFull) throw InputError("grid too large for 32-bit vertex ids");
   moves_ = grid_moves(D, chebyshev, false, false);
+  labels_.reset(grid.size() * moves_.offsets.size());
 }
 
 std::uint32_t GridSpaceND::increment(Vertex v, std::size_t o, const std::vector<int>& a,
                                      const std::vector<int>& b) const {
   const std::uint64_t key = static_cast<std::uint64_t>(v) * moves_.offsets.size() + o;
-  auto it = cache_.find(key);
-  if (it != cache_.end()) return it->second;
-  if (precomputed_) return 0;
+  const std::uint32_t known = labels_.find(key);
+  if (known != EdgeLabelStore::kUnknown) return known;
   const std::uint32_t id = table_.add_increment(cell_segment_increment(edges_, a, b));
-  cache_.emplace(key, id);
+  labels_.set(key, id);
   return id;
 }
 
@@ -105,10 +105,10 @@ void GridSpaceND::precompute_increments(int threads) {
       }
   });
   // Serial and in vertex order: the table's ids do not depend on the thread count.
-  cache_.clear();
+  labels_.reset(n * moves_.offsets.size());
   for (const auto& part : found)
-    for (const auto& [key, inc] : part) cache_.emplace(key, table_.add_increment(inc));
-  precomputed_ = true;
+    for (const auto& [key, inc] : part) labels_.set(key, table_.add_increment(inc));
+  labels_.mark_all_labelled();
 }
 
 SparseSignature cell_segment_increment(const EdgeIncrements& edges, const std::vector<int>& a, const std::vector<int>& b) {

@@ -15,6 +15,7 @@ TimeGridSpace::TimeGridSpace(const GridND& grid, const Chain& skeleton, Signatur
     throw InputError("the skeleton is in R^" + std::to_string(skeleton.dimension) + " but the space-time grid is " +
                      std::to_string(D) + "-dimensional");
   moves_ = grid_moves(S, true, true, true);
+  labels_.reset(grid.size() * moves_.offsets.size());
 }
 
 std::uint32_t TimeGridSpace::segment_increment(const std::vector<int>& a, const std::vector<int>& b) const {
@@ -31,27 +32,26 @@ void TimeGridSpace::precompute_increments(int threads) {
         const auto v = static_cast<Vertex>(i);
         if (grid_.occupied[i]) continue;
         const std::vector<int> a = cell(v);
-        moves(v, [&](Vertex u, double, const std::vector<int>& b) {
+        moves(v, [&](Vertex, double, std::size_t o, const std::vector<int>& b) {
           SparseSignature inc = cell_segment_increment(edges_, a, b);
-          if (!inc.empty()) found[c].emplace_back((static_cast<std::uint64_t>(v) << 32) | u, std::move(inc));
+          if (!inc.empty())
+            found[c].emplace_back(static_cast<std::uint64_t>(v) * moves_.offsets.size() + o, std::move(inc));
         });
       }
   });
   // Serial and in vertex order: the table's ids do not depend on the thread count.
-  cache_.clear();
+  labels_.reset(n * moves_.offsets.size());
   for (const auto& part : found)
-    for (const auto& [key, inc] : part) cache_.emplace(key, table_.add_increment(inc));
-  precomputed_ = true;
+    for (const auto& [key, inc] : part) labels_.set(key, table_.add_increment(inc));
+  labels_.mark_all_labelled();
 }
 
-std::uint32_t TimeGridSpace::increment(Vertex v, const std::vector<int>& b) const {
-  const Vertex u = vertex(b);
-  const std::uint64_t key = (static_cast<std::uint64_t>(v) << 32) | u;
-  auto it = cache_.find(key);
-  if (it != cache_.end()) return it->second;
-  if (precomputed_) return 0;
+std::uint32_t TimeGridSpace::increment(Vertex v, std::size_t o, const std::vector<int>& b) const {
+  const std::uint64_t key = static_cast<std::uint64_t>(v) * moves_.offsets.size() + o;
+  const std::uint32_t known = labels_.find(key);
+  if (known != EdgeLabelStore::kUnknown) return known;
   const std::uint32_t id = segment_increment(cell(v), b);
-  cache_.emplace(key, id);
+  labels_.set(key, id);
   return id;
 }
 

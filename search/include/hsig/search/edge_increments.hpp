@@ -19,6 +19,8 @@
 #include <functional>
 #include <memory>
 #include <string>
+#include <unordered_map>
+#include <vector>
 
 namespace hsig::search {
 
@@ -46,6 +48,40 @@ class EdgeIncrements {
   const Chain* skeleton_ = nullptr;       // Phi
   Eigen::VectorXd base_;                  // Phi: b
   std::vector<SegmentSoA> soa_;           // Phi in R^3: each component's segments, laid out once
+};
+
+// Labels of a grid-like space's edges, numbered vertex * moves + move: two bits per edge (labelled; crosses
+// something) and a hash map for the crossing ones only — most edges cross nothing and cost two bits.
+class EdgeLabelStore {
+ public:
+  static constexpr std::uint32_t kUnknown = 0xFFFFFFFFu;
+  void reset(std::size_t edges) {
+    labelled_.assign((edges + 63) / 64, 0);
+    crossing_.assign((edges + 63) / 64, 0);
+    ids_.clear();
+    all_ = false;
+  }
+  // The increment id of `edge` (0: crosses nothing), or kUnknown if it is not labelled yet.
+  std::uint32_t find(std::uint64_t edge) const {
+    const std::uint64_t bit = 1ull << (edge & 63);
+    if (crossing_[edge >> 6] & bit) return ids_.at(edge);
+    return all_ || (labelled_[edge >> 6] & bit) ? 0 : kUnknown;
+  }
+  void set(std::uint64_t edge, std::uint32_t id) {
+    labelled_[edge >> 6] |= 1ull << (edge & 63);
+    if (id) {
+      crossing_[edge >> 6] |= 1ull << (edge & 63);
+      ids_[edge] = id;
+    }
+  }
+  void mark_all_labelled() { all_ = true; }  // after a precomputation: every edge not set crosses nothing
+  std::size_t crossing() const { return ids_.size(); }
+  std::size_t bytes() const { return (labelled_.size() + crossing_.size()) * 8 + ids_.size() * 32; }
+
+ private:
+  std::vector<std::uint64_t> labelled_, crossing_;
+  std::unordered_map<std::uint64_t, std::uint32_t> ids_;
+  bool all_ = false;
 };
 
 // Runs f(begin, end) on `threads` threads over consecutive chunks of [0, n) (inline when threads <= 1); the first

@@ -60,7 +60,7 @@ class GridSpaceND {
   // Labels every edge now, on `threads` threads (the table is filled serially afterwards, so ids stay
   // deterministic); only edges that cross something are stored.
   void precompute_increments(int threads);
-  std::size_t labelled_edges() const { return cache_.size(); }  // edges labelled so far (after precompute: crossing)
+  std::size_t crossing_edges() const { return labels_.crossing(); }  // labelled edges that cross something
 
   // The allowed moves from v: f(u, cost), without signatures.
   template <class F>
@@ -119,8 +119,7 @@ class GridSpaceND {
   EdgeIncrements edges_;
   double resolution_;
   GridMoves moves_;
-  mutable std::unordered_map<std::uint64_t, std::uint32_t> cache_;  // (vertex, offset) -> increment id
-  bool precomputed_ = false;  // then cache_ holds exactly the edges that cross something
+  mutable EdgeLabelStore labels_;  // edge vertex * moves + offset
   CostToGo cost_to_go_;
 };
 

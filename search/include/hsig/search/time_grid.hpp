@@ -38,11 +38,11 @@ class TimeGridSpace {
   // The allowed moves from v: f(u, cost), without signatures.
   template <class F>
   void for_each_move(Vertex v, F&& f) const {
-    moves(v, [&](Vertex u, double cost, const std::vector<int>&) { f(u, cost); });
+    moves(v, [&](Vertex u, double cost, std::size_t, const std::vector<int>&) { f(u, cost); });
   }
   template <class F>
   void for_each_neighbor(Vertex v, F&& f) const {
-    moves(v, [&](Vertex u, double cost, const std::vector<int>& cu) { f(u, cost, increment(v, cu)); });
+    moves(v, [&](Vertex u, double cost, std::size_t o, const std::vector<int>& cu) { f(u, cost, increment(v, o, cu)); });
   }
   // The exact cost-to-go to the goal position at any time (exact_cost_to_go; it sees the moving obstacles) as
   // heuristic; nullptr: the lower bound below.
@@ -70,7 +70,7 @@ class TimeGridSpace {
   std::uint32_t goal_increment(Vertex v) const;
 
  private:
-  // f(u, cost, cell of u) for every allowed step (waiting included).
+  // f(u, cost, move index, cell of u) for every allowed step (waiting included).
   template <class F>
   void moves(Vertex v, F&& f) const {
     const std::vector<int> c = cell(v);
@@ -91,19 +91,18 @@ class TimeGridSpace {
       u = c;
       for (int d = 0; d < S; ++d) u[d] += moves_.offsets[o][d];
       u[S] += 1;
-      f(vertex(u), moves_.lengths[o] + time_cost_, u);
+      f(vertex(u), moves_.lengths[o] + time_cost_, o, u);
     }
   }
   std::uint32_t segment_increment(const std::vector<int>& a, const std::vector<int>& b) const;
-  std::uint32_t increment(Vertex v, const std::vector<int>& b) const;
+  std::uint32_t increment(Vertex v, std::size_t o, const std::vector<int>& b) const;
 
   const GridND& grid_;
   SignatureTable& table_;
   EdgeIncrements edges_;
   double time_cost_;
   GridMoves moves_;  // spatial moves, waiting (all zero) included; boxes include the origin (checked at t + 1)
-  mutable std::unordered_map<std::uint64_t, std::uint32_t> cache_;  // (from, to) -> increment id
-  bool precomputed_ = false;  // then cache_ holds exactly the steps that cross something
+  mutable EdgeLabelStore labels_;  // step vertex * moves + move
   CostToGo cost_to_go_;
 };
 
