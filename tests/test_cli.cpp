@@ -144,6 +144,24 @@ TEST(Cli, LinkingMatrixOfYarnLoops) {
   EXPECT_EQ(j["nonzero"], json::parse("[[5, 6, -2]]"));  // the certificate knittubebroken.linking.txt
 }
 
+TEST(CliPlan, AbsoluteCostBound) {
+  // The demo's 10 classes cost 222.0 ... 521.6: an absolute bound of 300 keeps exactly those at most 300, and
+  // says the cost bound stopped the search.
+  const CliRun all = run("plan -k 10");
+  ASSERT_EQ(all.status, 0) << all.err;
+  const json ja = json::parse(all.out);
+  std::size_t below = 0;
+  for (const auto& c : ja["classes"]) below += c["cost"].get<double>() <= 300.0;
+  ASSERT_GT(below, 0u);
+  ASSERT_LT(below, 10u);
+  const CliRun r = run("plan -k 10 --max-cost 300");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const json j = json::parse(r.out);
+  EXPECT_EQ(j["classes"].size(), below);
+  EXPECT_EQ(j["stopped_by"], "max-cost");
+  EXPECT_EQ(run("plan --max-cost -1").status, 2);
+}
+
 TEST(CliPlan, DefaultDemoWritesJsonAndSvg) {
   const fs::path json_out = fs::temp_directory_path() / "hsig_plan_demo.json";
   const fs::path svg_out = fs::temp_directory_path() / "hsig_plan_demo.svg";

@@ -314,7 +314,7 @@ struct PlanArgs {
   std::size_t classes = 1, max_expansions = 200000000, max_states = 200000000;
   int connectivity = 0;  // 0: the full Chebyshev neighbourhood (8 in 2-D, 26 in 3-D, ...)
   int threads = 0;       // 0: edge signatures on first use
-  double max_cost_factor = INFINITY, weight = 1.0;
+  double max_cost_factor = INFINITY, max_cost = INFINITY, weight = 1.0;
 };
 
 
@@ -401,7 +401,7 @@ bool exact_heuristic(const PlanArgs& a) {
   throw hsig::InputError("--heuristic must be exact, octile or euclidean, not '" + a.heuristic + "'");
 }
 
-// A status line for long searches on a terminal (bounded by --max-expansions, --max-states, --max-cost-factor).
+// A status line for long searches on a terminal (bounded by --max-expansions, --max-states, --max-cost[-factor]).
 void show_search_progress(bool tty, const hsig::search::SearchProgress& p) {
   if (tty)
     std::fprintf(stderr, "\rhsig plan: %zu expanded, %zu states, %zu classes, f %.3f   ", p.expanded, p.states,
@@ -423,6 +423,7 @@ hsig::search::SearchBounds bounds_of(const PlanArgs& a) {
   hsig::search::SearchBounds bounds;
   bounds.max_expansions = a.max_expansions;
   bounds.max_cost_factor = a.max_cost_factor;
+  bounds.max_cost = a.max_cost;
   bounds.max_states = a.max_states;
   return bounds;
 }
@@ -764,6 +765,7 @@ int main(int argc, char** argv) {
   plan->add_option("--max-expansions", pa.max_expansions, "bound on expanded states");
   plan->add_option("--max-states", pa.max_states, "bound on stored states (memory)");
   plan->add_option("--max-cost-factor", pa.max_cost_factor, "stop beyond this factor over the shortest path's cost");
+  plan->add_option("--max-cost", pa.max_cost, "stop beyond this path cost (absolute)")->check(CLI::PositiveNumber);
   plan->add_option("--weight", pa.weight, "heuristic weight (weighted A*; 1 is optimal)")->check(CLI::Range(1.0, 100.0));
   plan->add_option("--heuristic", pa.heuristic,
                    "exact (cost-to-go of the base graph, one backward Dijkstra; the default) or octile / euclidean "
