@@ -373,4 +373,15 @@ TEST(CliPlan, MovingObstacleXYT) {
     const auto& p = c["path"];
     for (std::size_t i = 0; i + 1 < p.size(); ++i) EXPECT_EQ(p[i + 1][2].get<int>(), p[i][2].get<int>() + 1);
   }
+  // Phi labels (closed forms in R^3 = X-Y-T), precomputed on two threads, with the Euclidean bound: the same two
+  // classes, costs and signature difference.
+  const CliRun ph = run("plan --map " + dir + "xyt_crossing.time.json --skeleton " + dir +
+                        "xyt_crossing_skeleton.json --start 5,1 --goal 5,7 -k 3 --signatures phi --threads 2 "
+                        "--heuristic euclidean");
+  ASSERT_EQ(ph.status, 0) << ph.err;
+  const json jp = json::parse(ph.out);
+  ASSERT_EQ(jp["classes"].size(), 2u);
+  for (int i = 0; i < 2; ++i) EXPECT_NEAR(jp["classes"][i]["cost"].get<double>(), j["classes"][i]["cost"].get<double>(), 1e-9);
+  EXPECT_EQ(jp["classes"][1]["signature"][0].get<int>() - jp["classes"][0]["signature"][0].get<int>(),
+            j["classes"][1]["signature"][0].get<int>() - j["classes"][0]["signature"][0].get<int>());
 }
