@@ -2,7 +2,9 @@
 #include "hsig/io/chain_json.hpp"
 #include "hsig/kernel/exact.hpp"
 #include "hsig/kernel/generators.hpp"
+#include "hsig/io/grid_map.hpp"
 #include "hsig/search/cost_to_go.hpp"
+#include "hsig/search/grid_space_2d.hpp"
 #include "hsig/search/grid_space_nd.hpp"
 #include "hsig/search/lifted_astar.hpp"
 #include "hsig/search/roadmap.hpp"
@@ -399,4 +401,25 @@ TEST(SearchTime, RotatingLoopXYZT) {
       EXPECT_EQ(lk, table.dense(r.classes[i].signature, 1)[0] - table.dense(r.classes[j].signature, 1)[0]);
       EXPECT_NE(lk, 0) << "classes " << i + 1 << " and " << j + 1 << " coincide";
     }
+}
+
+TEST(CostToGo, BellmanOnTheTwoDimensionalDemo) {
+  // The 2-D grid is searched in place through MoveGraph (its moves are symmetric): Bellman's equations hold, and
+  // cells inside the obstacles, which have no moves, get +inf.
+  const io::GridMap2D map = io::read_pgm(std::string(HSIG_SOURCE_DIR) + "/data/search/demo200.pgm");
+  SignatureTable table;
+  const GridSpace2D space(map.grid, representative_cells(map.grid), table, true);
+  const auto goal = space.vertex(190, 100);
+  const CostToGo h = exact_cost_to_go(space, goal);
+  std::size_t finite = 0, occupied = 0;
+  expect_bellman(space, *h, goal, &finite);
+  for (int y = 0; y < space.height(); ++y)
+    for (int x = 0; x < space.width(); ++x)
+      if (!space.free(x, y)) {
+        ++occupied;
+        EXPECT_TRUE(std::isinf((*h)[space.vertex(x, y)]));
+      }
+  EXPECT_EQ(finite + occupied, space.vertex_count());  // the free space of the demo is connected
+  // The straight run along row 100 to the goal's left is unobstructed near the goal: h = distance there.
+  EXPECT_NEAR((*h)[space.vertex(185, 100)], 5.0, 1e-12);
 }

@@ -1,5 +1,7 @@
-// The exact cost-to-go of a base graph: one backward Dijkstra (BGL, on a compressed-sparse-row copy of the reversed
-// graph) from the goal — or from every goal vertex of a space whose goal is a set, such as a position at any time.
+// The exact cost-to-go of a base graph: one backward Dijkstra (BGL) from the goal — or from every goal vertex of a
+// space whose goal is a set, such as a position at any time.  Spaces whose moves are symmetric (a move and its
+// reverse, same cost) are searched in place through MoveGraph, a BGL incidence graph over their moves; the others
+// through a compressed-sparse-row copy of the reversed graph.
 // As the lifted search's heuristic it is admissible and consistent, and it keeps the search near the least-cost
 // paths of each class.  Unreachable vertices get +inf (the lifted search never pushes them).
 #pragma once
@@ -8,10 +10,16 @@
 
 #include <boost/graph/compressed_sparse_row_graph.hpp>
 #include <boost/graph/dijkstra_shortest_paths.hpp>
+#include <boost/graph/dijkstra_shortest_paths_no_color_map.hpp>
+#include <boost/graph/graph_traits.hpp>
+#include <boost/iterator/counting_iterator.hpp>
+#include <boost/property_map/function_property_map.hpp>
+#include <boost/property_map/property_map.hpp>
 
 #include <cstdint>
 #include <limits>
 #include <memory>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -30,7 +38,101 @@ template <class S, class V, class F>
 void for_each_move(const S& s, V v, F&& f, long) {
   s.for_each_neighbor(v, [&](V u, double cost, std::uint32_t) { f(u, cost); });
 }
+// Whether the space's goal is a set of vertices (it has the is_goal hook).
+template <class S, class = void>
+struct has_goal_set : std::false_type {};
+template <class S>
+struct has_goal_set<S, std::void_t<decltype(std::declval<const S&>().is_goal(typename S::Vertex{}, typename S::Vertex{}))>>
+    : std::true_type {};
+
+template <class S>
+auto symmetric_moves(const S& s, int) -> decltype(static_cast<bool>(s.symmetric_moves())) {
+  return s.symmetric_moves();
+}
+template <class S>
+bool symmetric_moves(const S&, long) {
+  return false;
+}
 }  // namespace detail
+
+// A Space's moves as a BGL IncidenceGraph + VertexListGraph (no copy): out_edges(v) runs for_each_move into a
+// buffer, valid until the next out_edges call, which is how BGL's searches use it.
+template <class Space>
+class MoveGraph {
+ public:
+  using Vertex = std::uint32_t;
+  struct Edge {
+    Vertex from, to;
+    double cost;
+    bool operator==(const Edge& o) const { return from == o.from && to == o.to && cost == o.cost; }
+    bool operator!=(const Edge& o) const { return !(*this == o); }
+  };
+  explicit MoveGraph(const Space& s) : space_(&s) {}
+  std::size_t size() const { return space_->vertex_count(); }
+  const std::vector<Edge>& out(Vertex v) const {
+    buffer_.clear();
+    detail::for_each_move(*space_, static_cast<typename Space::Vertex>(v),
+                          [&](typename Space::Vertex u, double cost) {
+                            buffer_.push_back({v, static_cast<Vertex>(u), cost});
+                          }, 0);
+    return buffer_;
+  }
+
+ private:
+  const Space* space_;
+  mutable std::vector<Edge> buffer_;
+};
+
+template <class Space>
+std::pair<typename std::vector<typename MoveGraph<Space>::Edge>::const_iterator,
+          typename std::vector<typename MoveGraph<Space>::Edge>::const_iterator>
+out_edges(std::uint32_t v, const MoveGraph<Space>& g) {
+  const auto& e = g.out(v);
+  return {e.begin(), e.end()};
+}
+template <class Space>
+std::size_t out_degree(std::uint32_t v, const MoveGraph<Space>& g) {
+  return g.out(v).size();
+}
+template <class Space>
+std::uint32_t source(const typename MoveGraph<Space>::Edge& e, const MoveGraph<Space>&) {
+  return e.from;
+}
+template <class Space>
+std::uint32_t target(const typename MoveGraph<Space>::Edge& e, const MoveGraph<Space>&) {
+  return e.to;
+}
+template <class Space>
+std::pair<boost::counting_iterator<std::uint32_t>, boost::counting_iterator<std::uint32_t>> vertices(
+    const MoveGraph<Space>& g) {
+  return {boost::counting_iterator<std::uint32_t>(0),
+          boost::counting_iterator<std::uint32_t>(static_cast<std::uint32_t>(g.size()))};
+}
+template <class Space>
+std::size_t num_vertices(const MoveGraph<Space>& g) {
+  return g.size();
+}
+
+}  // namespace hsig::search
+
+namespace boost {
+template <class Space>
+struct graph_traits<hsig::search::MoveGraph<Space>> {
+  using vertex_descriptor = std::uint32_t;
+  using edge_descriptor = typename hsig::search::MoveGraph<Space>::Edge;
+  using directed_category = directed_tag;
+  using edge_parallel_category = allow_parallel_edge_tag;
+  struct traversal_category : incidence_graph_tag, vertex_list_graph_tag {};
+  using out_edge_iterator = typename std::vector<edge_descriptor>::const_iterator;
+  using vertex_iterator = counting_iterator<std::uint32_t>;
+  using degree_size_type = std::size_t;
+  using vertices_size_type = std::size_t;
+  using edges_size_type = std::size_t;
+  static vertex_descriptor null_vertex() { return 0xFFFFFFFFu; }
+};
+}  // namespace boost
+
+namespace hsig::search {
 
 // Space: the lifted search's Space concept with vertex_count(); goal states are those with is_goal(v, goal) (the
 // optional hook, default v == goal).
@@ -39,6 +141,19 @@ CostToGo exact_cost_to_go(const Space& space, typename Space::Vertex goal) {
   using Vertex = typename Space::Vertex;
   const std::size_t n = space.vertex_count();
   if (n >= 0xFFFFFFFEull) throw std::length_error("base graph too large for the exact heuristic");
+  if (detail::symmetric_moves(space, 0) && !detail::has_goal_set<Space>::value) {
+    // The reversed graph is the graph itself: Dijkstra from the goal on the moves, in place.
+    const MoveGraph<Space> g(space);
+    using Edge = typename MoveGraph<Space>::Edge;
+    auto dist = std::make_shared<std::vector<double>>(n, std::numeric_limits<double>::infinity());
+    boost::dijkstra_shortest_paths_no_color_map(
+        g, static_cast<std::uint32_t>(goal),
+        boost::distance_map(boost::make_iterator_property_map(dist->begin(), boost::typed_identity_property_map<std::uint32_t>()))
+            .weight_map(boost::make_function_property_map<Edge>([](const Edge& e) { return e.cost; }))
+            .vertex_index_map(boost::typed_identity_property_map<std::uint32_t>())
+            .distance_inf(std::numeric_limits<double>::infinity()));
+    return dist;
+  }
   const auto source = static_cast<std::uint32_t>(n);  // a virtual vertex joined to every goal vertex at cost 0
   std::vector<std::pair<std::uint32_t, std::uint32_t>> arcs;
   std::vector<double> weights;

@@ -28,6 +28,7 @@ class GridSpace2D {
   GridSpace2D(const topology::Grid2D& grid, std::vector<std::pair<int, int>> points, SignatureTable& table,
               bool eight_connected = true, double resolution = 1.0);
 
+  bool symmetric_moves() const { return true; }  // every move's reverse is a move of the same cost
   std::size_t vertex_count() const { return static_cast<std::size_t>(grid_.width) * grid_.height; }
   int width() const { return grid_.width; }
   int height() const { return grid_.height; }
@@ -79,6 +80,7 @@ class GridSpace2D {
   template <class F>
   void moves(Vertex v, F&& f) const {
     const int x = x_of(v), y = y_of(v);
+    if (!free(x, y)) return;  // no moves out of an obstacle: the moves are symmetric between free cells
     static const int dx8[8] = {1, 1, 0, -1, -1, -1, 0, 1}, dy8[8] = {0, 1, 1, 1, 0, -1, -1, -1};
     for (int d = 0; d < 8; ++d) {
       const int nx = x + dx8[d], ny = y + dy8[d];

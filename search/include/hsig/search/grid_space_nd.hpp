@@ -51,6 +51,7 @@ class GridSpaceND {
   GridSpaceND(const GridND& grid, const Chain& skeleton, SignatureTable& table, bool chebyshev, double resolution,
               int attempt = 0, EdgeSignatureKind kind = EdgeSignatureKind::Exact);
 
+  bool symmetric_moves() const { return true; }  // every move's reverse is a move of the same cost
   std::size_t vertex_count() const { return grid_.size(); }
   int dims() const { return static_cast<int>(grid_.shape.size()); }
   Vertex vertex(const std::vector<int>& c) const { return grid_.index(c); }
@@ -85,9 +86,10 @@ class GridSpaceND {
   }
 
  private:
-  // f(u, cost, move index, cell of v, cell of u) for every move allowed by the box rule.
+  // f(u, cost, move index, cell of v, cell of u) for every move allowed by the box rule, from a free cell.
   template <class F>
   void moves(Vertex v, F&& f) const {
+    if (grid_.occupied[v]) return;  // no moves out of an obstacle: the moves are symmetric between free cells
     const std::vector<int> c = cell(v);
     std::vector<int> u(c.size());
     for (std::size_t o = 0; o < moves_.offsets.size(); ++o) {

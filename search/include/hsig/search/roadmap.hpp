@@ -53,6 +53,7 @@ class RoadmapSpace {
     if (cost_to_go_) return (*cost_to_go_)[v];
     return scale_ * (map_.coords.col(v) - map_.coords.col(goal)).norm();
   }
+  bool symmetric_moves() const { return true; }  // every move's reverse is a move of the same cost
   std::size_t vertex_count() const { return static_cast<std::size_t>(map_.coords.cols()); }
 
  private:
