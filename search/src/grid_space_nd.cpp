@@ -89,29 +89,16 @@ std::uint32_t GridSpaceND::increment(Vertex v, std::size_t o, const std::vector<
 }
 
 void GridSpaceND::precompute_increments(int threads) {
-  const std::size_t n = grid_.size();
-  const std::size_t chunks = std::max<std::size_t>(1, std::min<std::size_t>(n, 64 * static_cast<std::size_t>(threads)));
-  std::vector<std::vector<std::pair<std::uint64_t, SparseSignature>>> found(chunks);
-  parallel_for_chunks(chunks, threads, [&](std::size_t c0, std::size_t c1) {
-    for (std::size_t c = c0; c < c1; ++c)
-      for (std::size_t i = n * c / chunks; i < n * (c + 1) / chunks; ++i) {
-        const auto v = static_cast<Vertex>(i);
-        if (grid_.occupied[i]) continue;
-        moves(v, [&](Vertex, double, std::size_t o, const std::vector<int>& a, const std::vector<int>& b) {
-          SparseSignature inc = cell_segment_increment(edges_, a, b);
-          if (!inc.empty())
-            found[c].emplace_back(static_cast<std::uint64_t>(v) * moves_.offsets.size() + o, std::move(inc));
-        });
-      }
-  });
-  // Serial and in vertex order: the table's ids do not depend on the thread count.
-  labels_.reset(n * moves_.offsets.size());
-  for (const auto& part : found)
-    for (const auto& [key, inc] : part) labels_.set(key, table_.add_increment(inc));
-  labels_.mark_all_labelled();
+  precompute_edge_labels(grid_.size(), moves_.offsets.size(), threads, table_, labels_,
+                         [&](std::size_t i, auto&& emit) {
+                           moves(static_cast<Vertex>(i),
+                                 [&](Vertex, double, std::size_t o, const std::vector<int>& a,
+                                     const std::vector<int>& b) { emit(o, cell_segment_increment(edges_, a, b)); });
+                         });
 }
 
-SparseSignature cell_segment_increment(const EdgeIncrements& edges, const std::vector<int>& a, const std::vector<int>& b) {
+SparseSignature cell_segment_increment(const EdgeIncrements& edges, const std::vector<int>& a,
+                                       const std::vector<int>& b) {
   const std::size_t D = a.size();
   std::vector<double> pa(D), pb(D);
   for (std::size_t d = 0; d < D; ++d) {

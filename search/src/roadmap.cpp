@@ -106,22 +106,12 @@ SearchResult<std::uint32_t> lifted_astar_roadmap(const Roadmap& map, const Chain
                                                  const SearchBounds& bounds, SignatureTable& table,
                                                  const BaseGraphOptions& options) {
   if (start >= map.coords.cols() || goal >= map.coords.cols()) throw InputError("start or goal is not a roadmap vertex");
-  std::string last;
-  CostToGo cost_to_go;  // the same for every attempt: computed once
-  for (int attempt = 0; attempt < options.max_attempts; ++attempt) {
-    table = SignatureTable();
-    try {
-      RoadmapSpace space(map, skeleton, table, attempt, options.signatures, std::max(1, options.precompute_threads));
-      if (options.exact_heuristic && !cost_to_go) cost_to_go = exact_cost_to_go(space, goal);
-      space.set_cost_to_go(cost_to_go);
-      return lifted_astar(space, table, start, goal, query, bounds, OptionsVisitor{&options});
-    } catch (const DegenerateDirection& e) {
-      last = e.what();
-    }
-  }
-  throw DegenerateGeometry("no attempt among " + std::to_string(options.max_attempts) + " (" +
-                           to_string(options.signatures) + " edge signatures) is generic for the roadmap's edges: " +
-                           last);
+  return lifted_astar_attempts<RoadmapSpace>(
+      [&](int attempt) {
+        return std::make_unique<RoadmapSpace>(map, skeleton, table, attempt, options.signatures,
+                                              std::max(1, options.precompute_threads));
+      },
+      start, goal, query, bounds, table, options, "roadmap");
 }
 
 }  // namespace hsig::search

@@ -148,7 +148,8 @@ CostToGo exact_cost_to_go(const Space& space, typename Space::Vertex goal) {
     auto dist = std::make_shared<std::vector<double>>(n, std::numeric_limits<double>::infinity());
     boost::dijkstra_shortest_paths_no_color_map(
         g, static_cast<std::uint32_t>(goal),
-        boost::distance_map(boost::make_iterator_property_map(dist->begin(), boost::typed_identity_property_map<std::uint32_t>()))
+        boost::distance_map(
+            boost::make_iterator_property_map(dist->begin(), boost::typed_identity_property_map<std::uint32_t>()))
             .weight_map(boost::make_function_property_map<Edge>([](const Edge& e) { return e.cost; }))
             .vertex_index_map(boost::typed_identity_property_map<std::uint32_t>())
             .distance_inf(std::numeric_limits<double>::infinity()));

@@ -16,6 +16,7 @@
 
 #include <Eigen/Core>
 
+#include <algorithm>
 #include <functional>
 #include <memory>
 #include <string>
@@ -87,5 +88,28 @@ class EdgeLabelStore {
 // Runs f(begin, end) on `threads` threads over consecutive chunks of [0, n) (inline when threads <= 1); the first
 // exception thrown in any chunk is re-thrown here after all threads have finished.
 void parallel_for_chunks(std::size_t n, int threads, const std::function<void(std::size_t, std::size_t)>& f);
+
+// Labels every edge of a grid-like space up front into `store`: label_moves(v, emit) calls emit(move, increment)
+// for each move of vertex v (edge number v * moves + move).  Vertices are split over `threads` threads; the
+// crossing labels are registered in the table serially and in vertex order, so ids do not depend on the thread
+// count.
+template <class LabelMoves>
+void precompute_edge_labels(std::size_t vertices, std::size_t moves, int threads, SignatureTable& table,
+                            EdgeLabelStore& store, LabelMoves&& label_moves) {
+  const std::size_t chunks =
+      std::max<std::size_t>(1, std::min<std::size_t>(vertices, 64 * static_cast<std::size_t>(std::max(1, threads))));
+  std::vector<std::vector<std::pair<std::uint64_t, SparseSignature>>> found(chunks);
+  parallel_for_chunks(chunks, threads, [&](std::size_t c0, std::size_t c1) {
+    for (std::size_t c = c0; c < c1; ++c)
+      for (std::size_t v = vertices * c / chunks; v < vertices * (c + 1) / chunks; ++v)
+        label_moves(v, [&](std::size_t o, SparseSignature&& inc) {
+          if (!inc.empty()) found[c].emplace_back(static_cast<std::uint64_t>(v) * moves + o, std::move(inc));
+        });
+  });
+  store.reset(vertices * moves);
+  for (const auto& part : found)
+    for (const auto& [edge, inc] : part) store.set(edge, table.add_increment(inc));
+  store.mark_all_labelled();
+}
 
 }  // namespace hsig::search

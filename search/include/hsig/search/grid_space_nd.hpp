@@ -129,36 +129,22 @@ class GridSpaceND {
 // special position for the current one (grid edges are axis-aligned, so e_D itself never serves), or with the next
 // base point for phi signatures.  `table` is reset for each attempt; the space of the successful attempt is
 // returned in *space_out.
-template <class Query, class Bounds>
-auto lifted_astar_grid(const GridND& grid, const Chain& skeleton, bool chebyshev, double resolution,
-                       const std::vector<int>& start, const std::vector<int>& goal, const Query& query,
-                       const Bounds& bounds, SignatureTable& table, std::unique_ptr<GridSpaceND>* space_out,
-                       const BaseGraphOptions& options = {}) {
-  std::string last;
-  CostToGo cost_to_go;  // the same for every attempt: computed once
-  for (int attempt = 0; attempt < options.max_attempts; ++attempt) {
-    table = SignatureTable();
-    auto space = std::make_unique<GridSpaceND>(grid, skeleton, table, chebyshev, resolution, attempt, options.signatures);
-    if (attempt == 0) {
-      if (static_cast<int>(start.size()) != space->dims() || static_cast<int>(goal.size()) != space->dims())
-        throw InputError("start and goal need " + std::to_string(space->dims()) + " coordinates");
-      if (!space->free(start)) throw InputError("the start is outside the grid or inside an obstacle");
-      if (!space->free(goal)) throw InputError("the goal is outside the grid or inside an obstacle");
-    }
-    if (options.exact_heuristic && !cost_to_go) cost_to_go = exact_cost_to_go(*space, space->vertex(goal));
-    space->set_cost_to_go(cost_to_go);
-    try {
-      if (options.precompute_threads > 0) space->precompute_increments(options.precompute_threads);
-      auto r = lifted_astar(*space, table, space->vertex(start), space->vertex(goal), query, bounds,
-                            OptionsVisitor{&options});
-      *space_out = std::move(space);
-      return r;
-    } catch (const DegenerateDirection& e) {
-      last = e.what();
-    }
-  }
-  throw DegenerateGeometry("no attempt among " + std::to_string(options.max_attempts) + " (" +
-                           to_string(options.signatures) + " edge signatures) is generic for the grid's edges: " + last);
+inline SearchResult<std::uint32_t> lifted_astar_grid(const GridND& grid, const Chain& skeleton, bool chebyshev,
+                                                     double resolution, const std::vector<int>& start,
+                                                     const std::vector<int>& goal, const ClassQuery& query,
+                                                     const SearchBounds& bounds, SignatureTable& table,
+                                                     std::unique_ptr<GridSpaceND>* space_out,
+                                                     const BaseGraphOptions& options = {}) {
+  if (static_cast<int>(start.size()) != static_cast<int>(grid.shape.size()) ||
+      static_cast<int>(goal.size()) != static_cast<int>(grid.shape.size()))
+    throw InputError("start and goal need " + std::to_string(grid.shape.size()) + " coordinates");
+  if (!grid.free(start)) throw InputError("the start is outside the grid or inside an obstacle");
+  if (!grid.free(goal)) throw InputError("the goal is outside the grid or inside an obstacle");
+  return lifted_astar_attempts<GridSpaceND>(
+      [&](int attempt) {
+        return std::make_unique<GridSpaceND>(grid, skeleton, table, chebyshev, resolution, attempt, options.signatures);
+      },
+      grid.index(start), grid.index(goal), query, bounds, table, options, "grid", space_out);
 }
 
 }  // namespace hsig::search
