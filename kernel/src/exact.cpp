@@ -74,13 +74,19 @@ int interval_sign(const Column* cols, int D) {
   return sign;
 }
 
-int exact_sign(const Column* cols, int D) {
-  std::vector<std::vector<CGAL::Gmpq>> a(D, std::vector<CGAL::Gmpq>(D));
-  for (int c = 0; c < D; ++c)
+// The D x n matrix of the columns in rationals (exact differences of the doubles).
+std::vector<std::vector<CGAL::Gmpq>> rational_matrix(const Column* cols, int n, int D) {
+  std::vector<std::vector<CGAL::Gmpq>> a(D, std::vector<CGAL::Gmpq>(n));
+  for (int c = 0; c < n; ++c)
     for (int r = 0; r < D; ++r) {
       CGAL::Gmpq x = cols[c].q ? CGAL::Gmpq(cols[c].p[r]) - CGAL::Gmpq(cols[c].q[r]) : CGAL::Gmpq(cols[c].p[r]);
       a[r][c] = cols[c].negate ? -x : x;
     }
+  return a;
+}
+
+int exact_sign(const Column* cols, int D) {
+  std::vector<std::vector<CGAL::Gmpq>> a = rational_matrix(cols, D, D);
   int sign = 1;
   for (int k = 0; k < D; ++k) {
     int piv = -1;
@@ -106,12 +112,7 @@ int exact_sign(const Column* cols, int D) {
 
 // Rank of the D x n matrix of columns, exactly (rational elimination): the rare singular systems only.
 int exact_rank(const Column* cols, int n, int D) {
-  std::vector<std::vector<CGAL::Gmpq>> a(D, std::vector<CGAL::Gmpq>(n));
-  for (int c = 0; c < n; ++c)
-    for (int r = 0; r < D; ++r) {
-      CGAL::Gmpq x = cols[c].q ? CGAL::Gmpq(cols[c].p[r]) - CGAL::Gmpq(cols[c].q[r]) : CGAL::Gmpq(cols[c].p[r]);
-      a[r][c] = cols[c].negate ? -x : x;
-    }
+  std::vector<std::vector<CGAL::Gmpq>> a = rational_matrix(cols, n, D);
   int rank = 0;
   for (int c = 0; c < n && rank < D; ++c) {
     int piv = -1;
