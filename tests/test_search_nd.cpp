@@ -423,3 +423,35 @@ TEST(CostToGo, BellmanOnTheTwoDimensionalDemo) {
   // The straight run along row 100 to the goal's left is unobstructed near the goal: h = distance there.
   EXPECT_NEAR((*h)[space.vertex(185, 100)], 5.0, 1e-12);
 }
+
+TEST(EdgeIncrements, PhiAndExactLabelsSumToTheSameLinkingNumberInR4) {
+  // A 2-sphere in R^4 (the boundary of a tetrahedron in the hyperplane w = 0) and a rectangle in an x-w plane
+  // that pierces the tetrahedron: both labellings summed around the loop give the linking number (nonzero here), the phi
+  // labels by quadrature of the edge triangles.
+  Component s = make_component(4, 2, "tetrahedron boundary");
+  s.add_vertex(Eigen::Vector4d(2, -1, -1, 0));
+  s.add_vertex(Eigen::Vector4d(-1, 2, -1, 0));
+  s.add_vertex(Eigen::Vector4d(-1, -1, 2, 0));
+  s.add_vertex(Eigen::Vector4d(0.1, 0.2, 0.3, 0) - Eigen::Vector4d(1, 1, 1, 0) * 1.5);
+  s.add_simplex({0, 1, 2});
+  s.add_simplex({0, 3, 1});
+  s.add_simplex({1, 3, 2});
+  s.add_simplex({2, 3, 0});
+  ASSERT_TRUE(is_closed(s));
+  Chain skeleton;
+  skeleton.dimension = 4;
+  skeleton.components.push_back(s);
+  // Its first edge crosses w = 0 near the tetrahedron's centroid (-0.35, -0.325, -0.3); the rest runs outside.
+  const std::vector<Eigen::Vector4d> loop = {{-0.35, -0.32, -0.31, 1}, {-0.35, -0.32, -0.31, -1},
+                                             {5, -0.32, -0.31, -1}, {5, -0.32, -0.31, 1}};
+  std::int64_t exact_sum = 0, phi_sum = 0;
+  const EdgeIncrements exact(skeleton, EdgeSignatureKind::Exact, 1), phi(skeleton, EdgeSignatureKind::Phi, 0);
+  for (std::size_t i = 0; i < loop.size(); ++i) {
+    const Eigen::Vector4d& a = loop[i];
+    const Eigen::Vector4d& b = loop[(i + 1) % loop.size()];
+    for (const auto& [k, v] : exact.segment(a.data(), b.data())) exact_sum += v;
+    for (const auto& [k, v] : phi.segment(a.data(), b.data())) phi_sum += v;
+  }
+  EXPECT_NE(exact_sum, 0);
+  EXPECT_EQ(phi_sum, exact_sum);
+}

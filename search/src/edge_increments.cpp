@@ -68,6 +68,17 @@ SparseSignature EdgeIncrements::segment(const double* a, const double* b) const 
   const int D = skeleton_->dimension;
   const double* tri[4] = {base_.data(), a, b, base_.data()};
   std::vector<double> phi(components_, 0.0);
+  // Beyond R^3: the triangle as a chain for the quadrature, built once for all components.
+  Component triangle;
+  QuadratureOptions q;
+  q.tolerance = 1e-6;
+  if (D > 3) {
+    triangle = make_component(D, 1, "edge triangle");
+    for (int e = 0; e < 3; ++e) triangle.add_vertex(Eigen::Map<const Eigen::VectorXd>(tri[e], D));
+    triangle.add_simplex({0, 1});
+    triangle.add_simplex({1, 2});
+    triangle.add_simplex({2, 0});
+  }
   try {
     for (std::size_t k = 0; k < components_; ++k) {
       const Component& c = skeleton_->components[k];
@@ -79,14 +90,7 @@ SparseSignature EdgeIncrements::segment(const double* a, const double* b) const 
       } else if (D == 3) {
         for (int e = 0; e < 3; ++e) x += segment_row_sum(tri[e], tri[e + 1], soa_[k]);
       } else {
-        Component t = make_component(D, 1, "edge triangle");
-        for (int e = 0; e < 3; ++e) t.add_vertex(Eigen::Map<const Eigen::VectorXd>(tri[e], D));
-        t.add_simplex({0, 1});
-        t.add_simplex({1, 2});
-        t.add_simplex({2, 0});
-        QuadratureOptions q;
-        q.tolerance = 1e-6;
-        x = quadrature_phi(t, c, q).value;
+        x = quadrature_phi(triangle, c, q).value;
       }
       phi[k] = x;
     }
