@@ -1,81 +1,84 @@
 cmake_minimum_required(VERSION 3.20)
-project(hsig VERSION 0.1.0 LANGUAGES CXX)
+project(hsig VERSION 0.2.0 DESCRIPTION "Homology-class invariants and topology-aware path search" LANGUAGES CXX)
 
-set(CMAKE_CXX_STANDARD 17)
-set(CMAKE_CXX_STANDARD_REQUIRED ON)
-set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
-if(NOT CMAKE_BUILD_TYPE)
-  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+# Top level, or pulled in by add_subdirectory / FetchContent: then nothing of ours leaks into the parent (no
+# global options, no forced build type) and the tests and benchmarks are off unless asked for.
+if(CMAKE_SOURCE_DIR STREQUAL PROJECT_SOURCE_DIR)
+  set(HSIG_TOP_LEVEL ON)
+else()
+  set(HSIG_TOP_LEVEL OFF)
 endif()
 
+set(HSIG_ALL_LIBRARIES kernel io topology search tasks)
+set(HSIG_LIBRARIES "${HSIG_ALL_LIBRARIES}" CACHE STRING
+    "hsig libraries to build, lowest layer first (kernel io topology search tasks); each needs the ones below it")
+option(HSIG_BUILD_TOOLS "Build the hsig command line (needs every library)" ON)
+option(HSIG_BUILD_TESTS "Build the test suite" ${HSIG_TOP_LEVEL})
+option(HSIG_BUILD_BENCH "Build the benchmarks" ${HSIG_TOP_LEVEL})
+option(HSIG_BUILD_FUZZERS "Build the libFuzzer targets (needs clang)" OFF)
 option(HSIG_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
-option(HSIG_BUILD_TESTS "Build the test suite" ON)
-option(HSIG_BUILD_BENCH "Build the benchmarks" ON)
+set(HSIG_DATA_DIR "${PROJECT_SOURCE_DIR}/data" CACHE PATH "The data folder the tests and benchmarks read")
 
-add_compile_options(-Wall -Wextra -Wpedantic)
-if(HSIG_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
-  add_link_options(-fsanitize=address,undefined)
+if(HSIG_TOP_LEVEL AND NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type")
+endif()
+if(HSIG_TOP_LEVEL)
+  set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 endif()
 
-find_package(Eigen3 3.3 REQUIRED NO_MODULE)
-find_package(CGAL REQUIRED)
-find_package(GSL REQUIRED)
-find_package(nlohmann_json 3 REQUIRED)
-find_package(CLI11 REQUIRED)
-find_package(Boost 1.74 REQUIRED COMPONENTS graph)
-find_package(Threads REQUIRED)
-find_package(PNG REQUIRED)
-find_package(yaml-cpp REQUIRED)
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+list(APPEND CMAKE_MODULE_PATH "${PROJECT_SOURCE_DIR}/cmake")
+include(HsigTargets)  # hsig_library(): the common settings of every library target
 
-# kernel: the signature evaluator phi_S(w); depends on nothing of ours.
-add_library(hsig_kernel
-  kernel/src/chain.cpp
-  kernel/src/closed_forms.cpp
-  kernel/src/quadrature.cpp
-  kernel/src/exact.cpp
-  kernel/src/partition_sum.cpp
-  kernel/src/signature.cpp
-  kernel/src/generators.cpp
-  kernel/src/linking.cpp
-  kernel/src/box_tree.cpp)
-target_include_directories(hsig_kernel PUBLIC kernel/include)
-# The floating-point kernels (quadrature, closed forms) vectorize only with sqrt free of errno and selects free of
-# FP-trap semantics; nothing there reads errno or exception flags.  The exact predicates (exact.cpp) keep the
-# default floating-point semantics that CGAL's interval arithmetic relies on.
-set_source_files_properties(kernel/src/quadrature.cpp kernel/src/closed_forms.cpp PROPERTIES
-  COMPILE_OPTIONS "-fno-math-errno;-fno-trapping-math;-fopenmp-simd")
-target_link_libraries(hsig_kernel PUBLIC Eigen3::Eigen PRIVATE CGAL::CGAL GSL::gsl Threads::Threads)
+# Each library with the ones it needs; a library can be configured alone with them (-DHSIG_LIBRARIES=kernel
+# builds the kernel and requires only Eigen, CGAL, GMP and GSL; -DHSIG_LIBRARIES="kernel;search" adds Boost).
+set(HSIG_NEEDS_io kernel)
+set(HSIG_NEEDS_topology kernel io)
+set(HSIG_NEEDS_search kernel)
+set(HSIG_NEEDS_tasks kernel io topology search)
+foreach(lib IN LISTS HSIG_ALL_LIBRARIES)
+  if(lib IN_LIST HSIG_LIBRARIES)
+    foreach(dep IN LISTS HSIG_NEEDS_${lib})
+      if(NOT dep IN_LIST HSIG_LIBRARIES)
+        message(FATAL_ERROR "HSIG_LIBRARIES: '${lib}' needs '${dep}'")
+      endif()
+    endforeach()
+    include(cmake/hsig-${lib}.cmake)
+  endif()
+endforeach()
 
-# io: chain JSON, BCC curves, 2-D maps (MovingAI, PGM, PNG, ROS YAML), SVG, atomic output files.
-add_library(hsig_io io/src/chain_json.cpp io/src/bcc.cpp io/src/atomic_file.cpp io/src/grid_map.cpp io/src/svg.cpp
-  io/src/grid_nd.cpp)
-target_include_directories(hsig_io PUBLIC io/include)
-target_link_libraries(hsig_io PUBLIC hsig_kernel hsig_topology hsig_search nlohmann_json::nlohmann_json PRIVATE PNG::PNG yaml-cpp)
+if(HSIG_BUILD_TOOLS AND "tasks" IN_LIST HSIG_LIBRARIES)
+  find_package(CLI11 REQUIRED)
+  add_executable(hsig tools/hsig.cpp)
+  target_link_libraries(hsig PRIVATE hsig::tasks CLI11::CLI11 hsig_build_flags)
+  install(TARGETS hsig RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+endif()
 
-# topology: obstacles -> skeleta (representative points of 2-D obstacles so far).
-add_library(hsig_topology topology/src/representative_points.cpp)
-target_include_directories(hsig_topology PUBLIC topology/include)
-target_link_libraries(hsig_topology PUBLIC hsig_kernel)
+# The installable package: find_package(hsig REQUIRED COMPONENTS kernel search ...).
+set(HSIG_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/hsig)
+configure_package_config_file(cmake/hsigConfig.cmake.in ${PROJECT_BINARY_DIR}/hsigConfig.cmake
+                              INSTALL_DESTINATION ${HSIG_CMAKE_DIR})
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/hsigConfigVersion.cmake COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/hsigConfig.cmake ${PROJECT_BINARY_DIR}/hsigConfigVersion.cmake
+        DESTINATION ${HSIG_CMAKE_DIR})
 
-# search: H-augmented graph search (lifted A*, 2-D grid space, edge signatures).
-add_library(hsig_search search/src/edge_signatures.cpp search/src/edge_increments.cpp search/src/signature_table.cpp search/src/grid_space_2d.cpp
-  search/src/grid_space_nd.cpp
-  search/src/roadmap.cpp
-  search/src/time_grid.cpp)
-target_include_directories(hsig_search PUBLIC search/include)
-target_link_libraries(hsig_search PUBLIC hsig_kernel hsig_topology Boost::graph)
-
-add_executable(hsig tools/hsig.cpp)
-target_link_libraries(hsig PRIVATE hsig_kernel hsig_io hsig_topology hsig_search CLI11::CLI11)
-
-if(HSIG_BUILD_TESTS)
+if(HSIG_BUILD_TESTS AND "tasks" IN_LIST HSIG_LIBRARIES)
   enable_testing()
   add_subdirectory(tests)
 endif()
-if(HSIG_BUILD_BENCH)
+if(HSIG_BUILD_BENCH AND "tasks" IN_LIST HSIG_LIBRARIES)
   find_package(benchmark QUIET)
   if(benchmark_FOUND)
     add_subdirectory(bench)
   endif()
+endif()
+if(HSIG_BUILD_FUZZERS)
+  add_subdirectory(fuzz)
+endif()
+
+find_package(Doxygen QUIET)
+if(DOXYGEN_FOUND AND HSIG_TOP_LEVEL)
+  add_custom_target(docs-api COMMAND ${DOXYGEN_EXECUTABLE} ${PROJECT_SOURCE_DIR}/docs/Doxyfile
+                    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} COMMENT "API reference into build/docs-api")
 endif()

@@ -1,8 +1,9 @@
 add_executable(hsig_bench bench_kernel.cpp)
-target_link_libraries(hsig_bench PRIVATE hsig_kernel hsig_io benchmark::benchmark)
-target_compile_definitions(hsig_bench PRIVATE HSIG_SHARED_DATA="${PROJECT_SOURCE_DIR}/../shared/data")
+target_link_libraries(hsig_bench PRIVATE hsig::kernel hsig::io benchmark::benchmark hsig_build_flags)
+target_compile_definitions(hsig_bench PRIVATE HSIG_SHARED_DATA="${HSIG_DATA_DIR}/external")
 
 add_executable(hsig_search_bench bench_search.cpp)
-target_link_libraries(hsig_search_bench PRIVATE hsig_search hsig_io benchmark::benchmark)
-target_compile_definitions(hsig_search_bench PRIVATE HSIG_SHARED_DATA="${PROJECT_SOURCE_DIR}/../shared/data"
+target_link_libraries(hsig_search_bench PRIVATE hsig::search hsig::io hsig::topology benchmark::benchmark
+  hsig_build_flags)
+target_compile_definitions(hsig_search_bench PRIVATE HSIG_SHARED_DATA="${HSIG_DATA_DIR}/external"
   HSIG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -16,6 +16,7 @@
 #include <filesystem>
 
 using namespace hsig;
+using namespace hsig::kernel;
 
 namespace {
 
@@ -71,7 +72,11 @@ void BM_Exact(benchmark::State& state) {
   Case c;
   ExactResult r;
   for (auto _ : state) benchmark::DoNotOptimize(r = exact_phi(c.w, c.s));
-  state.counters["ns_per_pair"] = per_pair(static_cast<double>(c.w.simplex_count() * c.s.simplex_count()));
+  // Nominal pairs (all simplex pairs) and candidates (the pairs the box cull lets through to the predicates):
+  // the first figure says what the user gets per pair, the second what each exact test costs.
+  state.counters["ns_per_nominal_pair"] = per_pair(static_cast<double>(c.w.simplex_count() * c.s.simplex_count()));
+  state.counters["ns_per_candidate"] = per_pair(static_cast<double>(r.candidates));
+  state.counters["candidates"] = static_cast<double>(r.candidates);
   state.counters["error"] = std::abs(static_cast<double>(r.value) - Case::expected);
 }
 
@@ -119,7 +124,7 @@ void BM_PaperNestedGsl(benchmark::State& state) {
 const std::string kGlove = std::string(HSIG_SHARED_DATA) + "/curves/glove.bcc";
 
 std::vector<Component> glove_loops() {
-  static std::vector<Component> loops = io::sample_bcc(io::read_bcc(kGlove), 1, kGlove);
+  static std::vector<Component> loops = sample_curves(io::read_bcc(kGlove), 1, kGlove);
   return loops;
 }
 

@@ -13,10 +13,10 @@ add_executable(hsig_tests
   test_cli.cpp
   test_search.cpp
   test_search_nd.cpp)
-target_link_libraries(hsig_tests PRIVATE hsig_kernel hsig_io hsig_topology hsig_search GTest::gtest_main)
+target_link_libraries(hsig_tests PRIVATE hsig::tasks GTest::gtest_main hsig_build_flags)
 target_compile_definitions(hsig_tests PRIVATE
   HSIG_BINARY="$<TARGET_FILE:hsig>"
   HSIG_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-  HSIG_SHARED_DATA="${PROJECT_SOURCE_DIR}/../shared/data")
+  HSIG_SHARED_DATA="${HSIG_DATA_DIR}/external")
 add_dependencies(hsig_tests hsig)
 gtest_discover_tests(hsig_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)

@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 using namespace hsig;
+using namespace hsig::kernel;
 using hsig::test::all_evaluators;
 
 namespace {

@@ -7,6 +7,7 @@
 #include <cmath>
 
 using namespace hsig;
+using namespace hsig::kernel;
 
 TEST(Chain, BoundaryOfTriangleIsItsEdges) {
   Component t = make_component(3, 2);
@@ -80,7 +81,15 @@ TEST(Chain, ValidationNamesTheProblem) {
     flat.add_vertex(Eigen::Vector3d(1, 0, 0));
     flat.add_vertex(Eigen::Vector3d(2, 0, 0));
     flat.add_simplex({0, 1, 2});
-    EXPECT_THROW(validate(flat, 3, "f.json"), InputError);  // collinear triangle
+    // A collinear triangle has measure zero: valid, and counted.
+    EXPECT_NO_THROW(validate(flat, 3, "f.json"));
+    EXPECT_EQ(degenerate_simplices(flat), 1u);
+    flat.add_vertex(Eigen::Vector3d(0, 1, 0));
+    flat.add_simplex({0, 1, 3});
+    EXPECT_EQ(degenerate_simplices(flat), 1u);
+    Component repeated = flat;
+    repeated.add_simplex({0, 1, 1});
+    EXPECT_THROW(validate(repeated, 3, "f.json"), InputError);  // a repeated vertex is not a simplex
   }
 }
 

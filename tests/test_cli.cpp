@@ -230,7 +230,7 @@ TEST(CliPlan, UnreachableGoalGivesNoClassesAndSaysSo) {
     o << "type octile\nheight 3\nwidth 5\nmap\n..@..\n..@..\n..@..\n";
   }
   const CliRun r = run("plan --map " + walled.string() + " --start 0,1 --goal 4,1 -k 3");
-  ASSERT_EQ(r.status, 0) << r.err;
+  ASSERT_EQ(r.status, 1) << r.err;  // no class within the bounds: the JSON still says why
   const json j = json::parse(r.out);
   EXPECT_TRUE(j["classes"].empty());
   EXPECT_EQ(j["unreachable"], true);

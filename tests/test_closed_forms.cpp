@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 using namespace hsig;
+using namespace hsig::kernel;
 
 namespace {
 

@@ -3,11 +3,11 @@
 #include "test_support.hpp"
 
 #include "hsig/kernel/generators.hpp"
-#include "hsig/search/edge_signatures.hpp"
 
 #include <gtest/gtest.h>
 
 using namespace hsig;
+using namespace hsig::kernel;
 
 TEST(Exact, MatchesRoundedClosedFormOnRandomPolygons) {
   std::mt19937 rng(9);
@@ -94,7 +94,7 @@ TEST(Exact, EdgeSignaturesSumToPhiOnEveryLoop) {
     Eigen::MatrixXd pts(2, 9);
     for (int i = 0; i < 9; ++i) pts.col(i) << 1.2 * u(rng), 1.2 * u(rng);
     const Component loop = polygon_loop(pts);
-    const auto sig = search::edge_signatures(loop, skel);
+    const auto sig = test::edge_crossings(loop, skel);
     for (std::size_t k = 0; k < skel.components.size(); ++k) {
       std::int64_t total = 0;
       for (const auto& e : sig.h) total += e[k];

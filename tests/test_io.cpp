@@ -1,5 +1,6 @@
 // Chain JSON and BCC readers: round trips and errors that name the file and the place.
 #include "hsig/io/bcc.hpp"
+#include "hsig/io/chain_files.hpp"
 #include "hsig/io/chain_json.hpp"
 #include "hsig/kernel/generators.hpp"
 
@@ -11,6 +12,7 @@
 #include <fstream>
 
 using namespace hsig;
+using namespace hsig::kernel;
 namespace fs = std::filesystem;
 
 namespace {
@@ -31,7 +33,7 @@ TEST(ChainJson, RoundTrip) {
   Chain ch = hopf_link(16);
   ch.components[1].coefficients[3] = -2;
   const fs::path p = fs::temp_directory_path() / "hsig_roundtrip.json";
-  io::write_chain_json(p.string(), ch);
+  io::write_chain_any(p.string(), ch);
   const Chain back = io::read_chain_json(p.string());
   ASSERT_EQ(back.components.size(), 2u);
   EXPECT_EQ(back.components[1].coefficients, ch.components[1].coefficients);
@@ -57,7 +59,7 @@ TEST(ChainJson, ErrorsNameThePlace) {
       std::string::npos);
   EXPECT_NE(expect_error(
                 R"({"dimension": 2, "components": [{"vertices": [[0, 0]], "simplices": [[0]], "coefficients": [1.5]}]})")
-                .find("integers"),
+                .find("must be an integer"),
             std::string::npos);
 }
 
@@ -92,14 +94,14 @@ TEST(Bcc, RejectsBadFiles) {
 
 TEST(Bcc, SampledLoopsAreClosedAndInterpolateCatmullRom) {
   // A closed Catmull–Rom curve passes through its control points: the samples at t = 0 are the control points.
-  io::BccFile f;
-  f.curve_type = "C0";
-  io::BccCurve c;
+  CurveSet f;
+  f.kind = SplineKind::CatmullRom;
+  SplineCurve c;
   c.closed = true;
   c.control.resize(3, 4);
   c.control << 1, 0, -1, 0, 0, 1, 0, -1, 0, 0, 0, 0;
   f.curves.push_back(c);
-  const auto loops = io::sample_bcc(f, 3, "mem");
+  const auto loops = sample_curves(f, 3, "mem");
   ASSERT_EQ(loops.size(), 1u);
   EXPECT_TRUE(is_closed(loops[0]));
   EXPECT_EQ(loops[0].simplex_count(), 12u);

@@ -11,6 +11,7 @@
 #include <sstream>
 
 using namespace hsig;
+using namespace hsig::kernel;
 
 namespace {
 
@@ -40,14 +41,14 @@ class YarnCertificates : public ::testing::TestWithParam<std::string> {};
 TEST_P(YarnCertificates, ExactLinkingMatchesCertificateAtConvergedSampling) {
   const std::string name = GetParam();
   if (!std::filesystem::exists(kCurves + name + ".bcc")) GTEST_SKIP() << "shared data not present";
-  const io::BccFile file = io::read_bcc(kCurves + name + ".bcc");
+  const CurveSet file = io::read_bcc(kCurves + name + ".bcc");
   const Eigen::MatrixXd cert = certificate(kCurves + name + ".linking.txt");
   ASSERT_EQ(static_cast<Eigen::Index>(file.curves.size()), cert.rows());
-  const io::ConvergedLinking conv = io::bcc_linking_converged(file, name);
+  const ConvergedLinking conv = linking_at_converged_sampling(file, name);
   EXPECT_EQ(conv.linking.matrix, cert) << name << " at " << conv.samples << " samples per span";
   EXPECT_EQ(conv.linking.matrix, conv.linking.matrix.transpose());
   // Doubling the accepted sampling once more still changes nothing.
-  const auto finer = io::sample_bcc(file, 2 * conv.samples, name);
+  const auto finer = sample_curves(file, 2 * conv.samples, name);
   EXPECT_EQ(linking_matrix_exact(finer).matrix, cert);
 }
 

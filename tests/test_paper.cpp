@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 using namespace hsig;
+using namespace hsig::kernel;
 
 TEST(PaperFormula, PartitionSumIsTheDeterminantUpToTheStatedSign) {
   std::mt19937 rng(3);

@@ -7,6 +7,7 @@
 #include <functional>
 
 using namespace hsig;
+using namespace hsig::kernel;
 
 namespace {
 

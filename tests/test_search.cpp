@@ -1,10 +1,11 @@
 // The H-augmented search on 2-D grids: class order and validity, least cost per class against an independent
 // brute-force lifted Dijkstra whose edge signatures come from the kernel's exact evaluator, many obstacles,
 // target and blocked classes, MovingAI benchmark scenarios, determinism.
-#include "hsig/io/grid_map.hpp"
+#include "hsig/io/map2d.hpp"
+#include "hsig/topology/representative_points.hpp"
 #include "hsig/kernel/exact.hpp"
 #include "hsig/kernel/generators.hpp"
-#include "hsig/search/edge_signatures.hpp"
+#include "test_support.hpp"
 #include "hsig/search/grid_space_2d.hpp"
 #include "hsig/search/lifted_astar.hpp"
 
@@ -20,11 +21,17 @@
 #include <sstream>
 
 using namespace hsig;
+using namespace hsig::kernel;
 using namespace hsig::search;
 
 namespace {
 
 using Path = std::vector<std::uint32_t>;
+
+std::vector<std::pair<int, int>> representative_cells(const Grid2D& g) {
+  return point_cells(topology::representative_points(g));
+}
+std::shared_ptr<const Grid2D> shared(const Grid2D& g) { return std::make_shared<Grid2D>(g); }
 
 double path_cost_and_check(const GridSpace2D& space, const Path& p) {
   double cost = 0;
@@ -53,8 +60,8 @@ Component loop_of(const GridSpace2D& space, const Path& a, const Path& b) {
   return c;
 }
 
-topology::Grid2D grid_from(const std::vector<std::string>& rows) {
-  topology::Grid2D g;
+Grid2D grid_from(const std::vector<std::string>& rows) {
+  Grid2D g;
   g.height = static_cast<int>(rows.size());
   g.width = static_cast<int>(rows[0].size());
   for (const auto& r : rows)
@@ -62,11 +69,11 @@ topology::Grid2D grid_from(const std::vector<std::string>& rows) {
   return g;
 }
 
-void check_classes(const GridSpace2D& space, const SignatureTable& table, const SearchResult<std::uint32_t>& r) {
+void check_classes(const GridSpace2D& space, const SearchResult<std::uint32_t>& r) {
   std::set<std::uint32_t> sigs;
   double last = 0;
   for (const auto& c : r.classes) {
-    EXPECT_TRUE(sigs.insert(c.signature).second) << "two classes share a signature";
+    EXPECT_TRUE(sigs.insert(c.signature_id).second) << "two classes share a signature";
     EXPECT_GE(c.cost, last - 1e-12) << "costs decrease";
     last = c.cost;
     EXPECT_NEAR(path_cost_and_check(space, c.path), c.cost, 1e-9);
@@ -80,8 +87,8 @@ void check_classes(const GridSpace2D& space, const SignatureTable& table, const 
       for (std::size_t k = 0; k < space.obstacle_count() && !differs; ++k) {
         const auto [px, py] = space.points()[k];
         const std::int64_t wn = exact_phi(loop, point_cycle(Eigen::Vector2d(px + 0.5, py + 0.5))).value;
-        const auto si = table.dense(r.classes[i].signature, space.obstacle_count());
-        const auto sj = table.dense(r.classes[j].signature, space.obstacle_count());
+        const auto si = to_dense(r.classes[i].signature, space.obstacle_count());
+        const auto sj = to_dense(r.classes[j].signature, space.obstacle_count());
         EXPECT_EQ(wn, si[k] - sj[k]) << "signature difference is not the winding number";
         differs = wn != 0;
       }
@@ -92,21 +99,20 @@ void check_classes(const GridSpace2D& space, const SignatureTable& table, const 
 }  // namespace
 
 TEST(Search, PaperDemoTenClasses) {
-  const io::GridMap2D map = io::read_pgm(std::string(HSIG_SOURCE_DIR) + "/data/search/demo200.pgm");
+  const GridMap2D map = io::read_pgm(std::string(HSIG_SOURCE_DIR) + "/data/search/demo200.pgm");
   ASSERT_EQ(map.grid.width, 200);
-  SignatureTable table;
-  GridSpace2D space(map.grid, representative_cells(map.grid), table, true);
+  GridSpace2D space(shared(map.grid), representative_cells(map.grid), true);
   ASSERT_EQ(space.obstacle_count(), 2u);
   ClassQuery q;
   q.k = 10;
-  const auto r = lifted_astar(space, table, space.vertex(10, 100), space.vertex(190, 100), q, SearchBounds{});
+  const auto r = lifted_astar(space, space.vertex(10, 100), space.vertex(190, 100), q, SearchBounds{});
   ASSERT_EQ(r.classes.size(), 10u);
   EXPECT_EQ(r.stop, StopReason::FoundAll);
-  check_classes(space, table, r);
+  check_classes(space, r);
 }
 
 TEST(Search, LeastCostPerClassAgainstBruteForce) {
-  const topology::Grid2D g = grid_from({
+  const Grid2D g = grid_from({
       "............",
       "..##........",
       "..##....#...",
@@ -116,16 +122,15 @@ TEST(Search, LeastCostPerClassAgainstBruteForce) {
       "...#.....##.",
       "............",
   });
-  SignatureTable table;
   const auto cells = representative_cells(g);
   ASSERT_EQ(cells.size(), 5u);
-  GridSpace2D space(g, cells, table, true);
+  GridSpace2D space(shared(g), cells, true);
   const std::uint32_t s = space.vertex(0, 3), t = space.vertex(11, 4);
   ClassQuery q;
   q.k = 12;
-  const auto r = lifted_astar(space, table, s, t, q, SearchBounds{});
+  const auto r = lifted_astar(space, s, t, q, SearchBounds{});
   ASSERT_EQ(r.classes.size(), 12u);
-  check_classes(space, table, r);
+  check_classes(space, r);
 
   // Brute force: Dijkstra on (vertex, signature) with edge signatures from the kernel (shadow direction search,
   // exact predicates), signatures bounded to |h_k| <= 3.
@@ -149,7 +154,7 @@ TEST(Search, LeastCostPerClassAgainstBruteForce) {
   Chain skel;
   skel.dimension = 2;
   for (const auto& [x, y] : cells) skel.components.push_back(point_cycle(Eigen::Vector2d(x + 0.5, y + 0.5)));
-  const EdgeSignatures es = edge_signatures(edges, skel);
+  const auto es = test::edge_crossings(edges, skel);
   using Sig = std::vector<std::int64_t>;
   std::map<std::pair<std::uint32_t, Sig>, double> dist;
   using Item = std::pair<double, std::pair<std::uint32_t, Sig>>;
@@ -198,11 +203,11 @@ TEST(Search, LeastCostPerClassAgainstBruteForce) {
       const auto& h = es.h[edge_id[{p[i], p[i + 1]}]];
       for (std::size_t k = 0; k < b.size(); ++k) b[k] += h[k];
     }
-    const auto a = table.dense(r.classes[0].signature, cells.size());
+    const auto a = to_dense(r.classes[0].signature, cells.size());
     for (std::size_t k = 0; k < b.size(); ++k) offset[k] = b[k] - a[k];
   }
   for (const auto& c : r.classes) {
-    Sig mapped = table.dense(c.signature, cells.size());
+    Sig mapped = to_dense(c.signature, cells.size());
     for (std::size_t k = 0; k < mapped.size(); ++k) mapped[k] += offset[k];
     ASSERT_TRUE(brute_by_sig.count(mapped));
     EXPECT_NEAR(brute_by_sig[mapped], c.cost, 1e-9) << "not the least cost of its class";
@@ -211,7 +216,7 @@ TEST(Search, LeastCostPerClassAgainstBruteForce) {
 
 TEST(Search, HundredSingleCellObstacles) {
   std::mt19937 rng(21);
-  topology::Grid2D g;
+  Grid2D g;
   g.width = g.height = 40;
   g.occupied.assign(1600, 0);
   int placed = 0;
@@ -224,45 +229,43 @@ TEST(Search, HundredSingleCellObstacles) {
     g.occupied[y * 40 + x] = 1;
     ++placed;
   }
-  SignatureTable table;
-  GridSpace2D space(g, representative_cells(g), table, true);
+  GridSpace2D space(shared(g), representative_cells(g), true);
   ASSERT_EQ(space.obstacle_count(), 110u);
   ClassQuery q;
   q.k = 10;
-  const auto r = lifted_astar(space, table, space.vertex(0, 20), space.vertex(39, 20), q, SearchBounds{});
+  const auto r = lifted_astar(space, space.vertex(0, 20), space.vertex(39, 20), q, SearchBounds{});
   ASSERT_EQ(r.classes.size(), 10u);
-  check_classes(space, table, r);
+  check_classes(space, r);
 }
 
 TEST(Search, TargetAndBlockedClasses) {
-  const io::GridMap2D map = io::read_pgm(std::string(HSIG_SOURCE_DIR) + "/data/search/demo200.pgm");
-  SignatureTable table;
-  GridSpace2D space(map.grid, representative_cells(map.grid), table, true);
+  const GridMap2D map = io::read_pgm(std::string(HSIG_SOURCE_DIR) + "/data/search/demo200.pgm");
+  GridSpace2D space(shared(map.grid), representative_cells(map.grid), true);
   const auto s = space.vertex(10, 100), t = space.vertex(190, 100);
   ClassQuery all;
   all.k = 5;
-  const auto ref = lifted_astar(space, table, s, t, all, SearchBounds{});
+  const auto ref = lifted_astar(space, s, t, all, SearchBounds{});
   ASSERT_EQ(ref.classes.size(), 5u);
   ClassQuery target;
   target.target = {ref.classes[3].signature};
-  const auto rt = lifted_astar(space, table, s, t, target, SearchBounds{});
+  const auto rt = lifted_astar(space, s, t, target, SearchBounds{});
   ASSERT_EQ(rt.classes.size(), 1u);
   EXPECT_EQ(rt.classes[0].signature, ref.classes[3].signature);
   EXPECT_NEAR(rt.classes[0].cost, ref.classes[3].cost, 1e-9);
   ClassQuery blocked;
   blocked.k = 2;
   blocked.blocked = {ref.classes[0].signature, ref.classes[2].signature};
-  const auto rb = lifted_astar(space, table, s, t, blocked, SearchBounds{});
+  const auto rb = lifted_astar(space, s, t, blocked, SearchBounds{});
   ASSERT_EQ(rb.classes.size(), 2u);
   EXPECT_EQ(rb.classes[0].signature, ref.classes[1].signature);
   EXPECT_EQ(rb.classes[1].signature, ref.classes[3].signature);
   // Bounds report what stopped the search.
   SearchBounds tight;
   tight.max_expansions = 100;
-  EXPECT_EQ(lifted_astar(space, table, s, t, all, tight).stop, StopReason::MaxExpansions);
+  EXPECT_EQ(lifted_astar(space, s, t, all, tight).stop, StopReason::MaxExpansions);
   SearchBounds factor;
   factor.max_cost_factor = 1.05;
-  const auto rf = lifted_astar(space, table, s, t, all, factor);
+  const auto rf = lifted_astar(space, s, t, all, factor);
   EXPECT_EQ(rf.stop, StopReason::MaxCost);
   for (const auto& c : rf.classes) EXPECT_LE(c.cost, 1.05 * ref.classes[0].cost + 1e-9);
 }
@@ -272,9 +275,8 @@ class MovingAi : public ::testing::TestWithParam<std::string> {};
 TEST_P(MovingAi, FirstClassIsOptimalAndTenValidClasses) {
   const std::string base = std::string(HSIG_SHARED_DATA) + "/movingai/" + GetParam() + ".map";
   if (!std::filesystem::exists(base)) GTEST_SKIP() << "shared data not present";
-  const io::GridMap2D map = io::read_movingai_map(base);
-  SignatureTable table;
-  GridSpace2D space(map.grid, representative_cells(map.grid), table, true);
+  const GridMap2D map = io::read_movingai_map(base);
+  GridSpace2D space(shared(map.grid), representative_cells(map.grid), true);
   std::ifstream scen(base + ".scen");
   std::string line;
   std::getline(scen, line);  // version
@@ -290,7 +292,7 @@ TEST_P(MovingAi, FirstClassIsOptimalAndTenValidClasses) {
     ClassQuery q;
     q.k = 10;
     space.use_exact_heuristic(space.vertex(gx, gy));
-    const auto r = lifted_astar(space, table, space.vertex(sx, sy), space.vertex(gx, gy), q, SearchBounds{});
+    const auto r = lifted_astar(space, space.vertex(sx, sy), space.vertex(gx, gy), q, SearchBounds{});
     ASSERT_EQ(r.classes.size(), 10u) << lines[i];
     // The .scen files print six significant digits.
     const double printed = 0.5 * std::pow(10.0, std::floor(std::log10(optimal)) - 5);
@@ -301,7 +303,7 @@ TEST_P(MovingAi, FirstClassIsOptimalAndTenValidClasses) {
       EXPECT_NEAR(path_cost_and_check(space, c.path), c.cost, 1e-9);
       EXPECT_GE(c.cost, last - 1e-12);
       last = c.cost;
-      EXPECT_TRUE(sigs.insert(c.signature).second);
+      EXPECT_TRUE(sigs.insert(c.signature_id).second);
       EXPECT_EQ(c.path.front(), space.vertex(sx, sy));
       EXPECT_EQ(c.path.back(), space.vertex(gx, gy));
     }
@@ -313,7 +315,7 @@ INSTANTIATE_TEST_SUITE_P(Benchmark, MovingAi, ::testing::Values("den312d", "ost0
 TEST(Maps, RosTestmapMatchesMapServer) {
   const std::string dir = std::string(HSIG_SHARED_DATA) + "/ros/";
   if (!std::filesystem::exists(dir + "testmap.yaml")) GTEST_SKIP() << "shared data not present";
-  const io::GridMap2D m = io::read_ros_yaml(dir + "testmap.yaml");
+  const GridMap2D m = io::read_ros_yaml(dir + "testmap.yaml");
   std::ifstream in(dir + "testmap.expected.json");
   const auto j = nlohmann::json::parse(in);
   ASSERT_EQ(m.grid.width, j["width"].get<int>());
@@ -362,20 +364,19 @@ TEST(OpenLists, RadixQueuePopsInOrderOfF) {
 
 TEST(OpenLists, RadixQueueAndHeapFindTheSameClasses) {
   const auto map = io::read_pgm(std::string(HSIG_SOURCE_DIR) + "/data/search/demo200.pgm");
-  SignatureTable t1, t2;
-  GridSpace2D s1(map.grid, representative_cells(map.grid), t1, true), s2(map.grid, representative_cells(map.grid), t2, true);
+  GridSpace2D s1(shared(map.grid), representative_cells(map.grid), true), s2(shared(map.grid), representative_cells(map.grid), true);
   s1.use_exact_heuristic(s1.vertex(190, 100));
   s2.use_exact_heuristic(s2.vertex(190, 100));
   ClassQuery q;
   q.k = 10;
-  const auto radix = lifted_astar(s1, t1, s1.vertex(10, 100), s1.vertex(190, 100), q, SearchBounds{});
+  const auto radix = lifted_astar(s1, s1.vertex(10, 100), s1.vertex(190, 100), q, SearchBounds{});
   q.radix_queue = false;
-  const auto heap = lifted_astar(s2, t2, s2.vertex(10, 100), s2.vertex(190, 100), q, SearchBounds{});
+  const auto heap = lifted_astar(s2, s2.vertex(10, 100), s2.vertex(190, 100), q, SearchBounds{});
   ASSERT_EQ(radix.classes.size(), 10u);
   ASSERT_EQ(heap.classes.size(), 10u);
   for (std::size_t i = 0; i < 10; ++i) {
     EXPECT_NEAR(radix.classes[i].cost, heap.classes[i].cost, 1e-9) << i;
-    EXPECT_EQ(t1.get(radix.classes[i].signature), t2.get(heap.classes[i].signature)) << i;
+    EXPECT_EQ(radix.classes[i].signature, heap.classes[i].signature) << i;
   }
 }
 
@@ -388,13 +389,14 @@ struct HashOnlySpace {
     s->for_each_neighbor(v, f);
   }
   double heuristic(Vertex v, Vertex g) const { return s->heuristic(v, g); }
+  SignatureTable& table() const { return s->table(); }
 };
 
 TEST(StateStorage, VertexChainsAndHashGiveTheSameSearch) {
-  // Per-vertex chains (overflowing into the hash beyond VertexChains::kMaxChain states) against the hash alone.
+  // Per-vertex chains (overflowing into the hash beyond detail::VertexChains::kMaxChain states) against the hash alone.
   // 30 classes around one obstacle on a small map store more than kMaxChain states per cell on average, so by
   // pigeonhole the overflow path runs.
-  const topology::Grid2D g = grid_from({
+  const Grid2D g = grid_from({
       "..........",
       "..........",
       "....##....",
@@ -402,21 +404,20 @@ TEST(StateStorage, VertexChainsAndHashGiveTheSameSearch) {
       "..........",
       "..........",
   });
-  SignatureTable t1, t2;
-  const GridSpace2D space(g, representative_cells(g), t1, true);
-  const GridSpace2D space2(g, representative_cells(g), t2, true);
+  const GridSpace2D space(shared(g), representative_cells(g), true);
+  const GridSpace2D space2(shared(g), representative_cells(g), true);
   ClassQuery q;
   q.k = 30;
-  const auto a = lifted_astar(space, t1, space.vertex(0, 3), space.vertex(9, 3), q, SearchBounds{});
-  const auto b = lifted_astar(HashOnlySpace{&space2}, t2, space2.vertex(0, 3), space2.vertex(9, 3), q, SearchBounds{});
+  const auto a = lifted_astar(space, space.vertex(0, 3), space.vertex(9, 3), q, SearchBounds{});
+  const auto b = lifted_astar(HashOnlySpace{&space2}, space2.vertex(0, 3), space2.vertex(9, 3), q, SearchBounds{});
   ASSERT_EQ(a.classes.size(), 30u);
   ASSERT_EQ(b.classes.size(), 30u);
-  EXPECT_GT(a.states, (VertexChains::kMaxChain + 1u) * space.vertex_count());
+  EXPECT_GT(a.states, (detail::VertexChains::kMaxChain + 1u) * space.vertex_count());
   EXPECT_EQ(a.expanded, b.expanded);
   EXPECT_EQ(a.generated, b.generated);
   for (std::size_t i = 0; i < 30; ++i) {
     EXPECT_EQ(a.classes[i].path, b.classes[i].path) << i;
-    EXPECT_EQ(t1.get(a.classes[i].signature), t2.get(b.classes[i].signature)) << i;
+    EXPECT_EQ(a.classes[i].signature, b.classes[i].signature) << i;
   }
 }
 
@@ -424,8 +425,7 @@ TEST(Search, ProgressVisitorSeesLongSearches) {
   // The visitor's optional progress hook runs every 2^16 expansions with growing counts and a non-decreasing f
   // (the lower bound on the classes still to come).
   const auto map = io::read_pgm(std::string(HSIG_SOURCE_DIR) + "/data/search/demo200.pgm");
-  SignatureTable table;
-  GridSpace2D space(map.grid, representative_cells(map.grid), table, true);
+  GridSpace2D space(shared(map.grid), representative_cells(map.grid), true);
   struct Recorder {
     std::vector<SearchProgress> seen;
     std::size_t classes = 0;
@@ -434,13 +434,15 @@ TEST(Search, ProgressVisitorSeesLongSearches) {
   } rec;
   ClassQuery q;
   q.k = 10;
-  const auto r = lifted_astar(space, table, space.vertex(10, 100), space.vertex(190, 100), q, SearchBounds{}, rec);
+  const auto r = lifted_astar(space, space.vertex(10, 100), space.vertex(190, 100), q, SearchBounds{}, rec);
   EXPECT_EQ(rec.classes, 10u);
   ASSERT_EQ(rec.seen.size(), r.expanded / 0x10000);
   ASSERT_GE(rec.seen.size(), 1u);
   for (std::size_t i = 0; i < rec.seen.size(); ++i) {
     EXPECT_EQ(rec.seen[i].expanded, (i + 1) * 0x10000);
     EXPECT_LE(rec.seen[i].states, r.states);
-    if (i) EXPECT_GE(rec.seen[i].f, rec.seen[i - 1].f);
+    if (i) {
+      EXPECT_GE(rec.seen[i].f, rec.seen[i - 1].f);
+    }
   }
 }

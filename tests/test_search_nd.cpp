@@ -2,13 +2,15 @@
 #include "hsig/io/chain_json.hpp"
 #include "hsig/kernel/exact.hpp"
 #include "hsig/kernel/generators.hpp"
-#include "hsig/io/grid_map.hpp"
+#include "hsig/io/map2d.hpp"
 #include "hsig/search/cost_to_go.hpp"
 #include "hsig/search/grid_space_2d.hpp"
 #include "hsig/search/grid_space_nd.hpp"
 #include "hsig/search/lifted_astar.hpp"
-#include "hsig/search/roadmap.hpp"
-#include "hsig/search/time_grid.hpp"
+#include "hsig/search/graph_space.hpp"
+#include "hsig/search/time_grid_space.hpp"
+#include "hsig/io/roadmap_graph.hpp"
+#include "hsig/topology/representative_points.hpp"
 
 #include <limits>
 #include <map>
@@ -17,6 +19,7 @@
 #include <gtest/gtest.h>
 
 using namespace hsig;
+using namespace hsig::kernel;
 using namespace hsig::search;
 
 namespace {
@@ -38,8 +41,7 @@ Component loop_of(const GridSpaceND& space, const std::vector<std::uint32_t>& a,
   return c;
 }
 
-void check_nd(const GridSpaceND& space, const SignatureTable& table, const Chain& skeleton,
-              const SearchResult<std::uint32_t>& r) {
+void check_nd(const GridSpaceND& space, const Chain& skeleton, const SearchResult<std::uint32_t>& r) {
   double last = 0;
   for (const auto& c : r.classes) {
     EXPECT_GE(c.cost, last - 1e-12);
@@ -60,8 +62,8 @@ void check_nd(const GridSpaceND& space, const SignatureTable& table, const Chain
   for (std::size_t i = 0; i < r.classes.size(); ++i)
     for (std::size_t j = i + 1; j < r.classes.size(); ++j) {
       const Component loop = loop_of(space, r.classes[i].path, r.classes[j].path);
-      const auto si = table.dense(r.classes[i].signature, skeleton.components.size());
-      const auto sj = table.dense(r.classes[j].signature, skeleton.components.size());
+      const auto si = to_dense(r.classes[i].signature, skeleton.components.size());
+      const auto sj = to_dense(r.classes[j].signature, skeleton.components.size());
       bool differs = false;
       for (std::size_t k = 0; k < skeleton.components.size(); ++k) {
         const std::int64_t lk = exact_phi(loop, skeleton.components[k]).value;
@@ -123,39 +125,36 @@ TEST(SearchND, RingAndPillar16Cubed) {
   // Skeleton (a chain file in data/search/): the ring's core circle, and the pillar's axis closed outside the grid.
   const Chain skeleton = io::read_chain_json(std::string(HSIG_SOURCE_DIR) + "/data/search/ring_pillar_skeleton.json");
   ASSERT_EQ(skeleton.components.size(), 2u);
-  SignatureTable table;
-  std::unique_ptr<GridSpaceND> space;
+  const auto grid = std::make_shared<const GridND>(g);
   ClassQuery q;
   q.k = 3;
-  const auto r = lifted_astar_grid(g, skeleton, true, 1.0, {0, 8, 8}, {15, 8, 8}, q, SearchBounds{}, table, &space);
+  const auto run = lifted_astar_grid(grid, skeleton, true, 1.0, {0, 8, 8}, {15, 8, 8}, q, SearchBounds{});
+  const auto& r = run.result;
+  const auto& space = run.space;
   ASSERT_EQ(r.classes.size(), 3u);
-  check_nd(*space, table, skeleton, r);
+  check_nd(*space, skeleton, r);
   // The exact cost-to-go heuristic: Bellman's equations hold, and the search finds the same costs with fewer
   // expansions.
   const CostToGo h = exact_cost_to_go(*space, space->vertex({15, 8, 8}));
   std::size_t finite = 0;
   expect_bellman(*space, *h, space->vertex({15, 8, 8}), &finite);
   EXPECT_GT(finite, g.size() / 2);
-  SignatureTable table2;
-  std::unique_ptr<GridSpaceND> space2;
   BaseGraphOptions exact_h;
   exact_h.exact_heuristic = true;
-  const auto r2 =
-      lifted_astar_grid(g, skeleton, true, 1.0, {0, 8, 8}, {15, 8, 8}, q, SearchBounds{}, table2, &space2, exact_h);
+  const auto run2 = lifted_astar_grid(grid, skeleton, true, 1.0, {0, 8, 8}, {15, 8, 8}, q, SearchBounds{}, exact_h);
+  const auto& r2 = run2.result;
   expect_same_costs(r, r2);
-  check_nd(*space2, table2, skeleton, r2);
+  check_nd(*run2.space, skeleton, r2);
   EXPECT_LT(r2.expanded, r.expanded);
   // Edge signatures precomputed on two threads: the same result as on first use, path by path.
   {
-    SignatureTable t3;
-    std::unique_ptr<GridSpaceND> s3;
     BaseGraphOptions pre;
     pre.precompute_threads = 2;
-    const auto r3 = lifted_astar_grid(g, skeleton, true, 1.0, {0, 8, 8}, {15, 8, 8}, q, SearchBounds{}, t3, &s3, pre);
+    const auto r3 = lifted_astar_grid(grid, skeleton, true, 1.0, {0, 8, 8}, {15, 8, 8}, q, SearchBounds{}, pre).result;
     ASSERT_EQ(r3.classes.size(), r.classes.size());
     for (std::size_t i = 0; i < r.classes.size(); ++i) {
       EXPECT_EQ(r3.classes[i].path, r.classes[i].path);
-      EXPECT_EQ(t3.dense(r3.classes[i].signature, 2), table.dense(r.classes[i].signature, 2));
+      EXPECT_EQ(r3.classes[i].signature, r.classes[i].signature);
     }
     EXPECT_EQ(r3.expanded, r.expanded);
   }
@@ -163,17 +162,15 @@ TEST(SearchND, RingAndPillar16Cubed) {
   // the exact ones by a constant, so check_nd's linking numbers of the loops between classes still hold, and the
   // costs are the same.
   {
-    SignatureTable t4;
-    std::unique_ptr<GridSpaceND> s4;
     BaseGraphOptions phi;
     phi.signatures = EdgeSignatureKind::Phi;
     phi.exact_heuristic = true;
     phi.precompute_threads = 2;
-    const auto r4 = lifted_astar_grid(g, skeleton, true, 1.0, {0, 8, 8}, {15, 8, 8}, q, SearchBounds{}, t4, &s4, phi);
-    expect_same_costs(r, r4);
-    check_nd(*s4, t4, skeleton, r4);
+    const auto run4 = lifted_astar_grid(grid, skeleton, true, 1.0, {0, 8, 8}, {15, 8, 8}, q, SearchBounds{}, phi);
+    expect_same_costs(r, run4.result);
+    check_nd(*run4.space, skeleton, run4.result);
   }
-  EXPECT_THROW(lifted_astar_grid(g, skeleton, true, 1.0, {1, 8, 8}, {15, 8, 8}, q, SearchBounds{}, table, &space),
+  EXPECT_THROW(lifted_astar_grid(grid, skeleton, true, 1.0, {1, 8, 8}, {15, 8, 8}, q, SearchBounds{}),
                InputError);  // (1, 8, 8) lies in the ring
 }
 
@@ -212,18 +209,18 @@ TEST(SearchND, FourDimensionalGridAroundATwoSphere) {
     ASSERT_TRUE(in_shell(m)) << t;
   }
   skeleton.components.push_back(cube);
-  SignatureTable table;
-  std::unique_ptr<GridSpaceND> space;
   ClassQuery q;
   q.k = 2;
-  const auto r = lifted_astar_grid(g, skeleton, false, 1.0, {4, 4, 4, 2}, {0, 0, 0, 0}, q, SearchBounds{}, table, &space);
-  ASSERT_EQ(r.classes.size(), 2u);
-  check_nd(*space, table, skeleton, r);
+  const auto run = lifted_astar_grid(std::make_shared<const GridND>(g), skeleton, false, 1.0, {4, 4, 4, 2}, {0, 0, 0, 0},
+                                     q, SearchBounds{});
+  ASSERT_EQ(run.result.classes.size(), 2u);
+  check_nd(*run.space, skeleton, run.result);
 }
 
 TEST(SearchRoadmap, GraphMLRoadmapClasses) {
   const std::string dir = std::string(HSIG_SOURCE_DIR) + "/data/search/";
-  const Roadmap map = read_graphml_roadmap(dir + "roadmap.graphml");
+  const auto shared_map = std::make_shared<const Roadmap>(io::read_roadmap(dir + "roadmap.graphml"));
+  const Roadmap& map = *shared_map;
   ASSERT_EQ(map.dimension, 2);
   const Chain skeleton = io::read_chain_json(dir + "roadmap_points.json");
   // Start and goal: the vertices nearest (0, 6) and (12, 6).
@@ -235,35 +232,32 @@ TEST(SearchRoadmap, GraphMLRoadmapClasses) {
     return best;
   };
   const std::uint32_t s = nearest(0, 6), t = nearest(12, 6);
-  SignatureTable table;
   ClassQuery q;
   q.k = 6;
-  const auto r = lifted_astar_roadmap(map, skeleton, s, t, q, SearchBounds{}, table);
+  const auto r = lifted_astar_roadmap(shared_map, skeleton, s, t, q, SearchBounds{}).result;
   ASSERT_EQ(r.classes.size(), 6u);
   {
-    SignatureTable t2;
-    const RoadmapSpace space(map, skeleton, t2, 0);
+    const RoadmapSpace space(shared_map, skeleton, 0);
     std::size_t finite = 0;
     expect_bellman(space, *exact_cost_to_go(space, t), t, &finite);
     EXPECT_EQ(finite, space.vertex_count());  // the roadmap is connected
     BaseGraphOptions exact_h;
     exact_h.exact_heuristic = true;
-    expect_same_costs(r, lifted_astar_roadmap(map, skeleton, s, t, q, SearchBounds{}, t2, exact_h));
+    expect_same_costs(r, lifted_astar_roadmap(shared_map, skeleton, s, t, q, SearchBounds{}, exact_h).result);
   }
   // Phi edge signatures on two threads: the same costs, and the same signature differences between classes.
   {
-    SignatureTable t5;
     BaseGraphOptions phi;
     phi.signatures = EdgeSignatureKind::Phi;
     phi.precompute_threads = 2;
-    const auto r5 = lifted_astar_roadmap(map, skeleton, s, t, q, SearchBounds{}, t5, phi);
+    const auto r5 = lifted_astar_roadmap(shared_map, skeleton, s, t, q, SearchBounds{}, phi).result;
     expect_same_costs(r, r5);
     // Unique costs pick out the same classes in both runs.
     for (std::size_t i = 1; i < r.classes.size(); ++i) {
       if (std::abs(r.classes[i].cost - r.classes[i - 1].cost) < 1e-9) continue;
       if (i + 1 < r.classes.size() && std::abs(r.classes[i + 1].cost - r.classes[i].cost) < 1e-9) continue;
-      const auto e0 = table.dense(r.classes[0].signature, 2), ei = table.dense(r.classes[i].signature, 2);
-      const auto p0 = t5.dense(r5.classes[0].signature, 2), pi = t5.dense(r5.classes[i].signature, 2);
+      const auto e0 = to_dense(r.classes[0].signature, 2), ei = to_dense(r.classes[i].signature, 2);
+      const auto p0 = to_dense(r5.classes[0].signature, 2), pi = to_dense(r5.classes[i].signature, 2);
       for (int k = 0; k < 2; ++k) EXPECT_EQ(ei[k] - e0[k], pi[k] - p0[k]) << i;
     }
   }
@@ -288,7 +282,7 @@ TEST(SearchRoadmap, GraphMLRoadmapClasses) {
       for (auto it = r.classes[j].path.rbegin() + 1; it != r.classes[j].path.rend() - 1; ++it) seq.push_back(*it);
       for (auto v : seq) loop.add_vertex(map.coords.col(v));
       for (int k = 0; k < static_cast<int>(seq.size()); ++k) loop.add_simplex({k, (k + 1) % static_cast<int>(seq.size())});
-      const auto si = table.dense(r.classes[i].signature, 2), sj = table.dense(r.classes[j].signature, 2);
+      const auto si = to_dense(r.classes[i].signature, 2), sj = to_dense(r.classes[j].signature, 2);
       bool differs = false;
       for (int k = 0; k < 2; ++k) {
         const auto wn = exact_phi(loop, skeleton.components[k]).value;
@@ -350,11 +344,12 @@ TEST(SearchTime, RotatingLoopXYZT) {
   Chain skeleton;
   skeleton.dimension = 4;
   skeleton.components.push_back(S);
-  SignatureTable table;
-  std::unique_ptr<TimeGridSpace> space;
+  const auto grid = std::make_shared<const GridND>(g);
   ClassQuery q;
   q.k = 3;
-  const auto r = lifted_astar_time(g, skeleton, 0.1, {1, 6, 6, 0}, {10, 6, 6, 0}, q, SearchBounds{}, table, &space);
+  const auto run = lifted_astar_time(grid, skeleton, 0.1, {1, 6, 6}, {10, 6, 6}, q, SearchBounds{});
+  const auto& r = run.result;
+  const auto& space = run.space;
   ASSERT_EQ(r.classes.size(), 3u);
   {
     // The exact cost-to-go to the goal position at any time (it sees the moving loop): Bellman's equations, and
@@ -363,11 +358,9 @@ TEST(SearchTime, RotatingLoopXYZT) {
     std::size_t finite = 0;
     expect_bellman(*space, *exact_cost_to_go(*space, goal), goal, &finite);
     EXPECT_GT(finite, g.size() / 2);
-    SignatureTable t2;
-    std::unique_ptr<TimeGridSpace> s2;
     BaseGraphOptions exact_h;
     exact_h.exact_heuristic = true;
-    const auto r2 = lifted_astar_time(g, skeleton, 0.1, {1, 6, 6, 0}, {10, 6, 6, 0}, q, SearchBounds{}, t2, &s2, exact_h);
+    const auto r2 = lifted_astar_time(grid, skeleton, 0.1, {1, 6, 6}, {10, 6, 6}, q, SearchBounds{}, exact_h).result;
     expect_same_costs(r, r2);
     EXPECT_LT(r2.expanded, r.expanded);
   }
@@ -398,7 +391,7 @@ TEST(SearchTime, RotatingLoopXYZT) {
       for (const auto& cc : seq) loop.add_vertex(Eigen::Vector4d(cc[0] + 0.5, cc[1] + 0.5, cc[2] + 0.5, cc[3] + 0.5));
       for (int k = 0; k < static_cast<int>(seq.size()); ++k) loop.add_simplex({k, (k + 1) % static_cast<int>(seq.size())});
       const std::int64_t lk = exact_phi(loop, S).value;
-      EXPECT_EQ(lk, table.dense(r.classes[i].signature, 1)[0] - table.dense(r.classes[j].signature, 1)[0]);
+      EXPECT_EQ(lk, to_dense(r.classes[i].signature, 1)[0] - to_dense(r.classes[j].signature, 1)[0]);
       EXPECT_NE(lk, 0) << "classes " << i + 1 << " and " << j + 1 << " coincide";
     }
 }
@@ -406,9 +399,8 @@ TEST(SearchTime, RotatingLoopXYZT) {
 TEST(CostToGo, BellmanOnTheTwoDimensionalDemo) {
   // The 2-D grid is searched in place through MoveGraph (its moves are symmetric): Bellman's equations hold, and
   // cells inside the obstacles, which have no moves, get +inf.
-  const io::GridMap2D map = io::read_pgm(std::string(HSIG_SOURCE_DIR) + "/data/search/demo200.pgm");
-  SignatureTable table;
-  const GridSpace2D space(map.grid, representative_cells(map.grid), table, true);
+  const GridMap2D map = io::read_pgm(std::string(HSIG_SOURCE_DIR) + "/data/search/demo200.pgm");
+  const GridSpace2D space(std::make_shared<Grid2D>(map.grid), point_cells(topology::representative_points(map.grid)), true);
   const auto goal = space.vertex(190, 100);
   const CostToGo h = exact_cost_to_go(space, goal);
   std::size_t finite = 0, occupied = 0;

@@ -1,102 +1,86 @@
 #include "hsig/io/chain_json.hpp"
 
-#include "hsig/io/atomic_file.hpp"
-#include "hsig/io/bcc.hpp"
-
-#include <cmath>
-#include <fstream>
-#include <sstream>
+#include "hsig/io/detail/json_read.hpp"
 
 namespace hsig::io {
 
+using kernel::Chain;
+using kernel::Component;
+using kernel::InputError;
 using nlohmann::json;
 
-namespace {
-
-[[noreturn]] void fail(const std::string& source, const std::string& where, const std::string& why) {
-  throw InputError(source + ": " + where + ": " + why);
-}
-
-}  // namespace
-
 Chain chain_from_json(const json& j, const std::string& source) {
-  if (!j.is_object()) fail(source, "top level", "expected a JSON object");
-  if (!j.contains("dimension") || !j["dimension"].is_number_integer())
-    fail(source, "\"dimension\"", "missing or not an integer");
+  if (!j.is_object()) throw InputError(source + ": top level: expected a JSON object");
+  if (!j.contains("dimension")) throw InputError(source + ": \"dimension\": missing");
   Chain ch;
-  ch.dimension = j["dimension"].get<int>();
-  if (ch.dimension < 1 || ch.dimension > 16) fail(source, "\"dimension\"", "must be between 1 and 16");
-  if (!j.contains("components") || !j["components"].is_array() || j["components"].empty())
-    fail(source, "\"components\"", "missing, not an array, or empty");
-  const auto& comps = j["components"];
+  ch.dimension = static_cast<int>(detail::json_integer(j["dimension"], source, "\"dimension\"", 1, 16));
+  const json& comps = detail::json_array(j, "components", source, "top level");
+  if (comps.empty()) throw InputError(source + ": \"components\": empty");
   for (std::size_t ci = 0; ci < comps.size(); ++ci) {
     const auto& c = comps[ci];
     const std::string where = "components[" + std::to_string(ci) + "]";
-    if (!c.is_object()) fail(source, where, "expected an object");
+    if (!c.is_object()) throw InputError(source + ": " + where + ": expected an object");
     Component comp;
-    comp.name = c.value("name", "component" + std::to_string(ci));
-    if (!c.contains("vertices") || !c["vertices"].is_array()) fail(source, where + ".vertices", "missing or not an array");
-    if (!c.contains("simplices") || !c["simplices"].is_array() || c["simplices"].empty())
-      fail(source, where + ".simplices", "missing, not an array, or empty");
-    const auto& V = c["vertices"];
+    comp.name = "component" + std::to_string(ci);
+    if (c.contains("name")) {
+      if (!c["name"].is_string()) throw InputError(source + ": " + where + ".name: expected a string");
+      comp.name = c["name"].get<std::string>();
+    }
+    const json& V = detail::json_array(c, "vertices", source, where);
+    const json& S = detail::json_array(c, "simplices", source, where);
+    if (S.empty()) throw InputError(source + ": " + where + ".simplices: empty");
     comp.vertices.resize(ch.dimension, static_cast<Eigen::Index>(V.size()));
     for (std::size_t vi = 0; vi < V.size(); ++vi) {
       const std::string vw = where + ".vertices[" + std::to_string(vi) + "]";
       if (!V[vi].is_array() || static_cast<int>(V[vi].size()) != ch.dimension)
-        fail(source, vw, "expected " + std::to_string(ch.dimension) + " coordinates");
-      for (int d = 0; d < ch.dimension; ++d) {
-        const auto& x = V[vi][d];
-        if (x.is_null()) fail(source, vw, "coordinate " + std::to_string(d) + " is null (NaN or infinity?)");
-        if (!x.is_number()) fail(source, vw, "coordinate " + std::to_string(d) + " is not a number");
-        const double value = x.get<double>();
-        if (!std::isfinite(value)) fail(source, vw, "coordinate " + std::to_string(d) + " is not finite");
-        comp.vertices(d, static_cast<Eigen::Index>(vi)) = value;
-      }
+        throw InputError(source + ": " + vw + ": expected " + std::to_string(ch.dimension) + " coordinates");
+      for (int d = 0; d < ch.dimension; ++d)
+        comp.vertices(d, static_cast<Eigen::Index>(vi)) =
+            detail::json_number(V[vi][d], source, vw + "[" + std::to_string(d) + "]");
     }
-    const auto& S = c["simplices"];
+    const long long max_index = V.empty() ? -1 : static_cast<long long>(V.size()) - 1;
     for (std::size_t si = 0; si < S.size(); ++si) {
       const std::string sw = where + ".simplices[" + std::to_string(si) + "]";
-      if (!S[si].is_array() || S[si].empty()) fail(source, sw, "expected a non-empty array of vertex indices");
-      if (si == 0) comp.simplex_order = static_cast<int>(S[si].size());
+      if (!S[si].is_array() || S[si].empty())
+        throw InputError(source + ": " + sw + ": expected a non-empty array of vertex indices");
+      if (si == 0) {
+        if (S[si].size() > static_cast<std::size_t>(ch.dimension) + 1)
+          throw InputError(source + ": " + sw + ": " + std::to_string(S[si].size()) +
+                           " vertices, more than a simplex in R^" + std::to_string(ch.dimension) + " can have");
+        comp.simplex_order = static_cast<int>(S[si].size());
+        comp.indices.reserve(S.size() * S[si].size());
+      }
       if (static_cast<int>(S[si].size()) != comp.simplex_order)
-        fail(source, sw, "has " + std::to_string(S[si].size()) + " vertices but earlier simplices have " +
-                             std::to_string(comp.simplex_order) + " (mixed simplex dimensions)");
-      for (const auto& idx : S[si]) {
-        if (!idx.is_number_integer()) fail(source, sw, "vertex index is not an integer");
-        const long long k = idx.get<long long>();
-        if (k < 0 || k >= static_cast<long long>(V.size()))
-          fail(source, sw, "vertex index " + std::to_string(k) + " is outside 0.." + std::to_string(V.size() - 1));
-        comp.indices.push_back(static_cast<int>(k));
+        throw InputError(source + ": " + sw + ": has " + std::to_string(S[si].size()) +
+                         " vertices but earlier simplices have " + std::to_string(comp.simplex_order) +
+                         " (mixed simplex dimensions)");
+      if (max_index < 0) throw InputError(source + ": " + sw + ": the component has no vertices");
+      for (std::size_t k = 0; k < S[si].size(); ++k) {
+        const long long idx =
+            detail::json_integer(S[si][k], source, sw + "[" + std::to_string(k) + "]", -(1LL << 62), 1LL << 62);
+        if (idx < 0 || idx > max_index)
+          throw InputError(source + ": " + sw + ": vertex index " + std::to_string(idx) + " is outside 0.." +
+                           std::to_string(max_index));
+        comp.indices.push_back(static_cast<int>(idx));
       }
     }
     if (c.contains("coefficients")) {
-      const auto& C = c["coefficients"];
+      const json& C = c["coefficients"];
       if (!C.is_array() || C.size() != S.size())
-        fail(source, where + ".coefficients", "must be an array with one integer per simplex");
-      for (const auto& x : C) {
-        if (!x.is_number_integer()) fail(source, where + ".coefficients", "coefficients must be integers");
-        comp.coefficients.push_back(x.get<std::int64_t>());
-      }
+        throw InputError(source + ": " + where + ".coefficients: must be an array with one integer per simplex");
+      for (std::size_t k = 0; k < C.size(); ++k)
+        comp.coefficients.push_back(detail::json_integer(C[k], source, where + ".coefficients[" + std::to_string(k) + "]",
+                                                         -(1LL << 31), 1LL << 31));
     } else {
       comp.coefficients.assign(S.size(), 1);
     }
     ch.components.push_back(std::move(comp));
   }
-  validate(ch, source);
+  kernel::validate(ch, source);
   return ch;
 }
 
-Chain read_chain_json(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path + ": cannot open");
-  json j;
-  try {
-    j = json::parse(in);
-  } catch (const json::parse_error& e) {
-    throw InputError(path + ": invalid JSON at byte " + std::to_string(e.byte) + ": " + e.what());
-  }
-  return chain_from_json(j, path);
-}
+Chain read_chain_json(const std::string& path) { return chain_from_json(detail::parse_json_file(path), path); }
 
 json chain_to_json(const Chain& chain) {
   json j;
@@ -121,77 +105,6 @@ json chain_to_json(const Chain& chain) {
     j["components"].push_back(jc);
   }
   return j;
-}
-
-void write_chain_json(const std::string& path, const Chain& chain) {
-  write_file_atomic(path, chain_to_json(chain).dump() + "\n");
-}
-
-namespace {
-
-Chain read_obj(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path + ": cannot open");
-  Component lines = make_component(3, 1, "lines"), faces = make_component(3, 2, "faces");
-  std::vector<Eigen::Vector3d> verts;
-  std::string line;
-  int lineno = 0;
-  auto index = [&](const std::string& tok) {
-    const long k = std::stol(tok.substr(0, tok.find('/')));
-    const long n = static_cast<long>(verts.size());
-    const long i = k < 0 ? n + k : k - 1;
-    if (i < 0 || i >= n) throw InputError(path + ":" + std::to_string(lineno) + ": vertex index " + tok + " out of range");
-    return static_cast<int>(i);
-  };
-  while (std::getline(in, line)) {
-    ++lineno;
-    std::istringstream ss(line);
-    std::string tag;
-    ss >> tag;
-    if (tag == "v") {
-      Eigen::Vector3d p;
-      if (!(ss >> p(0) >> p(1) >> p(2))) throw InputError(path + ":" + std::to_string(lineno) + ": bad vertex");
-      verts.push_back(p);
-    } else if (tag == "l" || tag == "f") {
-      std::vector<int> idx;
-      std::string tok;
-      while (ss >> tok) idx.push_back(index(tok));
-      if (tag == "l")
-        for (std::size_t i = 0; i + 1 < idx.size(); ++i) lines.add_simplex({idx[i], idx[i + 1]});
-      else
-        for (std::size_t i = 1; i + 1 < idx.size(); ++i) faces.add_simplex({idx[0], idx[i], idx[i + 1]});
-    }
-  }
-  Chain ch;
-  ch.dimension = 3;
-  for (Component* c : {&lines, &faces}) {
-    if (!c->simplex_count()) continue;
-    c->vertices.resize(3, static_cast<Eigen::Index>(verts.size()));
-    for (std::size_t i = 0; i < verts.size(); ++i) c->vertices.col(static_cast<Eigen::Index>(i)) = verts[i];
-    ch.components.push_back(*c);
-  }
-  if (ch.components.size() != 1)
-    throw InputError(path + ": expected either polylines (l) or faces (f), found " +
-                     std::to_string(ch.components.size()) + " kinds");
-  validate(ch, path);
-  return ch;
-}
-
-bool ends_with(const std::string& s, const std::string& suffix) {
-  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
-}
-
-}  // namespace
-
-Chain read_chain_any(const std::string& path, int bcc_samples_per_segment) {
-  if (ends_with(path, ".bcc")) {
-    Chain ch;
-    ch.dimension = 3;
-    ch.components = read_bcc_loops(path, bcc_samples_per_segment);
-    return ch;
-  }
-  if (ends_with(path, ".obj")) return read_obj(path);
-  return read_chain_json(path);
 }
 
 }  // namespace hsig::io

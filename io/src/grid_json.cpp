@@ -1,172 +1,145 @@
-#include "hsig/io/grid_nd.hpp"
+#include "hsig/io/grid_json.hpp"
 
-#include "hsig/io/atomic_file.hpp"
+#include "hsig/io/detail/json_read.hpp"
 
-#include <nlohmann/json.hpp>
-
-#include <fstream>
-#include <sstream>
+#include <algorithm>
 
 namespace hsig::io {
 
+using kernel::InputError;
+using nlohmann::json;
+
 namespace {
 
-nlohmann::json parse_json_file(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path + ": cannot open");
-  try {
-    return nlohmann::json::parse(in);
-  } catch (const nlohmann::json::parse_error& e) {
-    throw InputError(path + ": invalid JSON at byte " + std::to_string(e.byte));
-  }
+// Axis lengths checked one by one and as a product (no wrap-around) before anything is allocated.
+std::vector<int> read_shape(const json& a, const std::string& path, const std::string& key, std::size_t min_axes,
+                            std::size_t max_axes) {
+  if (a.size() < min_axes || a.size() > max_axes)
+    throw InputError(path + ": \"" + key + "\" must list " + std::to_string(min_axes) + " to " + std::to_string(max_axes) +
+                     " axis lengths");
+  std::vector<int> shape;
+  for (std::size_t d = 0; d < a.size(); ++d)
+    shape.push_back(static_cast<int>(detail::json_integer(a[d], path, "\"" + key + "\"[" + std::to_string(d) + "]", 1,
+                                                          static_cast<long long>(kernel::kMaxGridCells))));
+  return shape;
+}
+
+std::size_t cell_count(const std::vector<int>& shape, const std::string& path) {
+  return kernel::checked_cell_count(std::vector<long long>(shape.begin(), shape.end()), path);
+}
+
+// Integer cell coordinates at `where`, `S` of them; out-of-range values are returned as they are (callers decide).
+std::vector<long long> read_cell(const json& c, std::size_t S, const std::string& path, const std::string& where) {
+  if (!c.is_array() || c.size() != S)
+    throw InputError(path + ": " + where + ": must have " + std::to_string(S) + " indices");
+  std::vector<long long> v(S);
+  for (std::size_t d = 0; d < S; ++d)
+    v[d] = detail::json_integer(c[d], path, where + "[" + std::to_string(d) + "]", -(1LL << 31), (1LL << 31) - 1);
+  return v;
 }
 
 }  // namespace
 
-search::GridND read_grid_json(const std::string& path) {
-  const nlohmann::json j = parse_json_file(path);
-  search::GridND g;
-  if (!j.contains("shape") || !j["shape"].is_array() || j["shape"].size() < 2)
-    throw InputError(path + ": \"shape\" must list at least two axis lengths");
-  for (const auto& n : j["shape"]) {
-    if (!n.is_number_integer() || n.get<long long>() < 1) throw InputError(path + ": \"shape\" entries must be positive integers");
-    g.shape.push_back(n.get<int>());
-  }
-  const std::size_t total = g.size();
-  if (total > 400000000) throw InputError(path + ": grid has too many cells");
+kernel::GridND read_grid_json(const std::string& path) {
+  const json j = detail::parse_json_file(path);
+  if (!j.is_object()) throw InputError(path + ": expected a JSON object with \"shape\"");
+  kernel::GridND g;
+  g.shape = read_shape(detail::json_array(j, "shape", path, "top level"), path, "shape", 2, kernel::kMaxGridDimensions);
+  const std::size_t total = cell_count(g.shape, path);
+  const std::size_t D = g.shape.size();
+  const bool has_occ = j.contains("occupied"), has_runs = j.contains("runs");
+  if (has_occ == has_runs) throw InputError(path + ": needs exactly one of \"occupied\" and \"runs\"");
   g.occupied.assign(total, 0);
-  const int D = static_cast<int>(g.shape.size());
-  if (j.contains("occupied")) {
-    const auto& occ = j["occupied"];
-    if (!occ.is_array()) throw InputError(path + ": \"occupied\" must be an array of cells");
+  if (has_occ) {
+    const json& occ = detail::json_array(j, "occupied", path, "top level");
     for (std::size_t k = 0; k < occ.size(); ++k) {
-      const auto& c = occ[k];
-      if (!c.is_array() || static_cast<int>(c.size()) != D)
-        throw InputError(path + ": occupied[" + std::to_string(k) + "] must have " + std::to_string(D) + " indices");
+      const std::string where = "occupied[" + std::to_string(k) + "]";
+      const auto c = read_cell(occ[k], D, path, where);
       std::size_t idx = 0, stride = 1;
-      for (int d = 0; d < D; ++d) {
-        if (!c[d].is_number_integer() || c[d].get<long long>() < 0 || c[d].get<long long>() >= g.shape[d])
-          throw InputError(path + ": occupied[" + std::to_string(k) + "] index " + std::to_string(d) + " is outside 0.." +
+      for (std::size_t d = 0; d < D; ++d) {
+        if (c[d] < 0 || c[d] >= g.shape[d])
+          throw InputError(path + ": " + where + " index " + std::to_string(d) + " is outside 0.." +
                            std::to_string(g.shape[d] - 1));
-        idx += stride * c[d].get<std::size_t>();
+        idx += stride * static_cast<std::size_t>(c[d]);
         stride *= static_cast<std::size_t>(g.shape[d]);
       }
       g.occupied[idx] = 1;
     }
-  } else if (j.contains("runs")) {
+  } else {
+    const json& runs = detail::json_array(j, "runs", path, "top level");
     std::size_t pos = 0;
     bool occupied = false;
-    for (const auto& r : j["runs"]) {
-      if (!r.is_number_integer() || r.get<long long>() < 0) throw InputError(path + ": \"runs\" must be counts");
-      const std::size_t n = r.get<std::size_t>();
-      if (pos + n > total) throw InputError(path + ": \"runs\" cover more cells than the shape has");
+    for (std::size_t k = 0; k < runs.size(); ++k) {
+      const auto n = static_cast<std::size_t>(detail::json_integer(runs[k], path, "runs[" + std::to_string(k) + "]", 0,
+                                                                   static_cast<long long>(total)));
+      if (n > total - pos) throw InputError(path + ": \"runs\" cover more cells than the shape has");
       if (occupied) std::fill(g.occupied.begin() + pos, g.occupied.begin() + pos + n, 1);
       pos += n;
       occupied = !occupied;
     }
-    if (pos != total) throw InputError(path + ": \"runs\" cover " + std::to_string(pos) + " of " + std::to_string(total) + " cells");
-  } else {
-    throw InputError(path + ": needs \"occupied\" or \"runs\"");
+    if (pos != total)
+      throw InputError(path + ": \"runs\" cover " + std::to_string(pos) + " of " + std::to_string(total) + " cells");
   }
   return g;
 }
 
-search::GridND read_moving_obstacles_json(const std::string& path) {
-  const nlohmann::json j = parse_json_file(path);
-  if (!j.contains("space") || !j["space"].is_array() || j["space"].size() < 1 || j["space"].size() > 3)
-    throw InputError(path + ": \"space\" must list 1 to 3 axis lengths");
-  if (!j.contains("steps") || !j["steps"].is_number_integer() || j["steps"].get<int>() < 2)
-    throw InputError(path + ": \"steps\" must be an integer >= 2");
-  search::GridND g;
-  for (const auto& n : j["space"]) {
-    if (!n.is_number_integer() || n.get<int>() < 1) throw InputError(path + ": \"space\" entries must be positive integers");
-    g.shape.push_back(n.get<int>());
-  }
-  const int S = static_cast<int>(g.shape.size()), T = j["steps"].get<int>();
+kernel::GridND read_moving_obstacles_json(const std::string& path) {
+  const json j = detail::parse_json_file(path);
+  if (!j.is_object()) throw InputError(path + ": expected a JSON object with \"space\" and \"steps\"");
+  kernel::GridND g;
+  g.shape = read_shape(detail::json_array(j, "space", path, "top level"), path, "space", 1, 3);
+  const std::size_t S = g.shape.size();
+  if (!j.contains("steps")) throw InputError(path + ": \"steps\": missing");
+  const int T = static_cast<int>(detail::json_integer(j["steps"], path, "\"steps\"", 2,
+                                                      static_cast<long long>(kernel::kMaxGridCells)));
   g.shape.push_back(T);
-  if (g.size() > 400000000) throw InputError(path + ": space-time grid has too many cells");
-  g.occupied.assign(g.size(), 0);
-  auto cell_of = [&](const nlohmann::json& c, const std::string& where) {
-    if (!c.is_array() || static_cast<int>(c.size()) != S) throw InputError(path + ": " + where + " must have " + std::to_string(S) + " indices");
-    std::vector<int> v;
-    for (const auto& x : c) {
-      if (!x.is_number_integer()) throw InputError(path + ": " + where + " indices must be integers");
-      v.push_back(x.get<int>());
-    }
-    return v;
-  };
-  auto mark = [&](std::vector<int> c, int t) {
-    for (int d = 0; d < S; ++d)
+  const std::size_t total = cell_count(g.shape, path);
+  g.occupied.assign(total, 0);
+  auto mark = [&](const std::vector<long long>& c, int t) {
+    std::size_t idx = 0, stride = 1;
+    for (std::size_t d = 0; d < S; ++d) {
       if (c[d] < 0 || c[d] >= g.shape[d]) return;  // moved out of the space
-    c.push_back(t);
-    g.occupied[g.index(c)] = 1;
+      idx += stride * static_cast<std::size_t>(c[d]);
+      stride *= static_cast<std::size_t>(g.shape[d]);
+    }
+    g.occupied[idx + stride * static_cast<std::size_t>(t)] = 1;
   };
-  if (j.contains("static"))
-    for (std::size_t k = 0; k < j["static"].size(); ++k) {
-      const auto c = cell_of(j["static"][k], "static[" + std::to_string(k) + "]");
+  if (j.contains("static")) {
+    const json& st = detail::json_array(j, "static", path, "top level");
+    if (st.size() > total) throw InputError(path + ": \"static\" lists more cells than the space has");
+    for (std::size_t k = 0; k < st.size(); ++k) {
+      const auto c = read_cell(st[k], S, path, "static[" + std::to_string(k) + "]");
       for (int t = 0; t < T; ++t) mark(c, t);
     }
-  if (j.contains("moving"))
-    for (std::size_t m = 0; m < j["moving"].size(); ++m) {
-      const auto& o = j["moving"][m];
+  }
+  std::size_t work = 0;
+  if (j.contains("moving")) {
+    const json& mv = detail::json_array(j, "moving", path, "top level");
+    for (std::size_t m = 0; m < mv.size(); ++m) {
       const std::string where = "moving[" + std::to_string(m) + "]";
-      if (!o.contains("cells") || !o.contains("velocity")) throw InputError(path + ": " + where + " needs cells and velocity");
-      const auto vel = cell_of(o["velocity"], where + ".velocity");
-      for (std::size_t k = 0; k < o["cells"].size(); ++k) {
-        const auto c = cell_of(o["cells"][k], where + ".cells[" + std::to_string(k) + "]");
+      const auto& o = mv[m];
+      const json& cells = detail::json_array(o, "cells", path, where);
+      if (!o.contains("velocity")) throw InputError(path + ": " + where + ": missing \"velocity\"");
+      const auto vel = read_cell(o["velocity"], S, path, where + ".velocity");
+      for (std::size_t d = 0; d < S; ++d)
+        if (vel[d] < -(1LL << 20) || vel[d] > (1LL << 20))
+          throw InputError(path + ": " + where + ".velocity: more than 2^20 cells per step");
+      for (std::size_t k = 0; k < cells.size(); ++k) {
+        // Each moving cell marks T cells: more marks than 8 per grid cell is no real scene, only work.
+        work += static_cast<std::size_t>(T);
+        if (work > 8 * total + (std::size_t{1} << 24))
+          throw kernel::LimitExceeded(path + ": " + where + ": the moving obstacles mark more than 8 times the grid's " +
+                                      std::to_string(total) + " cells");
+        const auto c = read_cell(cells[k], S, path, where + ".cells[" + std::to_string(k) + "]");
         for (int t = 0; t < T; ++t) {
-          std::vector<int> p = c;
-          for (int d = 0; d < S; ++d) p[d] += vel[d] * t;
+          std::vector<long long> p = c;
+          for (std::size_t d = 0; d < S; ++d) p[d] += vel[d] * t;  // |c| < 2^31, |v t| < 2^51: no overflow
           mark(p, t);
         }
       }
     }
+  }
   return g;
-}
-
-void write_polylines(const std::string& path, const std::vector<std::vector<std::vector<double>>>& paths) {
-  const bool ply = path.size() > 4 && path.compare(path.size() - 4, 4, ".ply") == 0;
-  std::ostringstream s;
-  std::size_t vertices = 0, edges = 0;
-  for (const auto& p : paths) {
-    vertices += p.size();
-    edges += p.empty() ? 0 : p.size() - 1;
-  }
-  const bool has_t = !paths.empty() && !paths[0].empty() && paths[0][0].size() >= 4;
-  auto coord = [](const std::vector<double>& v, std::size_t i) { return i < v.size() ? v[i] : 0.0; };
-  if (ply) {
-    s << "ply\nformat ascii 1.0\nelement vertex " << vertices << "\nproperty float x\nproperty float y\nproperty float z\n";
-    if (has_t) s << "property float t\n";
-    s << "property int path\nelement edge " << edges << "\nproperty int vertex1\nproperty int vertex2\nend_header\n";
-    for (std::size_t k = 0; k < paths.size(); ++k)
-      for (const auto& v : paths[k]) {
-        s << coord(v, 0) << " " << coord(v, 1) << " " << coord(v, 2);
-        if (has_t) s << " " << coord(v, 3);
-        s << " " << k << "\n";
-      }
-    std::size_t base = 0;
-    for (const auto& p : paths) {
-      for (std::size_t i = 0; i + 1 < p.size(); ++i) s << base + i << " " << base + i + 1 << "\n";
-      base += p.size();
-    }
-  } else {
-    s << "# hsig paths: one polyline (object) per homology class" << (has_t ? "; t of each vertex in a comment" : "")
-      << "\n";
-    std::size_t base = 1;
-    for (std::size_t k = 0; k < paths.size(); ++k) {
-      s << "o class" << k + 1 << "\n";
-      for (const auto& v : paths[k]) {
-        s << "v " << coord(v, 0) << " " << coord(v, 1) << " " << coord(v, 2);
-        if (has_t) s << " # t " << coord(v, 3);
-        s << "\n";
-      }
-      s << "l";
-      for (std::size_t i = 0; i < paths[k].size(); ++i) s << " " << base + i;
-      s << "\n";
-      base += paths[k].size();
-    }
-  }
-  write_file_atomic(path, s.str());
 }
 
 }  // namespace hsig::io

@@ -1,4 +1,6 @@
-#include "hsig/io/grid_map.hpp"
+#include "hsig/io/map2d.hpp"
+
+#include "hsig/io/file_kind.hpp"
 
 #include <png.h>
 #include <yaml-cpp/yaml.h>
@@ -12,19 +14,8 @@
 
 namespace hsig::io {
 
-bool GridMap2D::world_to_cell(double wx, double wy, int* x, int* y) const {
-  const double cx = (wx - origin_x) / resolution, cy = (wy - origin_y) / resolution;
-  const int col = static_cast<int>(std::floor(cx));
-  const int row_from_bottom = static_cast<int>(std::floor(cy));
-  *x = col;
-  *y = grid.height - 1 - row_from_bottom;
-  return col >= 0 && col < grid.width && *y >= 0 && *y < grid.height;
-}
-
-void GridMap2D::cell_to_world(int x, int y, double* wx, double* wy) const {
-  *wx = origin_x + (x + 0.5) * resolution;
-  *wy = origin_y + (grid.height - 1 - y + 0.5) * resolution;
-}
+using kernel::GridMap2D;
+using kernel::InputError;
 
 GridMap2D read_movingai_map(const std::string& path) {
   std::ifstream in(path);
@@ -141,10 +132,6 @@ GreyImage read_png_image(const std::string& path) {
   return img;
 }
 
-bool ends_with(const std::string& s, const std::string& suffix) {
-  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
-}
-
 GridMap2D from_image(const GreyImage& img, const std::string& path) {
   GridMap2D m;
   m.source = path;
@@ -162,7 +149,7 @@ GridMap2D from_image(const GreyImage& img, const std::string& path) {
 }  // namespace
 
 GreyImage read_grey_image(const std::string& path) {
-  if (ends_with(path, ".png")) return read_png_image(path);
+  if (has_extension(path, ".png")) return read_png_image(path);
   return read_pgm_image(path);
 }
 
@@ -221,10 +208,10 @@ GridMap2D read_ros_yaml(const std::string& path) {
 }
 
 GridMap2D read_map_any(const std::string& path) {
-  if (ends_with(path, ".map")) return read_movingai_map(path);
-  if (ends_with(path, ".pgm")) return read_pgm(path);
-  if (ends_with(path, ".png")) return read_png(path);
-  if (ends_with(path, ".yaml") || ends_with(path, ".yml")) return read_ros_yaml(path);
+  if (has_extension(path, ".map")) return read_movingai_map(path);
+  if (has_extension(path, ".pgm")) return read_pgm(path);
+  if (has_extension(path, ".png")) return read_png(path);
+  if (has_extension(path, ".yaml") || has_extension(path, ".yml")) return read_ros_yaml(path);
   throw InputError(path + ": unknown map format (expected .map, .pgm, .png, .yaml)");
 }
 

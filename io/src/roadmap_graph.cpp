@@ -1,4 +1,7 @@
-#include "hsig/search/roadmap.hpp"
+#include "hsig/io/roadmap_graph.hpp"
+
+#include "hsig/io/file_kind.hpp"
+#include "hsig/kernel/errors.hpp"
 
 #include <boost/graph/adjacency_list.hpp>
 #include <boost/graph/graphml.hpp>
@@ -10,9 +13,12 @@
 #include <map>
 #include <limits>
 
-namespace hsig::search {
+namespace hsig::io {
 
-Roadmap read_graphml_roadmap(const std::string& path) {
+using kernel::InputError;
+using kernel::Roadmap;
+
+Roadmap read_roadmap(const std::string& path) {
   struct V {
     double x = NAN, y = NAN, z = NAN, t = NAN;
   };
@@ -29,8 +35,7 @@ Roadmap read_graphml_roadmap(const std::string& path) {
   dp.property("weight", boost::get(&E::weight, g));
   std::ifstream in(path);
   if (!in) throw InputError(path + ": cannot open");
-  const bool dot = path.size() > 4 && (path.compare(path.size() - 4, 4, ".dot") == 0 ||
-                                       path.compare(path.size() - 3, 3, ".gv") == 0);
+  const bool dot = has_extension(path, ".dot") || has_extension(path, ".gv");
   try {
     if (dot) {
       // Graphviz needs a node-id property; the ids are the file's names, the order is the file's order.
@@ -70,48 +75,4 @@ Roadmap read_graphml_roadmap(const std::string& path) {
   return m;
 }
 
-RoadmapSpace::RoadmapSpace(const Roadmap& map, const Chain& skeleton, SignatureTable& table, int attempt,
-                           EdgeSignatureKind kind, int threads)
-    : map_(map) {
-  if (skeleton.dimension != map.dimension)
-    throw InputError("the skeleton is in R^" + std::to_string(skeleton.dimension) + " but the roadmap is in R^" +
-                     std::to_string(map.dimension));
-  const EdgeIncrements labels(skeleton, kind, attempt);
-  const std::size_t n = vertex_count();
-  std::vector<SparseSignature> fwd(map.edges.size());
-  parallel_for_chunks(map.edges.size(), threads, [&](std::size_t e0, std::size_t e1) {
-    for (std::size_t e = e0; e < e1; ++e)
-      fwd[e] = labels.segment(map.coords.col(map.edges[e].a).data(), map.coords.col(map.edges[e].b).data());
-  });
-  std::vector<std::vector<Arc>> out(n);
-  scale_ = std::numeric_limits<double>::infinity();
-  for (std::size_t i = 0; i < map.edges.size(); ++i) {
-    const auto& e = map.edges[i];
-    // The reversed edge crosses the same shadows with the opposite orientation.
-    SparseSignature back = fwd[i];
-    for (auto& kv : back) kv.second = -kv.second;
-    out[e.a].push_back({e.b, e.cost, table.add_increment(fwd[i])});
-    out[e.b].push_back({e.a, e.cost, table.add_increment(back)});
-    const double len = (map.coords.col(e.a) - map.coords.col(e.b)).norm();
-    if (len > 0) scale_ = std::min(scale_, e.cost / len);
-  }
-  if (!std::isfinite(scale_)) scale_ = 0;
-  first_.assign(n + 1, 0);
-  for (std::size_t v = 0; v < n; ++v) first_[v + 1] = first_[v] + out[v].size();
-  for (auto& o : out) adj_.insert(adj_.end(), o.begin(), o.end());
-}
-
-SearchResult<std::uint32_t> lifted_astar_roadmap(const Roadmap& map, const Chain& skeleton, std::uint32_t start,
-                                                 std::uint32_t goal, const ClassQuery& query,
-                                                 const SearchBounds& bounds, SignatureTable& table,
-                                                 const BaseGraphOptions& options) {
-  if (start >= map.coords.cols() || goal >= map.coords.cols()) throw InputError("start or goal is not a roadmap vertex");
-  return lifted_astar_attempts<RoadmapSpace>(
-      [&](int attempt) {
-        return std::make_unique<RoadmapSpace>(map, skeleton, table, attempt, options.signatures,
-                                              std::max(1, options.precompute_threads));
-      },
-      start, goal, query, bounds, table, options, "roadmap");
-}
-
-}  // namespace hsig::search
+}  // namespace hsig::io

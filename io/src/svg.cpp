@@ -6,7 +6,7 @@
 
 namespace hsig::io {
 
-std::string grid_paths_svg(const topology::Grid2D& grid, const std::vector<std::pair<int, int>>& points,
+std::string grid_paths_svg(const kernel::Grid2D& grid, const std::vector<std::pair<int, int>>& points,
                            const std::vector<SvgPath>& paths, std::pair<int, int> start, std::pair<int, int> goal) {
   const double scale = std::max(1.0, 800.0 / std::max(grid.width, grid.height));
   std::ostringstream s;

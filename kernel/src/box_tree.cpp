@@ -1,11 +1,11 @@
-#include "hsig/kernel/box_tree.hpp"
+#include "hsig/kernel/detail/box_tree.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <numeric>
 #include <stdexcept>
 
-namespace hsig {
+namespace hsig::kernel::detail {
 
 BoxTree::BoxTree(int m, std::vector<double> boxes) : m_(m), boxes_(std::move(boxes)) {
   if (m < 1 || m > 16) throw std::invalid_argument("BoxTree supports 1..16 dimensions");
@@ -65,4 +65,4 @@ std::size_t BoxTree::build(std::size_t first, std::size_t count, int depth) {
   return id;
 }
 
-}  // namespace hsig
+}  // namespace hsig::kernel::detail

@@ -6,7 +6,7 @@
 #include <cmath>
 #include <sstream>
 
-namespace hsig {
+namespace hsig::kernel {
 
 void Component::add_simplex(std::initializer_list<int> vs, std::int64_t c) {
   add_simplex(std::vector<int>(vs), c);
@@ -52,7 +52,6 @@ void validate(const Component& c, int D, const std::string& what) {
       if (!std::isfinite(c.vertices(i, j)))
         throw InputError(where + ": vertex " + std::to_string(j) + " has a non-finite coordinate");
   const int nv = static_cast<int>(c.vertices.cols());
-  const int k = c.simplex_order - 1;
   for (std::size_t s = 0; s < c.simplex_count(); ++s) {
     const int* v = c.simplex(s);
     for (int i = 0; i < c.simplex_order; ++i) {
@@ -63,17 +62,31 @@ void validate(const Component& c, int D, const std::string& what) {
         if (v[i] == v[j])
           throw InputError(where + ": simplex " + std::to_string(s) + " repeats vertex " + std::to_string(v[i]));
     }
-    if (k >= 1) {
-      Eigen::MatrixXd E(D, k);
-      for (int i = 1; i <= k; ++i) E.col(i - 1) = c.vertices.col(v[i]) - c.vertices.col(v[0]);
-      // Rank test relative to the simplex's own size: a flat simplex has no orientation.
-      Eigen::JacobiSVD<Eigen::MatrixXd> svd(E);
-      const double smax = svd.singularValues()(0);
-      const double smin = svd.singularValues()(k - 1);
-      if (!(smax > 0) || smin <= 1e-14 * smax)
-        throw InputError(where + ": simplex " + std::to_string(s) + " is degenerate (its vertices are affinely dependent)");
-    }
   }
+}
+
+std::size_t degenerate_simplices(const Component& c) {
+  const int D = c.dimension();
+  const int k = c.simplex_order - 1;
+  if (k < 1) return 0;
+  std::size_t n = 0;
+  Eigen::MatrixXd E(D, k);
+  for (std::size_t s = 0; s < c.simplex_count(); ++s) {
+    const int* v = c.simplex(s);
+    for (int i = 1; i <= k; ++i) E.col(i - 1) = c.vertices.col(v[i]) - c.vertices.col(v[0]);
+    // Rank test relative to the simplex's own size: a flat simplex has no orientation and measure zero.
+    Eigen::JacobiSVD<Eigen::MatrixXd> svd(E);
+    const double smax = svd.singularValues()(0);
+    const double smin = svd.singularValues()(k - 1);
+    if (!(smax > 0) || smin <= 1e-14 * smax) ++n;
+  }
+  return n;
+}
+
+std::size_t degenerate_simplices(const Chain& chain) {
+  std::size_t n = 0;
+  for (const auto& c : chain.components) n += degenerate_simplices(c);
+  return n;
 }
 
 void validate(const Chain& chain, const std::string& what) {
@@ -167,4 +180,4 @@ Component sum(const Component& a, const Component& b) {
 
 double unit_sphere_area(int D) { return D * std::pow(M_PI, D / 2.0) / std::tgamma(D / 2.0 + 1.0); }
 
-}  // namespace hsig
+}  // namespace hsig::kernel

@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-namespace hsig {
+namespace hsig::kernel {
 namespace {
 
 inline double dot3(const double* a, const double* b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
@@ -173,8 +173,6 @@ __attribute__((target_clones("avx2", "default"))) void segment_row_kernel(
 
 }  // namespace
 
-double atan_branchless(double x) { return atan_core(x); }
-
 double segment_row_sum(const double* p1, const double* p2, const SegmentSoA& s) {
   const std::size_t n = s.size();
   thread_local std::vector<double> vals;
@@ -237,4 +235,4 @@ double closed_form_phi(const Component& w, const Component& s) {
   return total;
 }
 
-}  // namespace hsig
+}  // namespace hsig::kernel

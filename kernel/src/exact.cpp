@@ -1,6 +1,6 @@
 #include "hsig/kernel/exact.hpp"
 
-#include "hsig/kernel/box_tree.hpp"
+#include "hsig/kernel/detail/box_tree.hpp"
 
 #include <CGAL/FPU.h>
 #include <CGAL/Gmpq.h>
@@ -12,7 +12,9 @@
 #include <limits>
 #include <string>
 
-namespace hsig {
+namespace hsig::kernel {
+
+using detail::BoxTree;
 
 std::vector<double> shadow_direction(int D, int index) {
   std::vector<double> v(D, 0.0);
@@ -385,4 +387,4 @@ void check_contact(const Component& w, const Component& s, const ExactOptions& o
                            " tried; the chain touches the skeleton): " + last);
 }
 
-}  // namespace hsig
+}  // namespace hsig::kernel

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <vector>
 
-namespace hsig {
+namespace hsig::kernel {
 
 Component polygon_loop(const Eigen::MatrixXd& points, std::string name) {
   Component c = make_component(static_cast<int>(points.rows()), 1, std::move(name));
@@ -196,4 +196,4 @@ Component point_cycle(const Eigen::VectorXd& p, std::string name) {
   return c;
 }
 
-}  // namespace hsig
+}  // namespace hsig::kernel

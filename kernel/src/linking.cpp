@@ -1,6 +1,6 @@
 #include "hsig/kernel/linking.hpp"
 
-#include "hsig/kernel/box_tree.hpp"
+#include "hsig/kernel/detail/box_tree.hpp"
 #include "hsig/kernel/closed_forms.hpp"
 #include "hsig/kernel/exact.hpp"
 
@@ -11,7 +11,9 @@
 #include <limits>
 #include <numeric>
 
-namespace hsig {
+namespace hsig::kernel {
+
+using detail::BoxTree;
 namespace {
 
 struct Segment {
@@ -246,4 +248,26 @@ LinkingResult linking_matrix_barnes_hut(const std::vector<Component>& loops, dou
   return r;
 }
 
-}  // namespace hsig
+std::string to_string(LinkingMethod m) {
+  switch (m) {
+    case LinkingMethod::Exact: return "exact";
+    case LinkingMethod::Direct: return "closed-form";
+    case LinkingMethod::BarnesHut: return "barnes-hut";
+  }
+  return "?";
+}
+
+LinkingResult linking_matrix(const std::vector<Component>& loops, const LinkingOptions& options) {
+  if (loops.empty()) throw InputError("a linking matrix needs at least one loop");
+  switch (options.method) {
+    case LinkingMethod::Exact: return linking_matrix_exact(loops);
+    case LinkingMethod::Direct: return linking_matrix_direct(loops);
+    case LinkingMethod::BarnesHut:
+      if (!(options.theta > 0 && options.theta < 1))
+        throw InputError("the Barnes-Hut opening ratio theta must lie in (0, 1)");
+      return linking_matrix_barnes_hut(loops, options.theta);
+  }
+  throw InputError("unknown linking method");
+}
+
+}  // namespace hsig::kernel

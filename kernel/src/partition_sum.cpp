@@ -10,7 +10,7 @@
 #include <functional>
 #include <vector>
 
-namespace hsig {
+namespace hsig::kernel {
 namespace {
 
 double minor_det(const Eigen::MatrixXd& M, const std::vector<int>& rows) {
@@ -133,4 +133,4 @@ double paper_nested_quadrature_pair(const Eigen::MatrixXd& sigma, const Eigen::M
   return r;
 }
 
-}  // namespace hsig
+}  // namespace hsig::kernel

@@ -12,7 +12,7 @@
 #include <queue>
 #include <string>
 
-namespace hsig {
+namespace hsig::kernel {
 
 // ---------------------------------------------------------------- rules
 namespace {
@@ -653,4 +653,4 @@ QuadratureResult quadrature_pair(const Eigen::MatrixXd& sigma, const Eigen::Matr
   return integ.finish();
 }
 
-}  // namespace hsig
+}  // namespace hsig::kernel

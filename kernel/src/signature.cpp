@@ -7,7 +7,7 @@
 #include <cmath>
 #include <limits>
 
-namespace hsig {
+namespace hsig::kernel {
 
 std::string to_string(Method m) {
   switch (m) {
@@ -108,4 +108,4 @@ SignatureResult signature(const Chain& S, const Chain& W, const SignatureOptions
   return r;
 }
 
-}  // namespace hsig
+}  // namespace hsig::kernel

@@ -4,35 +4,32 @@
 #include "hsig/kernel/quadrature.hpp"
 
 #include <cmath>
-#include <exception>
-#include <mutex>
-#include <thread>
 
 namespace hsig::search {
 
-std::string to_string(EdgeSignatureKind k) { return k == EdgeSignatureKind::Exact ? "exact" : "phi"; }
+using kernel::Chain;
+using kernel::Component;
+using kernel::DegenerateDirection;
+using kernel::DegenerateGeometry;
+using kernel::InputError;
 
-EdgeSignatureKind edge_signature_kind_from_string(const std::string& s) {
-  if (s == "exact") return EdgeSignatureKind::Exact;
-  if (s == "phi") return EdgeSignatureKind::Phi;
-  throw InputError("--signatures must be exact or phi, not '" + s + "'");
-}
+std::string to_string(EdgeSignatureKind k) { return k == EdgeSignatureKind::Exact ? "exact" : "phi"; }
 
 EdgeIncrements::EdgeIncrements(const Chain& skeleton, EdgeSignatureKind kind, int attempt)
     : kind_(kind), components_(skeleton.components.size()) {
   if (kind == EdgeSignatureKind::Exact) {
-    shadows_ = std::make_unique<ShadowIndex>(skeleton, attempt);
+    shadows_ = std::make_unique<kernel::ShadowIndex>(skeleton, attempt);
     return;
   }
-  skeleton_ = &skeleton;
+  skeleton_ = skeleton;
   const int D0 = skeleton.dimension;
-  validate(skeleton, "skeleton");
+  kernel::validate(skeleton, "skeleton");
   for (const auto& c : skeleton.components) {
     if (c.simplex_order != D0 - 1)
       throw InputError("skeleton component '" + c.name + "' is not a (D-2)-chain in R^" + std::to_string(D0));
   }
   if (D0 == 3)
-    for (const auto& c : skeleton.components) soa_.push_back(segments_of(c));
+    for (const auto& c : skeleton.components) soa_.push_back(kernel::segments_of(c));
   // b: outside the skeleton's bounding box, in a direction with irrational-looking coordinates that changes with
   // the attempt, so that no grid or roadmap vertex lines up with b and a skeleton vertex.
   const int D = skeleton.dimension;
@@ -65,15 +62,15 @@ SparseSignature EdgeIncrements::segment(const double* a, const double* b) const 
   }
   // The closed triangle b -> a -> c -> b against each component: closed forms in R^2 and R^3 (with the skeleton's
   // segments laid out once), quadrature beyond.
-  const int D = skeleton_->dimension;
+  const int D = skeleton_.dimension;
   const double* tri[4] = {base_.data(), a, b, base_.data()};
   std::vector<double> phi(components_, 0.0);
   // Beyond R^3: the triangle as a chain for the quadrature, built once for all components.
   Component triangle;
-  QuadratureOptions q;
+  kernel::QuadratureOptions q;
   q.tolerance = 1e-6;
   if (D > 3) {
-    triangle = make_component(D, 1, "edge triangle");
+    triangle = kernel::make_component(D, 1, "edge triangle");
     for (int e = 0; e < 3; ++e) triangle.add_vertex(Eigen::Map<const Eigen::VectorXd>(tri[e], D));
     triangle.add_simplex({0, 1});
     triangle.add_simplex({1, 2});
@@ -81,16 +78,16 @@ SparseSignature EdgeIncrements::segment(const double* a, const double* b) const 
   }
   try {
     for (std::size_t k = 0; k < components_; ++k) {
-      const Component& c = skeleton_->components[k];
+      const Component& c = skeleton_.components[k];
       double x = 0;
       if (D == 2) {
         for (std::size_t j = 0; j < c.simplex_count(); ++j)
           for (int e = 0; e < 3; ++e)
-            x += c.coefficients[j] * winding_angle_2d(tri[e], tri[e + 1], c.vertices.col(c.simplex(j)[0]).data());
+            x += c.coefficients[j] * kernel::winding_angle_2d(tri[e], tri[e + 1], c.vertices.col(c.simplex(j)[0]).data());
       } else if (D == 3) {
-        for (int e = 0; e < 3; ++e) x += segment_row_sum(tri[e], tri[e + 1], soa_[k]);
+        for (int e = 0; e < 3; ++e) x += kernel::segment_row_sum(tri[e], tri[e + 1], soa_[k]);
       } else {
-        x = quadrature_phi(triangle, c, q).value;
+        x = kernel::quadrature_phi(triangle, c, q).value;
       }
       phi[k] = x;
     }
@@ -105,28 +102,6 @@ SparseSignature EdgeIncrements::segment(const double* a, const double* b) const 
     if (n != 0) inc.emplace_back(static_cast<std::uint32_t>(k), static_cast<std::int32_t>(n));
   }
   return inc;
-}
-
-void parallel_for_chunks(std::size_t n, int threads, const std::function<void(std::size_t, std::size_t)>& f) {
-  if (threads <= 1 || n < 2) {
-    f(0, n);
-    return;
-  }
-  const std::size_t t = std::min<std::size_t>(static_cast<std::size_t>(threads), n);
-  std::vector<std::thread> pool;
-  std::exception_ptr error;
-  std::mutex m;
-  for (std::size_t i = 0; i < t; ++i)
-    pool.emplace_back([&, i] {
-      try {
-        f(n * i / t, n * (i + 1) / t);
-      } catch (...) {
-        std::lock_guard<std::mutex> lock(m);
-        if (!error) error = std::current_exception();
-      }
-    });
-  for (auto& th : pool) th.join();
-  if (error) std::rethrow_exception(error);
 }
 
 }  // namespace hsig::search

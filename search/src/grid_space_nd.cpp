@@ -1,40 +1,10 @@
 #include "hsig/search/grid_space_nd.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 namespace hsig::search {
-
-std::size_t GridND::size() const {
-  std::size_t n = 1;
-  for (int s : shape) n *= static_cast<std::size_t>(s);
-  return n;
-}
-
-std::uint32_t GridND::index(const std::vector<int>& c) const {
-  std::uint64_t idx = 0, stride = 1;
-  for (std::size_t d = 0; d < shape.size(); ++d) {
-    idx += stride * static_cast<std::uint64_t>(c[d]);
-    stride *= static_cast<std::uint64_t>(shape[d]);
-  }
-  return static_cast<std::uint32_t>(idx);
-}
-
-std::vector<int> GridND::cell(std::uint32_t v) const {
-  std::vector<int> c(shape.size());
-  std::uint64_t r = v;
-  for (std::size_t d = 0; d < shape.size(); ++d) {
-    c[d] = static_cast<int>(r % static_cast<std::uint64_t>(shape[d]));
-    r /= static_cast<std::uint64_t>(shape[d]);
-  }
-  return c;
-}
-
-bool GridND::free(const std::vector<int>& c) const {
-  for (std::size_t d = 0; d < shape.size(); ++d)
-    if (c[d] < 0 || c[d] >= shape[d]) return false;
-  return !occupied[index(c)];
-}
 
 GridMoves grid_moves(int S, bool chebyshev, bool with_wait, bool with_origin) {
   GridMoves m;
@@ -65,31 +35,35 @@ GridMoves grid_moves(int S, bool chebyshev, bool with_wait, bool with_origin) {
   return m;
 }
 
-GridSpaceND::GridSpaceND(const GridND& grid, const Chain& skeleton, SignatureTable& table, bool chebyshev,
+GridSpaceND::GridSpaceND(std::shared_ptr<const kernel::GridND> grid, const kernel::Chain& skeleton, bool chebyshev,
                          double resolution, int attempt, EdgeSignatureKind kind)
-    : grid_(grid), table_(table), edges_(skeleton, kind, attempt), resolution_(resolution) {
+    : grid_(std::move(grid)), edges_(skeleton, kind, attempt), resolution_(resolution) {
+  if (!grid_) throw kernel::InputError("GridSpaceND: no grid");
   const int D = dims();
-  if (D < 2) throw InputError("grids need at least 2 dimensions");
+  if (!(resolution > 0) || !std::isfinite(resolution))
+    throw kernel::InputError("GridSpaceND: the resolution must be positive and finite");
+  if (D < 2) throw kernel::InputError("grids need at least 2 dimensions");
   if (skeleton.dimension != D)
-    throw InputError("the skeleton is in R^" + std::to_string(skeleton.dimension) + " but the grid is " +
+    throw kernel::InputError("the skeleton is in R^" + std::to_string(skeleton.dimension) + " but the grid is " +
                      std::to_string(D) + "-dimensional");
-  if (grid.size() >= 0xFFFFFFFFull) throw InputError("grid too large for 32-bit vertex ids");
+  if (grid_->size() >= 0xFFFFFFFFull) throw kernel::LimitExceeded("grid too large for 32-bit vertex ids");
+  if (grid_->occupied.size() != grid_->size()) throw kernel::InputError("GridSpaceND: occupancy does not match the shape");
   moves_ = grid_moves(D, chebyshev, false, false);
-  labels_.reset(grid.size() * moves_.offsets.size());
+  labels_.reset(grid_->size() * moves_.offsets.size());
 }
 
 std::uint32_t GridSpaceND::increment(Vertex v, std::size_t o, const std::vector<int>& a,
                                      const std::vector<int>& b) const {
   const std::uint64_t key = static_cast<std::uint64_t>(v) * moves_.offsets.size() + o;
   const std::uint32_t known = labels_.find(key);
-  if (known != EdgeLabelStore::kUnknown) return known;
+  if (known != detail::EdgeLabelStore::kUnknown) return known;
   const std::uint32_t id = table_.add_increment(cell_segment_increment(edges_, a, b));
   labels_.set(key, id);
   return id;
 }
 
 void GridSpaceND::precompute_increments(int threads) {
-  precompute_edge_labels(grid_.size(), moves_.offsets.size(), threads, table_, labels_,
+  detail::precompute_edge_labels(grid_->size(), moves_.offsets.size(), threads, table_, labels_,
                          [&](std::size_t i, auto&& emit) {
                            moves(static_cast<Vertex>(i),
                                  [&](Vertex, double, std::size_t o, const std::vector<int>& a,

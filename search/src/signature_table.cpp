@@ -1,5 +1,8 @@
 #include "hsig/search/signature_table.hpp"
 
+#include <algorithm>
+#include <climits>
+#include <cstdint>
 #include <stdexcept>
 
 namespace hsig::search {
@@ -41,8 +44,9 @@ std::uint32_t SignatureTable::apply(std::uint32_t sig, std::uint32_t inc) {
     } else if (i == a.size() || b[j].first < a[i].first) {
       out.push_back(b[j++]);
     } else {
-      const std::int32_t v = a[i].second + b[j].second;
-      if (v) out.emplace_back(a[i].first, v);
+      const std::int64_t v = std::int64_t{a[i].second} + b[j].second;
+      if (v > INT32_MAX || v < INT32_MIN) throw std::overflow_error("signature entry out of 32-bit range");
+      if (v) out.emplace_back(a[i].first, static_cast<std::int32_t>(v));
       ++i;
       ++j;
     }
@@ -52,9 +56,28 @@ std::uint32_t SignatureTable::apply(std::uint32_t sig, std::uint32_t inc) {
   return id;
 }
 
-std::vector<std::int64_t> SignatureTable::dense(std::uint32_t id, std::size_t m) const {
+std::vector<std::int64_t> SignatureTable::dense(std::uint32_t id, std::size_t m) const { return to_dense(sigs_[id], m); }
+
+SparseSignature normalized(SparseSignature s) {
+  std::sort(s.begin(), s.end());
+  SparseSignature out;
+  for (const auto& [k, v] : s) {
+    if (!out.empty() && out.back().first == k) {
+      const std::int64_t sum = std::int64_t{out.back().second} + v;
+      if (sum > INT32_MAX || sum < INT32_MIN) throw std::overflow_error("signature entry out of 32-bit range");
+      out.back().second = static_cast<std::int32_t>(sum);
+    } else {
+      out.emplace_back(k, v);
+    }
+  }
+  out.erase(std::remove_if(out.begin(), out.end(), [](const auto& e) { return e.second == 0; }), out.end());
+  return out;
+}
+
+std::vector<std::int64_t> to_dense(const SparseSignature& s, std::size_t m) {
   std::vector<std::int64_t> d(m, 0);
-  for (const auto& [k, v] : sigs_[id]) d[k] = v;
+  for (const auto& [k, v] : s)
+    if (k < m) d[k] = v;
   return d;
 }
 

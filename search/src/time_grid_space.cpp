@@ -1,21 +1,24 @@
-#include "hsig/search/time_grid.hpp"
-
-#include "hsig/search/lifted_astar.hpp"
+#include "hsig/search/time_grid_space.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 namespace hsig::search {
 
-TimeGridSpace::TimeGridSpace(const GridND& grid, const Chain& skeleton, SignatureTable& table, double time_cost,
-                             int attempt, EdgeSignatureKind kind)
-    : grid_(grid), table_(table), edges_(skeleton, kind, attempt), time_cost_(time_cost) {
+TimeGridSpace::TimeGridSpace(std::shared_ptr<const kernel::GridND> grid, const kernel::Chain& skeleton,
+                             double time_cost, int attempt, EdgeSignatureKind kind)
+    : grid_(std::move(grid)), edges_(skeleton, kind, attempt), time_cost_(time_cost) {
+  if (!grid_) throw kernel::InputError("TimeGridSpace: no grid");
+  if (!(time_cost >= 0) || !std::isfinite(time_cost))
+    throw kernel::InputError("the time cost must be finite and non-negative");
+  if (grid_->size() >= 0xFFFFFFFFull) throw kernel::LimitExceeded("space-time grid too large for 32-bit vertex ids");
   const int D = dims(), S = D - 1;
-  if (S < 1) throw InputError("time grids need at least one spatial axis");
+  if (S < 1) throw kernel::InputError("time grids need at least one spatial axis");
   if (skeleton.dimension != D)
-    throw InputError("the skeleton is in R^" + std::to_string(skeleton.dimension) + " but the space-time grid is " +
+    throw kernel::InputError("the skeleton is in R^" + std::to_string(skeleton.dimension) + " but the space-time grid is " +
                      std::to_string(D) + "-dimensional");
   moves_ = grid_moves(S, true, true, true);
-  labels_.reset(grid.size() * moves_.offsets.size());
+  labels_.reset(grid_->size() * moves_.offsets.size());
 }
 
 std::uint32_t TimeGridSpace::segment_increment(const std::vector<int>& a, const std::vector<int>& b) const {
@@ -23,10 +26,10 @@ std::uint32_t TimeGridSpace::segment_increment(const std::vector<int>& a, const 
 }
 
 void TimeGridSpace::precompute_increments(int threads) {
-  precompute_edge_labels(grid_.size(), moves_.offsets.size(), threads, table_, labels_,
+  detail::precompute_edge_labels(grid_->size(), moves_.offsets.size(), threads, table_, labels_,
                          [&](std::size_t i, auto&& emit) {
                            const auto v = static_cast<Vertex>(i);
-                           if (grid_.occupied[i]) return;
+                           if (grid_->occupied[i]) return;
                            const std::vector<int> a = cell(v);
                            moves(v, [&](Vertex, double, std::size_t o, const std::vector<int>& b) {
                              emit(o, cell_segment_increment(edges_, a, b));
@@ -37,7 +40,7 @@ void TimeGridSpace::precompute_increments(int threads) {
 std::uint32_t TimeGridSpace::increment(Vertex v, std::size_t o, const std::vector<int>& b) const {
   const std::uint64_t key = static_cast<std::uint64_t>(v) * moves_.offsets.size() + o;
   const std::uint32_t known = labels_.find(key);
-  if (known != EdgeLabelStore::kUnknown) return known;
+  if (known != detail::EdgeLabelStore::kUnknown) return known;
   const std::uint32_t id = segment_increment(cell(v), b);
   labels_.set(key, id);
   return id;
@@ -45,23 +48,29 @@ std::uint32_t TimeGridSpace::increment(Vertex v, std::size_t o, const std::vecto
 
 std::uint32_t TimeGridSpace::goal_increment(Vertex v) const {
   std::vector<int> a = cell(v), b = a;
-  b[dims() - 1] = grid_.shape[dims() - 1] - 1;
+  b[dims() - 1] = grid_->shape[dims() - 1] - 1;
   if (a == b) return 0;
   return segment_increment(a, b);
 }
 
-SearchResult<std::uint32_t> lifted_astar_time(const GridND& grid, const Chain& skeleton, double time_cost,
-                                              const std::vector<int>& start, const std::vector<int>& goal,
-                                              const ClassQuery& query, const SearchBounds& bounds,
-                                              SignatureTable& table, std::unique_ptr<TimeGridSpace>* space_out,
-                                              const BaseGraphOptions& options) {
-  if (start.size() != grid.shape.size() || !grid.free(start))
-    throw InputError("the start is outside the space-time grid or inside an obstacle");
+SpaceSearch<TimeGridSpace> lifted_astar_time(std::shared_ptr<const kernel::GridND> grid, const kernel::Chain& skeleton,
+                                             double time_cost, const std::vector<int>& start_cell,
+                                             const std::vector<int>& goal_cell, const ClassQuery& query,
+                                             const SearchBounds& bounds, const BaseGraphOptions& options,
+                                             FunctionVisitor visitor) {
+  const std::size_t S = grid->shape.size() - 1;
+  if (start_cell.size() != S || goal_cell.size() != S)
+    throw kernel::InputError("start and goal need " + std::to_string(S) + " spatial coordinates");
+  std::vector<int> start = start_cell, goal = goal_cell;
+  start.push_back(0);
+  goal.push_back(0);
+  if (!grid->free(start)) throw kernel::InputError("the start is outside the space or inside an obstacle at step 0");
+  if (!grid->inside(goal)) throw kernel::InputError("the goal is outside the space");
   return lifted_astar_attempts<TimeGridSpace>(
       [&](int attempt) {
-        return std::make_unique<TimeGridSpace>(grid, skeleton, table, time_cost, attempt, options.signatures);
+        return std::make_unique<TimeGridSpace>(grid, skeleton, time_cost, attempt, options.signatures);
       },
-      grid.index(start), grid.index(goal), query, bounds, table, options, "space-time grid", space_out);
+      grid->index(start), grid->index(goal), query, bounds, options, "space-time grid", visitor);
 }
 
 }  // namespace hsig::search

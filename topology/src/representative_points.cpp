@@ -6,6 +6,9 @@
 
 namespace hsig::topology {
 
+using kernel::Chain;
+using kernel::Grid2D;
+
 std::vector<int> label_obstacles(const Grid2D& g, int* count) {
   std::vector<int> label(g.occupied.size(), -1);
   int n = 0;
@@ -51,7 +54,7 @@ Chain representative_points(const Grid2D& g) {
       const int l = label[y * g.width + x];
       if (l < 0 || touches[l] || seen[l]) continue;
       seen[l] = true;
-      ch.components.push_back(point_cycle(Eigen::Vector2d(x + 0.5, y + 0.5), "obstacle" + std::to_string(l)));
+      ch.components.push_back(kernel::point_cycle(Eigen::Vector2d(x + 0.5, y + 0.5), "obstacle" + std::to_string(l)));
     }
   return ch;
 }

@@ -2,7 +2,7 @@
 // homology class's path in its own colour.
 #pragma once
 
-#include "hsig/topology/representative_points.hpp"
+#include "hsig/kernel/grid.hpp"
 
 #include <string>
 #include <utility>
@@ -16,7 +16,7 @@ struct SvgPath {
 };
 
 // Returns the SVG text; one SVG pixel per cell scaled to fit about 800 px.
-std::string grid_paths_svg(const topology::Grid2D& grid, const std::vector<std::pair<int, int>>& points,
+std::string grid_paths_svg(const kernel::Grid2D& grid, const std::vector<std::pair<int, int>>& points,
                            const std::vector<SvgPath>& paths, std::pair<int, int> start, std::pair<int, int> goal);
 
 }  // namespace hsig::io

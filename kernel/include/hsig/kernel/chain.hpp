@@ -2,6 +2,8 @@
 // A component is a list of oriented simplices (ordered vertex indices) of one dimension over a shared vertex array.
 #pragma once
 
+#include "hsig/kernel/errors.hpp"
+
 #include <Eigen/Core>
 
 #include <cstdint>
@@ -9,19 +11,7 @@
 #include <string>
 #include <vector>
 
-namespace hsig {
-
-// Thrown for malformed input (bad indices, mixed dimensions, NaN, ...); the message names the place.
-class InputError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
-
-// Thrown when the geometry is degenerate for the invariant: W meets S, or is too close for the tolerance.
-class DegenerateGeometry : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
+namespace hsig::kernel {
 
 struct Component {
   std::string name;
@@ -51,10 +41,15 @@ struct Chain {
 // Builds an empty component of k-simplices in R^D.
 Component make_component(int D, int k, std::string name = {});
 
-// Checks indices, simplex dimension, finite coordinates, degenerate simplices (repeated vertex or affinely
-// dependent), and that every component lives in R^D.  `what` names the input in messages.
+/// Checks indices (in range, no vertex repeated within a simplex), simplex dimension, coefficient count, finite
+/// coordinates, and that every component lives in R^D; throws InputError naming `what` and the place.  Flat
+/// simplices (affinely dependent vertices) are valid: they have measure zero, and every evaluator gives them 0.
 void validate(const Chain& chain, const std::string& what);
 void validate(const Component& c, int D, const std::string& what);
+
+/// The number of flat simplices (affinely dependent vertices, to within 1e-14 of the simplex's size).
+std::size_t degenerate_simplices(const Component& c);
+std::size_t degenerate_simplices(const Chain& chain);
 
 // Boundary of a component: the (k-1)-chain sum_i (-1)^i [a_0..^a_i..a_k], with like faces combined
 // (vertex tuples compared up to even permutation).  A 0-chain has empty boundary.
@@ -71,4 +66,4 @@ Component sum(const Component& a, const Component& b);
 // Area of the unit sphere S^{D-1}: A_{D-1} = D pi^{D/2} / Gamma(D/2 + 1).
 double unit_sphere_area(int D);
 
-}  // namespace hsig
+}  // namespace hsig::kernel

@@ -6,7 +6,7 @@
 
 #include <vector>
 
-namespace hsig {
+namespace hsig::kernel {
 
 // True for (D, N) in {(2, 2), (3, 2), (3, 3)}.
 bool has_closed_form(int D, int N);
@@ -30,11 +30,8 @@ SegmentSoA segments_of(const Component& s);
 // formula would lose digits fall back to the subdividing scalar path.
 double segment_row_sum(const double* p1, const double* p2, const SegmentSoA& s);
 
-// atan(x) to full double precision without branches (Cephes' rational approximation), vectorizable.
-double atan_branchless(double x);
-
 // Sum over all simplex pairs with coefficients: phi_s(w) in closed form.  Throws DegenerateGeometry when a pair
 // meets (the closed form is singular there).
 double closed_form_phi(const Component& w, const Component& s);
 
-}  // namespace hsig
+}  // namespace hsig::kernel

@@ -7,17 +7,11 @@
 #include <cstdint>
 #include <vector>
 
-namespace hsig {
+namespace hsig::kernel {
 
 // The shadow direction v = (q_1, ..., q_{D-1}, 1).  Index 0 is e_D; later indices are fixed dyadic-rational
 // directions (exact in binary), used in turn when an input is degenerate for the earlier ones.
 std::vector<double> shadow_direction(int D, int index);
-
-// Thrown when the chosen shadow direction meets a boundary face of the input (a non-generic position).
-class DegenerateDirection : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
 
 // Conservative box of a simplex (count vertices, D coordinates each) in the projected coordinates
 // P(x)_i = x_i - q_i x_D of direction v = (q, 1), plus the height x_D; with `shadow` the height interval is
@@ -76,4 +70,4 @@ class ShadowIndex {
 // or shows up as a crossing at t = 0.  Costs one exact count.
 void check_contact(const Component& w, const Component& s, const ExactOptions& opt = {});
 
-}  // namespace hsig
+}  // namespace hsig::kernel

@@ -6,7 +6,7 @@
 
 #include <array>
 
-namespace hsig {
+namespace hsig::kernel {
 
 // Closed polygon through the columns of `points` (D x n), edges i -> i+1 and n-1 -> 0.
 Component polygon_loop(const Eigen::MatrixXd& points, std::string name = "loop");
@@ -44,4 +44,4 @@ Component paper5d_torus(double r = 0.8, double R_T = 1.6, int n_theta = 32, int 
 // A 0-chain of points (one vertex each, coefficient 1): the skeleton of punctures in R^D, D = N.
 Component point_cycle(const Eigen::VectorXd& p, std::string name = "point");
 
-}  // namespace hsig
+}  // namespace hsig::kernel

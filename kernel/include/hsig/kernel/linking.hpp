@@ -6,9 +6,10 @@
 
 #include <Eigen/Core>
 
+#include <string>
 #include <vector>
 
-namespace hsig {
+namespace hsig::kernel {
 
 struct LinkingResult {
   Eigen::MatrixXd matrix;       // symmetric, zero diagonal
@@ -28,4 +29,21 @@ LinkingResult linking_matrix_direct(const std::vector<Component>& loops);
 // Gauss–Legendre error of the far-field terms (Taylor remainder with |d^2 K| <= 6/r^4, |d^4 K| <= 120/r^6).
 LinkingResult linking_matrix_barnes_hut(const std::vector<Component>& loops, double theta = 0.5);
 
-}  // namespace hsig
+/// The three ways to compute a linking matrix.
+enum class LinkingMethod {
+  Exact,     ///< linking_matrix_exact: integers by shadow crossings
+  Direct,    ///< linking_matrix_direct: the closed-form double sum
+  BarnesHut  ///< linking_matrix_barnes_hut: far field by moments
+};
+/// "exact", "closed-form", "barnes-hut" (the names of the command line's --method).
+std::string to_string(LinkingMethod m);
+
+struct LinkingOptions {
+  LinkingMethod method = LinkingMethod::Exact;
+  double theta = 0.5;  ///< Barnes–Hut opening ratio, in (0, 1)
+};
+/// The linking matrix by the chosen method.  Throws InputError when there are no loops, a loop is not a closed
+/// 1-chain in R^3 with unit coefficients, or theta is out of range; DegenerateGeometry when loops meet.
+LinkingResult linking_matrix(const std::vector<Component>& loops, const LinkingOptions& options = {});
+
+}  // namespace hsig::kernel

@@ -5,7 +5,7 @@
 
 #include <Eigen/Core>
 
-namespace hsig {
+namespace hsig::kernel {
 
 // The paper's integrand at s = x - x' with tangent frames E (D x (N-1), of w) and F (D x (D-N), of S):
 // sum_k (-1)^{k+1} G_k(s) sum_rho sgn(rho) det F[rho_l rows] det E[rho_r rows], G_k = s_k / (A_{D-1} |s|^D).
@@ -17,4 +17,4 @@ double paper_partition_integrand(const Eigen::VectorXd& s, const Eigen::MatrixXd
 double paper_nested_quadrature_pair(const Eigen::MatrixXd& sigma, const Eigen::MatrixXd& tau, double rel_tol,
                                     long* evaluations = nullptr);
 
-}  // namespace hsig
+}  // namespace hsig::kernel

@@ -8,7 +8,7 @@
 #include <functional>
 #include <vector>
 
-namespace hsig {
+namespace hsig::kernel {
 
 // A quadrature rule on the standard k-simplex {u >= 0, sum u <= 1}: barycentric points, weights summing to 1/k!.
 struct SimplexRule {
@@ -49,4 +49,4 @@ QuadratureResult quadrature_phi(const Component& w, const Component& s, const Qu
 QuadratureResult quadrature_pair(const Eigen::MatrixXd& sigma, const Eigen::MatrixXd& tau,
                                  const QuadratureOptions& opt = {});
 
-}  // namespace hsig
+}  // namespace hsig::kernel

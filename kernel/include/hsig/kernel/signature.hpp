@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-namespace hsig {
+namespace hsig::kernel {
 
 enum class Method { Auto, Exact, ClosedForm, Quadrature };
 
@@ -43,4 +43,4 @@ Method resolve_method(Method requested, int D, int N, bool closed);
 SignatureResult signature(const Chain& S, const Chain& W, const SignatureOptions& opt = {},
                           const std::string& s_name = "S", const std::string& w_name = "W");
 
-}  // namespace hsig
+}  // namespace hsig::kernel

@@ -6,7 +6,7 @@
 // paths of each class.  Unreachable vertices get +inf (the lifted search never pushes them).
 #pragma once
 
-#include "hsig/search/lifted_astar.hpp"
+#include "hsig/search/space.hpp"
 
 #include <boost/graph/compressed_sparse_row_graph.hpp>
 #include <boost/graph/dijkstra_shortest_paths.hpp>
@@ -27,33 +27,6 @@ namespace hsig::search {
 
 using CostToGo = std::shared_ptr<const std::vector<double>>;
 
-namespace detail {
-// Spaces may offer for_each_move(v, f(u, cost)): the moves without their signatures (cheaper, and it never meets a
-// degenerate shadow direction).  Otherwise the signature increments of for_each_neighbor are ignored.
-template <class S, class V, class F>
-auto for_each_move(const S& s, V v, F&& f, int) -> decltype(s.for_each_move(v, f)) {
-  return s.for_each_move(v, f);
-}
-template <class S, class V, class F>
-void for_each_move(const S& s, V v, F&& f, long) {
-  s.for_each_neighbor(v, [&](V u, double cost, std::uint32_t) { f(u, cost); });
-}
-// Whether the space's goal is a set of vertices (it has the is_goal hook).
-template <class S, class = void>
-struct has_goal_set : std::false_type {};
-template <class S>
-struct has_goal_set<S, std::void_t<decltype(std::declval<const S&>().is_goal(typename S::Vertex{}, typename S::Vertex{}))>>
-    : std::true_type {};
-
-template <class S>
-auto symmetric_moves(const S& s, int) -> decltype(static_cast<bool>(s.symmetric_moves())) {
-  return s.symmetric_moves();
-}
-template <class S>
-bool symmetric_moves(const S&, long) {
-  return false;
-}
-}  // namespace detail
 
 // A Space's moves as a BGL IncidenceGraph + VertexListGraph (no copy): out_edges(v) runs for_each_move into a
 // buffer, valid until the next out_edges call, which is how BGL's searches use it.
@@ -71,10 +44,9 @@ class MoveGraph {
   std::size_t size() const { return space_->vertex_count(); }
   const std::vector<Edge>& out(Vertex v) const {
     buffer_.clear();
-    detail::for_each_move(*space_, static_cast<typename Space::Vertex>(v),
-                          [&](typename Space::Vertex u, double cost) {
-                            buffer_.push_back({v, static_cast<Vertex>(u), cost});
-                          }, 0);
+    detail::for_each_move(*space_, static_cast<typename Space::Vertex>(v), [&](typename Space::Vertex u, double cost) {
+      buffer_.push_back({v, static_cast<Vertex>(u), cost});
+    });
     return buffer_;
   }
 
@@ -134,14 +106,16 @@ struct graph_traits<hsig::search::MoveGraph<Space>> {
 
 namespace hsig::search {
 
-// Space: the lifted search's Space concept with vertex_count(); goal states are those with is_goal(v, goal) (the
-// optional hook, default v == goal).
+/// The least cost from every vertex of `space` to `goal` (to any vertex with is_goal(v, goal) for goal sets); +inf
+/// where the goal cannot be reached.  Space: a Space with vertex_count().  Throws std::length_error past 2^32 - 2
+/// vertices.
 template <class Space>
 CostToGo exact_cost_to_go(const Space& space, typename Space::Vertex goal) {
+  static_assert(has_vertex_count<Space>::value, "the exact cost-to-go needs a Space with vertex_count()");
   using Vertex = typename Space::Vertex;
   const std::size_t n = space.vertex_count();
   if (n >= 0xFFFFFFFEull) throw std::length_error("base graph too large for the exact heuristic");
-  if (detail::symmetric_moves(space, 0) && !detail::has_goal_set<Space>::value) {
+  if (detail::symmetric_moves(space) && !has_goal_set<Space>::value) {
     // The reversed graph is the graph itself: Dijkstra from the goal on the moves, in place.
     const MoveGraph<Space> g(space);
     using Edge = typename MoveGraph<Space>::Edge;
@@ -162,14 +136,14 @@ CostToGo exact_cost_to_go(const Space& space, typename Space::Vertex goal) {
   std::size_t count = 0;
   for (std::size_t i = 0; i < n; ++i) {
     const auto v = static_cast<Vertex>(i);
-    count += detail::is_goal(space, v, goal, 0) ? 1 : 0;
-    detail::for_each_move(space, v, [&](Vertex, double) { ++count; }, 0);
+    count += detail::is_goal(space, v, goal) ? 1 : 0;
+    detail::for_each_move(space, v, [&](Vertex, double) { ++count; });
   }
   arcs.reserve(count);
   weights.reserve(count);
   for (std::size_t i = 0; i < n; ++i) {
     const auto v = static_cast<Vertex>(i);
-    if (detail::is_goal(space, v, goal, 0)) {
+    if (detail::is_goal(space, v, goal)) {
       arcs.emplace_back(source, static_cast<std::uint32_t>(i));
       weights.push_back(0.0);
     }
@@ -177,7 +151,7 @@ CostToGo exact_cost_to_go(const Space& space, typename Space::Vertex goal) {
     detail::for_each_move(space, v, [&](Vertex u, double cost) {
       arcs.emplace_back(static_cast<std::uint32_t>(u), static_cast<std::uint32_t>(i));
       weights.push_back(cost);
-    }, 0);
+    });
   }
   using Graph = boost::compressed_sparse_row_graph<boost::directedS, boost::no_property,
                                                    boost::property<boost::edge_weight_t, double>, boost::no_property,

@@ -10,8 +10,10 @@
 // kernel's exact evaluator), so equal signatures are equal homology classes.
 #pragma once
 
+#include "hsig/kernel/chain.hpp"
+#include "hsig/kernel/grid.hpp"
+#include "hsig/search/cost_to_go.hpp"
 #include "hsig/search/signature_table.hpp"
-#include "hsig/topology/representative_points.hpp"
 
 #include <cmath>
 #include <cstdint>
@@ -24,18 +26,20 @@ class GridSpace2D {
  public:
   using Vertex = std::uint32_t;
 
-  // `points` are the representative cells (column, row) of the obstacles, in skeleton order.
-  GridSpace2D(const topology::Grid2D& grid, std::vector<std::pair<int, int>> points, SignatureTable& table,
+  /// `points` are the representative cells (column, row) of the obstacles, in skeleton order: each must be an
+  /// occupied cell (kernel::InputError otherwise).  The grid is shared, not copied.
+  GridSpace2D(std::shared_ptr<const kernel::Grid2D> grid, std::vector<std::pair<int, int>> points,
               bool eight_connected = true, double resolution = 1.0);
 
+  SignatureTable& table() const { return table_; }
   bool symmetric_moves() const { return true; }  // every move's reverse is a move of the same cost
-  std::size_t vertex_count() const { return static_cast<std::size_t>(grid_.width) * grid_.height; }
-  int width() const { return grid_.width; }
-  int height() const { return grid_.height; }
-  Vertex vertex(int x, int y) const { return static_cast<Vertex>(y) * grid_.width + x; }
-  int x_of(Vertex v) const { return static_cast<int>(v % grid_.width); }
-  int y_of(Vertex v) const { return static_cast<int>(v / grid_.width); }
-  bool free(int x, int y) const { return x >= 0 && y >= 0 && x < grid_.width && y < grid_.height && !grid_.at(x, y); }
+  std::size_t vertex_count() const { return static_cast<std::size_t>(grid_->width) * grid_->height; }
+  int width() const { return grid_->width; }
+  int height() const { return grid_->height; }
+  Vertex vertex(int x, int y) const { return static_cast<Vertex>(y) * grid_->width + x; }
+  int x_of(Vertex v) const { return static_cast<int>(v % grid_->width); }
+  int y_of(Vertex v) const { return static_cast<int>(v / grid_->width); }
+  bool free(int x, int y) const { return x >= 0 && y >= 0 && x < grid_->width && y < grid_->height && !grid_->at(x, y); }
   std::size_t obstacle_count() const { return points_.size(); }
   const std::vector<std::pair<int, int>>& points() const { return points_; }
   double resolution() const { return resolution_; }
@@ -43,6 +47,7 @@ class GridSpace2D {
 
   // Increment id of the move (x1, y1) -> (x2, y2) (adjacent cells).
   std::uint32_t move_increment(int x1, int y1, int x2, int y2) const;
+  // Increment ids refer to table().
 
   // The allowed moves from v: f(u, cost), without signatures.
   template <class F>
@@ -55,10 +60,11 @@ class GridSpace2D {
     moves(v, [&](Vertex u, double cost, int nx, int ny) { f(u, cost, move_increment(x, y, nx, ny)); });
   }
 
-  // Replaces the octile/Manhattan heuristic by the exact cost-to-go of the base grid (exact_cost_to_go: one
-  // backward Dijkstra from `goal`); set_cost_to_go installs one computed elsewhere (nullptr: octile again).
+  /// Replaces the octile/Manhattan heuristic by the exact cost-to-go of the base grid (exact_cost_to_go: one
+  /// backward Dijkstra from `goal`); set_cost_to_go installs one computed elsewhere (nullptr: octile again).
   void use_exact_heuristic(Vertex goal);
-  void set_cost_to_go(std::shared_ptr<const std::vector<double>> h) { cost_to_go_ = std::move(h); }
+  void set_cost_to_go(CostToGo h) { cost_to_go_ = std::move(h); }
+  const kernel::Grid2D& grid() const { return *grid_; }
 
   double heuristic(Vertex v, Vertex goal) const {
     if (cost_to_go_) return (*cost_to_go_)[v];
@@ -68,14 +74,15 @@ class GridSpace2D {
   }
 
  private:
-  const topology::Grid2D& grid_;
+  std::shared_ptr<const kernel::Grid2D> grid_;
+  mutable SignatureTable table_;
   std::vector<std::pair<int, int>> points_;
   bool eight_;
   double resolution_;
   // Per column: points sorted by row (row, obstacle id), and the increment ids of each suffix for +1 and -1.
   std::vector<std::vector<std::pair<int, std::uint32_t>>> columns_;
   std::vector<std::vector<std::uint32_t>> inc_right_, inc_left_;
-  std::shared_ptr<const std::vector<double>> cost_to_go_;  // per cell, when the exact heuristic is on
+  CostToGo cost_to_go_;  // per cell, when the exact heuristic is on
 
   template <class F>
   void moves(Vertex v, F&& f) const {
@@ -93,7 +100,8 @@ class GridSpace2D {
   }
 };
 
-// The representative cells of topology::representative_points(grid), in the same order.
-std::vector<std::pair<int, int>> representative_cells(const topology::Grid2D& grid);
+/// The cells of a 2-D skeleton of points (cell units: cell (x, y) spans [x, x + 1) x [y, y + 1)), in component
+/// order, e.g. of topology::representative_points.  Throws kernel::InputError when a component is not one point.
+std::vector<std::pair<int, int>> point_cells(const kernel::Chain& points);
 
 }  // namespace hsig::search

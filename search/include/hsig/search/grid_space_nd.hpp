@@ -4,8 +4,10 @@
 // Coordinates: cell i spans [i, i + 1) on each axis; edges join cell centres, the skeleton is in the same units.
 #pragma once
 
-#include "hsig/kernel/exact.hpp"
-#include "hsig/search/base_graph_options.hpp"
+#include "hsig/kernel/chain.hpp"
+#include "hsig/kernel/grid.hpp"
+#include "hsig/search/attempts.hpp"
+#include "hsig/search/detail/edge_label_store.hpp"
 #include "hsig/search/cost_to_go.hpp"
 #include "hsig/search/lifted_astar.hpp"
 #include "hsig/search/signature_table.hpp"
@@ -19,15 +21,6 @@
 
 namespace hsig::search {
 
-struct GridND {
-  std::vector<int> shape;              // n_1, ..., n_D
-  std::vector<std::uint8_t> occupied;  // first axis fastest: index = i_1 + n_1 (i_2 + n_2 (...))
-  std::size_t size() const;
-  std::uint32_t index(const std::vector<int>& cell) const;
-  std::vector<int> cell(std::uint32_t index) const;
-  bool free(const std::vector<int>& cell) const;  // inside and not occupied
-};
-
 // Grid moves in {-1, 0, 1}^S: axis moves only, or all of them (Chebyshev); `with_wait` adds the zero move.
 // boxes[o] lists the offsets of the cells the box rule checks for move o (the origin included when
 // `with_origin`), lengths[o] its Euclidean length.
@@ -38,25 +31,27 @@ struct GridMoves {
 };
 GridMoves grid_moves(int S, bool chebyshev, bool with_wait, bool with_origin);
 
-// The signature increment of the segment between the centres of cells a and b (cell i's centre is i + 0.5).
+/// The signature increment of the segment between the centres of cells a and b (cell i's centre is i + 0.5).
 SparseSignature cell_segment_increment(const EdgeIncrements& edges, const std::vector<int>& a, const std::vector<int>& b);
 
 class GridSpaceND {
  public:
   using Vertex = std::uint32_t;
 
-  // Edge signatures by `kind` with attempt `attempt` (shadow direction or base point); a search that meets an
-  // edge in special position for it throws DegenerateDirection, and the caller retries with the next attempt
-  // (lifted_astar_grid does).
-  GridSpaceND(const GridND& grid, const Chain& skeleton, SignatureTable& table, bool chebyshev, double resolution,
-              int attempt = 0, EdgeSignatureKind kind = EdgeSignatureKind::Exact);
+  /// Edge signatures by `kind` with attempt `attempt` (shadow direction or base point); a search that meets an
+  /// edge in special position for it throws kernel::DegenerateDirection, and the caller retries with the next
+  /// attempt (lifted_astar_grid does).  The grid is shared, the skeleton copied.
+  GridSpaceND(std::shared_ptr<const kernel::GridND> grid, const kernel::Chain& skeleton, bool chebyshev,
+              double resolution, int attempt = 0, EdgeSignatureKind kind = EdgeSignatureKind::Exact);
 
+  SignatureTable& table() const { return table_; }
+  const kernel::GridND& grid() const { return *grid_; }
   bool symmetric_moves() const { return true; }  // every move's reverse is a move of the same cost
-  std::size_t vertex_count() const { return grid_.size(); }
-  int dims() const { return static_cast<int>(grid_.shape.size()); }
-  Vertex vertex(const std::vector<int>& c) const { return grid_.index(c); }
-  std::vector<int> cell(Vertex v) const { return grid_.cell(v); }
-  bool free(const std::vector<int>& c) const { return grid_.free(c); }
+  std::size_t vertex_count() const { return grid_->size(); }
+  int dims() const { return static_cast<int>(grid_->shape.size()); }
+  Vertex vertex(const std::vector<int>& c) const { return grid_->index(c); }
+  std::vector<int> cell(Vertex v) const { return grid_->cell(v); }
+  bool free(const std::vector<int>& c) const { return grid_->free(c); }
   std::size_t obstacle_count() const { return edges_.components(); }
   // Labels every edge now, on `threads` threads (the table is filled serially afterwards, so ids stay
   // deterministic); only edges that cross something are stored.
@@ -89,7 +84,7 @@ class GridSpaceND {
   // f(u, cost, move index, cell of v, cell of u) for every move allowed by the box rule, from a free cell.
   template <class F>
   void moves(Vertex v, F&& f) const {
-    if (grid_.occupied[v]) return;  // no moves out of an obstacle: the moves are symmetric between free cells
+    if (grid_->occupied[v]) return;  // no moves out of an obstacle: the moves are symmetric between free cells
     const std::vector<int> c = cell(v);
     std::vector<int> u(c.size());
     for (std::size_t o = 0; o < moves_.offsets.size(); ++o) {
@@ -99,11 +94,11 @@ class GridSpaceND {
         std::int64_t idx = 0, stride = 1;
         for (int d = 0; d < dims() && ok; ++d) {
           const int x = c[d] + sub[d];
-          if (x < 0 || x >= grid_.shape[d]) ok = false;
+          if (x < 0 || x >= grid_->shape[d]) ok = false;
           idx += stride * x;
-          stride *= grid_.shape[d];
+          stride *= grid_->shape[d];
         }
-        if (!ok || grid_.occupied[static_cast<std::size_t>(idx)]) {
+        if (!ok || grid_->occupied[static_cast<std::size_t>(idx)]) {
           ok = false;
           break;
         }
@@ -116,35 +111,32 @@ class GridSpaceND {
 
   std::uint32_t increment(Vertex v, std::size_t o, const std::vector<int>& a, const std::vector<int>& b) const;
 
-  const GridND& grid_;
-  SignatureTable& table_;
+  std::shared_ptr<const kernel::GridND> grid_;
+  mutable SignatureTable table_;
   EdgeIncrements edges_;
   double resolution_;
   GridMoves moves_;
-  mutable EdgeLabelStore labels_;  // edge vertex * moves + offset
+  mutable detail::EdgeLabelStore labels_;  // edge vertex * moves + offset
   CostToGo cost_to_go_;
 };
 
-// Runs the lifted search on a D-dimensional grid, retrying with the next shadow direction whenever an edge is in
-// special position for the current one (grid edges are axis-aligned, so e_D itself never serves), or with the next
-// base point for phi signatures.  `table` is reset for each attempt; the space of the successful attempt is
-// returned in *space_out.
-inline SearchResult<std::uint32_t> lifted_astar_grid(const GridND& grid, const Chain& skeleton, bool chebyshev,
-                                                     double resolution, const std::vector<int>& start,
-                                                     const std::vector<int>& goal, const ClassQuery& query,
-                                                     const SearchBounds& bounds, SignatureTable& table,
-                                                     std::unique_ptr<GridSpaceND>* space_out,
-                                                     const BaseGraphOptions& options = {}) {
-  if (static_cast<int>(start.size()) != static_cast<int>(grid.shape.size()) ||
-      static_cast<int>(goal.size()) != static_cast<int>(grid.shape.size()))
-    throw InputError("start and goal need " + std::to_string(grid.shape.size()) + " coordinates");
-  if (!grid.free(start)) throw InputError("the start is outside the grid or inside an obstacle");
-  if (!grid.free(goal)) throw InputError("the goal is outside the grid or inside an obstacle");
+/// The lifted search on a D-dimensional grid, retrying with the next shadow direction whenever an edge is in
+/// special position for the current one (grid edges are axis-aligned, so e_D itself never serves), or with the
+/// next base point for phi signatures.  Throws kernel::InputError when start or goal is not a free cell.
+template <class Visitor = NullSearchVisitor>
+SpaceSearch<GridSpaceND> lifted_astar_grid(std::shared_ptr<const kernel::GridND> grid, const kernel::Chain& skeleton,
+                                           bool chebyshev, double resolution, const std::vector<int>& start,
+                                           const std::vector<int>& goal, const ClassQuery& query,
+                                           const SearchBounds& bounds, const BaseGraphOptions& options = {},
+                                           Visitor&& visitor = Visitor{},
+                                           const QueryPreparation<GridSpaceND>& prepare = {}) {
+  if (!grid->free(start)) throw kernel::InputError("the start is outside the grid or inside an obstacle");
+  if (!grid->free(goal)) throw kernel::InputError("the goal is outside the grid or inside an obstacle");
   return lifted_astar_attempts<GridSpaceND>(
       [&](int attempt) {
-        return std::make_unique<GridSpaceND>(grid, skeleton, table, chebyshev, resolution, attempt, options.signatures);
+        return std::make_unique<GridSpaceND>(grid, skeleton, chebyshev, resolution, attempt, options.signatures);
       },
-      grid.index(start), grid.index(goal), query, bounds, table, options, "grid", space_out);
+      grid->index(start), grid->index(goal), query, bounds, options, "grid", visitor, prepare);
 }
 
 }  // namespace hsig::search

@@ -1,343 +1,81 @@
-// H-augmented A* (paper section 6.2) on an implicit base graph: states (vertex, homology signature), expanded in
+// H-augmented A* (paper section 6.2) on a Space (space.hpp): states (vertex, homology signature), expanded in
 // order of f = g + w h; the first expansion of the goal in each signature is the least-cost path of that class.
-// Generic over a Space (the base graph, its costs, heuristic and edge signature increments), with a BGL-style
-// visitor that sees each class as it is found.  Bounded by expansions, cost and states; reports what stopped it.
+// A BGL-style visitor sees each class as it is found and may stop the search; SearchBounds end it; the result
+// says which bound did.
 #pragma once
 
-#include "hsig/search/signature_table.hpp"
+#include "hsig/search/detail/open_list.hpp"
+#include "hsig/search/detail/state_index.hpp"
+#include "hsig/search/problem.hpp"
+#include "hsig/search/space.hpp"
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdint>
-#include <cstring>
-#include <limits>
-#include <stdexcept>
 #include <set>
+#include <stdexcept>
 #include <string>
+#include <type_traits>
+#include <utility>
 #include <vector>
 
 namespace hsig::search {
 
-// Space concept:
-//   using Vertex = std::uint32_t;
-//   template <class F> void for_each_neighbor(Vertex v, F&& f) const;   // f(Vertex u, double cost, uint32 inc)
-//   double heuristic(Vertex v, Vertex goal) const;                       // admissible, consistent
-//   std::size_t vertex_count() const;          // optional: vertices are 0 .. count-1 (dense per-vertex storage)
-// `inc` is an increment id registered in the SignatureTable (0: the edge crosses nothing).
-
-struct SearchBounds {
-  std::size_t max_expansions = 200000000;
-  double max_cost = std::numeric_limits<double>::infinity();         // absolute
-  double max_cost_factor = std::numeric_limits<double>::infinity();  // over the shortest path's cost
-  std::size_t max_states = 200000000;                                // memory bound (lifted states stored)
-};
-
-struct ClassQuery {
-  std::size_t k = 1;                        // how many classes (k best), or 1 with `target`
-  std::set<std::uint32_t> target;           // if non-empty: only these signature ids are accepted
-  std::set<std::uint32_t> blocked;          // never accepted
-  double heuristic_weight = 1.0;            // weighted A* (> 1: faster, costs within the weight of optimal)
-  // Open list: a monotone radix queue when the weight is 1 (a consistent heuristic makes popped f non-decreasing;
-  // cheaper than a heap on the large open lists of multi-class searches), else a 4-ary heap.  false: always the
-  // heap (kept for comparison in the benchmark).
-  bool radix_queue = true;
-};
-
-enum class StopReason { FoundAll, Exhausted, MaxExpansions, MaxCost, MaxStates };
-
-inline std::string to_string(StopReason r) {
-  switch (r) {
-    case StopReason::FoundAll: return "found-all";
-    case StopReason::Exhausted: return "exhausted";
-    case StopReason::MaxExpansions: return "max-expansions";
-    case StopReason::MaxCost: return "max-cost";
-    case StopReason::MaxStates: return "max-states";
-  }
-  return "?";
-}
-
-template <class Vertex>
-struct ClassPath {
-  std::size_t rank = 0;
-  double cost = 0;
-  std::uint32_t signature = 0;
-  std::vector<Vertex> path;
-};
-
-template <class Vertex>
-struct SearchResult {
-  std::vector<ClassPath<Vertex>> classes;
-  std::size_t expanded = 0, generated = 0, states = 0;
-  std::size_t memory_bytes = 0;  // nodes + state index + peak open list, at the end of the search
-  double shortest_cost = std::numeric_limits<double>::infinity();  // cost of the first goal expansion (any class)
-  StopReason stop = StopReason::Exhausted;
-  double seconds = 0;
-};
-
-// Open-addressing map from lifted state keys (vertex, signature) to node indices: one probe sequence in a flat
-// array, no allocation per state (std::unordered_map spends most of the lifted search's time here).
-class StateIndex {
- public:
-  StateIndex() { rehash(1u << 12); }
-  // Returns the stored value for `key`, inserting `value` if absent; *inserted tells which.
-  std::uint32_t find_or_insert(std::uint64_t key, std::uint32_t value, bool* inserted) {
-    if (2 * (size_ + 1) > slots_.size()) rehash(2 * slots_.size());
-    std::size_t i = mix(key) & mask_;
-    while (true) {
-      Slot& s = slots_[i];
-      if (s.value == kEmpty) {
-        s.key = key;
-        s.value = value;
-        ++size_;
-        *inserted = true;
-        return value;
-      }
-      if (s.key == key) {
-        *inserted = false;
-        return s.value;
-      }
-      i = (i + 1) & mask_;
-    }
-  }
-  std::size_t bytes() const { return slots_.size() * sizeof(Slot); }
-
- private:
-  static constexpr std::uint32_t kEmpty = 0xFFFFFFFFu;
-  struct Slot {
-    std::uint64_t key;
-    std::uint32_t value;
-  };
-  static std::size_t mix(std::uint64_t k) {
-    k ^= k >> 33;
-    k *= 0xff51afd7ed558ccdull;
-    k ^= k >> 33;
-    return static_cast<std::size_t>(k);
-  }
-  void rehash(std::size_t n) {
-    std::vector<Slot> old;
-    old.swap(slots_);
-    slots_.assign(n, Slot{0, kEmpty});
-    mask_ = n - 1;
-    size_ = 0;
-    for (const Slot& s : old)
-      if (s.value != kEmpty) {
-        bool ins;
-        find_or_insert(s.key, s.value, &ins);
-      }
-  }
-  std::vector<Slot> slots_;
-  std::size_t mask_ = 0, size_ = 0;
-};
+/// The visitor interface, all of it optional (a visitor may define any subset):
+///   class_found(const ClassPath<Vertex>&)    as each class is found; returning false stops the search
+///   progress(const SearchProgress&)          every 2^16 expansions; returning false stops the search
+struct NullSearchVisitor {};
 
 namespace detail {
-// Optional Space hooks: is_goal(v, goal) (default v == goal) and goal_increment(v) (default 0), used by spaces whose
-// goal is a set of vertices (a position at any time) and whose goal states must be closed to one reference point
-// before their signatures are compared.
-template <class S, class V>
-auto is_goal(const S& s, V v, V g, int) -> decltype(s.is_goal(v, g)) {
-  return s.is_goal(v, g);
+template <class Vis, class Arg, class = void>
+struct has_class_found : std::false_type {};
+template <class Vis, class Arg>
+struct has_class_found<Vis, Arg, std::void_t<decltype(std::declval<Vis&>().class_found(std::declval<const Arg&>()))>>
+    : std::true_type {};
+template <class Vis, class = void>
+struct has_progress : std::false_type {};
+template <class Vis>
+struct has_progress<Vis, std::void_t<decltype(std::declval<Vis&>().progress(std::declval<const SearchProgress&>()))>>
+    : std::true_type {};
+
+// Calls the hook if the visitor has it; false when it asked to stop.
+template <class Vis, class Arg>
+bool visit_class(Vis& vis, const Arg& c) {
+  if constexpr (has_class_found<Vis, Arg>::value) {
+    if constexpr (std::is_same_v<decltype(vis.class_found(c)), bool>)
+      return vis.class_found(c);
+    else
+      vis.class_found(c);
+  }
+  return true;
 }
-template <class S, class V>
-bool is_goal(const S&, V v, V g, long) {
-  return v == g;
-}
-template <class S, class V>
-auto goal_increment(const S& s, V v, int) -> decltype(s.goal_increment(v)) {
-  return s.goal_increment(v);
-}
-template <class S, class V>
-std::uint32_t goal_increment(const S&, V, long) {
-  return 0;
+template <class Vis>
+bool visit_progress(Vis& vis, const SearchProgress& p) {
+  if constexpr (has_progress<Vis>::value) {
+    if constexpr (std::is_same_v<decltype(vis.progress(p)), bool>)
+      return vis.progress(p);
+    else
+      vis.progress(p);
+  }
+  return true;
 }
 }  // namespace detail
 
-// Visitor: class_found(ClassPath) as each class is found; optionally progress(SearchProgress) every 2^16
-// expansions, for displays of long searches.
-struct SearchProgress {
-  std::size_t expanded = 0, states = 0, open = 0, classes = 0;
-  double f = 0;  // the f of the state being expanded: a lower bound on the cost of every class still to come
-};
-
-struct NullSearchVisitor {
-  template <class C>
-  void class_found(const C&) {}
-};
-
-namespace detail {
-template <class V>
-auto progress(V& vis, const SearchProgress& p, int) -> decltype(vis.progress(p)) {
-  return vis.progress(p);
-}
-template <class V>
-void progress(V&, const SearchProgress&, long) {}
-}  // namespace detail
-
-// Lifted states stored per base vertex: head[v] starts a chain through the nodes of v's first kMaxChain states
-// (newest first).  Neighbouring vertices have neighbouring heads, so a lookup touches one nearby word, then the
-// nodes it needs anyway.  A vertex with more states (weak heuristics on many classes: dozens per vertex) puts the
-// rest in a hash of (vertex, signature), so no lookup walks more than kMaxChain nodes.  Used when the Space
-// tells its vertex count (the hash alone serves the others).
-class VertexChains {
- public:
-  explicit VertexChains(std::size_t n) : head_(n, kNone), length_(n, 0) {}
-  static constexpr std::uint32_t kNone = 0xFFFFFFFFu;
-  static constexpr std::uint8_t kMaxChain = 6;
-  std::uint32_t& head(std::uint32_t v) { return head_[v]; }
-  std::uint8_t& length(std::uint32_t v) { return length_[v]; }
-  std::size_t bytes() const { return head_.size() * (sizeof(std::uint32_t) + sizeof(std::uint8_t)); }
-
- private:
-  std::vector<std::uint32_t> head_;
-  std::vector<std::uint8_t> length_;
-};
-
-namespace detail {
-template <class S>
-auto vertex_count(const S& s, int) -> decltype(static_cast<std::size_t>(s.vertex_count())) {
-  return static_cast<std::size_t>(s.vertex_count());
-}
-template <class S>
-std::size_t vertex_count(const S&, long) {
-  return 0;
-}
-
-// Binary min-heap would do; a 4-ary heap halves its depth, and 16-byte entries keep four children in one cache
-// line.  Entries order by f, then larger g (deeper first), then older node: a total order.
-struct OpenEntry {
-  double f;
-  float g;  // tie-break only; the node holds the exact g
-  std::uint32_t node;
-};
-inline bool open_before(const OpenEntry& a, const OpenEntry& b) {
-  if (a.f != b.f) return a.f < b.f;
-  if (a.g != b.g) return a.g > b.g;
-  return a.node < b.node;
-}
-class HeapOpenList {
- public:
-  bool empty() const { return h_.empty(); }
-  std::size_t size() const { return h_.size(); }
-  const OpenEntry& top() const { return h_.front(); }
-  void push(const OpenEntry& e) {
-    std::size_t i = h_.size();
-    h_.push_back(e);
-    while (i > 0) {
-      const std::size_t p = (i - 1) / 4;
-      if (!open_before(e, h_[p])) break;
-      h_[i] = h_[p];
-      i = p;
-    }
-    h_[i] = e;
-  }
-  void pop() {
-    const OpenEntry last = h_.back();
-    h_.pop_back();
-    if (h_.empty()) return;
-    const std::size_t n = h_.size();
-    std::size_t i = 0;
-    while (true) {
-      const std::size_t c = 4 * i + 1;
-      if (c >= n) break;
-      std::size_t best = c;
-      const std::size_t e = std::min(c + 4, n);
-      for (std::size_t j = c + 1; j < e; ++j)
-        if (open_before(h_[j], h_[best])) best = j;
-      if (!open_before(h_[best], last)) break;
-      h_[i] = h_[best];
-      i = best;
-    }
-    h_[i] = last;
-  }
-
- private:
-  std::vector<OpenEntry> h_;
-};
-// Monotone radix queue on the bit patterns of non-negative f (ordered like the doubles): an entry lives in the
-// bucket of the highest bit where its key differs from the last popped minimum, so pushes are appends and a pop
-// redistributes one bucket.  Keys below the last minimum (rounding in g + h, at the ulp level for a consistent
-// heuristic) are taken as equal to it.  Equal keys pop newest first: the deeper state, as the heap's tie-break.
-class RadixOpenList {
- public:
-  bool empty() const { return size_ == 0; }
-  std::size_t size() const { return size_; }
-  void push(const OpenEntry& e) {
-    std::uint64_t k = key(e.f);
-    if (k < last_) k = last_;
-    buckets_[bucket(k)].push_back({k, e.node, e.g});
-    ++size_;
-  }
-  // The minimum entry (call only when not empty); pop() removes it.
-  OpenEntry top() {
-    settle();
-    const Item& it = buckets_[0].back();
-    double f;
-    std::memcpy(&f, &it.key, sizeof f);
-    return {f, it.g, it.node};
-  }
-  void pop() {
-    settle();
-    buckets_[0].pop_back();
-    --size_;
-  }
-
- private:
-  struct Item {
-    std::uint64_t key;
-    std::uint32_t node;
-    float g;
-  };
-  static std::uint64_t key(double f) {
-    std::uint64_t k;
-    f = f > 0 ? f : 0.0;  // also maps -0.0 to +0.0
-    std::memcpy(&k, &f, sizeof k);
-    return k;
-  }
-  int bucket(std::uint64_t k) const { return k == last_ ? 0 : 64 - __builtin_clzll(k ^ last_); }
-  void settle() {
-    if (!buckets_[0].empty()) return;
-    int i = 1;
-    while (buckets_[i].empty()) ++i;
-    std::uint64_t m = buckets_[i][0].key;
-    for (const Item& it : buckets_[i]) m = std::min(m, it.key);
-    last_ = m;
-    std::vector<Item> moving;
-    moving.swap(buckets_[i]);
-    for (const Item& it : moving) buckets_[bucket(it.key)].push_back(it);
-    moving.clear();
-    moving.swap(buckets_[i]);  // keep the capacity
-  }
-  std::vector<Item> buckets_[65];
-  std::uint64_t last_ = 0;
-  std::size_t size_ = 0;
-};
-
-// One of the two open lists, chosen at run time.
-class OpenList {
- public:
-  explicit OpenList(bool radix) : radix_(radix) {}
-  bool empty() const { return radix_ ? r_.empty() : h_.empty(); }
-  std::size_t size() const { return radix_ ? r_.size() : h_.size(); }
-  OpenEntry top() { return radix_ ? r_.top() : h_.top(); }
-  void pop() { radix_ ? r_.pop() : h_.pop(); }
-  void push(const OpenEntry& e) { radix_ ? r_.push(e) : h_.push(e); }
-
- private:
-  bool radix_;
-  RadixOpenList r_;
-  HeapOpenList h_;
-};
-}  // namespace detail
-
+/// The k best homology classes of paths from `start` to `goal` (or the target classes, avoiding the blocked ones)
+/// in the lifted graph of `space`.  Signatures are interned in space.table().  Returns the classes found, the
+/// search statistics and the reason it stopped.  Throws std::length_error past 2^31 distinct signatures.
 template <class Space, class Visitor = NullSearchVisitor>
-SearchResult<typename Space::Vertex> lifted_astar(const Space& space, SignatureTable& table,
-                                                  typename Space::Vertex start, typename Space::Vertex goal,
-                                                  const ClassQuery& query, const SearchBounds& bounds,
-                                                  Visitor&& visitor = Visitor{}) {
+SearchResult<typename Space::Vertex> lifted_astar(const Space& space, typename Space::Vertex start,
+                                                  typename Space::Vertex goal, const ClassQuery& query,
+                                                  const SearchBounds& bounds = {}, Visitor&& visitor = Visitor{}) {
+  static_assert(check_space<Space>());
   using Vertex = typename Space::Vertex;
-  static_assert(sizeof(Vertex) <= 4, "lifted states key vertices by 32-bit ids");
-  const auto t0 = std::chrono::steady_clock::now();
+  using Clock = std::chrono::steady_clock;
+  const auto t0 = Clock::now();
+  auto elapsed = [&] { return std::chrono::duration<double>(Clock::now() - t0).count(); };
   constexpr std::uint32_t kNone = 0xFFFFFFFFu;
+  SignatureTable& table = space.table();
   // A state's data in two parallel arrays: the 8-byte links (signature, closed bit, next state of the same vertex)
   // are all a chain walk reads, so they are kept apart from g, parent and vertex to make the walk's cache misses
   // land in an array a third of the size.
@@ -353,15 +91,25 @@ SearchResult<typename Space::Vertex> lifted_astar(const Space& space, SignatureT
   };
   std::vector<Node> nodes;
   std::vector<Link> links;
-  const std::size_t n_vertices = detail::vertex_count(space, 0);
-  VertexChains chains(n_vertices);
-  StateIndex index;
+  const std::size_t n_vertices = detail::vertex_count_or_zero(space);
+  detail::VertexChains chains(n_vertices);
+  detail::StateIndex index;
   const bool use_chains = n_vertices > 0;
-  detail::OpenList open(query.radix_queue && query.heuristic_weight == 1.0);
+  const double w = query.heuristic_weight;
+  if (!(w >= 1.0) || !std::isfinite(w)) throw std::invalid_argument("heuristic weight must be finite and >= 1");
+  detail::OpenList open(query.radix_queue && w == 1.0);
   std::size_t peak_open = 0;
   SearchResult<Vertex> result;
-  std::set<std::uint32_t> found;
-  const double w = query.heuristic_weight;
+  std::set<std::uint32_t> found, target, blocked;
+  for (const auto& t : query.target) target.insert(table.intern(normalized(t)));
+  for (const auto& b : query.blocked) blocked.insert(table.intern(normalized(b)));
+  const std::size_t wanted = target.empty() ? query.k : std::min(query.k, target.size());
+  const std::size_t max_states = std::min<std::size_t>(bounds.max_states, std::size_t{1} << 31);
+  double cost_bound = bounds.max_cost;  // tightened by max_cost_factor once the shortest cost is known
+  auto memory = [&] {
+    return nodes.capacity() * sizeof(Node) + links.capacity() * sizeof(Link) + (use_chains ? chains.bytes() : 0) +
+           index.bytes() + peak_open * sizeof(detail::OpenEntry);
+  };
 
   // The node of state (u, s), created with cost g2 and parent `from` if new; *inserted tells which.
   auto find_or_insert = [&](Vertex u, std::uint32_t s, double g2, std::uint32_t from, bool* inserted) {
@@ -375,7 +123,7 @@ SearchResult<typename Space::Vertex> lifted_astar(const Space& space, SignatureT
           return id;
         }
       std::uint8_t& len = chains.length(static_cast<std::uint32_t>(u));
-      if (len < VertexChains::kMaxChain) {
+      if (len < detail::VertexChains::kMaxChain) {
         nodes.push_back({g2, from, u});
         links.push_back({s, 0u, h});
         h = id_new;
@@ -393,55 +141,84 @@ SearchResult<typename Space::Vertex> lifted_astar(const Space& space, SignatureT
     return id;
   };
 
+  result.stop = StopReason::Exhausted;
+  const double h0 = space.heuristic(start, goal);
+  if (!std::isfinite(h0) || h0 > cost_bound) {
+    if (std::isfinite(h0)) result.pruned_by_cost = 1;
+    result.stop = std::isfinite(h0) ? StopReason::MaxCost : StopReason::Exhausted;
+    result.seconds = elapsed();
+    return result;
+  }
   bool ins = false;
   find_or_insert(start, SignatureTable::kZero, 0.0, kNone, &ins);
-  open.push({w * space.heuristic(start, goal), 0.0f, 0});
+  open.push({w * h0, 0.0f, 0});
   result.generated = 1;
-  result.stop = StopReason::Exhausted;
   while (!open.empty()) {
     const detail::OpenEntry top = open.top();
     open.pop();
     // A node's g only improves before it is closed, and its h is fixed, so a re-pushed node's newer entry has the
     // smaller f and is popped first: every other entry of it is met closed.
     if (links[top.node].closed) continue;
-    if (top.f > bounds.max_cost) {
-      result.stop = StopReason::MaxCost;
-      break;
-    }
-    if (std::isfinite(result.shortest_cost) && top.f > bounds.max_cost_factor * result.shortest_cost) {
-      result.stop = StopReason::MaxCost;
-      break;
+    const Vertex v = nodes[top.node].vertex;
+    const double g = nodes[top.node].g;
+    if (g + space.heuristic(v, goal) > cost_bound) {
+      // With weight 1, f is non-decreasing: every state still open is beyond the bound as well.
+      ++result.pruned_by_cost;
+      if (w == 1.0) break;
+      continue;
     }
     if (result.expanded >= bounds.max_expansions) {
       result.stop = StopReason::MaxExpansions;
       break;
     }
+    if ((result.expanded & 0x3FF) == 0 && result.expanded) {
+      if (elapsed() > bounds.max_seconds) {
+        result.stop = StopReason::MaxTime;
+        break;
+      }
+      if (memory() > bounds.max_memory_bytes) {
+        result.stop = StopReason::MaxMemory;
+        break;
+      }
+      if (bounds.stop_requested && bounds.stop_requested()) {
+        result.stop = StopReason::Stopped;
+        break;
+      }
+    }
     links[top.node].closed = 1;
     ++result.expanded;
-    if ((result.expanded & 0xFFFF) == 0)
-      detail::progress(visitor,
-                       SearchProgress{result.expanded, nodes.size(), open.size(), result.classes.size(), top.f}, 0);
-    const Vertex v = nodes[top.node].vertex;
-    const double g = nodes[top.node].g;
+    if ((result.expanded & 0xFFFF) == 0 &&
+        !detail::visit_progress(visitor, SearchProgress{result.expanded, nodes.size(), open.size(),
+                                                        result.classes.size(), top.f, elapsed()})) {
+      result.stop = StopReason::Stopped;
+      break;
+    }
     const std::uint32_t sig = links[top.node].sig;
     const std::uint32_t self = top.node;
-    if (detail::is_goal(space, v, goal, 0)) {
-      if (!std::isfinite(result.shortest_cost)) result.shortest_cost = g;
-      const std::uint32_t s = table.apply(sig, detail::goal_increment(space, v, 0));
-      const bool accept = !query.blocked.count(s) && (query.target.empty() || query.target.count(s)) && !found.count(s);
+    if (detail::is_goal(space, v, goal)) {
+      if (!std::isfinite(result.shortest_cost)) {
+        result.shortest_cost = g;
+        cost_bound = std::min(cost_bound, bounds.max_cost_factor * g);
+      }
+      const std::uint32_t s = table.apply(sig, detail::goal_increment(space, v));
+      const bool accept = !blocked.count(s) && (target.empty() || target.count(s)) && !found.count(s);
       if (accept) {
         found.insert(s);
         ClassPath<Vertex> cp;
         cp.rank = result.classes.size() + 1;
         cp.cost = g;
-        cp.signature = s;
+        cp.signature_id = s;
+        cp.signature = table.get(s);
         for (std::uint32_t i = self; i != kNone; i = nodes[i].parent) cp.path.push_back(nodes[i].vertex);
         std::reverse(cp.path.begin(), cp.path.end());
-        visitor.class_found(cp);
+        const bool go_on = detail::visit_class(visitor, cp);
         result.classes.push_back(std::move(cp));
-        const std::size_t wanted = query.target.empty() ? query.k : std::min(query.k, query.target.size());
         if (result.classes.size() >= wanted) {
           result.stop = StopReason::FoundAll;
+          break;
+        }
+        if (!go_on) {
+          result.stop = StopReason::Stopped;
           break;
         }
       }
@@ -454,7 +231,13 @@ SearchResult<typename Space::Vertex> lifted_astar(const Space& space, SignatureT
       const std::uint32_t s2 = inc ? table.apply(sig, inc) : sig;
       if (s2 >= 0x80000000u) throw std::length_error("too many homology signatures (2^31)");
       const double g2 = g + cost;
-      if (nodes.size() >= bounds.max_states) {
+      const double hv = space.heuristic(u, goal);
+      if (!std::isfinite(hv)) return;  // the goal cannot be reached from u
+      if (g2 + hv > cost_bound) {
+        ++result.pruned_by_cost;
+        return;
+      }
+      if (nodes.size() >= max_states) {
         full = true;
         return;
       }
@@ -468,8 +251,6 @@ SearchResult<typename Space::Vertex> lifted_astar(const Space& space, SignatureT
         m.parent = self;
       }
       ++result.generated;
-      const double hv = space.heuristic(u, goal);
-      if (!std::isfinite(hv)) return;  // the goal cannot be reached from u
       open.push({g2 + w * hv, static_cast<float>(g2), id});
       peak_open = std::max(peak_open, open.size());
     });
@@ -478,11 +259,36 @@ SearchResult<typename Space::Vertex> lifted_astar(const Space& space, SignatureT
       break;
     }
   }
+  if (result.stop == StopReason::Exhausted && result.pruned_by_cost > 0) result.stop = StopReason::MaxCost;
   result.states = nodes.size();
-  result.memory_bytes = nodes.capacity() * sizeof(Node) + links.capacity() * sizeof(Link) +
-                        (use_chains ? chains.bytes() : 0) + index.bytes() + peak_open * sizeof(detail::OpenEntry);
-  result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  result.memory_bytes = memory();
+  result.seconds = elapsed();
   return result;
+}
+
+/// The signature of a path (a vertex sequence) in `space`: the sum of its edges' increments, closed like a goal
+/// state at its last vertex.  Throws std::invalid_argument naming the step when consecutive vertices are not
+/// joined by an edge.
+template <class Space>
+SparseSignature path_signature(const Space& space, const std::vector<typename Space::Vertex>& path) {
+  static_assert(check_space<Space>());
+  using Vertex = typename Space::Vertex;
+  SignatureTable& table = space.table();
+  std::uint32_t sig = SignatureTable::kZero;
+  for (std::size_t i = 0; i + 1 < path.size(); ++i) {
+    bool found = false;
+    std::uint32_t inc = 0;
+    space.for_each_neighbor(path[i], [&](Vertex u, double, std::uint32_t id) {
+      if (!found && u == path[i + 1]) {
+        found = true;
+        inc = id;
+      }
+    });
+    if (!found) throw std::invalid_argument("step " + std::to_string(i + 1) + " of the path is not an edge");
+    sig = table.apply(sig, inc);
+  }
+  if (!path.empty()) sig = table.apply(sig, detail::goal_increment(space, path.back()));
+  return table.get(sig);
 }
 
 }  // namespace hsig::search

@@ -10,13 +10,20 @@
 
 namespace hsig::search {
 
-using SparseSignature = std::vector<std::pair<std::uint32_t, std::int32_t>>;  // sorted by obstacle, no zeros
+/// A homology signature: (obstacle, winding / linking number) pairs, sorted by obstacle, zeros left out.
+using SparseSignature = std::vector<std::pair<std::uint32_t, std::int32_t>>;
+
+/// Sorts by obstacle, adds up repeated obstacles and drops zeros: any list of pairs as a SparseSignature.
+SparseSignature normalized(SparseSignature s);
+/// The dense vector over `m` obstacles (entries of obstacles >= m are dropped).
+std::vector<std::int64_t> to_dense(const SparseSignature& s, std::size_t m);
 
 class SignatureTable {
  public:
   SignatureTable() { intern({}); }
   static constexpr std::uint32_t kZero = 0;
 
+  /// The id of `s`, which must be normalized (see normalized()).
   std::uint32_t intern(const SparseSignature& s);
   const SparseSignature& get(std::uint32_t id) const { return sigs_[id]; }
   std::size_t size() const { return sigs_.size(); }

@@ -6,8 +6,10 @@
 // in the same units and closes outside the time range (DESIGN.md §3).
 #pragma once
 
-#include "hsig/kernel/exact.hpp"
-#include "hsig/search/base_graph_options.hpp"
+#include "hsig/kernel/chain.hpp"
+#include "hsig/kernel/grid.hpp"
+#include "hsig/search/attempts.hpp"
+#include "hsig/search/detail/edge_label_store.hpp"
 #include "hsig/search/cost_to_go.hpp"
 #include "hsig/search/grid_space_nd.hpp"
 #include "hsig/search/signature_table.hpp"
@@ -22,16 +24,19 @@ class TimeGridSpace {
  public:
   using Vertex = std::uint32_t;
 
-  // grid.shape = spatial shape + {T}; time_cost is added to every step (waiting included).
-  // `attempt`: shadow direction (exact signatures) or base point (phi), as for GridSpaceND.
-  TimeGridSpace(const GridND& grid, const Chain& skeleton, SignatureTable& table, double time_cost, int attempt,
-                EdgeSignatureKind kind = EdgeSignatureKind::Exact);
+  /// grid.shape = spatial shape + {T}; time_cost >= 0 (finite) is added to every step (waiting included).
+  /// `attempt`: shadow direction (exact signatures) or base point (phi), as for GridSpaceND.  The grid is shared,
+  /// the skeleton copied.
+  TimeGridSpace(std::shared_ptr<const kernel::GridND> grid, const kernel::Chain& skeleton, double time_cost,
+                int attempt, EdgeSignatureKind kind = EdgeSignatureKind::Exact);
 
-  std::size_t vertex_count() const { return grid_.size(); }
-  int dims() const { return static_cast<int>(grid_.shape.size()); }
-  Vertex vertex(const std::vector<int>& c) const { return grid_.index(c); }
-  std::vector<int> cell(Vertex v) const { return grid_.cell(v); }
-  bool free(const std::vector<int>& c) const { return grid_.free(c); }
+  SignatureTable& table() const { return table_; }
+  const kernel::GridND& grid() const { return *grid_; }
+  std::size_t vertex_count() const { return grid_->size(); }
+  int dims() const { return static_cast<int>(grid_->shape.size()); }
+  Vertex vertex(const std::vector<int>& c) const { return grid_->index(c); }
+  std::vector<int> cell(Vertex v) const { return grid_->cell(v); }
+  bool free(const std::vector<int>& c) const { return grid_->free(c); }
   // Labels every step now, on `threads` threads; only steps that cross something are stored.
   void precompute_increments(int threads);
 
@@ -75,7 +80,7 @@ class TimeGridSpace {
   void moves(Vertex v, F&& f) const {
     const std::vector<int> c = cell(v);
     const int S = dims() - 1;
-    if (c[S] + 1 >= grid_.shape[S]) return;
+    if (c[S] + 1 >= grid_->shape[S]) return;
     std::vector<int> p(c.size()), u(c.size());
     for (std::size_t o = 0; o < moves_.offsets.size(); ++o) {
       bool ok = true;
@@ -97,20 +102,22 @@ class TimeGridSpace {
   std::uint32_t segment_increment(const std::vector<int>& a, const std::vector<int>& b) const;
   std::uint32_t increment(Vertex v, std::size_t o, const std::vector<int>& b) const;
 
-  const GridND& grid_;
-  SignatureTable& table_;
+  std::shared_ptr<const kernel::GridND> grid_;
+  mutable SignatureTable table_;
   EdgeIncrements edges_;
   double time_cost_;
   GridMoves moves_;  // spatial moves, waiting (all zero) included; boxes include the origin (checked at t + 1)
-  mutable EdgeLabelStore labels_;  // step vertex * moves + move
+  mutable detail::EdgeLabelStore labels_;  // step vertex * moves + move
   CostToGo cost_to_go_;
 };
 
-// Lifted search on a time-directed grid with shadow-direction retry; the goal cell's time is ignored.
-SearchResult<std::uint32_t> lifted_astar_time(const GridND& grid, const Chain& skeleton, double time_cost,
-                                              const std::vector<int>& start, const std::vector<int>& goal,
-                                              const ClassQuery& query, const SearchBounds& bounds,
-                                              SignatureTable& table, std::unique_ptr<TimeGridSpace>* space_out,
-                                              const BaseGraphOptions& options = {});
+/// The lifted search on a time-directed grid with shadow-direction retry: start is a spatial cell at step 0, the
+/// goal a spatial cell reached at any step.  Throws kernel::InputError when the start is not free at step 0 or
+/// the goal is outside the space.
+SpaceSearch<TimeGridSpace> lifted_astar_time(std::shared_ptr<const kernel::GridND> grid, const kernel::Chain& skeleton,
+                                             double time_cost, const std::vector<int>& start_cell,
+                                             const std::vector<int>& goal_cell, const ClassQuery& query,
+                                             const SearchBounds& bounds, const BaseGraphOptions& options = {},
+                                             FunctionVisitor visitor = {});
 
 }  // namespace hsig::search

@@ -6,7 +6,7 @@
 #include <functional>
 #include <vector>
 
-namespace hsig {
+namespace hsig::kernel::detail {
 
 class BoxTree {
  public:
@@ -54,4 +54,4 @@ class BoxTree {
   std::vector<Node> nodes_;
 };
 
-}  // namespace hsig
+}  // namespace hsig::kernel::detail

@@ -1,0 +1,16 @@
+# kernel: chains, grids, roadmaps and curves as values; the signature evaluators (closed forms, quadrature, exact
+# count), linking matrices, generators.  Needs Eigen (public), CGAL + GMP and GSL (private).
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(CGAL REQUIRED)
+find_package(GSL REQUIRED)
+find_package(Threads REQUIRED)
+hsig_library(kernel SOURCES
+  kernel/src/chain.cpp kernel/src/grid.cpp kernel/src/curves.cpp kernel/src/closed_forms.cpp
+  kernel/src/quadrature.cpp kernel/src/exact.cpp kernel/src/partition_sum.cpp kernel/src/signature.cpp
+  kernel/src/generators.cpp kernel/src/linking.cpp kernel/src/box_tree.cpp)
+# The floating-point kernels (quadrature, closed forms) vectorize only with sqrt free of errno and selects free of
+# FP-trap semantics; nothing there reads errno or exception flags.  The exact predicates (exact.cpp) keep the
+# default floating-point semantics that CGAL's interval arithmetic relies on.
+set_source_files_properties(kernel/src/quadrature.cpp kernel/src/closed_forms.cpp PROPERTIES
+  COMPILE_OPTIONS "-fno-math-errno;-fno-trapping-math;-fopenmp-simd")
+target_link_libraries(hsig_kernel PUBLIC Eigen3::Eigen PRIVATE CGAL::CGAL GSL::gsl Threads::Threads)

@@ -1,0 +1,39 @@
+#include "hsig/io/file_kind.hpp"
+
+#include "hsig/kernel/errors.hpp"
+
+#include <cctype>
+
+namespace hsig::io {
+
+bool has_extension(const std::string& path, const std::string& extension) {
+  if (path.size() < extension.size()) return false;
+  const std::size_t off = path.size() - extension.size();
+  for (std::size_t i = 0; i < extension.size(); ++i)
+    if (std::tolower(static_cast<unsigned char>(path[off + i])) != std::tolower(static_cast<unsigned char>(extension[i])))
+      return false;
+  return true;
+}
+
+std::string to_string(MapKind k) {
+  switch (k) {
+    case MapKind::Map2D: return "2-D map";
+    case MapKind::GridND: return "grid JSON";
+    case MapKind::TimeGrid: return "space-time grid";
+    case MapKind::Roadmap: return "roadmap";
+  }
+  return "?";
+}
+
+MapKind map_kind_of(const std::string& path) {
+  if (has_extension(path, ".graphml") || has_extension(path, ".dot") || has_extension(path, ".gv"))
+    return MapKind::Roadmap;
+  if (has_extension(path, ".time.json")) return MapKind::TimeGrid;
+  if (has_extension(path, ".json")) return MapKind::GridND;
+  for (const char* e : {".map", ".pgm", ".png", ".yaml", ".yml"})
+    if (has_extension(path, e)) return MapKind::Map2D;
+  throw kernel::InputError(path + ": unknown map format (expected .map, .pgm, .png, .yaml/.yml, .json, .time.json, "
+                           ".graphml, .dot or .gv)");
+}
+
+}  // namespace hsig::io

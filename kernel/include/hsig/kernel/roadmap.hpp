@@ -1,0 +1,23 @@
+// Roadmaps (general geometric graphs) as plain values: vertex coordinates in R^D and weighted undirected edges.
+#pragma once
+
+#include <Eigen/Core>
+
+#include <cstdint>
+#include <vector>
+
+namespace hsig::kernel {
+
+/// An undirected geometric graph: vertex i at `coords.col(i)` in R^D (D = 2..4), edges with positive finite costs.
+struct Roadmap {
+  int dimension = 2;
+  Eigen::MatrixXd coords;  ///< D x n
+  struct Edge {
+    std::uint32_t a, b;  ///< vertex indices, a != b
+    double cost;         ///< > 0: the file's weight, or the Euclidean length
+  };
+  std::vector<Edge> edges;
+  std::size_t vertex_count() const { return static_cast<std::size_t>(coords.cols()); }
+};
+
+}  // namespace hsig::kernel

@@ -1,0 +1,73 @@
+// Edge labels of grid-like spaces (internal): two bits per edge plus a hash entry per crossing edge, and their
+// parallel precomputation.
+#pragma once
+
+#include "hsig/search/detail/parallel.hpp"
+#include "hsig/search/signature_table.hpp"
+
+#include <algorithm>
+#include <cstdint>
+#include <unordered_map>
+#include <utility>
+#include <vector>
+
+namespace hsig::search::detail {
+
+// Labels of a grid-like space's edges, numbered vertex * moves + move: two bits per edge (labelled; crosses
+// something) and a hash map for the crossing ones only — most edges cross nothing and cost two bits.
+class EdgeLabelStore {
+ public:
+  static constexpr std::uint32_t kUnknown = 0xFFFFFFFFu;
+  void reset(std::size_t edges) {
+    labelled_.assign((edges + 63) / 64, 0);
+    crossing_.assign((edges + 63) / 64, 0);
+    ids_.clear();
+    all_ = false;
+  }
+  // The increment id of `edge` (0: crosses nothing), or kUnknown if it is not labelled yet.
+  std::uint32_t find(std::uint64_t edge) const {
+    const std::uint64_t bit = 1ull << (edge & 63);
+    if (crossing_[edge >> 6] & bit) return ids_.at(edge);
+    return all_ || (labelled_[edge >> 6] & bit) ? 0 : kUnknown;
+  }
+  void set(std::uint64_t edge, std::uint32_t id) {
+    labelled_[edge >> 6] |= 1ull << (edge & 63);
+    if (id) {
+      crossing_[edge >> 6] |= 1ull << (edge & 63);
+      ids_[edge] = id;
+    }
+  }
+  void mark_all_labelled() { all_ = true; }  // after a precomputation: every edge not set crosses nothing
+  std::size_t crossing() const { return ids_.size(); }
+  std::size_t bytes() const { return (labelled_.size() + crossing_.size()) * 8 + ids_.size() * 32; }
+
+ private:
+  std::vector<std::uint64_t> labelled_, crossing_;
+  std::unordered_map<std::uint64_t, std::uint32_t> ids_;
+  bool all_ = false;
+};
+
+// Labels every edge of a grid-like space up front into `store`: label_moves(v, emit) calls emit(move, increment)
+// for each move of vertex v (edge number v * moves + move).  Vertices are split over `threads` threads; the
+// crossing labels are registered in the table serially and in vertex order, so ids do not depend on the thread
+// count.
+template <class LabelMoves>
+void precompute_edge_labels(std::size_t vertices, std::size_t moves, int threads, SignatureTable& table,
+                            EdgeLabelStore& store, LabelMoves&& label_moves) {
+  const std::size_t chunks =
+      std::max<std::size_t>(1, std::min<std::size_t>(vertices, 64 * static_cast<std::size_t>(std::max(1, threads))));
+  std::vector<std::vector<std::pair<std::uint64_t, SparseSignature>>> found(chunks);
+  parallel_for_chunks(chunks, threads, [&](std::size_t c0, std::size_t c1) {
+    for (std::size_t c = c0; c < c1; ++c)
+      for (std::size_t v = vertices * c / chunks; v < vertices * (c + 1) / chunks; ++v)
+        label_moves(v, [&](std::size_t o, SparseSignature&& inc) {
+          if (!inc.empty()) found[c].emplace_back(static_cast<std::uint64_t>(v) * moves + o, std::move(inc));
+        });
+  });
+  store.reset(vertices * moves);
+  for (const auto& part : found)
+    for (const auto& [edge, inc] : part) store.set(edge, table.add_increment(inc));
+  store.mark_all_labelled();
+}
+
+}  // namespace hsig::search::detail

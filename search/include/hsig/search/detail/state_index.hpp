@@ -1,0 +1,84 @@
+// Storage of the lifted search's states (internal): an open-addressing hash of (vertex, signature) keys, and
+// per-vertex chains of a vertex's first few states.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+namespace hsig::search::detail {
+
+// Open-addressing map from lifted state keys (vertex, signature) to node indices: one probe sequence in a flat
+// array, no allocation per state (std::unordered_map spends most of the lifted search's time here).
+class StateIndex {
+ public:
+  StateIndex() { rehash(1u << 12); }
+  // Returns the stored value for `key`, inserting `value` if absent; *inserted tells which.
+  std::uint32_t find_or_insert(std::uint64_t key, std::uint32_t value, bool* inserted) {
+    if (2 * (size_ + 1) > slots_.size()) rehash(2 * slots_.size());
+    std::size_t i = mix(key) & mask_;
+    while (true) {
+      Slot& s = slots_[i];
+      if (s.value == kEmpty) {
+        s.key = key;
+        s.value = value;
+        ++size_;
+        *inserted = true;
+        return value;
+      }
+      if (s.key == key) {
+        *inserted = false;
+        return s.value;
+      }
+      i = (i + 1) & mask_;
+    }
+  }
+  std::size_t bytes() const { return slots_.size() * sizeof(Slot); }
+
+ private:
+  static constexpr std::uint32_t kEmpty = 0xFFFFFFFFu;
+  struct Slot {
+    std::uint64_t key;
+    std::uint32_t value;
+  };
+  static std::size_t mix(std::uint64_t k) {
+    k ^= k >> 33;
+    k *= 0xff51afd7ed558ccdull;
+    k ^= k >> 33;
+    return static_cast<std::size_t>(k);
+  }
+  void rehash(std::size_t n) {
+    std::vector<Slot> old;
+    old.swap(slots_);
+    slots_.assign(n, Slot{0, kEmpty});
+    mask_ = n - 1;
+    size_ = 0;
+    for (const Slot& s : old)
+      if (s.value != kEmpty) {
+        bool ins;
+        find_or_insert(s.key, s.value, &ins);
+      }
+  }
+  std::vector<Slot> slots_;
+  std::size_t mask_ = 0, size_ = 0;
+};
+
+// Lifted states stored per base vertex: head[v] starts a chain through the nodes of v's first kMaxChain states
+// (newest first).  Neighbouring vertices have neighbouring heads, so a lookup touches one nearby word, then the
+// nodes it needs anyway.  A vertex with more states (weak heuristics on many classes: dozens per vertex) puts the
+// rest in a hash of (vertex, signature), so no lookup walks more than kMaxChain nodes.  Used when the Space
+// tells its vertex count (the hash alone serves the others).
+class VertexChains {
+ public:
+  explicit VertexChains(std::size_t n) : head_(n, kNone), length_(n, 0) {}
+  static constexpr std::uint32_t kNone = 0xFFFFFFFFu;
+  static constexpr std::uint8_t kMaxChain = 6;
+  std::uint32_t& head(std::uint32_t v) { return head_[v]; }
+  std::uint8_t& length(std::uint32_t v) { return length_[v]; }
+  std::size_t bytes() const { return head_.size() * (sizeof(std::uint32_t) + sizeof(std::uint8_t)); }
+
+ private:
+  std::vector<std::uint32_t> head_;
+  std::vector<std::uint8_t> length_;
+};
+
+}  // namespace hsig::search::detail

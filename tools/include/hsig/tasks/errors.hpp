@@ -1,0 +1,30 @@
+// Errors of the task layer, and the exit status the command line gives each kind of failure (DESIGN.md §7):
+// 0 success, 1 no path or class within the bounds, 2 bad input or option, 3 a failed correctness check.
+#pragma once
+
+#include "hsig/kernel/errors.hpp"
+
+#include <exception>
+#include <string>
+
+namespace hsig::tasks {
+
+/// An option that is malformed, out of range, or does not apply to the input: the message starts with the
+/// option's name ("--threads: ...").
+class OptionError : public kernel::InputError {
+ public:
+  OptionError(const std::string& option, const std::string& why) : kernel::InputError(option + ": " + why), option_(option) {}
+  const std::string& option() const { return option_; }
+
+ private:
+  std::string option_;
+};
+
+enum ExitStatus : int { kSuccess = 0, kNoResult = 1, kBadInput = 2, kCheckFailed = 3 };
+
+/// The exit status for an exception thrown by a task: kCheckFailed for kernel::CheckFailed, kBadInput otherwise.
+int exit_status_of(const std::exception& e);
+/// A one-line message for the user: "error: ...", "degenerate geometry: ...", "check failed: ...".
+std::string message_of(const std::exception& e);
+
+}  // namespace hsig::tasks

@@ -1,0 +1,98 @@
+// The plan task: least-cost paths in the k best homology classes (or given ones, or avoiding some) on any map kind
+// hsig reads — a problem in (PlanRequest), a result with its status out (PlanResult), in the spirit of OMPL's
+// SimpleSetup.  The command line, the examples and the tests all call plan().
+#pragma once
+
+#include "hsig/io/file_kind.hpp"
+#include "hsig/kernel/grid.hpp"
+#include "hsig/search/edge_increments.hpp"
+#include "hsig/search/problem.hpp"
+#include "hsig/tasks/parse.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace hsig::tasks {
+
+/// How the search is guided: the base graph's exact cost-to-go (one backward Dijkstra) or the geometric bound
+/// (octile or Manhattan on 2-D maps, Euclidean elsewhere).
+enum class Heuristic { Exact, Geometric };
+
+/// A planning problem.  Fields left empty take their default; an option set for a map kind it does not apply to is
+/// refused (OptionError), never ignored.  The option names in messages are the command line's.
+struct PlanRequest {
+  std::string map;                    ///< path; empty: the embedded 200 x 200 demo map
+  std::optional<PointSpec> start;     ///< cells (x, y[, ...]); metres on ROS maps; coordinates or #i on roadmaps
+  std::optional<PointSpec> goal;      ///< as start; on time grids a spatial cell reached at any step
+  std::string skeleton;               ///< chain file; 2-D maps: points (default: one per interior obstacle)
+  std::size_t classes = 1;            ///< k
+  std::optional<int> connectivity;    ///< 2-D: 4 or 8; D-dimensional grids: 2D or 3^D - 1 (default: the latter)
+  Heuristic heuristic = Heuristic::Exact;
+  std::optional<search::EdgeSignatureKind> signatures;  ///< grid JSON, time grids, roadmaps (default exact)
+  std::optional<int> threads;         ///< grid JSON, time grids, roadmaps: label edges up front on this many
+  std::vector<SignatureSpec> target;  ///< only these classes
+  std::vector<SignatureSpec> block;   ///< never these classes
+  std::vector<std::vector<long long>> target_path;  ///< only the class of this path (cells; roadmaps: vertex ids)
+  bool phi = false;                   ///< also the real-valued phi of each class path
+  double weight = 1.0;                ///< heuristic weight (weighted A*), >= 1
+  std::optional<double> time_cost;    ///< time grids: cost added to every step (default 0.1)
+  search::SearchBounds bounds;        ///< expansions, states, memory, cost, time
+  std::string json_out, svg_out, polylines_out;  ///< outputs ("-" = standard output); SVG on 2-D maps only
+  /// Optional: status lines for a terminal (classes found, search progress).
+  std::function<void(const std::string&)> progress;
+};
+
+/// One homology class of the result.
+struct PlanClass {
+  std::size_t rank = 0;
+  double cost = 0;
+  search::SparseSignature signature;               ///< obstacle -> winding / linking number
+  std::vector<std::vector<double>> path;           ///< cells (2-D maps, grids; time last on time grids) or coordinates
+  std::vector<std::vector<double>> path_world;     ///< ROS maps: cell centres in metres
+  std::vector<std::uint32_t> vertices;             ///< roadmaps: the vertex ids
+  std::vector<std::vector<double>> points;         ///< the path as points in R^D (cell centres), for phi and outputs
+  std::vector<double> phi;                         ///< with PlanRequest::phi: one value per obstacle
+  std::optional<int> arrival_step;                 ///< time grids
+};
+
+/// What plan() found, with everything its outputs need.
+struct PlanResult {
+  io::MapKind kind = io::MapKind::Map2D;
+  std::string map;                        ///< the file, or the demo's description
+  std::vector<int> shape;                 ///< 2-D: {width, height}; grids: the shape (time last)
+  int dimension = 2;                      ///< D of the skeleton and the paths' points
+  double resolution = 1.0;
+  std::optional<int> connectivity;
+  std::string heuristic, signatures;
+  std::optional<double> time_cost;
+  std::vector<double> start, goal;        ///< as cells / coordinates
+  std::optional<std::uint32_t> start_vertex, goal_vertex;  ///< roadmaps
+  std::size_t roadmap_vertices = 0, roadmap_edges = 0;
+  std::size_t obstacles = 0;
+  std::vector<std::vector<double>> obstacle_points;  ///< 2-D maps: representative cells (x, y)
+  std::vector<PlanClass> classes;
+  std::size_t expanded = 0, generated = 0, states = 0, memory_bytes = 0, pruned_by_cost = 0;
+  search::StopReason stop = search::StopReason::Exhausted;
+  double seconds = 0;                     ///< search time (after the heuristic's precomputation)
+  bool unreachable = false;               ///< the goal cannot be reached at all
+  int status = 0;                         ///< exit status: 0 classes found, 1 none within the bounds
+  std::shared_ptr<const kernel::GridMap2D> map2d;  ///< 2-D maps: for the SVG
+};
+
+/// Runs the request.  Throws OptionError / kernel::InputError for bad input or options (exit 2),
+/// kernel::DegenerateGeometry when paths cannot be labelled, kernel::CheckFailed when a check fails (exit 3).
+PlanResult plan(const PlanRequest& request);
+
+/// The result as the JSON the command line prints (docs/json-output.md, schema docs/schema/plan.schema.json).
+nlohmann::json plan_json(const PlanResult& result);
+
+/// Writes the request's outputs (JSON to json_out or standard output, SVG, polylines) together, all or nothing.
+void write_plan_outputs(const PlanRequest& request, const PlanResult& result);
+
+}  // namespace hsig::tasks

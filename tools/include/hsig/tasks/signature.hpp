@@ -1,0 +1,54 @@
+// The signature task: phi_S(W) for two chain files, the linking matrix of a loop collection, or — with no input —
+// the paper's 5-D example (section 6.1).  Request in, result out; the JSON in one place.
+#pragma once
+
+#include <Eigen/Core>
+#include <nlohmann/json.hpp>
+
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace hsig::tasks {
+
+struct SignatureRequest {
+  std::string singular;  ///< S: a chain file; empty with `cycle` given: the linking matrix of `cycle`'s loops
+  std::string cycle;     ///< W: a chain file, OBJ/PLY polylines or BCC curves; both empty: the paper's example
+  /// auto | exact | closed-form | quadrature; for linking matrices exact | closed-form | barnes-hut (auto = exact).
+  std::string method = "auto";
+  std::optional<double> tolerance;        ///< quadrature: target for each entry's error estimate (default 1e-9)
+  std::optional<std::size_t> max_pieces;  ///< quadrature: simplex-pair pieces per entry (default 4,000,000)
+  std::optional<int> bcc_samples;         ///< BCC input: points per span (0 or none: converged sampling)
+  std::optional<double> theta;            ///< Barnes–Hut opening ratio (default 0.5)
+  std::string json_out;                   ///< empty or "-": standard output
+  std::function<void(const std::string&)> progress;  ///< optional status lines
+};
+
+struct SignatureResult {
+  enum class Mode { Pairwise, Linking, PaperExample } mode = Mode::Pairwise;
+  int dimension = 0, N = 0;
+  std::string method;                      ///< the method used ("mixed" when rows differ)
+  std::vector<std::string> row_methods;    ///< per row when mixed
+  std::vector<std::string> rows, columns;  ///< component names of W and S (loops for linking matrices)
+  Eigen::MatrixXd phi, error_estimate;
+  std::vector<bool> closed;                ///< per row
+  std::size_t evaluations = 0;
+  // Linking matrices:
+  std::size_t segments = 0;
+  std::optional<int> bcc_samples;
+  std::vector<int> bcc_samples_tried;
+  std::optional<double> error_bound;       ///< Barnes–Hut
+  std::string example;                     ///< the paper example's description
+  double seconds = 0;
+};
+
+/// Runs the request.  Throws OptionError / kernel::InputError for bad input (exit 2), kernel::DegenerateGeometry
+/// when W meets S.
+SignatureResult signature(const SignatureRequest& request);
+
+/// The JSON the command line prints (docs/json-output.md, schema docs/schema/signature.schema.json).
+nlohmann::json signature_json(const SignatureResult& result);
+
+}  // namespace hsig::tasks

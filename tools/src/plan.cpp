@@ -1,0 +1,596 @@
+#include "hsig/tasks/plan.hpp"
+
+#include "hsig/io/chain_files.hpp"
+#include "hsig/io/grid_json.hpp"
+#include "hsig/io/map2d.hpp"
+#include "hsig/io/output_set.hpp"
+#include "hsig/io/polylines.hpp"
+#include "hsig/io/roadmap_graph.hpp"
+#include "hsig/io/svg.hpp"
+#include "hsig/kernel/generators.hpp"
+#include "hsig/kernel/signature.hpp"
+#include "hsig/search/graph_space.hpp"
+#include "hsig/search/grid_space_2d.hpp"
+#include "hsig/search/grid_space_nd.hpp"
+#include "hsig/search/time_grid_space.hpp"
+#include "hsig/tasks/demo.hpp"
+#include "hsig/tasks/errors.hpp"
+#include "hsig/topology/representative_points.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <stdexcept>
+
+namespace hsig::tasks {
+
+namespace {
+
+using io::MapKind;
+using kernel::InputError;
+using nlohmann::json;
+
+// Options that apply to only some map kinds: refused, naming the option and the kind, everywhere else.
+void refuse_inapplicable(const PlanRequest& r, MapKind kind) {
+  const std::string what = io::to_string(kind);
+  auto refuse = [&](bool given, const std::string& option, const std::string& why) {
+    if (given) throw OptionError(option, "does not apply to a " + what + " (" + why + ")");
+  };
+  refuse(r.connectivity && !(kind == MapKind::Map2D || kind == MapKind::GridND), "--connectivity",
+         kind == MapKind::TimeGrid ? "time grids move to every Chebyshev neighbour and may wait"
+                                   : "a roadmap's edges are its moves");
+  refuse(r.signatures && kind == MapKind::Map2D && *r.signatures != search::EdgeSignatureKind::Exact, "--signatures",
+         "2-D maps use exact column-ray labels; give the map as a grid JSON with a point skeleton for phi labels");
+  refuse(r.threads && kind == MapKind::Map2D, "--threads", "2-D maps label their moves in constant time, unthreaded");
+  refuse(r.time_cost.has_value() && kind != MapKind::TimeGrid, "--time-cost", "only time grids have time steps");
+  refuse(!r.target_path.empty() && kind == MapKind::TimeGrid, "--target-path",
+         "a time-grid path's class depends on its arrival time; give the class by --target");
+  refuse(!r.svg_out.empty() && kind != MapKind::Map2D, "--svg",
+         "pictures are drawn for 2-D maps; write --polylines for 3-D viewers");
+}
+
+// Output paths checked before any work: a bad one must not cost a whole search.
+void check_outputs(const PlanRequest& r) {
+  if (!r.polylines_out.empty() && !io::has_extension(r.polylines_out, ".obj") &&
+      !io::has_extension(r.polylines_out, ".ply"))
+    throw OptionError("--polylines", "the file must end in .obj or .ply");
+  io::OutputSet probe;  // refuses directories and a path given twice
+  if (!r.json_out.empty()) probe.add(r.json_out, "");
+  if (!r.svg_out.empty()) probe.add(r.svg_out, "");
+  if (!r.polylines_out.empty()) probe.add(r.polylines_out, "");
+}
+
+void check_numbers(const PlanRequest& r) {
+  if (r.classes < 1) throw OptionError("--classes", "must be at least 1");
+  if (!(r.weight >= 1.0 && r.weight <= 100.0)) throw OptionError("--weight", "must be a number in [1, 100]");
+  if (r.threads && (*r.threads < 0 || *r.threads > 256)) throw OptionError("--threads", "must be in 0 .. 256");
+  if (r.time_cost && !(*r.time_cost >= 0 && std::isfinite(*r.time_cost)))
+    throw OptionError("--time-cost", "must be a finite number >= 0");
+  const auto& b = r.bounds;
+  if (!(b.max_cost > 0)) throw OptionError("--max-cost", "must be a positive number");
+  if (!(b.max_cost_factor >= 1)) throw OptionError("--max-cost-factor", "must be a number >= 1");
+  if (!(b.max_seconds > 0)) throw OptionError("--max-seconds", "must be a positive number");
+  if (b.max_memory_bytes < (std::size_t{1} << 20)) throw OptionError("--max-memory", "must be at least 1 MiB");
+}
+
+std::string option_map_name(const PlanRequest& r) { return r.map.empty() ? "the demo map" : r.map; }
+
+// The visitor that reports progress lines.
+search::FunctionVisitor progress_visitor(const PlanRequest& r) {
+  search::FunctionVisitor v;
+  if (!r.progress) return v;
+  const auto report = r.progress;
+  v.on_class = [report](const search::ClassPath<std::uint32_t>& c) {
+    char line[128];
+    std::snprintf(line, sizeof line, "class %zu found, cost %.3f", c.rank, c.cost);
+    report(line);
+    return true;
+  };
+  v.on_progress = [report](const search::SearchProgress& p) {
+    char line[160];
+    std::snprintf(line, sizeof line, "%zu expanded, %zu states, %zu classes, f %.3f, %.1f s", p.expanded, p.states,
+                  p.classes, p.f, p.seconds);
+    report(line);
+    return true;
+  };
+  return v;
+}
+
+search::ClassQuery make_query(const PlanRequest& r, std::size_t obstacles) {
+  search::ClassQuery q;
+  q.k = r.classes;
+  q.heuristic_weight = r.weight;
+  for (const auto& t : r.target) q.target.push_back(signature_for(t, obstacles, "--target"));
+  for (const auto& b : r.block) q.blocked.push_back(signature_for(b, obstacles, "--block"));
+  return q;
+}
+
+// Real-valued phi of a path (an open 1-chain) against each skeleton component, by the kernel's closed forms or
+// quadrature: the paper's signature, next to the exact class labels.
+std::vector<double> path_phi(const std::vector<std::vector<double>>& points, const kernel::Chain& skeleton) {
+  if (points.size() < 2 || skeleton.components.empty()) return {};
+  kernel::Component w = kernel::make_component(skeleton.dimension, 1, "path");
+  for (const auto& p : points)
+    w.add_vertex(Eigen::Map<const Eigen::VectorXd>(p.data(), static_cast<Eigen::Index>(p.size())));
+  for (int i = 0; i + 1 < static_cast<int>(points.size()); ++i) w.add_simplex({i, i + 1});
+  kernel::Chain W;
+  W.dimension = skeleton.dimension;
+  W.components = {w};
+  kernel::SignatureOptions opt;
+  opt.tolerance = 1e-9;
+  opt.check_contact = false;  // the search's exact labels have already shown the path misses the skeleton
+  const auto s = kernel::signature(skeleton, W, opt, "skeleton", "path");
+  return std::vector<double>(s.phi.data(), s.phi.data() + s.phi.size());
+}
+
+void copy_stats(PlanResult& out, const search::SearchResult<std::uint32_t>& r) {
+  out.expanded = r.expanded;
+  out.generated = r.generated;
+  out.states = r.states;
+  out.memory_bytes = r.memory_bytes;
+  out.pruned_by_cost = r.pruned_by_cost;
+  out.stop = r.stop;
+  out.seconds = r.seconds;
+  out.unreachable = r.classes.empty() && r.stop == search::StopReason::Exhausted;
+  out.status = r.classes.empty() ? kNoResult : kSuccess;
+}
+
+// The skeleton chain file of a D-dimensional map: (D-2)-cycles in R^D (cell units).
+kernel::Chain load_skeleton(const PlanRequest& r, int D, const std::string& what) {
+  if (r.skeleton.empty())
+    throw OptionError("--skeleton", r.map + ": a " + what + " needs a skeleton (a (D-2)-cycle chain file)");
+  kernel::Chain sk = io::read_chain_any(r.skeleton);
+  if (sk.dimension != D)
+    throw InputError(r.skeleton + ": the skeleton is in R^" + std::to_string(sk.dimension) + " but the " + what + " " +
+                     r.map + " is in R^" + std::to_string(D));
+  for (const auto& c : sk.components) {
+    if (c.simplex_order != D - 1)
+      throw InputError(r.skeleton + ": component '" + c.name + "' is not made of (D-2)-simplices");
+    if (!kernel::is_closed(c))
+      throw InputError(r.skeleton + ": component '" + c.name + "' is not a cycle (its boundary is non-zero)");
+  }
+  return sk;
+}
+
+std::vector<int> integer_cell(const PointSpec& p, std::size_t dims, const std::string& option, const std::string& map) {
+  if (p.vertex) throw OptionError(option, "#vertex applies to roadmaps only");
+  if (p.coords.size() != dims)
+    throw OptionError(option, "needs " + std::to_string(dims) + " coordinates for " + map);
+  std::vector<int> c;
+  for (double x : p.coords) {
+    if (x != std::floor(x) || std::abs(x) > 2e9) throw OptionError(option, "cell coordinates must be integers");
+    c.push_back(static_cast<int>(x));
+  }
+  return c;
+}
+
+// ---- 2-D maps ------------------------------------------------------------------------------------------------
+
+std::pair<int, int> map_cell(const PointSpec& p, const kernel::GridMap2D& m, const std::string& option) {
+  if (p.vertex) throw OptionError(option, "#vertex applies to roadmaps only");
+  if (p.coords.size() != 2) throw OptionError(option, "expected X,Y");
+  int x, y;
+  if (m.world_coordinates) {
+    if (!m.world_to_cell(p.coords[0], p.coords[1], &x, &y))
+      throw OptionError(option, "(" + std::to_string(p.coords[0]) + ", " + std::to_string(p.coords[1]) +
+                                    ") is outside the map " + m.source);
+  } else {
+    const auto c = integer_cell(p, 2, option, m.source);
+    x = c[0];
+    y = c[1];
+    if (!m.grid.inside(x, y))
+      throw OptionError(option, "(" + std::to_string(x) + ", " + std::to_string(y) + ") is outside the " +
+                                    std::to_string(m.grid.width) + " x " + std::to_string(m.grid.height) + " map " +
+                                    m.source);
+  }
+  if (m.grid.at(x, y))
+    throw OptionError(option, "cell (" + std::to_string(x) + ", " + std::to_string(y) + ") is inside an obstacle of " +
+                                  m.source);
+  return {x, y};
+}
+
+PlanResult plan_2d(const PlanRequest& r) {
+  const bool demo = r.map.empty();
+  auto map = std::make_shared<kernel::GridMap2D>(demo ? demo_map() : io::read_map_any(r.map));
+  const auto grid = std::shared_ptr<const kernel::Grid2D>(map, &map->grid);
+  if (!demo && (!r.start || !r.goal)) throw OptionError(r.start ? "--goal" : "--start", "is required with --map");
+  const auto start = map_cell(r.start ? *r.start : PointSpec{{10, 100}, {}}, *map, "--start");
+  const auto goal = map_cell(r.goal ? *r.goal : PointSpec{{190, 100}, {}}, *map, "--goal");
+  const int connectivity = r.connectivity.value_or(8);
+  if (connectivity != 4 && connectivity != 8) throw OptionError("--connectivity", "must be 4 or 8 on 2-D maps");
+  kernel::Chain skeleton;
+  if (!r.skeleton.empty()) {
+    skeleton = io::read_chain_any(r.skeleton);
+    if (skeleton.dimension != 2)
+      throw InputError(r.skeleton + ": the skeleton is in R^" + std::to_string(skeleton.dimension) +
+                       " but the map is 2-D");
+  } else {
+    skeleton = topology::representative_points(map->grid);
+  }
+  std::vector<std::pair<int, int>> points;
+  try {
+    points = search::point_cells(skeleton);
+  } catch (const InputError& e) {
+    throw InputError((r.skeleton.empty() ? std::string("skeleton") : r.skeleton) + ": " + e.what());
+  }
+  for (std::size_t k = 0; k < points.size(); ++k) {
+    const auto [x, y] = points[k];
+    if (!map->grid.inside(x, y) || !map->grid.at(x, y))
+      throw InputError(r.skeleton + ": component '" + skeleton.components[k].name +
+                       "' is not inside an obstacle cell of " + option_map_name(r));
+  }
+  search::GridSpace2D space(grid, points, connectivity == 8, map->resolution);
+  const auto vs = space.vertex(start.first, start.second), vg = space.vertex(goal.first, goal.second);
+  if (r.heuristic == Heuristic::Exact) space.use_exact_heuristic(vg);
+  search::ClassQuery query = make_query(r, points.size());
+  if (!r.target_path.empty()) {
+    std::vector<std::uint32_t> path;
+    for (const auto& c : r.target_path) {
+      if (c.size() != 2) throw OptionError("--target-path", "cells are X,Y");
+      if (!map->grid.inside(static_cast<int>(c[0]), static_cast<int>(c[1])))
+        throw OptionError("--target-path", "a cell is outside the map");
+      path.push_back(space.vertex(static_cast<int>(c[0]), static_cast<int>(c[1])));
+    }
+    if (path.size() < 2 || path.front() != vs || path.back() != vg)
+      throw OptionError("--target-path", "must run from --start to --goal");
+    try {
+      query.target.push_back(search::path_signature(space, path));
+    } catch (const std::invalid_argument& e) {
+      throw OptionError("--target-path", std::string(e.what()) + " (not a legal move on the map)");
+    }
+  }
+  auto visitor = progress_visitor(r);
+  const auto sr = search::lifted_astar(space, vs, vg, query, r.bounds, visitor);
+
+  PlanResult out;
+  out.kind = MapKind::Map2D;
+  out.map = map->source;
+  out.shape = {map->grid.width, map->grid.height};
+  out.resolution = map->resolution;
+  out.connectivity = connectivity;
+  out.start = {double(start.first), double(start.second)};
+  out.goal = {double(goal.first), double(goal.second)};
+  out.obstacles = points.size();
+  for (const auto& [x, y] : points) out.obstacle_points.push_back({double(x), double(y)});
+  out.map2d = map;
+  for (const auto& c : sr.classes) {
+    PlanClass pc;
+    pc.rank = c.rank;
+    pc.cost = c.cost;
+    pc.signature = c.signature;
+    for (auto v : c.path) {
+      const int x = space.x_of(v), y = space.y_of(v);
+      pc.path.push_back({double(x), double(y)});
+      pc.points.push_back({x + 0.5, y + 0.5});
+      if (map->world_coordinates) {
+        double wx, wy;
+        map->cell_to_world(x, y, &wx, &wy);
+        pc.path_world.push_back({wx, wy});
+      }
+    }
+    if (r.phi) {
+      kernel::Chain centres;  // the skeleton points in the cell-centre frame of the path points
+      centres.dimension = 2;
+      for (const auto& [px, py] : points)
+        centres.components.push_back(kernel::point_cycle(Eigen::Vector2d(px + 0.5, py + 0.5)));
+      pc.phi = path_phi(pc.points, centres);
+    }
+    out.classes.push_back(std::move(pc));
+  }
+  copy_stats(out, sr);
+  return out;
+}
+
+// ---- D-dimensional and time grids, roadmaps ------------------------------------------------------------------
+
+search::BaseGraphOptions base_options(const PlanRequest& r) {
+  search::BaseGraphOptions o;
+  o.exact_heuristic = r.heuristic == Heuristic::Exact;
+  o.signatures = r.signatures.value_or(search::EdgeSignatureKind::Exact);
+  o.precompute_threads = r.threads.value_or(0);
+  return o;
+}
+
+// Classes of a grid-like space: cells as paths, cell centres as points.
+template <class Space>
+void grid_classes(PlanResult& out, const search::SearchResult<std::uint32_t>& sr, const Space& space,
+                  const kernel::Chain& skeleton, bool phi) {
+  for (const auto& c : sr.classes) {
+    PlanClass pc;
+    pc.rank = c.rank;
+    pc.cost = c.cost;
+    pc.signature = c.signature;
+    for (auto v : c.path) {
+      const std::vector<int> cell = space.cell(v);
+      pc.path.emplace_back(cell.begin(), cell.end());
+      std::vector<double> p(cell.begin(), cell.end());
+      for (auto& x : p) x += 0.5;
+      pc.points.push_back(std::move(p));
+    }
+    if (phi) pc.phi = path_phi(pc.points, skeleton);
+    out.classes.push_back(std::move(pc));
+  }
+}
+
+PlanResult plan_nd(const PlanRequest& r) {
+  auto grid = std::make_shared<const kernel::GridND>(io::read_grid_json(r.map));
+  const int D = grid->dims();
+  const kernel::Chain skeleton = load_skeleton(r, D, "grid");
+  int full = 1;
+  for (int d = 0; d < D; ++d) full *= 3;
+  --full;
+  if (r.connectivity && *r.connectivity != 2 * D && *r.connectivity != full)
+    throw OptionError("--connectivity", "must be " + std::to_string(2 * D) + " or " + std::to_string(full) + " on a " +
+                                            std::to_string(D) + "-dimensional grid");
+  const bool chebyshev = !r.connectivity || *r.connectivity == full;
+  if (!r.start || !r.goal) throw OptionError(r.start ? "--goal" : "--start", "is required with --map");
+  const auto start = integer_cell(*r.start, D, "--start", r.map), goal = integer_cell(*r.goal, D, "--goal", r.map);
+  if (!grid->free(start)) throw OptionError("--start", "is outside the grid or inside an obstacle of " + r.map);
+  if (!grid->free(goal)) throw OptionError("--goal", "is outside the grid or inside an obstacle of " + r.map);
+  std::vector<std::uint32_t> target_path;
+  for (const auto& c : r.target_path) {
+    std::vector<int> cell(c.begin(), c.end());
+    if (!grid->inside(cell)) throw OptionError("--target-path", "a cell is outside the grid");
+    target_path.push_back(grid->index(cell));
+  }
+  if (!r.target_path.empty() &&
+      (target_path.size() < 2 || target_path.front() != grid->index(start) || target_path.back() != grid->index(goal)))
+    throw OptionError("--target-path", "must run from --start to --goal");
+  search::QueryPreparation<search::GridSpaceND> prepare;
+  if (!target_path.empty())
+    prepare = [&](const search::GridSpaceND& s, search::ClassQuery& q) {
+      try {
+        q.target.push_back(search::path_signature(s, target_path));
+      } catch (const std::invalid_argument& e) {
+        throw OptionError("--target-path", std::string(e.what()) + " (not a legal move on the grid)");
+      }
+    };
+  const auto ss = search::lifted_astar_grid(grid, skeleton, chebyshev, 1.0, start, goal,
+                                            make_query(r, skeleton.components.size()), r.bounds, base_options(r),
+                                            progress_visitor(r), prepare);
+  PlanResult out;
+  out.kind = MapKind::GridND;
+  out.map = r.map;
+  out.shape = grid->shape;
+  out.dimension = D;
+  out.connectivity = chebyshev ? full : 2 * D;
+  out.start.assign(start.begin(), start.end());
+  out.goal.assign(goal.begin(), goal.end());
+  out.obstacles = skeleton.components.size();
+  grid_classes(out, ss.result, *ss.space, skeleton, r.phi);
+  copy_stats(out, ss.result);
+  return out;
+}
+
+PlanResult plan_time(const PlanRequest& r) {
+  auto grid = std::make_shared<const kernel::GridND>(io::read_moving_obstacles_json(r.map));
+  const int D = grid->dims();
+  const kernel::Chain skeleton = load_skeleton(r, D, "space-time grid");
+  if (!r.start || !r.goal) throw OptionError(r.start ? "--goal" : "--start", "is required with --map");
+  const auto start = integer_cell(*r.start, D - 1, "--start", r.map);
+  const auto goal = integer_cell(*r.goal, D - 1, "--goal", r.map);
+  auto s0 = start, g0 = goal;
+  s0.push_back(0);
+  g0.push_back(0);
+  if (!grid->free(s0)) throw OptionError("--start", "is outside the space or inside an obstacle at step 0 of " + r.map);
+  if (!grid->inside(g0)) throw OptionError("--goal", "is outside the space of " + r.map);
+  const double time_cost = r.time_cost.value_or(0.1);
+  const auto ss = search::lifted_astar_time(grid, skeleton, time_cost, start, goal,
+                                            make_query(r, skeleton.components.size()), r.bounds, base_options(r),
+                                            progress_visitor(r));
+  PlanResult out;
+  out.kind = MapKind::TimeGrid;
+  out.map = r.map;
+  out.shape = grid->shape;
+  out.dimension = D;
+  out.time_cost = time_cost;
+  out.start.assign(start.begin(), start.end());
+  out.goal.assign(goal.begin(), goal.end());
+  out.obstacles = skeleton.components.size();
+  grid_classes(out, ss.result, *ss.space, skeleton, r.phi);
+  for (auto& c : out.classes) c.arrival_step = static_cast<int>(c.path.back().back());
+  copy_stats(out, ss.result);
+  return out;
+}
+
+std::uint32_t roadmap_vertex(const PointSpec& p, const kernel::Roadmap& m, const std::string& option,
+                             const std::string& path) {
+  if (p.vertex) {
+    if (*p.vertex >= m.vertex_count())
+      throw OptionError(option, "no vertex #" + std::to_string(*p.vertex) + " in " + path + " (it has " +
+                                    std::to_string(m.vertex_count()) + ")");
+    return *p.vertex;
+  }
+  if (static_cast<int>(p.coords.size()) != m.dimension)
+    throw OptionError(option, "the roadmap " + path + " is in R^" + std::to_string(m.dimension) + ": give " +
+                                  std::to_string(m.dimension) + " coordinates or #vertex");
+  Eigen::VectorXd q(m.dimension);
+  for (int d = 0; d < m.dimension; ++d) q(d) = p.coords[d];
+  std::uint32_t best = 0;
+  for (Eigen::Index i = 1; i < m.coords.cols(); ++i)
+    if ((m.coords.col(i) - q).squaredNorm() < (m.coords.col(best) - q).squaredNorm()) best = static_cast<std::uint32_t>(i);
+  return best;
+}
+
+PlanResult plan_roadmap(const PlanRequest& r) {
+  auto map = std::make_shared<const kernel::Roadmap>(io::read_roadmap(r.map));
+  const kernel::Chain skeleton = load_skeleton(r, map->dimension, "roadmap");
+  if (!r.start || !r.goal) throw OptionError(r.start ? "--goal" : "--start", "is required with --map");
+  const std::uint32_t s = roadmap_vertex(*r.start, *map, "--start", r.map);
+  const std::uint32_t g = roadmap_vertex(*r.goal, *map, "--goal", r.map);
+  std::vector<std::uint32_t> target_path;
+  for (const auto& c : r.target_path) {
+    if (c.size() != 1 || c[0] < 0 || static_cast<std::size_t>(c[0]) >= map->vertex_count())
+      throw OptionError("--target-path", "on roadmaps, a path is vertex ids 'i;j;k;...'");
+    target_path.push_back(static_cast<std::uint32_t>(c[0]));
+  }
+  if (!r.target_path.empty() && (target_path.size() < 2 || target_path.front() != s || target_path.back() != g))
+    throw OptionError("--target-path", "must run from the --start vertex to the --goal vertex");
+  search::QueryPreparation<search::RoadmapSpace> prepare;
+  if (!target_path.empty())
+    prepare = [&](const search::RoadmapSpace& sp, search::ClassQuery& q) {
+      try {
+        q.target.push_back(search::path_signature(sp, target_path));
+      } catch (const std::invalid_argument& e) {
+        throw OptionError("--target-path", std::string(e.what()) + " (not an edge of the roadmap)");
+      }
+    };
+  const auto ss = search::lifted_astar_roadmap(map, skeleton, s, g, make_query(r, skeleton.components.size()),
+                                               r.bounds, base_options(r), progress_visitor(r), prepare);
+  PlanResult out;
+  out.kind = MapKind::Roadmap;
+  out.map = r.map;
+  out.dimension = map->dimension;
+  out.start_vertex = s;
+  out.goal_vertex = g;
+  out.start = std::vector<double>(map->coords.col(s).data(), map->coords.col(s).data() + map->dimension);
+  out.goal = std::vector<double>(map->coords.col(g).data(), map->coords.col(g).data() + map->dimension);
+  out.roadmap_vertices = map->vertex_count();
+  out.roadmap_edges = map->edges.size();
+  out.obstacles = skeleton.components.size();
+  for (const auto& c : ss.result.classes) {
+    PlanClass pc;
+    pc.rank = c.rank;
+    pc.cost = c.cost;
+    pc.signature = c.signature;
+    for (auto v : c.path) {
+      pc.vertices.push_back(v);
+      pc.path.emplace_back(map->coords.col(v).data(), map->coords.col(v).data() + map->dimension);
+    }
+    pc.points = pc.path;
+    if (r.phi) pc.phi = path_phi(pc.points, skeleton);
+    out.classes.push_back(std::move(pc));
+  }
+  copy_stats(out, ss.result);
+  return out;
+}
+
+std::string heuristic_name(Heuristic h, MapKind kind) {
+  if (h == Heuristic::Exact) return "exact";
+  return kind == MapKind::Map2D ? "octile" : "euclidean";
+}
+
+json sparse_json(const search::SparseSignature& s) {
+  json j = json::object();
+  for (const auto& [k, v] : s) j[std::to_string(k)] = v;
+  return j;
+}
+
+}  // namespace
+
+PlanResult plan(const PlanRequest& r) {
+  const MapKind kind = r.map.empty() ? MapKind::Map2D : io::map_kind_of(r.map);
+  refuse_inapplicable(r, kind);
+  check_numbers(r);
+  check_outputs(r);
+  PlanResult out;
+  switch (kind) {
+    case MapKind::Map2D: out = plan_2d(r); break;
+    case MapKind::GridND: out = plan_nd(r); break;
+    case MapKind::TimeGrid: out = plan_time(r); break;
+    case MapKind::Roadmap: out = plan_roadmap(r); break;
+  }
+  out.heuristic = heuristic_name(r.heuristic, kind);
+  out.signatures = search::to_string(r.signatures.value_or(search::EdgeSignatureKind::Exact));
+  return out;
+}
+
+json plan_json(const PlanResult& r) {
+  json j;
+  j["map"] = r.map;
+  j["kind"] = io::to_string(r.kind);
+  j["dimension"] = r.dimension;
+  j["heuristic"] = r.heuristic;
+  j["signatures"] = r.signatures;
+  switch (r.kind) {
+    case MapKind::Map2D:
+      j["width"] = r.shape[0];
+      j["height"] = r.shape[1];
+      j["resolution"] = r.resolution;
+      break;
+    case MapKind::GridND:
+    case MapKind::TimeGrid: j["shape"] = r.shape; break;
+    case MapKind::Roadmap:
+      j["vertices"] = r.roadmap_vertices;
+      j["edges"] = r.roadmap_edges;
+      j["start_vertex"] = *r.start_vertex;
+      j["goal_vertex"] = *r.goal_vertex;
+      break;
+  }
+  if (r.connectivity) j["connectivity"] = *r.connectivity;
+  if (r.time_cost) j["time_cost"] = *r.time_cost;
+  auto numbers = [&](const std::vector<double>& v) {
+    json a = json::array();
+    for (double x : v) {
+      if (r.kind == MapKind::Roadmap)
+        a.push_back(x);
+      else
+        a.push_back(static_cast<long long>(x));
+    }
+    return a;
+  };
+  j["start"] = numbers(r.start);
+  j["goal"] = numbers(r.goal);
+  j["obstacles"] = r.obstacles;
+  if (r.kind == MapKind::Map2D) {
+    json pts = json::array();
+    for (const auto& p : r.obstacle_points) pts.push_back(numbers(p));
+    j["representative_points"] = pts;
+  }
+  json classes = json::array();
+  for (const auto& c : r.classes) {
+    json jc;
+    jc["rank"] = c.rank;
+    jc["cost"] = c.cost;
+    jc["signature"] = search::to_dense(c.signature, r.obstacles);
+    jc["signature_sparse"] = sparse_json(c.signature);
+    json path = json::array();
+    for (const auto& p : c.path) path.push_back(numbers(p));
+    jc["path"] = path;
+    if (!c.path_world.empty()) jc["path_world"] = c.path_world;
+    if (!c.vertices.empty()) jc["vertices"] = c.vertices;
+    if (c.arrival_step) jc["arrival_step"] = *c.arrival_step;
+    if (!c.phi.empty()) jc["phi"] = c.phi;
+    classes.push_back(jc);
+  }
+  j["classes"] = classes;
+  if (r.classes.empty()) j["unreachable"] = r.unreachable;
+  j["expanded"] = r.expanded;
+  j["generated"] = r.generated;
+  j["states"] = r.states;
+  j["memory_bytes"] = r.memory_bytes;
+  j["stopped_by"] = search::to_string(r.stop);
+  j["seconds"] = r.seconds;
+  return j;
+}
+
+void write_plan_outputs(const PlanRequest& request, const PlanResult& result) {
+  io::OutputSet out;
+  // Strings that are not UTF-8 (a file name, say) are written with replacement characters rather than refused.
+  out.add(request.json_out.empty() ? "-" : request.json_out,
+          plan_json(result).dump(2, ' ', false, json::error_handler_t::replace) + "\n");
+  if (!request.svg_out.empty()) {
+    if (!result.map2d) throw OptionError("--svg", "pictures are drawn for 2-D maps only");
+    std::vector<io::SvgPath> paths;
+    for (const auto& c : result.classes) {
+      io::SvgPath p;
+      for (const auto& cell : c.path) p.cells.emplace_back(static_cast<int>(cell[0]), static_cast<int>(cell[1]));
+      p.label = "class " + std::to_string(c.rank) + ", cost " + std::to_string(c.cost);
+      paths.push_back(std::move(p));
+    }
+    std::vector<std::pair<int, int>> pts;
+    for (const auto& p : result.obstacle_points) pts.emplace_back(static_cast<int>(p[0]), static_cast<int>(p[1]));
+    out.add(request.svg_out,
+            io::grid_paths_svg(result.map2d->grid, pts, paths,
+                               {static_cast<int>(result.start[0]), static_cast<int>(result.start[1])},
+                               {static_cast<int>(result.goal[0]), static_cast<int>(result.goal[1])}));
+  }
+  if (!request.polylines_out.empty()) {
+    const bool obj = io::has_extension(request.polylines_out, ".obj");
+    std::vector<io::Polyline> lines;
+    for (const auto& c : result.classes) lines.push_back({"class" + std::to_string(c.rank), c.points, false});
+    out.add(request.polylines_out, io::polylines_text(lines, obj));
+  }
+  out.commit();
+}
+
+}  // namespace hsig::tasks

@@ -1,0 +1,222 @@
+#include "hsig/tasks/signature.hpp"
+
+#include "hsig/io/bcc.hpp"
+#include "hsig/io/chain_files.hpp"
+#include "hsig/io/file_kind.hpp"
+#include "hsig/kernel/curves.hpp"
+#include "hsig/kernel/generators.hpp"
+#include "hsig/kernel/linking.hpp"
+#include "hsig/kernel/signature.hpp"
+#include "hsig/tasks/errors.hpp"
+
+#include <chrono>
+#include <cmath>
+
+namespace hsig::tasks {
+
+namespace {
+
+using nlohmann::json;
+
+// The paper's section 6.1 example: S the 2-torus (r = 0.8, R_T = 1.6), W the spheres omega(1), omega(2), omega'(1).
+void paper_example(kernel::Chain& S, kernel::Chain& W) {
+  S.dimension = W.dimension = 5;
+  S.components = {kernel::paper5d_torus()};
+  W.components = {kernel::paper5d_sphere(1.0), kernel::paper5d_sphere(2.0),
+                  kernel::paper5d_sphere(std::sqrt(2.0), 1.0)};
+  W.components[0].name = "omega(1)";
+  W.components[1].name = "omega(2)";
+  W.components[2].name = "omega'(1)";
+}
+
+json matrix_json(const Eigen::MatrixXd& m) {
+  json rows = json::array();
+  for (Eigen::Index i = 0; i < m.rows(); ++i) {
+    json r = json::array();
+    for (Eigen::Index j = 0; j < m.cols(); ++j) r.push_back(m(i, j));
+    rows.push_back(r);
+  }
+  return rows;
+}
+
+SignatureResult linking(const SignatureRequest& q) {
+  if (q.tolerance) throw OptionError("--tolerance", "does not apply to linking matrices (no quadrature)");
+  if (q.max_pieces) throw OptionError("--max-pieces", "does not apply to linking matrices (no quadrature)");
+  kernel::LinkingOptions opt;
+  const std::string m = q.method == "auto" ? "exact" : q.method;
+  if (m == "exact")
+    opt.method = kernel::LinkingMethod::Exact;
+  else if (m == "closed-form")
+    opt.method = kernel::LinkingMethod::Direct;
+  else if (m == "barnes-hut")
+    opt.method = kernel::LinkingMethod::BarnesHut;
+  else
+    throw OptionError("--method", "linking matrices take auto, exact, closed-form or barnes-hut, not '" + q.method + "'");
+  if (q.theta && opt.method != kernel::LinkingMethod::BarnesHut)
+    throw OptionError("--theta", "applies to --method barnes-hut only");
+  opt.theta = q.theta.value_or(0.5);
+  if (!(opt.theta > 0 && opt.theta < 1)) throw OptionError("--theta", "must lie in (0, 1)");
+  const bool bcc = io::has_extension(q.cycle, ".bcc");
+  if (q.bcc_samples && !bcc) throw OptionError("--bcc-samples", "applies to BCC curve files only");
+  SignatureResult r;
+  r.mode = SignatureResult::Mode::Linking;
+  r.dimension = 3;
+  r.N = 2;
+  r.method = kernel::to_string(opt.method);
+  std::vector<kernel::Component> loops;
+  kernel::LinkingResult lr;
+  bool have = false;
+  if (bcc && q.bcc_samples.value_or(0) == 0) {
+    // Sampling chosen so that doubling it changes no linking number (exact counts decide).
+    const kernel::CurveSet curves = io::read_bcc(q.cycle);
+    if (curves.curves.empty()) throw kernel::InputError(q.cycle + ": the file holds no curves");
+    auto conv = kernel::linking_at_converged_sampling(curves, q.cycle);
+    loops = std::move(conv.loops);
+    r.bcc_samples = conv.samples;
+    r.bcc_samples_tried = conv.tried;
+    if (opt.method == kernel::LinkingMethod::Exact) {
+      lr = std::move(conv.linking);
+      have = true;
+    }
+  } else if (bcc) {
+    if (*q.bcc_samples < 1 || *q.bcc_samples > 4096) throw OptionError("--bcc-samples", "must be in 0 .. 4096");
+    loops = io::read_bcc_loops(q.cycle, *q.bcc_samples);
+    r.bcc_samples = *q.bcc_samples;
+  } else {
+    const kernel::Chain W = io::read_chain_any(q.cycle);
+    if (W.dimension != 3) throw kernel::InputError(q.cycle + ": linking matrices need loops in R^3");
+    loops = W.components;
+  }
+  if (loops.empty()) throw kernel::InputError(q.cycle + ": no loops to link");
+  for (std::size_t i = 0; i < loops.size(); ++i) {
+    const auto& c = loops[i];
+    if (c.simplex_order != 2 || !kernel::is_closed(c))
+      throw kernel::InputError(q.cycle + ": component " + std::to_string(i) + " ('" + c.name +
+                               "') is not a closed polygonal loop");
+  }
+  if (!have) lr = kernel::linking_matrix(loops, opt);
+  for (const auto& c : loops) {
+    r.rows.push_back(c.name);
+    r.segments += c.simplex_count();
+  }
+  r.columns = r.rows;
+  r.phi = lr.matrix;
+  r.error_estimate = Eigen::MatrixXd::Zero(lr.matrix.rows(), lr.matrix.cols());
+  r.closed.assign(loops.size(), true);
+  if (opt.method == kernel::LinkingMethod::BarnesHut) r.error_bound = lr.error_bound;
+  return r;
+}
+
+SignatureResult pairwise(const SignatureRequest& q) {
+  if (q.theta) throw OptionError("--theta", "applies to linking matrices with --method barnes-hut only");
+  kernel::Chain S, W;
+  std::string s_name = q.singular, w_name = q.cycle;
+  SignatureResult r;
+  if (q.singular.empty() && q.cycle.empty()) {
+    paper_example(S, W);
+    s_name = "paper torus";
+    w_name = "paper spheres";
+    r.mode = SignatureResult::Mode::PaperExample;
+    r.example = "paper section 6.1: D = 5, N = 3, torus r = 0.8, R_T = 1.6";
+  } else {
+    if (q.singular.empty() || q.cycle.empty()) throw OptionError("--singular", "give both --singular and --cycle (or neither)");
+    const bool bcc = io::has_extension(q.singular, ".bcc") || io::has_extension(q.cycle, ".bcc");
+    if (q.bcc_samples && !bcc) throw OptionError("--bcc-samples", "applies to BCC curve files only");
+    const int samples = q.bcc_samples.value_or(0) == 0 ? 4 : *q.bcc_samples;
+    S = io::read_chain_any(q.singular, samples);
+    W = io::read_chain_any(q.cycle, samples);
+  }
+  kernel::SignatureOptions opt;
+  try {
+    opt.method = kernel::method_from_string(q.method);
+  } catch (const kernel::InputError&) {
+    throw OptionError("--method", "must be auto, exact, closed-form or quadrature, not '" + q.method + "'");
+  }
+  opt.tolerance = q.tolerance.value_or(1e-9);
+  if (!(opt.tolerance > 0) || !std::isfinite(opt.tolerance)) throw OptionError("--tolerance", "must be a positive number");
+  opt.max_pieces = q.max_pieces.value_or(4000000);
+  if (opt.max_pieces < 1) throw OptionError("--max-pieces", "must be at least 1");
+  opt.progress = q.progress;
+  const kernel::SignatureResult s = kernel::signature(S, W, opt, s_name, w_name);
+  r.dimension = s.dimension;
+  r.N = s.N;
+  bool uniform = true;
+  for (auto m : s.row_method) uniform = uniform && m == s.row_method.front();
+  r.method = uniform ? kernel::to_string(s.row_method.front()) : "mixed";
+  if (!uniform)
+    for (auto m : s.row_method) r.row_methods.push_back(kernel::to_string(m));
+  for (const auto& c : W.components) r.rows.push_back(c.name);
+  for (const auto& c : S.components) r.columns.push_back(c.name);
+  r.phi = s.phi;
+  r.error_estimate = s.error_estimate;
+  r.closed = s.closed;
+  r.evaluations = s.evaluations;
+  return r;
+}
+
+}  // namespace
+
+SignatureResult signature(const SignatureRequest& q) {
+  const auto t0 = std::chrono::steady_clock::now();
+  SignatureResult r = !q.cycle.empty() && q.singular.empty() ? linking(q) : pairwise(q);
+  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return r;
+}
+
+json signature_json(const SignatureResult& r) {
+  json j;
+  if (!r.example.empty()) j["example"] = r.example;
+  j["mode"] = r.mode == SignatureResult::Mode::Linking ? "linking-matrix" : "signature";
+  j["dimension"] = r.dimension;
+  j["N"] = r.N;
+  j["method"] = r.method;
+  if (!r.row_methods.empty()) j["row_methods"] = r.row_methods;
+  j["rows"] = r.rows;
+  j["columns"] = r.columns;
+  j["phi"] = matrix_json(r.phi);
+  if (r.mode != SignatureResult::Mode::Linking) j["error_estimate"] = matrix_json(r.error_estimate);
+  json closed = json::array();
+  for (bool c : r.closed) closed.push_back(c);
+  j["closed"] = closed;
+  // Closed rows are integers up to the evaluator's error: printed as integers, with the largest deviation.
+  json integer = json::array();
+  double max_dev = 0;
+  bool any_closed = false;
+  for (Eigen::Index i = 0; i < r.phi.rows(); ++i) {
+    if (!r.closed[static_cast<std::size_t>(i)]) {
+      integer.push_back(nullptr);
+      continue;
+    }
+    any_closed = true;
+    json row = json::array();
+    for (Eigen::Index k = 0; k < r.phi.cols(); ++k) {
+      const double v = std::round(r.phi(i, k));
+      row.push_back(static_cast<long long>(v));
+      max_dev = std::max(max_dev, std::abs(r.phi(i, k) - v));
+    }
+    integer.push_back(row);
+  }
+  if (any_closed) {
+    j["integer"] = integer;
+    j["max_deviation"] = max_dev;
+  }
+  if (r.evaluations) j["evaluations"] = r.evaluations;
+  if (r.mode == SignatureResult::Mode::Linking) {
+    j["loops"] = r.rows.size();
+    j["segments"] = r.segments;
+    if (r.bcc_samples) j["bcc_samples"] = *r.bcc_samples;
+    if (!r.bcc_samples_tried.empty()) j["bcc_samples_tried"] = r.bcc_samples_tried;
+    if (r.error_bound) j["error_bound"] = *r.error_bound;
+    json nz = json::array();
+    for (Eigen::Index a = 0; a < r.phi.rows(); ++a)
+      for (Eigen::Index b = a + 1; b < r.phi.cols(); ++b) {
+        const long long v = std::llround(r.phi(a, b));
+        if (v != 0) nz.push_back({a, b, v});
+      }
+    j["nonzero"] = nz;
+  }
+  j["seconds"] = r.seconds;
+  return j;
+}
+
+}  // namespace hsig::tasks
