@@ -1,8 +1,12 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages hsig builds, tests and benchmarks with (skips what is already there).
+# What each is for: README.md, "Dependencies".
 set -euo pipefail
-packages=(build-essential cmake libcgal-dev libgmp-dev libmpfr-dev libeigen3-dev libboost-graph-dev libgsl-dev
-          nlohmann-json3-dev libcli11-dev libgtest-dev libbenchmark-dev libpng-dev libyaml-cpp-dev)
+packages=(build-essential cmake
+          libcgal-dev libgmp-dev libmpfr-dev libeigen3-dev libboost-graph-dev libgsl-dev
+          nlohmann-json3-dev libpng-dev libyaml-cpp-dev
+          libcli11-dev libgtest-dev libbenchmark-dev
+          python3 python3-jsonschema doxygen)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

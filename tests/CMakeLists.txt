@@ -11,6 +11,8 @@ add_executable(hsig_tests
   test_linking.cpp
   test_io.cpp
   test_cli.cpp
+  test_json_schema.cpp
+  test_search_api.cpp
   test_search.cpp
   test_search_nd.cpp)
 target_link_libraries(hsig_tests PRIVATE hsig::tasks GTest::gtest_main hsig_build_flags)
@@ -20,3 +22,20 @@ target_compile_definitions(hsig_tests PRIVATE
   HSIG_SHARED_DATA="${HSIG_DATA_DIR}/external")
 add_dependencies(hsig_tests hsig)
 gtest_discover_tests(hsig_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+
+# The Space concept's compile-time check: a Space without table() must fail to compile with a message that says
+# what is missing (the test passes when the compiler's output contains it).
+add_test(NAME SpaceConcept.ReadableCompileError
+  COMMAND ${CMAKE_CXX_COMPILER} -std=c++17 -fsyntax-only -I${PROJECT_SOURCE_DIR}/search/include
+          -I${PROJECT_SOURCE_DIR}/kernel/include ${CMAKE_CURRENT_SOURCE_DIR}/compile_fail/space_without_table.cpp)
+set_tests_properties(SpaceConcept.ReadableCompileError PROPERTIES
+  PASS_REGULAR_EXPRESSION "a Space needs `SignatureTable& table\\(\\) const`")
+
+# The include graph runs down the layers.
+add_test(NAME Layers.IncludeGraph COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-includes.sh ${PROJECT_SOURCE_DIR})
+
+# The API reference builds without Doxygen warnings (every public declaration documented).
+find_program(HSIG_DOXYGEN doxygen)
+if(HSIG_DOXYGEN)
+  add_test(NAME Docs.ApiReferenceWithoutWarnings COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-docs.sh ${PROJECT_SOURCE_DIR})
+endif()

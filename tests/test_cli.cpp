@@ -1,5 +1,7 @@
 // The command line, driven by data/kernel/cases.json: expected values from mathematics, every listed evaluator;
 // bad input exits 2 with a message naming the file, and writes nothing.
+#include "cli_support.hpp"
+
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -18,27 +20,8 @@ namespace fs = std::filesystem;
 
 namespace {
 
-struct CliRun {
-  int status = -1;
-  std::string out, err;
-};
-
-CliRun run(const std::string& args) {
-  const fs::path err_file = fs::temp_directory_path() / ("hsig_test_err_" + std::to_string(::getpid()));
-  const std::string cmd = std::string(HSIG_BINARY) + " " + args + " 2>" + err_file.string();
-  CliRun r;
-  FILE* p = ::popen(cmd.c_str(), "r");
-  if (!p) return r;
-  std::array<char, 4096> buf;
-  std::size_t n;
-  while ((n = std::fread(buf.data(), 1, buf.size(), p)) > 0) r.out.append(buf.data(), n);
-  const int st = ::pclose(p);
-  r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-  std::ifstream e(err_file);
-  r.err.assign(std::istreambuf_iterator<char>(e), {});
-  fs::remove(err_file);
-  return r;
-}
+using hsig::test::CliRun;
+CliRun run(const std::string& args) { return hsig::test::run_cli(args); }
 
 const std::string kData = std::string(HSIG_SOURCE_DIR) + "/data/kernel/";
 

@@ -20,8 +20,9 @@ kernel::GridMap2D read_map_any(const std::string& path);
 
 /// A grey image (0..255 per pixel, row 0 on top) of any PGM or PNG, as the YAML thresholds read it.
 struct GreyImage {
-  int width = 0, height = 0;
-  std::vector<std::uint8_t> pixels;
+  int width = 0;                    ///< columns
+  int height = 0;                   ///< rows
+  std::vector<std::uint8_t> pixels;  ///< row-major, row 0 on top
   std::vector<std::uint8_t> alpha;  ///< empty when the image has none
 };
 GreyImage read_grey_image(const std::string& path);

@@ -9,11 +9,13 @@
 
 namespace hsig::io {
 
+/// The outputs of one command, queued by add() and written together by commit().
 class OutputSet {
  public:
   /// Queues `content` for `path` ("-": standard output).  Throws kernel::InputError when the same path is queued
   /// twice, or when the path is a directory.
   void add(const std::string& path, std::string content);
+  /// True when nothing is queued.
   bool empty() const { return files_.empty(); }
   /// Writes every queued file: first all temporary files (a failure removes them and throws kernel::InputError
   /// naming the path; no target is touched), then the renames, then devices, FIFOs and standard output.  The

@@ -10,8 +10,8 @@ namespace hsig::io {
 
 /// One polyline: points in R^D (D >= 2; missing coordinates are written as 0) and a name for its OBJ object.
 struct Polyline {
-  std::string name;
-  std::vector<std::vector<double>> points;
+  std::string name;                        ///< the OBJ object's name
+  std::vector<std::vector<double>> points;  ///< the vertices in order
   bool closed = false;  ///< joins the last point to the first
 };
 

@@ -10,9 +10,10 @@
 
 namespace hsig::io {
 
+/// One class's path for the picture.
 struct SvgPath {
-  std::vector<std::pair<int, int>> cells;  // (x, y) cells
-  std::string label;
+  std::vector<std::pair<int, int>> cells;  ///< (x, y) cells, start to goal
+  std::string label;                       ///< shown as the path's tooltip
 };
 
 // Returns the SVG text; one SVG pixel per cell scaled to fit about 800 px.

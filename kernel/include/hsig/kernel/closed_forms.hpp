@@ -8,30 +8,40 @@
 
 namespace hsig::kernel {
 
-// True for (D, N) in {(2, 2), (3, 2), (3, 3)}.
+/// True for (D, N) in {(2, 2), (3, 2), (3, 3)}.
 bool has_closed_form(int D, int N);
 
-// D = 2: w edge a -> b against point p, normalized (Delta theta / 2 pi).
+/// D = 2: w edge a -> b against point p, normalized (Delta theta / 2 pi); +1 for a counter-clockwise turn.
 double winding_angle_2d(const double* a, const double* b, const double* p);
-// D = 3, N = 2: w segment p1 -> p2 against S segment q1 -> q2 (DESIGN.md §2 formula), normalized.
+/// D = 3, N = 2: w segment p1 -> p2 against S segment q1 -> q2, normalized: the signed solid angle of the
+/// quadrilateral q_j - p_i over 4 pi (DESIGN.md §2; the paper's Biot–Savart form, its section 4).
 double segment_pair_3d(const double* p1, const double* p2, const double* q1, const double* q2);
-// D = 3, N = 3: w triangle [A, B, C] against point P, normalized (solid angle / 4 pi).
+/// D = 3, N = 3: w triangle [A, B, C] against point P, normalized (Van Oosterom–Strackee solid angle / 4 pi).
 double triangle_solid_angle_3d(const double* A, const double* B, const double* C, const double* P);
 
-// Segments of a 1-chain in R^3 laid out for the vectorized segment-pair sum (structure of arrays).
+/// Segments of a 1-chain in R^3 laid out for the vectorized segment-pair sum (structure of arrays).
 struct SegmentSoA {
-  std::vector<double> ax, ay, az, bx, by, bz, coef;
+  std::vector<double> ax;    ///< start x
+  std::vector<double> ay;    ///< start y
+  std::vector<double> az;    ///< start z
+  std::vector<double> bx;    ///< end x
+  std::vector<double> by;    ///< end y
+  std::vector<double> bz;    ///< end z
+  std::vector<double> coef;                    ///< coefficients
+  /// Number of segments.
   std::size_t size() const { return ax.size(); }
+  /// Appends the segment a -> b with coefficient c.
   void push(const double* a, const double* b, double c);
 };
+/// The segments of a 1-chain component in R^3.
 SegmentSoA segments_of(const Component& s);
 
-// sum_j coef_j * segment_pair_3d(p1, p2, q1_j, q2_j), vectorized (AVX2 where available); pairs whose half-angle
-// formula would lose digits fall back to the subdividing scalar path.
+/// sum_j coef_j * segment_pair_3d(p1, p2, q1_j, q2_j), vectorized (AVX2 where available); pairs whose half-angle
+/// formula would lose digits fall back to the subdividing scalar path.
 double segment_row_sum(const double* p1, const double* p2, const SegmentSoA& s);
 
-// Sum over all simplex pairs with coefficients: phi_s(w) in closed form.  Throws DegenerateGeometry when a pair
-// meets (the closed form is singular there).
+/// Sum over all simplex pairs with coefficients: phi_s(w) in closed form.  Throws DegenerateGeometry when a pair
+/// meets (the closed form is singular there), InputError when no closed form exists for (D, N).
 double closed_form_phi(const Component& w, const Component& s);
 
 }  // namespace hsig::kernel

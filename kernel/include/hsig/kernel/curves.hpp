@@ -22,14 +22,14 @@ enum class SplineKind {
 
 /// One curve: its control points and whether it closes on itself.
 struct SplineCurve {
-  bool closed = false;
+  bool closed = false;       ///< the curve closes on itself (a loop)
   Eigen::Matrix3Xd control;  ///< 3 x n control points
 };
 
 /// A collection of curves of one kind, as a BCC file holds them.
 struct CurveSet {
-  SplineKind kind = SplineKind::CatmullRom;
-  std::vector<SplineCurve> curves;
+  SplineKind kind = SplineKind::CatmullRom;  ///< how every curve of the set is interpolated
+  std::vector<SplineCurve> curves;           ///< the curves
 };
 
 /// Number of spans (cubic pieces, or polyline edges) of a curve of `kind` with n control points; throws
@@ -42,9 +42,10 @@ std::vector<Component> sample_curves(const CurveSet& set, int samples_per_span, 
 
 /// The linking matrix of the closed curves at the coarsest sampling 1, 2, 4, ... (up to `max_samples` per span)
 /// whose doubling changes no exact linking number.  A convergence test, not a proof: see the README's weak points.
+/// The result of linking_at_converged_sampling().
 struct ConvergedLinking {
   std::vector<Component> loops;  ///< the loops at the accepted sampling
-  LinkingResult linking;
+  LinkingResult linking;         ///< the exact linking matrix at that sampling
   int samples = 0;               ///< accepted samples per span
   std::vector<int> tried;        ///< the samplings computed on the way
 };

@@ -23,9 +23,12 @@ std::size_t checked_cell_count(const std::vector<long long>& shape, const std::s
 
 /// A 2-D occupancy grid: `occupied[y * width + x]` for column x and row y counted from the top.
 struct Grid2D {
-  int width = 0, height = 0;
+  int width = 0;                       ///< columns
+  int height = 0;                      ///< rows
   std::vector<std::uint8_t> occupied;  ///< 1 = obstacle, row-major, row 0 at the top
+  /// True when cell (x, y) is an obstacle; (x, y) must be inside.
   bool at(int x, int y) const { return occupied[static_cast<std::size_t>(y) * width + x] != 0; }
+  /// True when (x, y) is a cell of the grid.
   bool inside(int x, int y) const { return x >= 0 && y >= 0 && x < width && y < height; }
 };
 
@@ -33,9 +36,10 @@ struct Grid2D {
 /// are given.  `unknown` marks cells the map calls unknown (ROS trinary maps); they are also in `grid.occupied`
 /// when the reader was asked to treat unknown space as occupied.
 struct GridMap2D {
-  Grid2D grid;
+  Grid2D grid;                        ///< the cells
   double resolution = 1.0;            ///< metres per cell (1 for images and MovingAI maps)
-  double origin_x = 0, origin_y = 0;  ///< world position of the lower-left corner of the bottom-left cell
+  double origin_x = 0;                ///< world x of the lower-left corner of the bottom-left cell
+  double origin_y = 0;                ///< world y of the same corner
   bool world_coordinates = false;     ///< true for ROS YAML maps: start/goal are given in metres
   std::vector<std::uint8_t> unknown;  ///< empty, or one flag per cell (ROS trinary maps)
   std::string source;                 ///< the file it came from, for messages
@@ -50,6 +54,7 @@ struct GridMap2D {
 struct GridND {
   std::vector<int> shape;              ///< n_1, ..., n_D
   std::vector<std::uint8_t> occupied;  ///< 1 = obstacle, first axis fastest
+  /// D, the number of axes.
   int dims() const { return static_cast<int>(shape.size()); }
   std::size_t size() const;                               ///< number of cells
   std::uint32_t index(const std::vector<int>& cell) const;  ///< cell -> index (cell must be inside)

@@ -11,22 +11,24 @@
 
 namespace hsig::kernel {
 
+/// A linking matrix and the work that produced it.
 struct LinkingResult {
-  Eigen::MatrixXd matrix;       // symmetric, zero diagonal
-  double error_bound = 0.0;     // Barnes–Hut: rigorous bound on |entry - exact| summed over entries (max over rows)
-  std::size_t near_pairs = 0;   // segment pairs evaluated in closed form
-  std::size_t far_pairs = 0;    // segment-node interactions taken from the expansion
-  std::size_t candidates = 0;   // exact: pairs that passed the box cull
-  int direction = 0;            // exact: shadow direction used
+  Eigen::MatrixXd matrix;       ///< L x L, symmetric, zero diagonal: entry (a, b) is Lk(loop a, loop b)
+  double error_bound = 0.0;     ///< Barnes–Hut: bound on |entry - exact| (the largest over entries)
+  std::size_t near_pairs = 0;   ///< segment pairs evaluated in closed form
+  std::size_t far_pairs = 0;    ///< segment-node interactions taken from the expansion
+  std::size_t candidates = 0;   ///< exact: segment pairs that passed the box cull
+  int direction = 0;            ///< exact: the shadow direction used
 };
 
-// Exact integer linking numbers of every pair of loops (1-cycles in R^3).  Throws DegenerateGeometry when loops meet.
+/// Exact integer linking numbers of every pair of loops (1-cycles in R^3, unit coefficients; the paper's
+/// D = 3, N = 2 case).  Throws InputError for a loop that is not one, DegenerateGeometry when loops meet.
 LinkingResult linking_matrix_exact(const std::vector<Component>& loops);
-// The double sum of the closed-form segment-pair term over all pairs of segments (the O(n^2) baseline).
+/// The double sum of the closed-form segment-pair term over all pairs of segments (the O(n^2) baseline).
 LinkingResult linking_matrix_direct(const std::vector<Component>& loops);
-// Barnes–Hut: per loop a tree of segments with monopole + dipole moments; a node is used whole when
-// (node radius + half segment length) < theta * distance.  error_bound bounds the truncation and 2-point
-// Gauss–Legendre error of the far-field terms (Taylor remainder with |d^2 K| <= 6/r^4, |d^4 K| <= 120/r^6).
+/// Barnes–Hut: per loop a tree of segments with monopole + dipole moments; a node is used whole when
+/// (node radius + half segment length) < theta * distance.  error_bound bounds the truncation and 2-point
+/// Gauss–Legendre error of the far-field terms (Taylor remainder with |d^2 K| <= 6/r^4, |d^4 K| <= 120/r^6).
 LinkingResult linking_matrix_barnes_hut(const std::vector<Component>& loops, double theta = 0.5);
 
 /// The three ways to compute a linking matrix.
@@ -38,8 +40,9 @@ enum class LinkingMethod {
 /// "exact", "closed-form", "barnes-hut" (the names of the command line's --method).
 std::string to_string(LinkingMethod m);
 
+/// How linking_matrix() computes.
 struct LinkingOptions {
-  LinkingMethod method = LinkingMethod::Exact;
+  LinkingMethod method = LinkingMethod::Exact;  ///< the algorithm
   double theta = 0.5;  ///< Barnes–Hut opening ratio, in (0, 1)
 };
 /// The linking matrix by the chosen method.  Throws InputError when there are no loops, a loop is not a closed

@@ -10,13 +10,16 @@ namespace hsig::kernel {
 
 /// An undirected geometric graph: vertex i at `coords.col(i)` in R^D (D = 2..4), edges with positive finite costs.
 struct Roadmap {
-  int dimension = 2;
+  int dimension = 2;       ///< D
   Eigen::MatrixXd coords;  ///< D x n
+  /// An undirected edge.
   struct Edge {
-    std::uint32_t a, b;  ///< vertex indices, a != b
-    double cost;         ///< > 0: the file's weight, or the Euclidean length
+    std::uint32_t a;  ///< one end (a vertex index)
+    std::uint32_t b;  ///< the other end, != a
+    double cost;      ///< > 0: the file's weight, or the Euclidean length
   };
-  std::vector<Edge> edges;
+  std::vector<Edge> edges;  ///< the edges, each once
+  /// n, the number of vertices.
   std::size_t vertex_count() const { return static_cast<std::size_t>(coords.cols()); }
 };
 

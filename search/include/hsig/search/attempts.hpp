@@ -16,7 +16,7 @@ namespace hsig::search {
 
 /// Edge labelling and heuristic of the skeleton-labelled spaces.
 struct BaseGraphOptions {
-  EdgeSignatureKind signatures = EdgeSignatureKind::Exact;
+  EdgeSignatureKind signatures = EdgeSignatureKind::Exact;  ///< how edges are labelled
   bool exact_heuristic = false;  ///< the base graph's exact cost-to-go instead of the geometric bound
   int precompute_threads = 0;    ///< 0: edge labels on first use; n > 0: all edges up front on n threads
   int max_attempts = 8;          ///< shadow directions (exact) or base points (phi) tried before giving up
@@ -26,7 +26,9 @@ struct BaseGraphOptions {
 struct FunctionVisitor {
   std::function<bool(const ClassPath<std::uint32_t>&)> on_class;  ///< false stops the search
   std::function<bool(const SearchProgress&)> on_progress;         ///< false stops the search
+  /// Visitor hook: calls on_class.
   bool class_found(const ClassPath<std::uint32_t>& c) { return on_class ? on_class(c) : true; }
+  /// Visitor hook: calls on_progress.
   bool progress(const SearchProgress& p) { return on_progress ? on_progress(p) : true; }
 };
 
@@ -34,8 +36,8 @@ struct FunctionVisitor {
 /// signature table the class ids refer to).
 template <class Space>
 struct SpaceSearch {
-  std::unique_ptr<Space> space;
-  SearchResult<typename Space::Vertex> result;
+  std::unique_ptr<Space> space;                ///< the space of the attempt that succeeded
+  SearchResult<typename Space::Vertex> result;  ///< its search
   int attempt = 0;  ///< the shadow direction or base point that was generic
 };
 

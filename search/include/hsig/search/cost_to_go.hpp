@@ -25,9 +25,10 @@
 
 namespace hsig::search {
 
+/// A cost-to-go table: entry v is the least cost from vertex v to the goal (+inf: unreachable).
 using CostToGo = std::shared_ptr<const std::vector<double>>;
 
-
+namespace detail {
 // A Space's moves as a BGL IncidenceGraph + VertexListGraph (no copy): out_edges(v) runs for_each_move into a
 // buffer, valid until the next out_edges call, which is how BGL's searches use it.
 template <class Space>
@@ -85,13 +86,14 @@ std::size_t num_vertices(const MoveGraph<Space>& g) {
   return g.size();
 }
 
+}  // namespace detail
 }  // namespace hsig::search
 
 namespace boost {
 template <class Space>
-struct graph_traits<hsig::search::MoveGraph<Space>> {
+struct graph_traits<hsig::search::detail::MoveGraph<Space>> {
   using vertex_descriptor = std::uint32_t;
-  using edge_descriptor = typename hsig::search::MoveGraph<Space>::Edge;
+  using edge_descriptor = typename hsig::search::detail::MoveGraph<Space>::Edge;
   using directed_category = directed_tag;
   using edge_parallel_category = allow_parallel_edge_tag;
   struct traversal_category : incidence_graph_tag, vertex_list_graph_tag {};
@@ -117,8 +119,8 @@ CostToGo exact_cost_to_go(const Space& space, typename Space::Vertex goal) {
   if (n >= 0xFFFFFFFEull) throw std::length_error("base graph too large for the exact heuristic");
   if (detail::symmetric_moves(space) && !has_goal_set<Space>::value) {
     // The reversed graph is the graph itself: Dijkstra from the goal on the moves, in place.
-    const MoveGraph<Space> g(space);
-    using Edge = typename MoveGraph<Space>::Edge;
+    const detail::MoveGraph<Space> g(space);
+    using Edge = typename detail::MoveGraph<Space>::Edge;
     auto dist = std::make_shared<std::vector<double>>(n, std::numeric_limits<double>::infinity());
     boost::dijkstra_shortest_paths_no_color_map(
         g, static_cast<std::uint32_t>(goal),

@@ -22,10 +22,15 @@
 
 namespace hsig::search {
 
-enum class EdgeSignatureKind { Exact, Phi };
+/// The two edge labellings.
+enum class EdgeSignatureKind {
+  Exact,  ///< signed shadow crossings (exact predicates)
+  Phi     ///< the rounded real-valued phi of the edge triangle through a base point
+};
 /// "exact" or "phi".
 std::string to_string(EdgeSignatureKind k);
 
+/// Labels straight segments (graph edges) against a skeleton by one of the two evaluators above.
 class EdgeIncrements {
  public:
   /// `attempt` picks the shadow direction (Exact) or the base point (Phi).  The skeleton is copied: the labeller
@@ -35,9 +40,12 @@ class EdgeIncrements {
   EdgeIncrements(const EdgeIncrements&) = delete;
   EdgeIncrements& operator=(const EdgeIncrements&) = delete;
 
+  /// The evaluator.
   EdgeSignatureKind kind() const { return kind_; }
+  /// The number of skeleton components (obstacles).
   std::size_t components() const { return components_; }
-  // The increment of the segment a -> b (D coordinates each).
+  /// The increment of the segment a -> b (D coordinates each).  Throws kernel::DegenerateDirection when the
+  /// segment is in special position for this attempt, kernel::DegenerateGeometry when it meets the skeleton.
   SparseSignature segment(const double* a, const double* b) const;
 
  private:

@@ -43,7 +43,7 @@ class GraphSpace {
   using Traits = boost::graph_traits<Graph>;
 
  public:
-  using Vertex = std::uint32_t;
+  using Vertex = std::uint32_t;  ///< the graph's vertex index
 
   /// The graph is shared, not copied; it must not change while the space lives.  `dimension` is D, the number of
   /// coordinates read from each position; the skeleton must be in R^D.  Throws kernel::DegenerateDirection when
@@ -109,24 +109,32 @@ class GraphSpace {
     if (!std::isfinite(scale_)) scale_ = 0;
   }
 
+  /// Space concept: the table the increment ids belong to.
   SignatureTable& table() const { return table_; }
+  /// The graph the space searches.
   const Graph& graph() const { return *graph_; }
+  /// Space concept: the number of vertices.
   std::size_t vertex_count() const { return descriptors_.size(); }
-  /// The graph's descriptor of vertex id v, and the position the labels used.
+  /// The graph's descriptor of vertex id v.
   typename Traits::vertex_descriptor descriptor(Vertex v) const { return descriptors_[v]; }
+  /// The vertex positions the labels were computed from (D x n).
   const Eigen::MatrixXd& positions() const { return coords_; }
+  /// Space concept: undirected graphs have symmetric moves.
   bool symmetric_moves() const { return std::is_same_v<typename Traits::directed_category, boost::undirected_tag>; }
 
+  /// Space concept: the out-edges of v, f(u, cost).
   template <class F>
   void for_each_move(Vertex v, F&& f) const {
     for (std::size_t i = first_[v]; i < first_[v + 1]; ++i) f(arcs_[i].to, arcs_[i].cost);
   }
+  /// Space concept: f(u, cost, increment) for every out-edge v -> u.
   template <class F>
   void for_each_neighbor(Vertex v, F&& f) const {
     for (std::size_t i = first_[v]; i < first_[v + 1]; ++i) f(arcs_[i].to, arcs_[i].cost, arcs_[i].inc);
   }
-  /// The exact cost-to-go (exact_cost_to_go) as heuristic; nullptr: the scaled Euclidean distance.
+  /// Space concept: the exact cost-to-go (exact_cost_to_go) as heuristic; nullptr: the scaled Euclidean distance.
   void set_cost_to_go(CostToGo h) { cost_to_go_ = std::move(h); }
+  /// Space concept: the exact cost-to-go when installed, else the scaled Euclidean distance.
   double heuristic(Vertex v, Vertex goal) const {
     if (cost_to_go_) return (*cost_to_go_)[v];
     return scale_ * (coords_.col(v) - coords_.col(goal)).norm();
@@ -164,14 +172,18 @@ struct RoadmapPositions {
 };
 }  // namespace detail
 
+/// The GraphSpace a RoadmapSpace is.
 using RoadmapSpaceBase =
     GraphSpace<RoadmapGraph, boost::property_map<RoadmapGraph, boost::edge_weight_t>::const_type, detail::RoadmapPositions>;
 
 /// A roadmap as a Space: GraphSpace over the roadmap's own BGL graph, which it owns.
 class RoadmapSpace : public RoadmapSpaceBase {
  public:
+  /// Labels the roadmap's edges against the skeleton (see GraphSpace); the roadmap is shared.  Throws
+  /// kernel::InputError for an edge naming a missing vertex, and as GraphSpace does.
   RoadmapSpace(std::shared_ptr<const kernel::Roadmap> map, const kernel::Chain& skeleton, int attempt = 0,
                EdgeSignatureKind kind = EdgeSignatureKind::Exact, int threads = 1);
+  /// The roadmap the space searches.
   const kernel::Roadmap& roadmap() const { return *map_; }
 
  private:

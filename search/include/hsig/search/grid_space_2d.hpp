@@ -22,38 +22,52 @@
 
 namespace hsig::search {
 
+/// A 2-D occupancy grid as a Space (space.hpp): vertex y * width + x is cell (x, y); exact column-ray labels.
 class GridSpace2D {
  public:
-  using Vertex = std::uint32_t;
+  using Vertex = std::uint32_t;  ///< y * width + x
 
   /// `points` are the representative cells (column, row) of the obstacles, in skeleton order: each must be an
   /// occupied cell (kernel::InputError otherwise).  The grid is shared, not copied.
   GridSpace2D(std::shared_ptr<const kernel::Grid2D> grid, std::vector<std::pair<int, int>> points,
               bool eight_connected = true, double resolution = 1.0);
 
+  /// Space concept: the table the increment ids belong to.
   SignatureTable& table() const { return table_; }
-  bool symmetric_moves() const { return true; }  // every move's reverse is a move of the same cost
+  /// Space concept: every move's reverse is a move of the same cost.
+  bool symmetric_moves() const { return true; }
+  /// Space concept: width x height vertices.
   std::size_t vertex_count() const { return static_cast<std::size_t>(grid_->width) * grid_->height; }
+  /// Columns of the grid.
   int width() const { return grid_->width; }
+  /// Rows of the grid.
   int height() const { return grid_->height; }
+  /// The vertex of cell (x, y).
   Vertex vertex(int x, int y) const { return static_cast<Vertex>(y) * grid_->width + x; }
+  /// The column of vertex v.
   int x_of(Vertex v) const { return static_cast<int>(v % grid_->width); }
+  /// The row of vertex v (counted from the top).
   int y_of(Vertex v) const { return static_cast<int>(v / grid_->width); }
+  /// True when (x, y) is a cell of the grid and not an obstacle.
   bool free(int x, int y) const { return x >= 0 && y >= 0 && x < grid_->width && y < grid_->height && !grid_->at(x, y); }
+  /// The number of obstacles (skeleton points): the length of every signature.
   std::size_t obstacle_count() const { return points_.size(); }
+  /// The obstacles' representative cells, in signature order.
   const std::vector<std::pair<int, int>>& points() const { return points_; }
+  /// Metres (or units) per cell: the cost of an axis move.
   double resolution() const { return resolution_; }
+  /// True for 8-connected moves, false for 4-connected.
   bool eight_connected() const { return eight_; }
 
-  // Increment id of the move (x1, y1) -> (x2, y2) (adjacent cells).
+  /// Increment id (in table()) of the move (x1, y1) -> (x2, y2) between adjacent cells.
   std::uint32_t move_increment(int x1, int y1, int x2, int y2) const;
-  // Increment ids refer to table().
 
-  // The allowed moves from v: f(u, cost), without signatures.
+  /// Space concept: the allowed moves from v, f(u, cost), without signatures.
   template <class F>
   void for_each_move(Vertex v, F&& f) const {
     moves(v, [&](Vertex u, double cost, int, int) { f(u, cost); });
   }
+  /// Space concept: f(u, cost, increment) for every move v -> u allowed by the box rule.
   template <class F>
   void for_each_neighbor(Vertex v, F&& f) const {
     const int x = x_of(v), y = y_of(v);
@@ -63,9 +77,12 @@ class GridSpace2D {
   /// Replaces the octile/Manhattan heuristic by the exact cost-to-go of the base grid (exact_cost_to_go: one
   /// backward Dijkstra from `goal`); set_cost_to_go installs one computed elsewhere (nullptr: octile again).
   void use_exact_heuristic(Vertex goal);
+  /// Space concept: installs an exact cost-to-go table (nullptr: the octile / Manhattan bound).
   void set_cost_to_go(CostToGo h) { cost_to_go_ = std::move(h); }
+  /// The grid the space searches.
   const kernel::Grid2D& grid() const { return *grid_; }
 
+  /// Space concept: the exact cost-to-go when installed, else the octile (8-connected) or Manhattan distance.
   double heuristic(Vertex v, Vertex goal) const {
     if (cost_to_go_) return (*cost_to_go_)[v];
     const double dx = std::abs(x_of(v) - x_of(goal)), dy = std::abs(y_of(v) - y_of(goal));

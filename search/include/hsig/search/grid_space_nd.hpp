@@ -21,22 +21,24 @@
 
 namespace hsig::search {
 
-// Grid moves in {-1, 0, 1}^S: axis moves only, or all of them (Chebyshev); `with_wait` adds the zero move.
-// boxes[o] lists the offsets of the cells the box rule checks for move o (the origin included when
-// `with_origin`), lengths[o] its Euclidean length.
+/// The moves of an S-dimensional grid, offsets in {-1, 0, 1}^S, with the cells the box rule checks for each.
 struct GridMoves {
-  std::vector<std::vector<int>> offsets;
-  std::vector<std::vector<std::vector<int>>> boxes;
-  std::vector<double> lengths;
+  std::vector<std::vector<int>> offsets;             ///< one per move
+  std::vector<std::vector<std::vector<int>>> boxes;  ///< boxes[o]: offsets of the cells that must be free for move o
+  std::vector<double> lengths;                       ///< lengths[o]: Euclidean length of move o, in cells
 };
+/// Axis moves only, or all of them (Chebyshev, `chebyshev`); `with_wait` adds the zero move; `with_origin` puts
+/// the origin cell into every box (time grids check it at the next step).
 GridMoves grid_moves(int S, bool chebyshev, bool with_wait, bool with_origin);
 
 /// The signature increment of the segment between the centres of cells a and b (cell i's centre is i + 0.5).
 SparseSignature cell_segment_increment(const EdgeIncrements& edges, const std::vector<int>& a, const std::vector<int>& b);
 
+/// A D-dimensional occupancy grid as a Space (space.hpp): vertex = cell index (first axis fastest); edge labels
+/// from a (D-2)-cycle skeleton by the kernel (EdgeIncrements), computed on first use or up front.
 class GridSpaceND {
  public:
-  using Vertex = std::uint32_t;
+  using Vertex = std::uint32_t;  ///< the cell index of kernel::GridND
 
   /// Edge signatures by `kind` with attempt `attempt` (shadow direction or base point); a search that meets an
   /// edge in special position for it throws kernel::DegenerateDirection, and the caller retries with the next
@@ -44,34 +46,46 @@ class GridSpaceND {
   GridSpaceND(std::shared_ptr<const kernel::GridND> grid, const kernel::Chain& skeleton, bool chebyshev,
               double resolution, int attempt = 0, EdgeSignatureKind kind = EdgeSignatureKind::Exact);
 
+  /// Space concept: the table the increment ids belong to.
   SignatureTable& table() const { return table_; }
+  /// The grid the space searches.
   const kernel::GridND& grid() const { return *grid_; }
-  bool symmetric_moves() const { return true; }  // every move's reverse is a move of the same cost
+  /// Space concept: every move's reverse is a move of the same cost.
+  bool symmetric_moves() const { return true; }
+  /// Space concept: one vertex per cell.
   std::size_t vertex_count() const { return grid_->size(); }
+  /// D, the number of axes.
   int dims() const { return static_cast<int>(grid_->shape.size()); }
+  /// The vertex of a cell (inside the grid).
   Vertex vertex(const std::vector<int>& c) const { return grid_->index(c); }
+  /// The cell of a vertex.
   std::vector<int> cell(Vertex v) const { return grid_->cell(v); }
+  /// True when the cell is inside the grid and not an obstacle.
   bool free(const std::vector<int>& c) const { return grid_->free(c); }
+  /// The number of skeleton components: the length of every signature.
   std::size_t obstacle_count() const { return edges_.components(); }
-  // Labels every edge now, on `threads` threads (the table is filled serially afterwards, so ids stay
-  // deterministic); only edges that cross something are stored.
+  /// Labels every edge now, on `threads` threads (the table is filled serially afterwards, so ids stay
+  /// deterministic); only edges that cross something are stored.
   void precompute_increments(int threads);
-  std::size_t crossing_edges() const { return labels_.crossing(); }  // labelled edges that cross something
+  /// The number of labelled edges that cross the skeleton's shadow.
+  std::size_t crossing_edges() const { return labels_.crossing(); }
 
-  // The allowed moves from v: f(u, cost), without signatures.
+  /// Space concept: the allowed moves from v, f(u, cost), without signatures.
   template <class F>
   void for_each_move(Vertex v, F&& f) const {
     moves(v, [&](Vertex u, double cost, std::size_t, const std::vector<int>&, const std::vector<int>&) { f(u, cost); });
   }
+  /// Space concept: f(u, cost, increment) for every move v -> u allowed by the box rule.
   template <class F>
   void for_each_neighbor(Vertex v, F&& f) const {
     moves(v, [&](Vertex u, double cost, std::size_t o, const std::vector<int>& c, const std::vector<int>& cu) {
       f(u, cost, increment(v, o, c, cu));
     });
   }
-  // The exact cost-to-go (exact_cost_to_go) as heuristic; nullptr: Euclidean.
+  /// Space concept: the exact cost-to-go (exact_cost_to_go) as heuristic; nullptr: Euclidean.
   void set_cost_to_go(CostToGo h) { cost_to_go_ = std::move(h); }
 
+  /// Space concept: the exact cost-to-go when installed, else the Euclidean distance times the resolution.
   double heuristic(Vertex v, Vertex goal) const {
     if (cost_to_go_) return (*cost_to_go_)[v];
     const auto a = cell(v), b = cell(goal);

@@ -30,7 +30,7 @@ struct ClassQuery {
 /// so the defaults bound memory.  Combine two sets with `a & b` (each bound the tighter of the two), as OMPL
 /// composes its PlannerTerminationConditions.
 struct SearchBounds {
-  std::size_t max_expansions = std::numeric_limits<std::size_t>::max();
+  std::size_t max_expansions = std::numeric_limits<std::size_t>::max();  ///< states expanded
   std::size_t max_states = std::size_t{1} << 31;  ///< lifted states stored (31-bit node ids)
   std::size_t max_memory_bytes = std::size_t{4} << 30;  ///< nodes, index, per-vertex heads and open list
   /// Path cost bound: no class costing more is returned, and no state that cannot reach the goal within it
@@ -63,8 +63,8 @@ std::string to_string(StopReason r);
 /// One homology class found: its rank (1 = least cost), cost, signature and a least-cost path in it.
 template <class Vertex>
 struct ClassPath {
-  std::size_t rank = 0;
-  double cost = 0;
+  std::size_t rank = 0;            ///< 1 for the first class found
+  double cost = 0;                 ///< the path's cost
   std::uint32_t signature_id = 0;  ///< id in the space's SignatureTable
   SparseSignature signature;       ///< obstacle -> winding / linking number, zeros left out
   std::vector<Vertex> path;        ///< start ... goal
@@ -72,20 +72,26 @@ struct ClassPath {
 
 /// Snapshot of a running search, for progress displays and stop conditions.
 struct SearchProgress {
-  std::size_t expanded = 0, states = 0, open = 0, classes = 0;
-  double f = 0;  ///< f of the state being expanded: with weight 1, a lower bound on every class still to come
-  double seconds = 0;
+  std::size_t expanded = 0;  ///< states expanded so far
+  std::size_t states = 0;    ///< states stored
+  std::size_t open = 0;      ///< states waiting in the open list
+  std::size_t classes = 0;   ///< classes found
+  double f = 0;              ///< f of the state being expanded: with weight 1, a lower bound on every class to come
+  double seconds = 0;        ///< wall-clock time so far
 };
 
+/// What a search found, its work, and why it stopped.
 template <class Vertex>
 struct SearchResult {
   std::vector<ClassPath<Vertex>> classes;  ///< in the order found (cost order when the weight is 1)
-  std::size_t expanded = 0, generated = 0, states = 0;
+  std::size_t expanded = 0;                ///< states expanded
+  std::size_t generated = 0;               ///< states generated (pushed on the open list)
+  std::size_t states = 0;                  ///< states stored
   std::size_t pruned_by_cost = 0;  ///< states not stored because they cannot reach the goal within max_cost
   std::size_t memory_bytes = 0;    ///< nodes + state index + per-vertex heads + peak open list
   double shortest_cost = std::numeric_limits<double>::infinity();  ///< first goal state's cost, any class
-  StopReason stop = StopReason::Exhausted;
-  double seconds = 0;
+  StopReason stop = StopReason::Exhausted;  ///< why the search ended
+  double seconds = 0;                       ///< wall-clock time of the search
 };
 
 }  // namespace hsig::search

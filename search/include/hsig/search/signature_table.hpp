@@ -18,22 +18,25 @@ SparseSignature normalized(SparseSignature s);
 /// The dense vector over `m` obstacles (entries of obstacles >= m are dropped).
 std::vector<std::int64_t> to_dense(const SparseSignature& s, std::size_t m);
 
+/// Interned signatures and edge increments, with cached transitions (see the header comment).
 class SignatureTable {
  public:
   SignatureTable() { intern({}); }
-  static constexpr std::uint32_t kZero = 0;
+  static constexpr std::uint32_t kZero = 0;  ///< the id of the zero signature (the start's)
 
   /// The id of `s`, which must be normalized (see normalized()).
   std::uint32_t intern(const SparseSignature& s);
+  /// The signature of an id.
   const SparseSignature& get(std::uint32_t id) const { return sigs_[id]; }
+  /// The number of distinct signatures interned.
   std::size_t size() const { return sigs_.size(); }
 
-  // Registers an edge increment (a sparse vector; equal ones share an id) and returns its id; 0 is "crosses
-  // nothing".
+  /// Registers an edge increment (a normalized sparse vector; equal ones share an id) and returns its id; 0 is
+  /// "crosses nothing".
   std::uint32_t add_increment(const SparseSignature& inc);
-  // id of get(sig) + increment(inc), cached.
+  /// The id of get(sig) + increment(inc), cached.  Throws std::overflow_error past 32-bit entries.
   std::uint32_t apply(std::uint32_t sig, std::uint32_t inc);
-  // Dense form over `m` obstacles.
+  /// The dense form of id over `m` obstacles.
   std::vector<std::int64_t> dense(std::uint32_t id, std::size_t m) const;
 
  private:

@@ -20,9 +20,11 @@
 
 namespace hsig::search {
 
+/// A space-time grid (time last) as a Space (space.hpp): moves advance time by one step, the goal is a position
+/// at any time (a goal set), edge labels from a (D-2)-cycle skeleton in space-time.
 class TimeGridSpace {
  public:
-  using Vertex = std::uint32_t;
+  using Vertex = std::uint32_t;  ///< the cell index of kernel::GridND (time the last axis)
 
   /// grid.shape = spatial shape + {T}; time_cost >= 0 (finite) is added to every step (waiting included).
   /// `attempt`: shadow direction (exact signatures) or base point (phi), as for GridSpaceND.  The grid is shared,
@@ -30,30 +32,39 @@ class TimeGridSpace {
   TimeGridSpace(std::shared_ptr<const kernel::GridND> grid, const kernel::Chain& skeleton, double time_cost,
                 int attempt, EdgeSignatureKind kind = EdgeSignatureKind::Exact);
 
+  /// Space concept: the table the increment ids belong to.
   SignatureTable& table() const { return table_; }
+  /// The space-time grid the space searches.
   const kernel::GridND& grid() const { return *grid_; }
+  /// Space concept: one vertex per space-time cell.
   std::size_t vertex_count() const { return grid_->size(); }
+  /// D = spatial axes + 1.
   int dims() const { return static_cast<int>(grid_->shape.size()); }
+  /// The vertex of a space-time cell (inside the grid).
   Vertex vertex(const std::vector<int>& c) const { return grid_->index(c); }
+  /// The space-time cell of a vertex.
   std::vector<int> cell(Vertex v) const { return grid_->cell(v); }
+  /// True when the space-time cell is inside the grid and not an obstacle.
   bool free(const std::vector<int>& c) const { return grid_->free(c); }
-  // Labels every step now, on `threads` threads; only steps that cross something are stored.
+  /// Labels every step now, on `threads` threads; only steps that cross something are stored.
   void precompute_increments(int threads);
 
-  // The allowed moves from v: f(u, cost), without signatures.
+  /// Space concept: the allowed steps from v, f(u, cost), without signatures.
   template <class F>
   void for_each_move(Vertex v, F&& f) const {
     moves(v, [&](Vertex u, double cost, std::size_t, const std::vector<int>&) { f(u, cost); });
   }
+  /// Space concept: f(u, cost, increment) for every allowed step v -> u (waiting included).
   template <class F>
   void for_each_neighbor(Vertex v, F&& f) const {
     moves(v, [&](Vertex u, double cost, std::size_t o, const std::vector<int>& cu) { f(u, cost, increment(v, o, cu)); });
   }
-  // The exact cost-to-go to the goal position at any time (exact_cost_to_go; it sees the moving obstacles) as
-  // heuristic; nullptr: the lower bound below.
+  /// Space concept: the exact cost-to-go to the goal position at any time (exact_cost_to_go; it sees the moving
+  /// obstacles) as heuristic; nullptr: the lower bound of heuristic().
   void set_cost_to_go(CostToGo h) { cost_to_go_ = std::move(h); }
 
-  // Lower bound: the spatial distance plus the time cost of the fewest steps.
+  /// Space concept: the exact cost-to-go when installed, else the spatial distance plus the time cost of the
+  /// fewest steps.
   double heuristic(Vertex v, Vertex goal) const {
     if (cost_to_go_) return (*cost_to_go_)[v];
     const auto a = cell(v), b = cell(goal);
@@ -65,13 +76,15 @@ class TimeGridSpace {
     }
     return std::sqrt(s) + time_cost_ * cheb;
   }
+  /// Space concept (goal set): v is at the goal's spatial cell, at any time.
   bool is_goal(Vertex v, Vertex goal) const {
     const auto a = cell(v), b = cell(goal);
     for (int d = 0; d + 1 < dims(); ++d)
       if (a[d] != b[d]) return false;
     return true;
   }
-  // The closing segment from the goal state's time to the last time step at the same position.
+  /// Space concept: the increment of the closing segment from a goal state's time to the last time step at the
+  /// same position, so that paths arriving at different times compare as homology classes.
   std::uint32_t goal_increment(Vertex v) const;
 
  private:

@@ -13,14 +13,22 @@ namespace hsig::tasks {
 /// option's name ("--threads: ...").
 class OptionError : public kernel::InputError {
  public:
+  /// `option` as the command line spells it ("--threads"), `why` in words.
   OptionError(const std::string& option, const std::string& why) : kernel::InputError(option + ": " + why), option_(option) {}
+  /// The option's name.
   const std::string& option() const { return option_; }
 
  private:
   std::string option_;
 };
 
-enum ExitStatus : int { kSuccess = 0, kNoResult = 1, kBadInput = 2, kCheckFailed = 3 };
+/// The command line's exit statuses.
+enum ExitStatus : int {
+  kSuccess = 0,     ///< the task succeeded
+  kNoResult = 1,    ///< no path or class within the bounds
+  kBadInput = 2,    ///< bad input or option
+  kCheckFailed = 3  ///< a correctness check failed
+};
 
 /// The exit status for an exception thrown by a task: kCheckFailed for kernel::CheckFailed, kBadInput otherwise.
 int exit_status_of(const std::exception& e);

@@ -16,8 +16,8 @@ std::vector<double> parse_numbers(const std::string& text, const std::string& op
 
 /// A start or goal: coordinates (cells, metres or roadmap coordinates, by map kind) or, for roadmaps, "#i", a vertex.
 struct PointSpec {
-  std::vector<double> coords;
-  std::optional<std::uint32_t> vertex;
+  std::vector<double> coords;           ///< the coordinates, when given so
+  std::optional<std::uint32_t> vertex;  ///< the vertex index of "#i"
 };
 PointSpec parse_point(const std::string& text, const std::string& option);
 

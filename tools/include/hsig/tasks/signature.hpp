@@ -13,6 +13,7 @@
 
 namespace hsig::tasks {
 
+/// What to evaluate (see the file comment) and how.
 struct SignatureRequest {
   std::string singular;  ///< S: a chain file; empty with `cycle` given: the linking matrix of `cycle`'s loops
   std::string cycle;     ///< W: a chain file, OBJ/PLY polylines or BCC curves; both empty: the paper's example
@@ -26,22 +27,31 @@ struct SignatureRequest {
   std::function<void(const std::string&)> progress;  ///< optional status lines
 };
 
+/// The evaluated matrix and how it was obtained.
 struct SignatureResult {
-  enum class Mode { Pairwise, Linking, PaperExample } mode = Mode::Pairwise;
-  int dimension = 0, N = 0;
+  /// What was evaluated.
+  enum class Mode {
+    Pairwise,     ///< phi_{S_j}(W_i) of two chain files
+    Linking,      ///< the linking matrix of one loop collection
+    PaperExample  ///< the paper's 5-D example
+  };
+  Mode mode = Mode::Pairwise;              ///< what was evaluated
+  int dimension = 0;                       ///< D
+  int N = 0;                               ///< W is an (N-1)-chain
   std::string method;                      ///< the method used ("mixed" when rows differ)
   std::vector<std::string> row_methods;    ///< per row when mixed
-  std::vector<std::string> rows, columns;  ///< component names of W and S (loops for linking matrices)
-  Eigen::MatrixXd phi, error_estimate;
+  std::vector<std::string> rows;           ///< component names of W (loops for linking matrices)
+  std::vector<std::string> columns;        ///< component names of S (loops for linking matrices)
+  Eigen::MatrixXd phi;                     ///< rows x columns
+  Eigen::MatrixXd error_estimate;          ///< per entry
   std::vector<bool> closed;                ///< per row
-  std::size_t evaluations = 0;
-  // Linking matrices:
-  std::size_t segments = 0;
-  std::optional<int> bcc_samples;
-  std::vector<int> bcc_samples_tried;
+  std::size_t evaluations = 0;             ///< quadrature integrand evaluations
+  std::size_t segments = 0;                ///< linking matrices: segments over all loops
+  std::optional<int> bcc_samples;          ///< BCC input: the samples per span used
+  std::vector<int> bcc_samples_tried;      ///< BCC input: the samplings computed on the way
   std::optional<double> error_bound;       ///< Barnes–Hut
   std::string example;                     ///< the paper example's description
-  double seconds = 0;
+  double seconds = 0;                      ///< wall-clock time
 };
 
 /// Runs the request.  Throws OptionError / kernel::InputError for bad input (exit 2), kernel::DegenerateGeometry
