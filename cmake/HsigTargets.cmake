@@ -7,7 +7,12 @@ add_library(hsig_build_flags INTERFACE)
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   target_compile_options(hsig_build_flags INTERFACE -Wall -Wextra -Wpedantic)
 endif()
-if(HSIG_SANITIZE)
+if(HSIG_BUILD_FUZZERS)
+  # Coverage for libFuzzer everywhere; the sanitizers the fuzzers run under.
+  target_compile_options(hsig_build_flags INTERFACE -fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+                                                    -g)
+  target_link_options(hsig_build_flags INTERFACE -fsanitize=address,undefined)
+elseif(HSIG_SANITIZE)
   target_compile_options(hsig_build_flags INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer
                                                     -fno-sanitize-recover=undefined)
   target_link_options(hsig_build_flags INTERFACE -fsanitize=address,undefined)

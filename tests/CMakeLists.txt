@@ -13,6 +13,7 @@ add_executable(hsig_tests
   test_cli.cpp
   test_json_schema.cpp
   test_search_api.cpp
+  test_fuzz_regressions.cpp
   test_search.cpp
   test_search_nd.cpp)
 target_link_libraries(hsig_tests PRIVATE hsig::tasks GTest::gtest_main hsig_build_flags)

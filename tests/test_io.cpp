@@ -87,7 +87,7 @@ TEST(Bcc, RejectsBadFiles) {
     io::read_bcc(p.string());
     FAIL();
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("ends inside curve 0"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("more than the"), std::string::npos) << e.what();
   }
   fs::remove(p);
 }

@@ -328,10 +328,22 @@ TEST(Maps, RosTestmapMatchesMapServer) {
       EXPECT_EQ(m.grid.at(x, y), v != 0) << x << "," << y;
     }
   EXPECT_DOUBLE_EQ(m.resolution, 0.1);
+  // The origin [2, 3, yaw 1] is the pose of the bottom-left corner: the point 0.05 m along both map axes from it
+  // (rotated by the yaw into the world) is in the bottom-left cell; cell centres map back to themselves.
   int cx, cy;
-  ASSERT_TRUE(m.world_to_cell(2.05, 3.05, &cx, &cy));  // origin corner cell: bottom-left
+  const double c = std::cos(1.0), s = std::sin(1.0);
+  ASSERT_TRUE(m.world_to_cell(2.0 + c * 0.05 - s * 0.05, 3.0 + s * 0.05 + c * 0.05, &cx, &cy));
   EXPECT_EQ(cx, 0);
   EXPECT_EQ(cy, m.grid.height - 1);
+  for (int y = 0; y < m.grid.height; ++y)
+    for (int x = 0; x < m.grid.width; ++x) {
+      double wx, wy;
+      m.cell_to_world(x, y, &wx, &wy);
+      ASSERT_TRUE(m.world_to_cell(wx, wy, &cx, &cy));
+      EXPECT_EQ(cx, x);
+      EXPECT_EQ(cy, y);
+    }
+  EXPECT_FALSE(m.world_to_cell(2.05, 3.05 - 0.2, &cx, &cy));  // below the rotated map
 }
 
 TEST(OpenLists, RadixQueuePopsInOrderOfF) {

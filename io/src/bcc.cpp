@@ -1,5 +1,7 @@
 #include "hsig/io/bcc.hpp"
 
+#include "hsig/io/detail/input_file.hpp"
+
 #include <cmath>
 #include <cstdint>
 #include <algorithm>
@@ -15,8 +17,8 @@ using kernel::SplineCurve;
 using kernel::SplineKind;
 
 CurveSet read_bcc(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path + ": cannot open");
+  detail::InputFile file(path, true);
+  std::ifstream& in = file.stream();
   char header[64];
   if (!in.read(header, 64)) throw InputError(path + ": shorter than the 64-byte BCC header");
   if (std::memcmp(header, "BCC", 3) != 0) throw InputError(path + ": not a BCC file (no 'BCC' signature)");
@@ -38,6 +40,14 @@ CurveSet read_bcc(const std::string& path) {
   std::uint64_t curve_count, point_count;
   std::memcpy(&curve_count, header + 8, 8);
   std::memcpy(&point_count, header + 16, 8);
+  // The counts are checked against the bytes that really follow before anything is allocated for them: each curve
+  // takes 4 bytes for its count and 12 per point.
+  const std::uint64_t rest = file.remaining();
+  if (curve_count > rest / 4 || point_count > rest / 12 || 4 * curve_count + 12 * point_count > rest)
+    throw InputError(path + ": the header claims " + std::to_string(curve_count) + " curves and " +
+                     std::to_string(point_count) + " points, more than the " + std::to_string(rest) +
+                     " bytes that follow it hold");
+  f.curves.reserve(static_cast<std::size_t>(curve_count));
   std::uint64_t read_points = 0;
   for (std::uint64_t c = 0; c < curve_count; ++c) {
     const auto offset = static_cast<long long>(in.tellg());
@@ -65,6 +75,9 @@ CurveSet read_bcc(const std::string& path) {
     read_points += count;
     f.curves.push_back(std::move(curve));
   }
+  if (read_points != point_count)
+    throw InputError(path + ": the curves hold " + std::to_string(read_points) + " points, the header says " +
+                     std::to_string(point_count));
   return f;
 }
 

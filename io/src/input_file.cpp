@@ -56,11 +56,11 @@ bool InputFile::next_line(std::string& line) {
       break;
     }
     if (line.size() > kMaxLineBytes)
-      throw InputError(path_ + ":" + std::to_string(line_ + 1) + ": a line longer than " +
+      throw InputError(path_ + ": line " + std::to_string(line_ + 1) + ": a line longer than " +
                        std::to_string(kMaxLineBytes) + " bytes (not a text file of this kind?)");
   }
   if (line.size() > kMaxLineBytes)
-    throw InputError(path_ + ":" + std::to_string(line_ + 1) + ": a line longer than " + std::to_string(kMaxLineBytes) +
+    throw InputError(path_ + ": line " + std::to_string(line_ + 1) + ": a line longer than " + std::to_string(kMaxLineBytes) +
                      " bytes (not a text file of this kind?)");
   if (!any) return false;
   ++line_;
@@ -68,7 +68,7 @@ bool InputFile::next_line(std::string& line) {
   return true;
 }
 
-std::string InputFile::where() const { return path_ + ":" + std::to_string(line_) + ": "; }
+std::string InputFile::where() const { return path_ + ": line " + std::to_string(line_) + ": "; }
 
 std::string InputFile::read_all(std::size_t limit) {
   if (regular_ && size_ > limit)

@@ -1,15 +1,15 @@
 #include "hsig/io/map2d.hpp"
 
+#include "hsig/io/detail/input_file.hpp"
 #include "hsig/io/file_kind.hpp"
 
 #include <png.h>
 #include <yaml-cpp/yaml.h>
 
+#include <cerrno>
 #include <cmath>
-#include <cstdio>
+#include <cstdlib>
 #include <filesystem>
-#include <fstream>
-#include <memory>
 #include <sstream>
 
 namespace hsig::io {
@@ -17,115 +17,195 @@ namespace hsig::io {
 using kernel::GridMap2D;
 using kernel::InputError;
 
+namespace {
+
+// Largest side of a 2-D map any reader accepts (the cell count is bounded by kernel::kMaxGridCells as well).
+constexpr long long kMaxMapSide = 1 << 20;
+
+long long parse_header_int(const std::string& tok, const std::string& where, long long lo, long long hi) {
+  errno = 0;
+  char* end = nullptr;
+  const long long v = std::strtoll(tok.c_str(), &end, 10);
+  if (tok.empty() || end != tok.c_str() + tok.size() || errno == ERANGE || v < lo || v > hi)
+    throw InputError(where + "'" + tok + "' is not an integer in " + std::to_string(lo) + " .. " + std::to_string(hi));
+  return v;
+}
+
+std::vector<std::string> words(const std::string& line) {
+  std::vector<std::string> w;
+  std::istringstream ss(line);
+  std::string t;
+  while (ss >> t) w.push_back(t);
+  return w;
+}
+
+}  // namespace
+
 GridMap2D read_movingai_map(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path + ": cannot open");
+  detail::InputFile f(path, false);
   GridMap2D m;
   m.source = path;
-  std::string word;
-  int width = -1, height = -1, line = 0;
-  std::string text;
-  while (in >> word) {
-    if (word == "type") {
-      in >> text;
-    } else if (word == "height") {
-      in >> height;
-    } else if (word == "width") {
-      in >> width;
-    } else if (word == "map") {
-      break;
-    } else {
-      throw InputError(path + ": unexpected header word '" + word + "'");
-    }
+  long long width = -1, height = -1;
+  std::string line;
+  // Header: "type T", "height H", "width W" in any order, then "map".
+  while (true) {
+    if (!f.next_line(line)) throw InputError(path + ": the header ends before the 'map' line");
+    const auto w = words(line);
+    if (w.empty()) continue;
+    if (w[0] == "map" && w.size() == 1) break;
+    if (w.size() != 2) throw InputError(f.where() + "expected 'type', 'height', 'width' or 'map', got '" + line.substr(0, 40) + "'");
+    if (w[0] == "type") continue;
+    if (w[0] == "height")
+      height = parse_header_int(w[1], f.where(), 1, kMaxMapSide);
+    else if (w[0] == "width")
+      width = parse_header_int(w[1], f.where(), 1, kMaxMapSide);
+    else
+      throw InputError(f.where() + "unexpected header word '" + w[0].substr(0, 40) + "'");
   }
-  if (width <= 0 || height <= 0) throw InputError(path + ": missing or bad width/height header");
-  m.grid.width = width;
-  m.grid.height = height;
-  m.grid.occupied.assign(static_cast<std::size_t>(width) * height, 0);
-  std::getline(in, text);
-  line = 4;
-  for (int y = 0; y < height; ++y) {
-    ++line;
-    if (!std::getline(in, text)) throw InputError(path + ": line " + std::to_string(line) + ": the map ends early");
-    if (!text.empty() && text.back() == '\r') text.pop_back();
-    if (static_cast<int>(text.size()) < width)
-      throw InputError(path + ": line " + std::to_string(line) + ": row has " + std::to_string(text.size()) +
-                       " cells, expected " + std::to_string(width));
-    for (int x = 0; x < width; ++x) {
-      const char c = text[x];
+  if (width <= 0 || height <= 0) throw InputError(path + ": missing width or height header");
+  const std::size_t cells = kernel::checked_cell_count({width, height}, path);
+  // Every row takes at least `width` bytes: a header that claims more than the file holds is refused before the
+  // grid is allocated.
+  if (f.regular() && static_cast<std::uint64_t>(cells) > f.remaining())
+    throw InputError(path + ": the header claims " + std::to_string(width) + " x " + std::to_string(height) +
+                     " cells but only " + std::to_string(f.remaining()) + " bytes follow it");
+  m.grid.width = static_cast<int>(width);
+  m.grid.height = static_cast<int>(height);
+  m.grid.occupied.assign(cells, 0);
+  for (int y = 0; y < m.grid.height; ++y) {
+    if (!f.next_line(line)) throw InputError(path + ": the map ends after " + std::to_string(y) + " of " +
+                                             std::to_string(height) + " rows");
+    if (static_cast<long long>(line.size()) != width)
+      throw InputError(f.where() + "row has " + std::to_string(line.size()) + " cells, expected " + std::to_string(width));
+    for (int x = 0; x < m.grid.width; ++x) {
+      const char c = line[x];
       // '.', 'G', 'S' passable; '@', 'O', 'T', 'W' not (MovingAI; water and trees block 8-connected agents).
       if (c == '.' || c == 'G' || c == 'S')
         continue;
       else if (c == '@' || c == 'O' || c == 'T' || c == 'W')
-        m.grid.occupied[static_cast<std::size_t>(y) * width + x] = 1;
+        m.grid.occupied[static_cast<std::size_t>(y) * m.grid.width + x] = 1;
       else
-        throw InputError(path + ": line " + std::to_string(line) + ", column " + std::to_string(x + 1) +
-                         ": unknown terrain '" + std::string(1, c) + "'");
+        throw InputError(f.where() + "column " + std::to_string(x + 1) + ": unknown terrain character (byte " +
+                         std::to_string(static_cast<unsigned char>(c)) + ")");
     }
   }
+  while (f.next_line(line))
+    if (!words(line).empty()) throw InputError(f.where() + "text after the last map row");
   return m;
 }
 
 namespace {
 
-GreyImage read_pgm_image(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path + ": cannot open");
-  std::string magic;
-  in >> magic;
-  if (magic != "P5" && magic != "P2") throw InputError(path + ": not a PGM file (magic '" + magic + "')");
-  auto next_int = [&]() {
-    int v;
-    while (true) {
-      in >> std::ws;
-      if (in.peek() == '#') {
-        std::string skip;
-        std::getline(in, skip);
-        continue;
-      }
-      if (!(in >> v)) throw InputError(path + ": bad PGM header");
-      return v;
+// PGM header tokens: whitespace-separated, '#' comments to the end of the line; bounded in length.
+std::string pgm_token(detail::InputFile& f) {
+  auto& in = f.stream();
+  std::string tok;
+  while (true) {
+    const int c = in.get();
+    if (c == EOF) throw InputError(f.path() + ": the PGM header ends early");
+    if (c == '#') {
+      int d;
+      std::size_t skipped = 0;
+      while ((d = in.get()) != EOF && d != '\n')
+        if (++skipped > detail::kMaxLineBytes) throw InputError(f.path() + ": a PGM comment longer than 1 MiB");
+      continue;
     }
-  };
+    if (std::isspace(c)) continue;
+    tok += static_cast<char>(c);
+    break;
+  }
+  while (true) {
+    const int c = in.peek();
+    if (c == EOF || std::isspace(c) || c == '#') break;
+    tok += static_cast<char>(in.get());
+    if (tok.size() > 20) throw InputError(f.path() + ": not a PGM file (a header token longer than 20 bytes)");
+  }
+  return tok;
+}
+
+GreyImage read_pgm_image(const std::string& path) {
+  detail::InputFile f(path, true);
+  const std::string magic = pgm_token(f);
+  if (magic != "P5" && magic != "P2") throw InputError(path + ": not a PGM file (no P5 or P2 signature)");
   GreyImage img;
-  img.width = next_int();
-  img.height = next_int();
-  const int maxval = next_int();
-  if (img.width <= 0 || img.height <= 0 || maxval <= 0 || maxval > 65535) throw InputError(path + ": bad PGM header");
-  img.pixels.resize(static_cast<std::size_t>(img.width) * img.height);
+  const long long w = parse_header_int(pgm_token(f), path + ": width: ", 1, kMaxMapSide);
+  const long long h = parse_header_int(pgm_token(f), path + ": height: ", 1, kMaxMapSide);
+  const long long maxval = parse_header_int(pgm_token(f), path + ": maxval: ", 1, 65535);
+  const std::size_t n = kernel::checked_cell_count({w, h}, path);
+  img.width = static_cast<int>(w);
+  img.height = static_cast<int>(h);
   if (magic == "P5") {
-    in.get();  // the single whitespace after maxval
+    f.stream().get();  // the single whitespace after maxval
     const int bytes = maxval > 255 ? 2 : 1;
-    std::vector<unsigned char> raw(img.pixels.size() * bytes);
-    if (!in.read(reinterpret_cast<char*>(raw.data()), static_cast<std::streamsize>(raw.size())))
-      throw InputError(path + ": pixel data ends early");
-    for (std::size_t i = 0; i < img.pixels.size(); ++i) {
-      const int v = bytes == 2 ? (raw[2 * i] << 8 | raw[2 * i + 1]) : raw[i];
+    const std::uint64_t need = static_cast<std::uint64_t>(n) * bytes;
+    if (f.regular() && need > f.remaining())
+      throw InputError(path + ": the header claims " + std::to_string(w) + " x " + std::to_string(h) + " pixels (" +
+                       std::to_string(need) + " bytes) but only " + std::to_string(f.remaining()) + " bytes follow it");
+    std::string raw;
+    // Read in chunks: from a stream (a FIFO, a device) the buffer grows only with the data that really arrives.
+    std::vector<char> chunk(1 << 16);
+    while (raw.size() < need) {
+      const std::size_t want = static_cast<std::size_t>(std::min<std::uint64_t>(chunk.size(), need - raw.size()));
+      f.stream().read(chunk.data(), static_cast<std::streamsize>(want));
+      const auto got = static_cast<std::size_t>(f.stream().gcount());
+      if (got == 0) throw InputError(path + ": pixel data ends after " + std::to_string(raw.size()) + " of " +
+                                     std::to_string(need) + " bytes");
+      raw.append(chunk.data(), got);
+    }
+    img.pixels.resize(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      const auto* u = reinterpret_cast<const unsigned char*>(raw.data());
+      const int v = bytes == 2 ? (u[2 * i] << 8 | u[2 * i + 1]) : u[i];
+      if (v > maxval) throw InputError(path + ": pixel " + std::to_string(i) + " exceeds maxval");
       img.pixels[i] = static_cast<std::uint8_t>(std::lround(255.0 * v / maxval));
     }
   } else {
-    for (auto& p : img.pixels) p = static_cast<std::uint8_t>(std::lround(255.0 * next_int() / maxval));
+    if (f.regular() && static_cast<std::uint64_t>(n) * 2 > f.remaining() + 1)
+      throw InputError(path + ": the header claims " + std::to_string(w) + " x " + std::to_string(h) +
+                       " pixels but the file is too short for them");
+    img.pixels.reserve(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      const long long v = parse_header_int(pgm_token(f), path + ": pixel " + std::to_string(i) + ": ", 0, maxval);
+      img.pixels.push_back(static_cast<std::uint8_t>(std::lround(255.0 * v / maxval)));
+    }
   }
   return img;
 }
 
 GreyImage read_png_image(const std::string& path) {
+  detail::InputFile f(path, true);
+  const std::string data = f.read_all(std::size_t{1} << 30);
   png_image image{};
   image.version = PNG_IMAGE_VERSION;
-  if (!png_image_begin_read_from_file(&image, path.c_str()))
-    throw InputError(path + ": cannot read PNG: " + image.message);
-  image.format = PNG_FORMAT_GA;
-  std::vector<std::uint8_t> buf(PNG_IMAGE_SIZE(image));
-  if (!png_image_finish_read(&image, nullptr, buf.data(), 0, nullptr)) {
+  if (!png_image_begin_read_from_memory(&image, data.data(), data.size()))
+    throw InputError(path + ": not a readable PNG (" + std::string(image.message) + ")");
+  const long long w = image.width, h = image.height;
+  if (w > kMaxMapSide || h > kMaxMapSide) {
     png_image_free(&image);
-    throw InputError(path + ": cannot decode PNG: " + image.message);
+    throw kernel::LimitExceeded(path + ": " + std::to_string(w) + " x " + std::to_string(h) + " pixels; sides up to " +
+                                std::to_string(kMaxMapSide) + " are read");
+  }
+  const std::size_t n = kernel::checked_cell_count({w, h}, path);
+  // Deflate cannot expand data more than 1032:1: a small file that claims a huge image is refused before its
+  // pixels are allocated.
+  if (static_cast<std::uint64_t>(n) > 1032ull * data.size() + 4096) {
+    png_image_free(&image);
+    throw InputError(path + ": claims " + std::to_string(w) + " x " + std::to_string(h) + " pixels, more than its " +
+                     std::to_string(data.size()) + " bytes can hold");
+  }
+  image.format = PNG_FORMAT_GA;
+  std::vector<std::uint8_t> buf(2 * n);
+  if (!png_image_finish_read(&image, nullptr, buf.data(), 0, nullptr)) {
+    const std::string why = image.message;
+    png_image_free(&image);
+    throw InputError(path + ": cannot decode the PNG (" + why + ")");
   }
   GreyImage img;
-  img.width = static_cast<int>(image.width);
-  img.height = static_cast<int>(image.height);
-  img.pixels.resize(static_cast<std::size_t>(img.width) * img.height);
-  img.alpha.resize(img.pixels.size());
-  for (std::size_t i = 0; i < img.pixels.size(); ++i) {
+  img.width = static_cast<int>(w);
+  img.height = static_cast<int>(h);
+  img.pixels.resize(n);
+  img.alpha.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
     img.pixels[i] = buf[2 * i];
     img.alpha[i] = buf[2 * i + 1];
   }
@@ -146,65 +226,118 @@ GridMap2D from_image(const GreyImage& img, const std::string& path) {
   return m;
 }
 
+// The deepest nesting of YAML flow collections ([ ] and { }) outside quoted strings: yaml-cpp parses them
+// recursively, so a file nested thousands deep would overflow the stack.
+std::size_t yaml_flow_depth(const std::string& text) {
+  std::size_t depth = 0, deepest = 0;
+  char quote = 0;
+  for (char c : text) {
+    if (quote) {
+      if (c == quote) quote = 0;
+      continue;
+    }
+    if (c == '"' || c == '\'') quote = c;
+    if (c == '[' || c == '{') deepest = std::max(deepest, ++depth);
+    if ((c == ']' || c == '}') && depth) --depth;
+  }
+  return deepest;
+}
+
+double yaml_number(const YAML::Node& n, const std::string& path, const char* key) {
+  double v;
+  try {
+    v = n.as<double>();
+  } catch (const YAML::Exception&) {
+    throw InputError(path + ": '" + key + "' is not a number");
+  }
+  if (!std::isfinite(v)) throw InputError(path + ": '" + key + "' is not a finite number");
+  return v;
+}
+
 }  // namespace
 
 GreyImage read_grey_image(const std::string& path) {
   if (has_extension(path, ".png")) return read_png_image(path);
-  return read_pgm_image(path);
+  if (has_extension(path, ".pgm")) return read_pgm_image(path);
+  throw InputError(path + ": unknown image format (expected .pgm or .png)");
 }
 
 GridMap2D read_pgm(const std::string& path) { return from_image(read_pgm_image(path), path); }
 GridMap2D read_png(const std::string& path) { return from_image(read_png_image(path), path); }
 
 GridMap2D read_ros_yaml(const std::string& path) {
+  detail::InputFile f(path, false);
+  const std::string text = f.read_all(std::size_t{1} << 20);
+  if (yaml_flow_depth(text) > 16) throw InputError(path + ": YAML nested deeper than 16 levels (not a map file)");
   YAML::Node y;
   try {
-    y = YAML::LoadFile(path);
+    y = YAML::Load(text);
   } catch (const YAML::Exception& e) {
-    throw InputError(path + ": " + e.what());
+    throw InputError(path + ": invalid YAML at line " + std::to_string(e.mark.line + 1) + ", column " +
+                     std::to_string(e.mark.column + 1));
   }
+  if (!y.IsMap()) throw InputError(path + ": expected a YAML map of keys (image, resolution, origin, ...)");
   auto need = [&](const char* key) {
     if (!y[key]) throw InputError(path + ": missing key '" + std::string(key) + "'");
     return y[key];
   };
+  std::string image, mode = "trinary";
   try {
-    const std::string image = need("image").as<std::string>();
-    const double resolution = need("resolution").as<double>();
-    const auto origin = need("origin");
-    if (!origin.IsSequence() || origin.size() < 2) throw InputError(path + ": 'origin' must be [x, y, yaw]");
-    const double occ = y["occupied_thresh"] ? y["occupied_thresh"].as<double>() : 0.65;
-    const double fre = y["free_thresh"] ? y["free_thresh"].as<double>() : 0.196;
-    const bool negate = y["negate"] ? y["negate"].as<int>() != 0 : false;
-    const std::string mode = y["mode"] ? y["mode"].as<std::string>() : "trinary";
-    if (!(resolution > 0)) throw InputError(path + ": 'resolution' must be positive");
-    if (mode != "trinary" && mode != "scale" && mode != "raw")
-      throw InputError(path + ": unknown mode '" + mode + "'");
-    const std::filesystem::path img_path = std::filesystem::path(path).parent_path() / image;
-    const GreyImage img = read_grey_image(img_path.string());
-    GridMap2D m;
-    m.source = path;
-    m.resolution = resolution;
-    m.origin_x = origin[0].as<double>();
-    m.origin_y = origin[1].as<double>();
-    m.world_coordinates = true;
-    m.grid.width = img.width;
-    m.grid.height = img.height;
-    m.grid.occupied.resize(img.pixels.size());
-    for (std::size_t i = 0; i < img.pixels.size(); ++i) {
-      if (mode == "raw") {
-        m.grid.occupied[i] = img.pixels[i] >= 100 ? 1 : 0;  // raw values are occupancy percentages
-        continue;
-      }
-      // map_server: p = (255 - v) / 255 (v / 255 with negate); occupied above occupied_thresh.  Unknown
-      // (between the thresholds) is treated as an obstacle: planning never enters unmapped space.
+    image = need("image").as<std::string>();
+    if (y["mode"]) mode = y["mode"].as<std::string>();
+  } catch (const YAML::Exception&) {
+    throw InputError(path + ": 'image' and 'mode' must be strings");
+  }
+  const double resolution = yaml_number(need("resolution"), path, "resolution");
+  const auto origin = need("origin");
+  if (!origin.IsSequence() || origin.size() != 3) throw InputError(path + ": 'origin' must be [x, y, yaw]");
+  const double occ = y["occupied_thresh"] ? yaml_number(y["occupied_thresh"], path, "occupied_thresh") : 0.65;
+  const double fre = y["free_thresh"] ? yaml_number(y["free_thresh"], path, "free_thresh") : 0.196;
+  double negate_value = 0;
+  if (y["negate"]) negate_value = yaml_number(y["negate"], path, "negate");
+  if (negate_value != 0 && negate_value != 1) throw InputError(path + ": 'negate' must be 0 or 1");
+  const bool negate = negate_value == 1;
+  if (!(resolution > 0)) throw InputError(path + ": 'resolution' must be positive");
+  if (!(fre >= 0 && occ <= 1 && fre <= occ))
+    throw InputError(path + ": the thresholds must satisfy 0 <= free_thresh <= occupied_thresh <= 1");
+  if (mode != "trinary" && mode != "scale" && mode != "raw")
+    throw InputError(path + ": unknown mode '" + mode.substr(0, 40) + "' (trinary, scale or raw)");
+  std::filesystem::path img_path(image);
+  if (img_path.is_relative()) img_path = std::filesystem::path(path).parent_path() / img_path;
+  const GreyImage img = read_grey_image(img_path.string());
+  GridMap2D m;
+  m.source = path;
+  m.resolution = resolution;
+  m.origin_x = yaml_number(origin[0], path, "origin[0]");
+  m.origin_y = yaml_number(origin[1], path, "origin[1]");
+  m.yaw = yaml_number(origin[2], path, "origin[2]");
+  m.world_coordinates = true;
+  m.grid.width = img.width;
+  m.grid.height = img.height;
+  m.grid.occupied.resize(img.pixels.size());
+  m.unknown.assign(img.pixels.size(), 0);
+  for (std::size_t i = 0; i < img.pixels.size(); ++i) {
+    // map_server: a fully transparent pixel is unknown; raw mode reads the grey value as the occupancy percentage
+    // (above 100: unknown; occupied from occupied_thresh x 100); otherwise p = (255 - v) / 255 (v / 255 with negate), occupied above occupied_thresh,
+    // free below free_thresh, unknown between (in scale mode the values between are scaled probabilities: here
+    // they block as unknown cells do).
+    bool occupied = false, unknown = false;
+    if (mode != "raw" && !img.alpha.empty() && img.alpha[i] == 0) {
+      unknown = true;
+    } else if (mode == "raw") {
+      unknown = img.pixels[i] > 100;
+      occupied = !unknown && img.pixels[i] >= occ * 100;
+    } else {
       const double v = img.pixels[i];
       const double p = negate ? v / 255.0 : (255.0 - v) / 255.0;
-      m.grid.occupied[i] = (p > occ || p >= fre) ? 1 : 0;
+      occupied = p > occ;
+      unknown = !occupied && p >= fre;
     }
-    return m;
-  } catch (const YAML::Exception& e) {
-    throw InputError(path + ": " + e.what());
+    m.unknown[i] = unknown;
+    // Unknown space is treated as an obstacle: planning never enters unmapped space.
+    m.grid.occupied[i] = occupied || unknown;
   }
+  return m;
 }
 
 GridMap2D read_map_any(const std::string& path) {

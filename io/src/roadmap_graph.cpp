@@ -1,5 +1,6 @@
 #include "hsig/io/roadmap_graph.hpp"
 
+#include "hsig/io/detail/input_file.hpp"
 #include "hsig/io/file_kind.hpp"
 #include "hsig/kernel/errors.hpp"
 
@@ -9,23 +10,118 @@
 #include <boost/property_map/dynamic_property_map.hpp>
 
 #include <cmath>
-#include <fstream>
-#include <map>
 #include <limits>
+#include <map>
+#include <regex>
+#include <sstream>
 
 namespace hsig::io {
 
 using kernel::InputError;
 using kernel::Roadmap;
 
+namespace {
+
+constexpr std::size_t kMaxRoadmapBytes = std::size_t{256} << 20;
+constexpr std::size_t kMaxNesting = 64;
+
+// The deepest nesting of XML elements (GraphML) or of braces and brackets (Graphviz), outside comments and quoted
+// strings: Boost's readers recurse on it, so a deeply nested file would overflow the stack before they noticed
+// anything wrong.
+std::size_t nesting_depth(const std::string& t, bool xml) {
+  std::size_t depth = 0, deepest = 0;
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    const char c = t[i];
+    if (xml) {
+      if (c != '<') continue;
+      if (t.compare(i, 4, "<!--") == 0) {
+        const auto e = t.find("-->", i + 4);
+        if (e == std::string::npos) break;
+        i = e + 2;
+      } else if (t.compare(i, 9, "<![CDATA[") == 0) {
+        const auto e = t.find("]]>", i + 9);
+        if (e == std::string::npos) break;
+        i = e + 2;
+      } else if (i + 1 < t.size() && (t[i + 1] == '?' || t[i + 1] == '!')) {
+        const auto e = t.find('>', i);
+        if (e == std::string::npos) break;
+        i = e;
+      } else if (i + 1 < t.size() && t[i + 1] == '/') {
+        if (depth) --depth;
+      } else {
+        // An opening tag: it closes itself when it ends with "/>" (quoted attribute values may hold '>').
+        std::size_t j = i + 1;
+        char quote = 0;
+        while (j < t.size() && (quote || t[j] != '>')) {
+          if (quote && t[j] == quote)
+            quote = 0;
+          else if (!quote && (t[j] == '"' || t[j] == '\''))
+            quote = t[j];
+          ++j;
+        }
+        if (j >= t.size()) break;
+        if (t[j - 1] != '/') deepest = std::max(deepest, ++depth);
+        i = j;
+      }
+    } else {
+      if (c == '"') {
+        for (++i; i < t.size() && t[i] != '"'; ++i)
+          if (t[i] == '\\') ++i;
+      } else if (c == '/' && i + 1 < t.size() && t[i + 1] == '*') {
+        const auto e = t.find("*/", i + 2);
+        if (e == std::string::npos) break;
+        i = e + 1;
+      } else if ((c == '/' && i + 1 < t.size() && t[i + 1] == '/') || c == '#') {
+        const auto e = t.find('\n', i);
+        if (e == std::string::npos) break;
+        i = e;
+      } else if (c == '{' || c == '[' || c == '(') {
+        deepest = std::max(deepest, ++depth);
+      } else if ((c == '}' || c == ']' || c == ')') && depth) {
+        --depth;
+      }
+    }
+  }
+  return deepest;
+}
+
+// The value of a property the file does not give (Boost's readers leave defaults alone): no real coordinate or
+// weight is the most negative double.
+constexpr double kAbsent = -std::numeric_limits<double>::max();
+
+// Boost's messages in the project's words: the kind of error and, when Boost gives one, the line.
+std::string reader_error(const std::string& path, const char* format, const std::string& boost_text) {
+  std::smatch m;
+  const std::regex line_re(R"(\((\d+)\))");
+  std::string where;
+  if (std::regex_search(boost_text, m, line_re)) where = " near line " + m[1].str();
+  std::string why = "not a well-formed roadmap file";
+  if (boost_text.find("parallel") != std::string::npos || boost_text.find("multigraph") != std::string::npos)
+    why = "repeated edges are not allowed";
+  else if (boost_text.find("directed") != std::string::npos)
+    why = "the graph must be undirected";
+  else if (boost_text.find("any_cast") != std::string::npos || boost_text.find("lexical_cast") != std::string::npos)
+    why = "a vertex or edge attribute is not a number";
+  return path + ": malformed " + format + where + " (" + why + ")";
+}
+
+}  // namespace
+
 Roadmap read_roadmap(const std::string& path) {
   struct V {
-    double x = NAN, y = NAN, z = NAN, t = NAN;
+    double x = kAbsent, y = kAbsent, z = kAbsent, t = kAbsent;
   };
   struct E {
-    double weight = NAN;
+    double weight = kAbsent;
   };
   using G = boost::adjacency_list<boost::vecS, boost::vecS, boost::undirectedS, V, E>;
+  const bool dot = has_extension(path, ".dot") || has_extension(path, ".gv");
+  const char* format = dot ? "Graphviz" : "GraphML";
+  detail::InputFile file(path, false);
+  const std::string text = file.read_all(kMaxRoadmapBytes);
+  if (nesting_depth(text, !dot) > kMaxNesting)
+    throw InputError(path + ": " + format + " nested deeper than " + std::to_string(kMaxNesting) +
+                     " levels (not a roadmap file)");
   G g;
   boost::dynamic_properties dp(boost::ignore_other_properties);
   dp.property("x", boost::get(&V::x, g));
@@ -33,10 +129,8 @@ Roadmap read_roadmap(const std::string& path) {
   dp.property("z", boost::get(&V::z, g));
   dp.property("t", boost::get(&V::t, g));
   dp.property("weight", boost::get(&E::weight, g));
-  std::ifstream in(path);
-  if (!in) throw InputError(path + ": cannot open");
-  const bool dot = has_extension(path, ".dot") || has_extension(path, ".gv");
   try {
+    std::istringstream in(text);
     if (dot) {
       // Graphviz needs a node-id property; the ids are the file's names, the order is the file's order.
       std::map<G::vertex_descriptor, std::string> names;
@@ -47,30 +141,47 @@ Roadmap read_roadmap(const std::string& path) {
       boost::read_graphml(in, g, dp);
     }
   } catch (const std::exception& e) {
-    throw InputError(path + ": malformed " + std::string(dot ? "Graphviz" : "GraphML") + ": " + e.what());
+    throw InputError(reader_error(path, format, e.what()));
   }
   Roadmap m;
   const std::size_t n = boost::num_vertices(g);
   if (n == 0) throw InputError(path + ": the roadmap has no vertices");
-  auto all = [&](double V::*f) {
-    for (std::size_t i = 0; i < n; ++i)
-      if (!std::isfinite(g[i].*f)) return false;
-    return true;
-  };
-  if (!all(&V::x) || !all(&V::y)) throw InputError(path + ": every vertex needs finite x and y coordinates");
-  m.dimension = all(&V::z) ? (all(&V::t) ? 4 : 3) : 2;
+  if (n >= 0xFFFFFFFFull) throw kernel::LimitExceeded(path + ": too many vertices");
+  // The dimension: 2 with x and y, 3 with z too, 4 with t; every vertex the same.
+  auto given = [&](double V::*f) { return g[0].*f != kAbsent; };
+  m.dimension = given(&V::z) ? (given(&V::t) ? 4 : 3) : 2;
   m.coords.resize(m.dimension, static_cast<Eigen::Index>(n));
   for (std::size_t i = 0; i < n; ++i) {
     const double c[4] = {g[i].x, g[i].y, g[i].z, g[i].t};
-    for (int d = 0; d < m.dimension; ++d) m.coords(d, static_cast<Eigen::Index>(i)) = c[d];
+    const char* names[4] = {"x", "y", "z", "t"};
+    for (int d = 0; d < 4; ++d) {
+      const bool present = c[d] != kAbsent;
+      if (d < m.dimension) {
+        if (!present)
+          throw InputError(path + ": vertex " + std::to_string(i) + " has no '" + names[d] + "' (the first vertex has " +
+                           std::to_string(m.dimension) + " coordinates)");
+        if (!std::isfinite(c[d]))
+          throw InputError(path + ": vertex " + std::to_string(i) + ": '" + names[d] + "' is not a finite number");
+        m.coords(d, static_cast<Eigen::Index>(i)) = c[d];
+      } else if (present) {
+        throw InputError(path + ": vertex " + std::to_string(i) + " has '" + names[d] + "' but the first vertex has " +
+                         std::to_string(m.dimension) + " coordinates");
+      }
+    }
   }
-  for (auto [it, end] = boost::edges(g); it != end; ++it) {
+  std::size_t k = 0;
+  for (auto [it, end] = boost::edges(g); it != end; ++it, ++k) {
     const auto a = static_cast<std::uint32_t>(boost::source(*it, g)), b = static_cast<std::uint32_t>(boost::target(*it, g));
-    if (a == b) continue;
+    if (a == b) continue;  // a loop edge carries no path
     const double len = (m.coords.col(a) - m.coords.col(b)).norm();
-    const double w = g[*it].weight;
-    if (!std::isnan(w) && !(w > 0)) throw InputError(path + ": edge weights must be positive");
-    m.edges.push_back({a, b, std::isnan(w) ? len : w});
+    const double ws = g[*it].weight;
+    const double w = ws == kAbsent ? len : ws;
+    if (ws != kAbsent && !(w > 0 && std::isfinite(w)))
+      throw InputError(path + ": edge " + std::to_string(k) + " (" + std::to_string(a) + " - " + std::to_string(b) +
+                       "): the weight must be a positive finite number");
+    if (ws == kAbsent && !(len > 0))
+      throw InputError(path + ": edge " + std::to_string(k) + " joins two vertices at the same place and has no weight");
+    m.edges.push_back({a, b, w});
   }
   return m;
 }

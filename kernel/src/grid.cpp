@@ -20,7 +20,9 @@ std::size_t checked_cell_count(const std::vector<long long>& shape, const std::s
 }
 
 bool GridMap2D::world_to_cell(double wx, double wy, int* x, int* y) const {
-  const double cx = (wx - origin_x) / resolution, cy = (wy - origin_y) / resolution;
+  // Into the map frame: undo the origin's translation, then its rotation.
+  const double dx = wx - origin_x, dy = wy - origin_y, c = std::cos(yaw), s = std::sin(yaw);
+  const double cx = (c * dx + s * dy) / resolution, cy = (-s * dx + c * dy) / resolution;
   if (!std::isfinite(cx) || !std::isfinite(cy)) return false;
   if (cx < 0 || cy < 0 || cx >= grid.width || cy >= grid.height) return false;
   const int col = static_cast<int>(std::floor(cx));
@@ -31,8 +33,10 @@ bool GridMap2D::world_to_cell(double wx, double wy, int* x, int* y) const {
 }
 
 void GridMap2D::cell_to_world(int x, int y, double* wx, double* wy) const {
-  *wx = origin_x + (x + 0.5) * resolution;
-  *wy = origin_y + (grid.height - 1 - y + 0.5) * resolution;
+  const double mx = (x + 0.5) * resolution, my = (grid.height - 1 - y + 0.5) * resolution;
+  const double c = std::cos(yaw), s = std::sin(yaw);
+  *wx = origin_x + c * mx - s * my;
+  *wy = origin_y + s * mx + c * my;
 }
 
 std::size_t GridND::size() const {

@@ -33,13 +33,14 @@ struct Grid2D {
 };
 
 /// A 2-D map: the grid, its resolution and, for ROS maps, the world frame (metres, y up) in which start and goal
-/// are given.  `unknown` marks cells the map calls unknown (ROS trinary maps); they are also in `grid.occupied`
+/// are given: map_server's origin (x, y, yaw) is the pose of the lower-left corner of the bottom-left cell.  `unknown` marks cells the map calls unknown (ROS trinary maps); they are also in `grid.occupied`
 /// when the reader was asked to treat unknown space as occupied.
 struct GridMap2D {
   Grid2D grid;                        ///< the cells
   double resolution = 1.0;            ///< metres per cell (1 for images and MovingAI maps)
   double origin_x = 0;                ///< world x of the lower-left corner of the bottom-left cell
   double origin_y = 0;                ///< world y of the same corner
+  double yaw = 0;                     ///< rotation of the map frame (counter-clockwise, radians) about the origin
   bool world_coordinates = false;     ///< true for ROS YAML maps: start/goal are given in metres
   std::vector<std::uint8_t> unknown;  ///< empty, or one flag per cell (ROS trinary maps)
   std::string source;                 ///< the file it came from, for messages

@@ -31,7 +31,7 @@ class InputFile {
   /// line when it is longer than kMaxLineBytes.
   bool next_line(std::string& line);
   std::size_t line_number() const { return line_; }
-  /// "path:line: " for messages about the current line.
+  /// "path: line N: " for messages about the current line.
   std::string where() const;
   /// Reads the whole file (at most `limit` bytes, else InputError).
   std::string read_all(std::size_t limit);

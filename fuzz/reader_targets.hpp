@@ -1,0 +1,97 @@
+// The readers under fuzzing, by name: each takes one input file and either reads it or throws kernel::InputError
+// (or kernel::DegenerateGeometry for geometry a reader rejects).  Anything else — a crash, a hang, another
+// exception, an allocation past the limits — is a defect.  Shared by the libFuzzer targets (fuzz/) and by the
+// regression test that replays data/fuzz/ (tests/test_fuzz_regressions.cpp).
+#pragma once
+
+#include "hsig/io/bcc.hpp"
+#include "hsig/io/chain_files.hpp"
+#include "hsig/io/chain_json.hpp"
+#include "hsig/io/grid_json.hpp"
+#include "hsig/io/map2d.hpp"
+#include "hsig/io/roadmap_graph.hpp"
+#include "hsig/tasks/parse.hpp"
+
+#include <cstdio>
+#include <functional>
+#include <map>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace hsig::fuzz {
+
+/// A reader under test: `extension` is what the input file must end with for the reader to take it; `fixtures`
+/// are files placed beside the input (name, content), e.g. the image a ROS YAML names.
+struct ReaderTarget {
+  std::string extension;
+  std::function<void(const std::string& path)> read;
+  std::vector<std::pair<std::string, std::string>> fixtures = {};
+};
+
+/// A 4 x 3 binary PGM: the image the ROS YAML inputs name ("img.pgm").
+inline std::string fixture_pgm() {
+  return std::string("P5\n4 3\n255\n") + std::string("\xff\x00\xff\xff\xff\x00\x00\xff\xff\xff\xff\xff", 12);
+}
+
+/// Every fuzzed reader, by the name of its folder in data/fuzz/.
+inline const std::map<std::string, ReaderTarget>& reader_targets() {
+  static const std::map<std::string, ReaderTarget> targets = {
+      {"chain_json", {".json", [](const std::string& p) { io::read_chain_json(p); }}},
+      {"obj", {".obj", [](const std::string& p) { io::read_chain_any(p); }}},
+      {"ply", {".ply", [](const std::string& p) { io::read_chain_any(p); }}},
+      {"bcc", {".bcc", [](const std::string& p) { io::read_bcc(p); }}},
+      {"pgm", {".pgm", [](const std::string& p) { io::read_map_any(p); }}},
+      {"png", {".png", [](const std::string& p) { io::read_map_any(p); }}},
+      {"ros_yaml", {".yaml", [](const std::string& p) { io::read_map_any(p); }, {{"img.pgm", fixture_pgm()}}}},
+      {"movingai", {".map", [](const std::string& p) { io::read_map_any(p); }}},
+      {"grid_json", {".json", [](const std::string& p) { io::read_grid_json(p); }}},
+      {"time_json", {".time.json", [](const std::string& p) { io::read_moving_obstacles_json(p); }}},
+      {"graphml", {".graphml", [](const std::string& p) { io::read_roadmap(p); }}},
+      {"graphviz", {".dot", [](const std::string& p) { io::read_roadmap(p); }}},
+  };
+  return targets;
+}
+
+/// Writes `content` to `path`; false when it cannot.
+inline bool write_file(const std::string& path, const std::string& content) {
+  std::FILE* f = std::fopen(path.c_str(), "wb");
+  if (!f) return false;
+  const bool ok = std::fwrite(content.data(), 1, content.size(), f) == content.size();
+  return std::fclose(f) == 0 && ok;
+}
+
+/// Runs one target on one file; true when it read the file or refused it with an InputError.  Other exceptions
+/// propagate (to the fuzzer: a finding).
+inline bool run_target(const ReaderTarget& t, const std::string& path) {
+  try {
+    t.read(path);
+    return true;
+  } catch (const kernel::InputError&) {
+    return true;
+  } catch (const kernel::DegenerateGeometry&) {
+    return true;
+  }
+}
+
+/// The option parsers of the task layer on one text (the command line's values), same contract.
+inline void parse_options(const std::string& text) {
+  try {
+    tasks::parse_numbers(text, "--x");
+  } catch (const kernel::InputError&) {
+  }
+  try {
+    tasks::parse_point(text, "--x");
+  } catch (const kernel::InputError&) {
+  }
+  try {
+    tasks::parse_cells(text, "--x");
+  } catch (const kernel::InputError&) {
+  }
+  try {
+    for (const auto& s : tasks::parse_signatures(text, "--x")) tasks::signature_for(s, 8, "--x");
+  } catch (const kernel::InputError&) {
+  }
+}
+
+}  // namespace hsig::fuzz
