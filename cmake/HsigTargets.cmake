@@ -10,7 +10,7 @@ endif()
 if(HSIG_BUILD_FUZZERS)
   # Coverage for libFuzzer everywhere; the sanitizers the fuzzers run under.
   target_compile_options(hsig_build_flags INTERFACE -fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
-                                                    -g)
+                                                    -g -Wno-pass-failed)
   target_link_options(hsig_build_flags INTERFACE -fsanitize=address,undefined)
 elseif(HSIG_SANITIZE)
   target_compile_options(hsig_build_flags INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer

@@ -21,8 +21,11 @@ for t in "${targets[@]}"; do
   dict=()
   [ -f fuzz/dict/"$t".dict ] && dict=(-dict=fuzz/dict/"$t".dict)
   echo "== $t: ${seconds}s"
-  if ! ./build-fuzz/fuzz/fuzz_"$t" "$work" "${dict[@]}" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
-       -max_len=65536 -artifact_prefix="$work/artifact-" -print_final_stats=1 2> "$work/log"; then
+  # A single allocation beyond the documented limits (2^31 cells) is a finding; ASan's quarantine is kept small so
+  # that freed buffers do not count as a leak of memory.
+  if ! ASAN_OPTIONS=quarantine_size_mb=64:detect_leaks=1 ./build-fuzz/fuzz/fuzz_"$t" "$work" "${dict[@]}" \
+       -max_total_time="$seconds" -timeout=10 -rss_limit_mb=4096 -malloc_limit_mb=2200 -max_len=65536 \
+       -artifact_prefix="$work/artifact-" -print_final_stats=1 2> "$work/log"; then
     status=1
     tail -30 "$work/log"
   else

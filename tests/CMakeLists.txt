@@ -14,6 +14,7 @@ add_executable(hsig_tests
   test_json_schema.cpp
   test_search_api.cpp
   test_fuzz_regressions.cpp
+  test_robustness.cpp
   test_search.cpp
   test_search_nd.cpp)
 target_link_libraries(hsig_tests PRIVATE hsig::tasks GTest::gtest_main hsig_build_flags)

@@ -257,10 +257,11 @@ int main(int argc, char** argv) {
     hsig::tasks::write_plan_outputs(pq, r);
     if (r.status != 0) {
       progress.finish();
-      std::cerr << "hsig plan: " << (r.unreachable ? "the goal is unreachable from the start"
-                                                   : "no class found within the bounds (stopped by " +
-                                                         hsig::search::to_string(r.stop) + ")")
-                << "\n";
+      std::string why = "no class found within the bounds (stopped by " + hsig::search::to_string(r.stop) + ")";
+      if (r.unreachable) why = "the goal is unreachable from the start";
+      if (!r.unreachable && r.stop == hsig::search::StopReason::Exhausted)
+        why = "no class found: the classes asked for do not exist (every state was searched)";
+      std::cerr << "hsig plan: " << why << "\n";
     }
     return r.status;
   } catch (const std::exception& e) {

@@ -28,6 +28,9 @@ json parse_json_text(const std::string& text, const std::string& source) {
       if (w.find("UTF-8") != std::string::npos) why = "invalid UTF-8 in JSON text";
     }
     throw InputError(source + ": byte " + std::to_string(e.byte) + ": " + why);
+  } catch (const json::out_of_range& e) {
+    if (e.id == 406) throw InputError(source + ": invalid JSON: a number out of range");
+    throw InputError(source + ": invalid JSON");
   } catch (const json::exception&) {
     throw InputError(source + ": invalid JSON");
   }

@@ -4,6 +4,14 @@
 #include <string>
 #include <vector>
 
+// An AVX2 clone beside the default build, picked at load time (GCC; clang 14 cannot clone templates, and the
+// fuzzing build with clang needs no speed).
+#if defined(__GNUC__) && !defined(__clang__)
+#define HSIG_AVX2_CLONES __attribute__((target_clones("avx2", "default")))
+#else
+#define HSIG_AVX2_CLONES
+#endif
+
 namespace hsig::kernel {
 namespace {
 
@@ -139,7 +147,7 @@ inline double atan_core(double x) {
 }
 
 // Vector part of segment_row_sum: per pair value and a flag for pairs that need the careful scalar path.
-__attribute__((target_clones("avx2", "default"))) void segment_row_kernel(
+HSIG_AVX2_CLONES void segment_row_kernel(
     double p1x, double p1y, double p1z, double p2x, double p2y, double p2z, const double* __restrict ax,
     const double* __restrict ay, const double* __restrict az, const double* __restrict bx,
     const double* __restrict by, const double* __restrict bz, std::size_t n, double* __restrict out,

@@ -12,6 +12,14 @@
 #include <queue>
 #include <string>
 
+// An AVX2 clone beside the default build, picked at load time (GCC; clang 14 cannot clone templates, and the
+// fuzzing build with clang needs no speed).
+#if defined(__GNUC__) && !defined(__clang__)
+#define HSIG_AVX2_CLONES __attribute__((target_clones("avx2", "default")))
+#else
+#define HSIG_AVX2_CLONES
+#endif
+
 namespace hsig::kernel {
 
 // ---------------------------------------------------------------- rules
@@ -142,7 +150,7 @@ struct Element {
 // sum_i sum_j w1_i w2_j |x_i - y_j|^{-D}: x points row-major, y points coordinate-major so the loop over j
 // vectorizes (an AVX2 clone is picked at run time where the processor has it).
 template <int D>
-__attribute__((target_clones("avx2", "default"))) double pair_kernel(
+HSIG_AVX2_CLONES double pair_kernel(
     const double* __restrict xs, std::size_t n1, const double* __restrict w1, const double* __restrict ys,
     std::size_t n2, const double* __restrict w2) {
   double total = 0;

@@ -1,11 +1,11 @@
 #include "hsig/kernel/signature.hpp"
 
+#include <cmath>
+#include <limits>
+
 #include "hsig/kernel/closed_forms.hpp"
 #include "hsig/kernel/exact.hpp"
 #include "hsig/kernel/quadrature.hpp"
-
-#include <cmath>
-#include <limits>
 
 namespace hsig::kernel {
 
@@ -55,7 +55,8 @@ SignatureResult signature(const Chain& S, const Chain& W, const SignatureOptions
                        std::to_string(c.simplex_order - 1) + " but W's (N-1) = " + std::to_string(N - 1) +
                        " requires D - N = " + std::to_string(D - N));
   for (const auto& c : S.components)
-    if (!is_closed(c)) throw InputError(s_name + ": component '" + c.name + "' is not a cycle (its boundary is non-zero)");
+    if (!is_closed(c))
+      throw InputError(s_name + ": component '" + c.name + "' is not a cycle (its boundary is non-zero)");
 
   SignatureResult r;
   r.dimension = D;
@@ -77,34 +78,41 @@ SignatureResult signature(const Chain& S, const Chain& W, const SignatureOptions
     r.row_method.push_back(m);
     for (std::size_t j = 0; j < cols; ++j) {
       const Component& s = S.components[j];
-      if (m == Method::Exact) {
-        r.phi(i, j) = static_cast<double>(exact_phi(w, s).value);
-        continue;
-      }
-      if (opt.check_contact) {
-        // The exact shadow test sees every pair that touches, in any direction: it finds contact exactly.
-        check_contact(w, s);
-      }
-      if (m == Method::ClosedForm) {
-        r.phi(i, j) = closed_form_phi(w, s);
-        const double pairs = static_cast<double>(w.simplex_count() * s.simplex_count());
-        r.error_estimate(i, j) = 8 * std::numeric_limits<double>::epsilon() * pairs;
-      } else {
-        QuadratureOptions qo;
-        qo.tolerance = opt.tolerance;
-        qo.max_elements = opt.max_pieces;
-        if (opt.progress)
-          qo.progress = [&](double f) {
-            opt.progress("quadrature, entry (" + std::to_string(i) + ", " + std::to_string(j) + "): " +
-                         std::to_string(static_cast<int>(100 * f)) + "% of pairs");
-          };
-        const QuadratureResult q = quadrature_phi(w, s, qo);
-        r.phi(i, j) = q.value;
-        r.error_estimate(i, j) = q.error_estimate;
-        r.evaluations += q.evaluations;
+      try {
+        if (m == Method::Exact) {
+          r.phi(i, j) = static_cast<double>(exact_phi(w, s).value);
+          continue;
+        }
+        if (opt.check_contact) {
+          // The exact shadow test sees every pair that touches, in any direction: it finds contact exactly.
+          check_contact(w, s);
+        }
+        if (m == Method::ClosedForm) {
+          r.phi(i, j) = closed_form_phi(w, s);
+          const double pairs = static_cast<double>(w.simplex_count() * s.simplex_count());
+          r.error_estimate(i, j) = 8 * std::numeric_limits<double>::epsilon() * pairs;
+        } else {
+          QuadratureOptions qo;
+          qo.tolerance = opt.tolerance;
+          qo.max_elements = opt.max_pieces;
+          if (opt.progress)
+            qo.progress = [&](double f) {
+              opt.progress("quadrature, entry (" + std::to_string(i) + ", " + std::to_string(j) +
+                           "): " + std::to_string(static_cast<int>(100 * f)) + "% of pairs");
+            };
+          const QuadratureResult q = quadrature_phi(w, s, qo);
+          r.phi(i, j) = q.value;
+          r.error_estimate(i, j) = q.error_estimate;
+          r.evaluations += q.evaluations;
+        }
+      } catch (const DegenerateGeometry& e) {
+        // Name the inputs: the evaluators know only components.
+        throw DegenerateGeometry(w_name + ": component '" + w.name + "' against " + s_name + ": component '" + s.name +
+                                 "': " + e.what());
       }
     }
   }
+  r.degenerate_simplices = degenerate_simplices(S) + degenerate_simplices(W);
   return r;
 }
 

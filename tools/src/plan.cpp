@@ -130,7 +130,8 @@ void copy_stats(PlanResult& out, const search::SearchResult<std::uint32_t>& r) {
   out.pruned_by_cost = r.pruned_by_cost;
   out.stop = r.stop;
   out.seconds = r.seconds;
-  out.unreachable = r.classes.empty() && r.stop == search::StopReason::Exhausted;
+  // Unreachable: the search ran out of states without ever reaching the goal (in any class).
+  out.unreachable = r.classes.empty() && r.stop == search::StopReason::Exhausted && !std::isfinite(r.shortest_cost);
   out.status = r.classes.empty() ? kNoResult : kSuccess;
 }
 
@@ -319,8 +320,8 @@ PlanResult plan_nd(const PlanRequest& r) {
   for (int d = 0; d < D; ++d) full *= 3;
   --full;
   if (r.connectivity && *r.connectivity != 2 * D && *r.connectivity != full)
-    throw OptionError("--connectivity", "must be " + std::to_string(2 * D) + " or " + std::to_string(full) + " on a " +
-                                            std::to_string(D) + "-dimensional grid");
+    throw OptionError("--connectivity", "must be " + std::to_string(2 * D) + " or " + std::to_string(full) + " on this " +
+                                            std::to_string(D) + "-dimensional grid JSON");
   const bool chebyshev = !r.connectivity || *r.connectivity == full;
   if (!r.start || !r.goal) throw OptionError(r.start ? "--goal" : "--start", "is required with --map");
   const auto start = integer_cell(*r.start, D, "--start", r.map), goal = integer_cell(*r.goal, D, "--goal", r.map);

@@ -98,6 +98,7 @@ SignatureResult linking(const SignatureRequest& q) {
   for (const auto& c : loops) {
     r.rows.push_back(c.name);
     r.segments += c.simplex_count();
+    r.degenerate_simplices += kernel::degenerate_simplices(c);
   }
   r.columns = r.rows;
   r.phi = lr.matrix;
@@ -151,6 +152,7 @@ SignatureResult pairwise(const SignatureRequest& q) {
   r.error_estimate = s.error_estimate;
   r.closed = s.closed;
   r.evaluations = s.evaluations;
+  r.degenerate_simplices = s.degenerate_simplices;
   return r;
 }
 
@@ -201,6 +203,7 @@ json signature_json(const SignatureResult& r) {
     j["max_deviation"] = max_dev;
   }
   if (r.evaluations) j["evaluations"] = r.evaluations;
+  j["degenerate_simplices"] = r.degenerate_simplices;
   if (r.mode == SignatureResult::Mode::Linking) {
     j["loops"] = r.rows.size();
     j["segments"] = r.segments;

@@ -43,6 +43,7 @@ struct SignatureResult {
   Eigen::MatrixXd error_estimate;     ///< per entry: 0 for exact; rounding bound for closed forms; quadrature estimate
   std::vector<bool> closed;           ///< per W component: a cycle (phi is then an integer, Theorem 1)
   std::size_t evaluations = 0;        ///< quadrature integrand evaluations
+  std::size_t degenerate_simplices = 0;  ///< flat simplices in S and W (valid; they contribute 0)
 };
 
 /// The evaluator `Auto` takes for an (N-1)-component of W in R^D: exact for closed components, a closed form for

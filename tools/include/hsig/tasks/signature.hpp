@@ -46,6 +46,7 @@ struct SignatureResult {
   Eigen::MatrixXd error_estimate;          ///< per entry
   std::vector<bool> closed;                ///< per row
   std::size_t evaluations = 0;             ///< quadrature integrand evaluations
+  std::size_t degenerate_simplices = 0;    ///< flat simplices in the inputs (valid, counted)
   std::size_t segments = 0;                ///< linking matrices: segments over all loops
   std::optional<int> bcc_samples;          ///< BCC input: the samples per span used
   std::vector<int> bcc_samples_tried;      ///< BCC input: the samplings computed on the way
