@@ -2,6 +2,11 @@
 // nested GSL quadrature, the exact count), and the large-link path on the glove model with the direct double sum
 // as the baseline measured in the same run.  Errors are against the exact integers (closed cycles) or against a
 // tight quadrature (single open pairs).  Run: build/bench/hsig_bench [--benchmark_filter=...]
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+#include <filesystem>
+
 #include "hsig/io/bcc.hpp"
 #include "hsig/kernel/closed_forms.hpp"
 #include "hsig/kernel/exact.hpp"
@@ -9,11 +14,6 @@
 #include "hsig/kernel/linking.hpp"
 #include "hsig/kernel/partition_sum.hpp"
 #include "hsig/kernel/quadrature.hpp"
-
-#include <benchmark/benchmark.h>
-
-#include <cmath>
-#include <filesystem>
 
 using namespace hsig;
 using namespace hsig::kernel;
@@ -186,7 +186,11 @@ BENCHMARK(BM_ClosedForm<Surface>)->Name("closed_form/D3N3")->Unit(benchmark::kMi
 BENCHMARK(BM_Quadrature<Knot>)->Name("quadrature/D3N2/tol1e-9")->Arg(9)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Quadrature<Surface>)->Name("quadrature/D3N3/tol1e-9")->Arg(9)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Quadrature<Paper5D>)->Name("quadrature/D5N3/base-rules")->Arg(0)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_Quadrature<Paper5D>)->Name("quadrature/D5N3/tol1e-6")->Arg(6)->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK(BM_Quadrature<Paper5D>)
+    ->Name("quadrature/D5N3/tol1e-6")
+    ->Arg(6)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1);
 BENCHMARK(BM_PaperNestedGsl<3>)->Name("paper_nested_gsl/D3N2")->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_PaperNestedGsl<5>)->Name("paper_nested_gsl/D5N3")->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK(BM_Exact<Knot>)->Name("exact/D3N2")->Unit(benchmark::kMillisecond);
@@ -194,7 +198,12 @@ BENCHMARK(BM_Exact<Surface>)->Name("exact/D3N3")->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Exact<Paper5D>)->Name("exact/D5N3")->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_GloveExact)->Name("glove/exact")->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_RingChainExact)->Name("ring_chain_2000/exact")->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_GloveBarnesHut)->Name("glove/barnes_hut/theta")->Arg(5)->Arg(3)->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK(BM_GloveBarnesHut)
+    ->Name("glove/barnes_hut/theta")
+    ->Arg(5)
+    ->Arg(3)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1);
 BENCHMARK(BM_GloveDirect)->Name("glove/direct_baseline")->Unit(benchmark::kMillisecond)->Iterations(1);
 
 BENCHMARK_MAIN();

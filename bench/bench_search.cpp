@@ -5,20 +5,20 @@
 // octile heuristics.  Instances: the 200 x 200 demo, the hardest (last) scenario of MovingAI ost003d, lak303d,
 // brc202d, and a 1000 x 1000 map with 20 disk obstacles.  Also: labelling all edges of a 3-D grid on 1 and 2
 // threads.  Run: build/bench/hsig_search_bench [--benchmark_repetitions=5]
+#include <benchmark/benchmark.h>
+
+#include <boost/graph/adjacency_list.hpp>
+#include <boost/graph/astar_search.hpp>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <random>
+
 #include "hsig/io/map2d.hpp"
 #include "hsig/search/grid_space_2d.hpp"
 #include "hsig/search/grid_space_nd.hpp"
 #include "hsig/search/lifted_astar.hpp"
 #include "hsig/topology/representative_points.hpp"
-
-#include <benchmark/benchmark.h>
-#include <boost/graph/adjacency_list.hpp>
-#include <boost/graph/astar_search.hpp>
-
-#include <filesystem>
-#include <fstream>
-#include <limits>
-#include <random>
 
 using namespace hsig;
 using namespace hsig::kernel;
@@ -140,8 +140,8 @@ void BM_PlainAstar(benchmark::State& state) {
       if (no_init) {
         dist[s] = 0;
         rank[s] = h(s);
-        boost::astar_search_no_init(g, s, h, boost::visitor(vis).distance_map(dist.data()).rank_map(rank.data())
-                                                  .color_map(color.data()));
+        boost::astar_search_no_init(
+            g, s, h, boost::visitor(vis).distance_map(dist.data()).rank_map(rank.data()).color_map(color.data()));
       } else {
         boost::astar_search(g, s, h, boost::visitor(vis).distance_map(dist.data()).rank_map(rank.data()));
       }
@@ -159,16 +159,16 @@ void BM_PlainAstar(benchmark::State& state) {
   }
   state.counters["expanded"] = static_cast<double>(expanded);
   state.counters["cost"] = found_cost;
-  state.counters["ns_per_expansion"] =
-      benchmark::Counter(static_cast<double>(expanded), benchmark::Counter::kIsIterationInvariantRate |
-                                                           benchmark::Counter::kInvert);
+  state.counters["ns_per_expansion"] = benchmark::Counter(
+      static_cast<double>(expanded), benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
 
 void BM_Lifted(benchmark::State& state) {
   const Instance in = load(static_cast<int>(state.range(0)));
   const bool exact = state.range(1) != 0;
   const bool radix = state.range(2) != 0;
-  state.SetLabel(std::string(names[state.range(0)]) + (exact ? " exact-h" : " octile-h") + (radix ? " radix" : " heap"));
+  state.SetLabel(std::string(names[state.range(0)]) + (exact ? " exact-h" : " octile-h") +
+                 (radix ? " radix" : " heap"));
   GridSpace2D space(std::make_shared<Grid2D>(in.map.grid), point_cells(topology::representative_points(in.map.grid)),
                     true);
   const std::uint32_t s = space.vertex(in.sx, in.sy), t = space.vertex(in.gx, in.gy);
@@ -188,9 +188,8 @@ void BM_Lifted(benchmark::State& state) {
   state.counters["obstacles"] = static_cast<double>(space.obstacle_count());
   state.counters["cost1"] = r.classes.empty() ? 0 : r.classes[0].cost;
   state.counters["cost10"] = r.classes.empty() ? 0 : r.classes.back().cost;
-  state.counters["ns_per_expansion"] =
-      benchmark::Counter(static_cast<double>(r.expanded), benchmark::Counter::kIsIterationInvariantRate |
-                                                             benchmark::Counter::kInvert);
+  state.counters["ns_per_expansion"] = benchmark::Counter(
+      static_cast<double>(r.expanded), benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
   state.counters["search_ns_per_expansion"] = 1e9 * r.seconds / std::max<std::size_t>(1, r.expanded);
   state.counters["bytes_per_state"] = static_cast<double>(r.memory_bytes) / std::max<std::size_t>(1, r.states);
 }

@@ -1,14 +1,12 @@
 // A user's own graph searched for homology classes, two ways: (1) a Boost Graph Library graph with positions and
 // weights, through GraphSpace; (2) a hand-written Space with its own edge labels.
+#include <array>
+#include <boost/graph/adjacency_list.hpp>
+#include <cmath>
+#include <cstdio>
 #include <hsig/kernel/generators.hpp>
 #include <hsig/search/graph_space.hpp>
 #include <hsig/search/lifted_astar.hpp>
-
-#include <boost/graph/adjacency_list.hpp>
-
-#include <array>
-#include <cmath>
-#include <cstdio>
 #include <memory>
 #include <vector>
 

@@ -2,11 +2,10 @@
 // Paths from below the ring to above it fall into classes by how they pass it.  A class's signature is the signed
 // count of its path's crossings with the skeleton's shadow; between two classes the difference is the linking
 // number of the loop the two paths make with the ring (the open paths' own labels depend on the shadow direction).
-#include <hsig/kernel/generators.hpp>
-#include <hsig/search/grid_space_nd.hpp>
-
 #include <cmath>
 #include <cstdio>
+#include <hsig/kernel/generators.hpp>
+#include <hsig/search/grid_space_nd.hpp>
 #include <memory>
 
 int main() {

@@ -1,10 +1,9 @@
 // The linking number of two loops, and the linking matrix of a collection, with the kernel alone.
+#include <cmath>
+#include <cstdio>
 #include <hsig/kernel/generators.hpp>
 #include <hsig/kernel/linking.hpp>
 #include <hsig/kernel/signature.hpp>
-
-#include <cmath>
-#include <cstdio>
 
 int main() {
   namespace k = hsig::kernel;
@@ -21,7 +20,7 @@ int main() {
     for (Eigen::Index j = 0; j < m.matrix.cols(); ++j) std::printf("%3g", m.matrix(i, j));
     std::printf("\n");
   }
-  const bool ok = std::abs(std::abs(r.phi(0, 0)) - 1) < 1e-12 && m.matrix(0, 1) == -1 && m.matrix(1, 2) == 1 &&
-                  m.matrix(0, 2) == 0;
+  const bool ok =
+      std::abs(std::abs(r.phi(0, 0)) - 1) < 1e-12 && m.matrix(0, 1) == -1 && m.matrix(1, 2) == 1 && m.matrix(0, 2) == 0;
   return ok ? 0 : 1;
 }

@@ -1,10 +1,9 @@
 // The paper's 5-D example (section 6.1): a torus S against the spheres omega(1), omega(2) and a shifted one;
 // the paper reports -1, 0, 0.  Exact count and adaptive quadrature side by side.
-#include <hsig/kernel/generators.hpp>
-#include <hsig/kernel/signature.hpp>
-
 #include <cmath>
 #include <cstdio>
+#include <hsig/kernel/generators.hpp>
+#include <hsig/kernel/signature.hpp>
 
 int main() {
   namespace k = hsig::kernel;

@@ -1,12 +1,11 @@
 // The k best homology classes on a 2-D map read from a file, with the libraries directly: read the map, put one
 // skeleton point in each obstacle, search.  Usage: plan_2d [MAP.pgm|.png|.map|.yaml]; without an argument, a map
 // drawn here.
+#include <cstdio>
 #include <hsig/io/map2d.hpp>
 #include <hsig/search/grid_space_2d.hpp>
 #include <hsig/search/lifted_astar.hpp>
 #include <hsig/topology/representative_points.hpp>
-
-#include <cstdio>
 #include <memory>
 
 int main(int argc, char** argv) {

@@ -1,7 +1,6 @@
 // The plan task in one call, as the command line runs it: a request in, a result with its status and JSON out.
-#include <hsig/tasks/plan.hpp>
-
 #include <cstdio>
+#include <hsig/tasks/plan.hpp>
 
 int main() {
   hsig::tasks::PlanRequest request;  // no map: the embedded 200 x 200 demo, start (10, 100), goal (190, 100)

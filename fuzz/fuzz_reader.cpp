@@ -1,14 +1,14 @@
 // A libFuzzer target for one reader (HSIG_FUZZ_TARGET, a name of fuzz/reader_targets.hpp, or "options"): each input
 // is written to a file with the reader's extension (its fixtures beside it) and read; refusals are fine, anything
 // else is a finding.
-#include "reader_targets.hpp"
-
 #include <sys/stat.h>
 #include <unistd.h>
 
 #include <cstdint>
 #include <cstdlib>
 #include <string>
+
+#include "reader_targets.hpp"
 
 namespace {
 

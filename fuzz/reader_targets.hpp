@@ -4,6 +4,13 @@
 // regression test that replays data/fuzz/ (tests/test_fuzz_regressions.cpp).
 #pragma once
 
+#include <cstdio>
+#include <functional>
+#include <map>
+#include <string>
+#include <utility>
+#include <vector>
+
 #include "hsig/io/bcc.hpp"
 #include "hsig/io/chain_files.hpp"
 #include "hsig/io/chain_json.hpp"
@@ -11,13 +18,6 @@
 #include "hsig/io/map2d.hpp"
 #include "hsig/io/roadmap_graph.hpp"
 #include "hsig/tasks/parse.hpp"
-
-#include <cstdio>
-#include <functional>
-#include <map>
-#include <string>
-#include <utility>
-#include <vector>
 
 namespace hsig::fuzz {
 

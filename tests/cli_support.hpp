@@ -1,13 +1,14 @@
 // Running the hsig command line from the tests: exit status, standard output and standard error of one call.
 #pragma once
 
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <array>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <string>
-#include <sys/wait.h>
-#include <unistd.h>
 
 namespace hsig::test {
 
@@ -19,8 +20,9 @@ struct CliRun {
 // Runs `hsig ARGS` (ARGS as a shell would split them) and collects what it prints.
 inline CliRun run_cli(const std::string& args) {
   static int counter = 0;
-  const std::filesystem::path err_file = std::filesystem::temp_directory_path() /
-                                         ("hsig_test_err_" + std::to_string(::getpid()) + "_" + std::to_string(counter++));
+  const std::filesystem::path err_file =
+      std::filesystem::temp_directory_path() /
+      ("hsig_test_err_" + std::to_string(::getpid()) + "_" + std::to_string(counter++));
   const std::string cmd = std::string(HSIG_BINARY) + " " + args + " 2>" + err_file.string();
   CliRun r;
   FILE* p = ::popen(cmd.c_str(), "r");

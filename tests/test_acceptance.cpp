@@ -1,11 +1,10 @@
 // The acceptance cases: every evaluator gives the same integers (sign included) on closed cycles,
 // quadrature within 1e-9 of them, in D = 2 .. 5; linearity, orientation, rigid-motion invariance.
-#include "test_support.hpp"
+#include <gtest/gtest.h>
 
 #include "hsig/kernel/generators.hpp"
 #include "hsig/kernel/signature.hpp"
-
-#include <gtest/gtest.h>
+#include "test_support.hpp"
 
 using namespace hsig;
 using namespace hsig::kernel;
@@ -115,7 +114,8 @@ TEST(Properties, LinearityOrientationAndRigidMotion) {
   const Chain hopf = hopf_link(32);
   const Component& a = hopf.components[0];
   const Component& s = hopf.components[1];
-  const Component b = polygon_circle(3, 20, 0.7, Eigen::Vector3d(1.1, 0.05, 0.02), 0, 2, "b");  // links s? (it is near s)
+  const Component b =
+      polygon_circle(3, 20, 0.7, Eigen::Vector3d(1.1, 0.05, 0.02), 0, 2, "b");  // links s? (it is near s)
   QuadratureOptions qo;
   qo.tolerance = 1e-11;
   const double pa = quadrature_phi(a, s, qo).value, pb = quadrature_phi(b, s, qo).value;

@@ -1,10 +1,10 @@
 // Chain types: boundary operator, closedness and validation.
-#include "hsig/kernel/chain.hpp"
-#include "hsig/kernel/generators.hpp"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
+
+#include "hsig/kernel/chain.hpp"
+#include "hsig/kernel/generators.hpp"
 
 using namespace hsig;
 using namespace hsig::kernel;

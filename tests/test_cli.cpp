@@ -1,19 +1,19 @@
 // The command line, driven by data/kernel/cases.json: expected values from mathematics, every listed evaluator;
 // bad input exits 2 with a message naming the file, and writes nothing.
-#include "cli_support.hpp"
-
 #include <gtest/gtest.h>
-#include <nlohmann/json.hpp>
+#include <sys/wait.h>
 
 #include <algorithm>
 #include <array>
-#include <set>
-#include <cstdio>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
+#include <set>
 #include <string>
-#include <sys/wait.h>
+
+#include "cli_support.hpp"
 
 using nlohmann::json;
 namespace fs = std::filesystem;
@@ -46,7 +46,8 @@ TEST(Cli, DataDrivenCases) {
   const json c = cases();
   ASSERT_GE(c["cases"].size(), 10u);
   for (const auto& k : c["cases"]) {
-    const std::string io = "-s " + kData + k["singular"].get<std::string>() + " -w " + kData + k["cycle"].get<std::string>();
+    const std::string io =
+        "-s " + kData + k["singular"].get<std::string>() + " -w " + kData + k["cycle"].get<std::string>();
     const double qtol = k.value("quadrature_tolerance", 1e-9);
     const bool sign_free = k.value("sign_free", false);
     json first_integer;
@@ -167,7 +168,8 @@ TEST(CliPlan, DefaultDemoWritesJsonAndSvg) {
 
 TEST(CliPlan, SameOutputOnEveryRun) {
   // Ties and symmetric maps: a symmetric map with two identical obstacles, run twice.
-  const std::string args = "plan --map " + std::string(HSIG_SOURCE_DIR) + "/data/search/demo200.pgm --start 10,100 "
+  const std::string args = "plan --map " + std::string(HSIG_SOURCE_DIR) +
+                           "/data/search/demo200.pgm --start 10,100 "
                            "--goal 190,100 -k 6";
   json a = json::parse(run(args).out), b = json::parse(run(args).out);
   a.erase("seconds");
@@ -179,11 +181,10 @@ TEST(CliPlan, ErrorsExitTwoAndWriteNothing) {
   const std::string map = std::string(HSIG_SOURCE_DIR) + "/data/search/demo200.pgm";
   const fs::path out = fs::temp_directory_path() / "hsig_plan_should_not_exist.json";
   fs::remove(out);
-  for (const char* args :
-       {"--start 70,100 --goal 190,100",    // start inside the rectangle obstacle
-        "--start 10,100 --goal 250,100",    // goal outside the map
-        "--start 10,100",                   // no goal
-        "--start 1.5,100 --goal 190,100"}) {
+  for (const char* args : {"--start 70,100 --goal 190,100",  // start inside the rectangle obstacle
+                           "--start 10,100 --goal 250,100",  // goal outside the map
+                           "--start 10,100",                 // no goal
+                           "--start 1.5,100 --goal 190,100"}) {
     const CliRun r = run("plan --map " + map + " " + std::string(args) + " --json " + out.string());
     EXPECT_EQ(r.status, 2) << args;
     EXPECT_FALSE(r.err.empty()) << args;
@@ -191,7 +192,8 @@ TEST(CliPlan, ErrorsExitTwoAndWriteNothing) {
   }
   const CliRun bad_map = run("plan --map " + kData + "bad_invalid.json --start 0,0 --goal 1,1");
   EXPECT_EQ(bad_map.status, 2);
-  const CliRun bad_skel = run("plan --map " + map + " --start 10,100 --goal 190,100 --skeleton " + kData + "points3d.json");
+  const CliRun bad_skel =
+      run("plan --map " + map + " --start 10,100 --goal 190,100 --skeleton " + kData + "points3d.json");
   EXPECT_EQ(bad_skel.status, 2);
   EXPECT_NE(bad_skel.err.find("R^3"), std::string::npos) << bad_skel.err;
   // A malformed MovingAI map names the line.
@@ -244,7 +246,8 @@ TEST(CliPlan, ThreeDimensionalGridWithSkeletonFile) {
   ASSERT_EQ(eu.status, 0) << eu.err;
   const json je = json::parse(eu.out);
   ASSERT_EQ(je["classes"].size(), 3u);
-  for (int i = 0; i < 3; ++i) EXPECT_NEAR(je["classes"][i]["cost"].get<double>(), j["classes"][i]["cost"].get<double>(), 1e-9);
+  for (int i = 0; i < 3; ++i)
+    EXPECT_NEAR(je["classes"][i]["cost"].get<double>(), j["classes"][i]["cost"].get<double>(), 1e-9);
   EXPECT_GT(je["expanded"].get<double>(), j["expanded"].get<double>());
   // Phi edge signatures, labelled up front on two threads: the same costs.
   const CliRun ph = run("plan --map " + dir + "ring_pillar_16.json --skeleton " + dir +
@@ -252,7 +255,8 @@ TEST(CliPlan, ThreeDimensionalGridWithSkeletonFile) {
   ASSERT_EQ(ph.status, 0) << ph.err;
   const json jp = json::parse(ph.out);
   ASSERT_EQ(jp["classes"].size(), 3u);
-  for (int i = 0; i < 3; ++i) EXPECT_NEAR(jp["classes"][i]["cost"].get<double>(), j["classes"][i]["cost"].get<double>(), 1e-9);
+  for (int i = 0; i < 3; ++i)
+    EXPECT_NEAR(jp["classes"][i]["cost"].get<double>(), j["classes"][i]["cost"].get<double>(), 1e-9);
   const CliRun bads = run("plan --map " + dir + "ring_pillar_16.json --skeleton " + dir +
                           "ring_pillar_skeleton.json --start 0,8,8 --goal 15,8,8 --signatures fuzzy");
   EXPECT_EQ(bads.status, 2);
@@ -276,7 +280,8 @@ TEST(CliPlan, GraphMLRoadmap) {
   const json j = json::parse(r.out);
   ASSERT_EQ(j["classes"].size(), 4u);
   EXPECT_EQ(j["dimension"], 2);
-  const CliRun bad = run("plan --map " + kData + "bad_invalid.json.graphml --skeleton " + dir + "roadmap_points.json --start 0,6 --goal 12,6");
+  const CliRun bad = run("plan --map " + kData + "bad_invalid.json.graphml --skeleton " + dir +
+                         "roadmap_points.json --start 0,6 --goal 12,6");
   EXPECT_EQ(bad.status, 2);
 }
 
@@ -285,8 +290,8 @@ TEST(CliPlan, TargetClassOfAGivenPath) {
   const json all = json::parse(run("plan -k 3").out);
   const auto& third = all["classes"][2];
   std::string cells;
-  for (const auto& c : third["path"]) cells += (cells.empty() ? "" : ";") + std::to_string(c[0].get<int>()) + "," +
-                                               std::to_string(c[1].get<int>());
+  for (const auto& c : third["path"])
+    cells += (cells.empty() ? "" : ";") + std::to_string(c[0].get<int>()) + "," + std::to_string(c[1].get<int>());
   const CliRun r = run("plan --target-path '" + cells + "'");
   ASSERT_EQ(r.status, 0) << r.err;
   const json j = json::parse(r.out);
@@ -350,8 +355,8 @@ TEST(CliPlan, MovingObstacleXYT) {
   ASSERT_EQ(j["classes"].size(), 2u);
   EXPECT_EQ(j["stopped_by"], "exhausted");
   EXPECT_NE(j["classes"][0]["signature"], j["classes"][1]["signature"]);
-  EXPECT_LT(j["classes"][0]["arrival_step"].get<int>(), 6 + 1);   // ahead of the obstacle (it reaches x = 5 at step 5)
-  EXPECT_GT(j["classes"][1]["arrival_step"].get<int>(), 6);       // behind it
+  EXPECT_LT(j["classes"][0]["arrival_step"].get<int>(), 6 + 1);  // ahead of the obstacle (it reaches x = 5 at step 5)
+  EXPECT_GT(j["classes"][1]["arrival_step"].get<int>(), 6);      // behind it
   for (const auto& c : j["classes"]) {
     const auto& p = c["path"];
     for (std::size_t i = 0; i + 1 < p.size(); ++i) EXPECT_EQ(p[i + 1][2].get<int>(), p[i][2].get<int>() + 1);
@@ -364,7 +369,8 @@ TEST(CliPlan, MovingObstacleXYT) {
   ASSERT_EQ(ph.status, 0) << ph.err;
   const json jp = json::parse(ph.out);
   ASSERT_EQ(jp["classes"].size(), 2u);
-  for (int i = 0; i < 2; ++i) EXPECT_NEAR(jp["classes"][i]["cost"].get<double>(), j["classes"][i]["cost"].get<double>(), 1e-9);
+  for (int i = 0; i < 2; ++i)
+    EXPECT_NEAR(jp["classes"][i]["cost"].get<double>(), j["classes"][i]["cost"].get<double>(), 1e-9);
   EXPECT_EQ(jp["classes"][1]["signature"][0].get<int>() - jp["classes"][0]["signature"][0].get<int>(),
             j["classes"][1]["signature"][0].get<int>() - j["classes"][0]["signature"][0].get<int>());
 }

@@ -1,10 +1,9 @@
 // Closed forms against the determinant-form quadrature on open simplices (sign and value, 1e-10 relative), and the
 // DESIGN.md sign conventions.
-#include "test_support.hpp"
+#include <gtest/gtest.h>
 
 #include "hsig/kernel/generators.hpp"
-
-#include <gtest/gtest.h>
+#include "test_support.hpp"
 
 using namespace hsig;
 using namespace hsig::kernel;

@@ -1,10 +1,9 @@
 // The exact evaluator: integers equal to the rounded closed forms on random inputs, robust in special position
 // (axis-aligned grids, shadow rays through vertices), contact reported.
-#include "test_support.hpp"
+#include <gtest/gtest.h>
 
 #include "hsig/kernel/generators.hpp"
-
-#include <gtest/gtest.h>
+#include "test_support.hpp"
 
 using namespace hsig;
 using namespace hsig::kernel;

@@ -1,14 +1,14 @@
 // Replays every input in data/fuzz/<reader>/ — the seed corpora and every input a fuzzer once crashed, hung or
 // exhausted memory on — through the reader it was found for (fuzz/reader_targets.hpp): each must be read or
 // refused with an InputError, in the normal and in the sanitizer build (a hang fails by CTest's timeout).
-#include "../fuzz/reader_targets.hpp"
-
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
 #include <sstream>
-#include <unistd.h>
+
+#include "../fuzz/reader_targets.hpp"
 
 namespace fs = std::filesystem;
 
@@ -41,7 +41,8 @@ TEST_P(FuzzRegressions, EveryInputIsReadOrRefused) {
       hsig::fuzz::parse_options(text);
     } else {
       const auto& t = hsig::fuzz::reader_targets().at(name);
-      for (const auto& [fixture, content] : t.fixtures) ASSERT_TRUE(hsig::fuzz::write_file((work / fixture).string(), content));
+      for (const auto& [fixture, content] : t.fixtures)
+        ASSERT_TRUE(hsig::fuzz::write_file((work / fixture).string(), content));
       const std::string path = (work / ("input" + t.extension)).string();
       ASSERT_TRUE(hsig::fuzz::write_file(path, text));
       EXPECT_NO_THROW(hsig::fuzz::run_target(t, path)) << entry.path();

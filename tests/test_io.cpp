@@ -1,15 +1,15 @@
 // Chain JSON and BCC readers: round trips and errors that name the file and the place.
-#include "hsig/io/bcc.hpp"
-#include "hsig/io/chain_files.hpp"
-#include "hsig/io/chain_json.hpp"
-#include "hsig/kernel/generators.hpp"
-
 #include <gtest/gtest.h>
 
 #include <cstdint>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+
+#include "hsig/io/bcc.hpp"
+#include "hsig/io/chain_files.hpp"
+#include "hsig/io/chain_json.hpp"
+#include "hsig/kernel/generators.hpp"
 
 using namespace hsig;
 using namespace hsig::kernel;
@@ -57,10 +57,11 @@ TEST(ChainJson, ErrorsNameThePlace) {
       expect_error(R"({"dimension": 2, "components": [{"vertices": [[0, 0], [1, 0]], "simplices": [[0], [0, 1]]}]})")
           .find("mixed simplex dimensions"),
       std::string::npos);
-  EXPECT_NE(expect_error(
-                R"({"dimension": 2, "components": [{"vertices": [[0, 0]], "simplices": [[0]], "coefficients": [1.5]}]})")
-                .find("must be an integer"),
-            std::string::npos);
+  EXPECT_NE(
+      expect_error(
+          R"({"dimension": 2, "components": [{"vertices": [[0, 0]], "simplices": [[0]], "coefficients": [1.5]}]})")
+          .find("must be an integer"),
+      std::string::npos);
 }
 
 TEST(Bcc, RejectsBadFiles) {

@@ -1,11 +1,11 @@
 // Every subcommand's JSON output validated against its JSON Schema in docs/schema (python3-jsonschema), on every
 // kind of input: the schemas are the documentation's promise, and these runs are what the program really prints.
-#include "cli_support.hpp"
-
 #include <gtest/gtest.h>
 
 #include <string>
 #include <vector>
+
+#include "cli_support.hpp"
 
 namespace {
 
@@ -34,7 +34,8 @@ TEST(JsonSchema, PlanOutputsOfEveryMapKind) {
   const std::vector<std::pair<std::string, std::string>> runs = {
       {"demo.json", "plan -k 3 --phi"},
       {"demo_octile.json", "plan -k 2 --heuristic octile --connectivity 4"},
-      {"movingai.json", "plan --map " + kSource + "/data/external/movingai/den312d.map --start 60,12 --goal 63,76 -k 2"},
+      {"movingai.json",
+       "plan --map " + kSource + "/data/external/movingai/den312d.map --start 60,12 --goal 63,76 -k 2"},
       {"ros.json", "plan --map " + kSource + "/data/external/ros/depot.yaml --start 2,2 --goal 12,4 -k 2"},
       {"grid.json", "plan --map " + kSearch + "ring_pillar_16.json --skeleton " + kSearch +
                         "ring_pillar_skeleton.json --start 0,8,8 --goal 15,8,8 -k 2 --phi"},

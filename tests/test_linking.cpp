@@ -1,14 +1,14 @@
 // Linking matrices of real yarn loops (shared/data/curves, with their certificates) and of generated links:
 // exact counts, the direct closed-form sum and Barnes–Hut within its stated bound.
-#include "hsig/io/bcc.hpp"
-#include "hsig/kernel/generators.hpp"
-#include "hsig/kernel/linking.hpp"
-
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+
+#include "hsig/io/bcc.hpp"
+#include "hsig/kernel/generators.hpp"
+#include "hsig/kernel/linking.hpp"
 
 using namespace hsig;
 using namespace hsig::kernel;
@@ -52,8 +52,7 @@ TEST_P(YarnCertificates, ExactLinkingMatchesCertificateAtConvergedSampling) {
   EXPECT_EQ(linking_matrix_exact(finer).matrix, cert);
 }
 
-INSTANTIATE_TEST_SUITE_P(SharedData, YarnCertificates,
-                         ::testing::Values("glove", "knittubeinit", "knittubebroken"));
+INSTANTIATE_TEST_SUITE_P(SharedData, YarnCertificates, ::testing::Values("glove", "knittubeinit", "knittubebroken"));
 
 TEST(Linking, ThousandsOfLoops) {
   // 2000 rings of 50 segments (10^5 segments): neighbours link, with the sign worked out in generators.hpp.

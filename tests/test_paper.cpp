@@ -1,10 +1,9 @@
 // The paper's own formula (partition sums of U^k_rho, psi_S) against the determinant form, and its 5-D example.
-#include "test_support.hpp"
+#include <gtest/gtest.h>
 
 #include "hsig/kernel/generators.hpp"
 #include "hsig/kernel/partition_sum.hpp"
-
-#include <gtest/gtest.h>
+#include "test_support.hpp"
 
 using namespace hsig;
 using namespace hsig::kernel;

@@ -1,21 +1,19 @@
 // Hostile input and silent wrong answers, class by class (the defects found by trying the command line as an
 // attacker and as a new user would): every case asserts the exit status, that the message names the file or the
 // option in hsig's own words, and that no output is left behind.
-#include "cli_support.hpp"
-
-#include "hsig/io/chain_files.hpp"
-#include "hsig/kernel/generators.hpp"
-
 #include <gtest/gtest.h>
-#include <nlohmann/json.hpp>
-
 #include <sys/stat.h>
 
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
+
+#include "cli_support.hpp"
+#include "hsig/io/chain_files.hpp"
+#include "hsig/kernel/generators.hpp"
 
 namespace fs = std::filesystem;
 using hsig::test::CliRun;
@@ -79,15 +77,19 @@ TEST(Robustness, DeclaredSizesMustFitTheFile) {
                  "MovingAI header larger than the file");
   {
     // A PNG whose IHDR claims 10^6 x 10^6 pixels, with a few bytes of data.
-    const unsigned char png[] = {0x89, 'P', 'N', 'G', 0x0d, 0x0a, 0x1a, 0x0a, 0, 0, 0, 13, 'I', 'H', 'D', 'R',
-                                 0x00, 0x0f, 0x42, 0x40, 0x00, 0x0f, 0x42, 0x40, 8, 0, 0, 0, 0, 0x2d, 0x4a, 0x8c,
-                                 0x3b, 0, 0, 0, 0, 'I', 'E', 'N', 'D', 0xae, 0x42, 0x60, 0x82};
+    const unsigned char png[] = {0x89, 'P', 'N', 'G', 0x0d, 0x0a, 0x1a, 0x0a, 0,    0,    0,    13,
+                                 'I',  'H', 'D', 'R', 0x00, 0x0f, 0x42, 0x40, 0x00, 0x0f, 0x42, 0x40,
+                                 8,    0,   0,   0,   0,    0x2d, 0x4a, 0x8c, 0x3b, 0,    0,    0,
+                                 0,    'I', 'E', 'N', 'D',  0xae, 0x42, 0x60, 0x82};
     write(d / "huge.png", std::string(reinterpret_cast<const char*>(png), sizeof png));
     const CliRun r = run_cli("plan --map " + (d / "huge.png") + " --start 0,0 --goal 1,1");
     expect_refused(r, {d / "huge.png"}, "PNG claiming 10^12 pixels");
   }
   {
-    std::string bcc("BCC\x44" "C0\x03\x01", 8);
+    std::string bcc(
+        "BCC\x44"
+        "C0\x03\x01",
+        8);
     const std::uint64_t curves = 1, points = 83000000;
     bcc.append(reinterpret_cast<const char*>(&curves), 8);
     bcc.append(reinterpret_cast<const char*>(&points), 8);
@@ -139,7 +141,10 @@ TEST(Robustness, DeepNestingIsRefusedBeforeParsing) {
 // 5. Empty inputs.
 TEST(Robustness, EmptyInputsAreRefused) {
   TempDir d("hsig_robust_empty");
-  std::string bcc("BCC\x44" "C0\x03\x01", 8);
+  std::string bcc(
+      "BCC\x44"
+      "C0\x03\x01",
+      8);
   bcc.append(56, '\0');  // zero curves, zero points
   write(d / "none.bcc", bcc);
   expect_refused(run_cli("signature -w " + (d / "none.bcc")), {d / "none.bcc", "no curves"}, "BCC with no curves");
@@ -320,7 +325,8 @@ TEST(Robustness, EveryOptionWorksOrIsRefusedOnEveryMapKind) {
         EXPECT_TRUE(j.contains(o.field)) << what;
         const std::string value = o.args.substr(o.args.find(' ') + 1);
         if (j[o.field].is_string()) {
-          EXPECT_TRUE(j[o.field] == value || (value == "octile" && j[o.field] == "euclidean")) << what << ": " << j[o.field];
+          EXPECT_TRUE(j[o.field] == value || (value == "octile" && j[o.field] == "euclidean"))
+              << what << ": " << j[o.field];
         } else {
           EXPECT_DOUBLE_EQ(j[o.field].get<double>(), std::stod(value)) << what;
         }
@@ -334,7 +340,8 @@ TEST(Robustness, EveryOptionWorksOrIsRefusedOnEveryMapKind) {
     ASSERT_EQ(all.status, 0) << kind.name << all.err;
     const json ja = json::parse(all.out);
     ASSERT_EQ(ja["classes"].size(), 2u) << kind.name;
-    const std::string second = ja["classes"][1]["signature"].dump().substr(1, ja["classes"][1]["signature"].dump().size() - 2);
+    const std::string second =
+        ja["classes"][1]["signature"].dump().substr(1, ja["classes"][1]["signature"].dump().size() - 2);
     const json jt = json::parse(run_cli(kind.base + " -k 2 --target=" + second).out);
     ASSERT_EQ(jt["classes"].size(), 1u) << kind.name;
     EXPECT_EQ(jt["classes"][0]["signature"], ja["classes"][1]["signature"]) << kind.name;

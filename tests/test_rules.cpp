@@ -1,10 +1,10 @@
 // Simplex quadrature rules integrate monomials exactly up to their degree: int_T x^a = a! / (|a| + k)!.
-#include "hsig/kernel/quadrature.hpp"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <functional>
+
+#include "hsig/kernel/quadrature.hpp"
 
 using namespace hsig;
 using namespace hsig::kernel;

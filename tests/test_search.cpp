@@ -1,24 +1,24 @@
 // The H-augmented search on 2-D grids: class order and validity, least cost per class against an independent
 // brute-force lifted Dijkstra whose edge signatures come from the kernel's exact evaluator, many obstacles,
 // target and blocked classes, MovingAI benchmark scenarios, determinism.
-#include "hsig/io/map2d.hpp"
-#include "hsig/topology/representative_points.hpp"
-#include "hsig/kernel/exact.hpp"
-#include "hsig/kernel/generators.hpp"
-#include "test_support.hpp"
-#include "hsig/search/grid_space_2d.hpp"
-#include "hsig/search/lifted_astar.hpp"
-
 #include <gtest/gtest.h>
-#include <nlohmann/json.hpp>
 
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <queue>
 #include <random>
 #include <set>
 #include <sstream>
+
+#include "hsig/io/map2d.hpp"
+#include "hsig/kernel/exact.hpp"
+#include "hsig/kernel/generators.hpp"
+#include "hsig/search/grid_space_2d.hpp"
+#include "hsig/search/lifted_astar.hpp"
+#include "hsig/topology/representative_points.hpp"
+#include "test_support.hpp"
 
 using namespace hsig;
 using namespace hsig::kernel;
@@ -358,7 +358,8 @@ TEST(OpenLists, RadixQueuePopsInOrderOfF) {
     const int pushes = static_cast<int>(rng() % 3);
     for (int i = 0; i < pushes; ++i) {
       // Keys just above the last popped one, some equal, some far: all bucket levels are used.
-      const double f = last + (rng() % 4 == 0 ? 0.0 : std::ldexp(static_cast<double>(rng() % 1000), -static_cast<int>(rng() % 40)));
+      const double f =
+          last + (rng() % 4 == 0 ? 0.0 : std::ldexp(static_cast<double>(rng() % 1000), -static_cast<int>(rng() % 40)));
       q.push({f, 0.0f, id++});
       ref.insert(f);
     }
@@ -376,7 +377,8 @@ TEST(OpenLists, RadixQueuePopsInOrderOfF) {
 
 TEST(OpenLists, RadixQueueAndHeapFindTheSameClasses) {
   const auto map = io::read_pgm(std::string(HSIG_SOURCE_DIR) + "/data/search/demo200.pgm");
-  GridSpace2D s1(shared(map.grid), representative_cells(map.grid), true), s2(shared(map.grid), representative_cells(map.grid), true);
+  GridSpace2D s1(shared(map.grid), representative_cells(map.grid), true),
+      s2(shared(map.grid), representative_cells(map.grid), true);
   s1.use_exact_heuristic(s1.vertex(190, 100));
   s2.use_exact_heuristic(s2.vertex(190, 100));
   ClassQuery q;

@@ -1,6 +1,12 @@
 // The search library's API as a user meets it: bounds that bound what they say (max_cost bounds g whatever the
 // weight), stop conditions (visitor, stop request, time, memory) reported as such, bounds composed with &, a BGL
 // graph of the user's own searched as a Space, and the Space concept's compile-time message.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <boost/graph/adjacency_list.hpp>
+#include <memory>
+
 #include "hsig/io/chain_json.hpp"
 #include "hsig/io/map2d.hpp"
 #include "hsig/io/roadmap_graph.hpp"
@@ -8,12 +14,6 @@
 #include "hsig/search/grid_space_2d.hpp"
 #include "hsig/search/lifted_astar.hpp"
 #include "hsig/topology/representative_points.hpp"
-
-#include <boost/graph/adjacency_list.hpp>
-#include <gtest/gtest.h>
-
-#include <array>
-#include <memory>
 
 using namespace hsig;
 using namespace hsig::kernel;
@@ -120,10 +120,10 @@ TEST(GraphSpace, AnyBglGraphWithItsOwnVertexStorageIsASpace) {
   const std::string dir = std::string(HSIG_SOURCE_DIR) + "/data/search/";
   const auto map = std::make_shared<const Roadmap>(io::read_roadmap(dir + "roadmap.graphml"));
   const Chain skeleton = io::read_chain_json(dir + "roadmap_points.json");
-  using Graph = boost::adjacency_list<boost::listS, boost::listS, boost::undirectedS,
-                                      boost::property<boost::vertex_index_t, std::size_t,
-                                                      boost::property<boost::vertex_name_t, std::array<double, 2>>>,
-                                      boost::property<boost::edge_weight_t, double>>;
+  using Graph = boost::adjacency_list<
+      boost::listS, boost::listS, boost::undirectedS,
+      boost::property<boost::vertex_index_t, std::size_t, boost::property<boost::vertex_name_t, std::array<double, 2>>>,
+      boost::property<boost::edge_weight_t, double>>;
   auto g = std::make_shared<Graph>();
   std::vector<Graph::vertex_descriptor> vs;
   for (std::size_t i = 0; i < map->vertex_count(); ++i) {

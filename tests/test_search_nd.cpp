@@ -1,22 +1,22 @@
 // Lifted search on D-dimensional grids with chain-file skeleta: the 16^3 ring-and-pillar case, and a 4-D grid.
-#include "hsig/io/chain_json.hpp"
-#include "hsig/kernel/exact.hpp"
-#include "hsig/kernel/generators.hpp"
-#include "hsig/io/map2d.hpp"
-#include "hsig/search/cost_to_go.hpp"
-#include "hsig/search/grid_space_2d.hpp"
-#include "hsig/search/grid_space_nd.hpp"
-#include "hsig/search/lifted_astar.hpp"
-#include "hsig/search/graph_space.hpp"
-#include "hsig/search/time_grid_space.hpp"
-#include "hsig/io/roadmap_graph.hpp"
-#include "hsig/topology/representative_points.hpp"
+#include <gtest/gtest.h>
 
 #include <limits>
 #include <map>
 #include <type_traits>
 
-#include <gtest/gtest.h>
+#include "hsig/io/chain_json.hpp"
+#include "hsig/io/map2d.hpp"
+#include "hsig/io/roadmap_graph.hpp"
+#include "hsig/kernel/exact.hpp"
+#include "hsig/kernel/generators.hpp"
+#include "hsig/search/cost_to_go.hpp"
+#include "hsig/search/graph_space.hpp"
+#include "hsig/search/grid_space_2d.hpp"
+#include "hsig/search/grid_space_nd.hpp"
+#include "hsig/search/lifted_astar.hpp"
+#include "hsig/search/time_grid_space.hpp"
+#include "hsig/topology/representative_points.hpp"
 
 using namespace hsig;
 using namespace hsig::kernel;
@@ -205,14 +205,15 @@ TEST(SearchND, FourDimensionalGridAroundATwoSphere) {
   for (Eigen::Index v = 0; v < cube.vertices.cols(); ++v) ASSERT_TRUE(in_shell(cube.vertices.col(v)));
   for (std::size_t t = 0; t < cube.simplex_count(); ++t) {
     const Eigen::Vector4d m = (cube.vertices.col(cube.simplex(t)[0]) + cube.vertices.col(cube.simplex(t)[1]) +
-                               cube.vertices.col(cube.simplex(t)[2])) / 3.0;
+                               cube.vertices.col(cube.simplex(t)[2])) /
+                              3.0;
     ASSERT_TRUE(in_shell(m)) << t;
   }
   skeleton.components.push_back(cube);
   ClassQuery q;
   q.k = 2;
-  const auto run = lifted_astar_grid(std::make_shared<const GridND>(g), skeleton, false, 1.0, {4, 4, 4, 2}, {0, 0, 0, 0},
-                                     q, SearchBounds{});
+  const auto run = lifted_astar_grid(std::make_shared<const GridND>(g), skeleton, false, 1.0, {4, 4, 4, 2},
+                                     {0, 0, 0, 0}, q, SearchBounds{});
   ASSERT_EQ(run.result.classes.size(), 2u);
   check_nd(*run.space, skeleton, run.result);
 }
@@ -281,7 +282,8 @@ TEST(SearchRoadmap, GraphMLRoadmapClasses) {
       std::vector<std::uint32_t> seq(r.classes[i].path.begin(), r.classes[i].path.end());
       for (auto it = r.classes[j].path.rbegin() + 1; it != r.classes[j].path.rend() - 1; ++it) seq.push_back(*it);
       for (auto v : seq) loop.add_vertex(map.coords.col(v));
-      for (int k = 0; k < static_cast<int>(seq.size()); ++k) loop.add_simplex({k, (k + 1) % static_cast<int>(seq.size())});
+      for (int k = 0; k < static_cast<int>(seq.size()); ++k)
+        loop.add_simplex({k, (k + 1) % static_cast<int>(seq.size())});
       const auto si = to_dense(r.classes[i].signature, 2), sj = to_dense(r.classes[j].signature, 2);
       bool differs = false;
       for (int k = 0; k < 2; ++k) {
@@ -305,14 +307,16 @@ TEST(SearchTime, RotatingLoopXYZT) {
   auto tube = [&](const Eigen::Vector3d& p, double s) {
     const Eigen::Vector3d q = p - c;
     const double a = -omega * s;
-    const Eigen::Vector3d r(std::cos(a) * q.x() - std::sin(a) * q.y(), std::sin(a) * q.x() + std::cos(a) * q.y(), q.z());
+    const Eigen::Vector3d r(std::cos(a) * q.x() - std::sin(a) * q.y(), std::sin(a) * q.x() + std::cos(a) * q.y(),
+                            q.z());
     return std::hypot(std::hypot(r.x(), r.z()) - radius, r.y());
   };
   for (int t = 0; t < T; ++t)
     for (int z = 0; z < 12; ++z)
       for (int y = 0; y < 12; ++y)
         for (int x = 0; x < 12; ++x)
-          g.occupied[x + 12 * (y + 12 * (z + 12 * t))] = tube(Eigen::Vector3d(x + 0.5, y + 0.5, z + 0.5), t + 0.5) < 0.9;
+          g.occupied[x + 12 * (y + 12 * (z + 12 * t))] =
+              tube(Eigen::Vector3d(x + 0.5, y + 0.5, z + 0.5), t + 0.5) < 0.9;
   // Skeleton: the loop swept over time s in [-1, T + 1], capped by disks beyond the time range (outside the
   // workspace), a closed oriented 2-cycle in R^4.
   Component S = make_component(4, 2, "swept loop");
@@ -389,7 +393,8 @@ TEST(SearchTime, RotatingLoopXYZT) {
       std::vector<std::vector<int>> seq(a.begin(), a.end());
       for (auto it = b.rbegin() + 1; it != b.rend() - 1; ++it) seq.push_back(*it);
       for (const auto& cc : seq) loop.add_vertex(Eigen::Vector4d(cc[0] + 0.5, cc[1] + 0.5, cc[2] + 0.5, cc[3] + 0.5));
-      for (int k = 0; k < static_cast<int>(seq.size()); ++k) loop.add_simplex({k, (k + 1) % static_cast<int>(seq.size())});
+      for (int k = 0; k < static_cast<int>(seq.size()); ++k)
+        loop.add_simplex({k, (k + 1) % static_cast<int>(seq.size())});
       const std::int64_t lk = exact_phi(loop, S).value;
       EXPECT_EQ(lk, to_dense(r.classes[i].signature, 1)[0] - to_dense(r.classes[j].signature, 1)[0]);
       EXPECT_NE(lk, 0) << "classes " << i + 1 << " and " << j + 1 << " coincide";
@@ -400,7 +405,8 @@ TEST(CostToGo, BellmanOnTheTwoDimensionalDemo) {
   // The 2-D grid is searched in place through MoveGraph (its moves are symmetric): Bellman's equations hold, and
   // cells inside the obstacles, which have no moves, get +inf.
   const GridMap2D map = io::read_pgm(std::string(HSIG_SOURCE_DIR) + "/data/search/demo200.pgm");
-  const GridSpace2D space(std::make_shared<Grid2D>(map.grid), point_cells(topology::representative_points(map.grid)), true);
+  const GridSpace2D space(std::make_shared<Grid2D>(map.grid), point_cells(topology::representative_points(map.grid)),
+                          true);
   const auto goal = space.vertex(190, 100);
   const CostToGo h = exact_cost_to_go(space, goal);
   std::size_t finite = 0, occupied = 0;
@@ -418,8 +424,8 @@ TEST(CostToGo, BellmanOnTheTwoDimensionalDemo) {
 
 TEST(EdgeIncrements, PhiAndExactLabelsSumToTheSameLinkingNumberInR4) {
   // A 2-sphere in R^4 (the boundary of a tetrahedron in the hyperplane w = 0) and a rectangle in an x-w plane
-  // that pierces the tetrahedron: both labellings summed around the loop give the linking number (nonzero here), the phi
-  // labels by quadrature of the edge triangles.
+  // that pierces the tetrahedron: both labellings summed around the loop give the linking number (nonzero here), the
+  // phi labels by quadrature of the edge triangles.
   Component s = make_component(4, 2, "tetrahedron boundary");
   s.add_vertex(Eigen::Vector4d(2, -1, -1, 0));
   s.add_vertex(Eigen::Vector4d(-1, 2, -1, 0));
@@ -434,8 +440,8 @@ TEST(EdgeIncrements, PhiAndExactLabelsSumToTheSameLinkingNumberInR4) {
   skeleton.dimension = 4;
   skeleton.components.push_back(s);
   // Its first edge crosses w = 0 near the tetrahedron's centroid (-0.35, -0.325, -0.3); the rest runs outside.
-  const std::vector<Eigen::Vector4d> loop = {{-0.35, -0.32, -0.31, 1}, {-0.35, -0.32, -0.31, -1},
-                                             {5, -0.32, -0.31, -1}, {5, -0.32, -0.31, 1}};
+  const std::vector<Eigen::Vector4d> loop = {
+      {-0.35, -0.32, -0.31, 1}, {-0.35, -0.32, -0.31, -1}, {5, -0.32, -0.31, -1}, {5, -0.32, -0.31, 1}};
   std::int64_t exact_sum = 0, phi_sum = 0;
   const EdgeIncrements exact(skeleton, EdgeSignatureKind::Exact, 1), phi(skeleton, EdgeSignatureKind::Phi, 0);
   for (std::size_t i = 0; i < loop.size(); ++i) {

@@ -1,15 +1,14 @@
 // Helpers shared by the tests: random geometry and evaluating one component pair with each evaluator.
 #pragma once
 
+#include <Eigen/Dense>
+#include <random>
+#include <vector>
+
 #include "hsig/kernel/chain.hpp"
 #include "hsig/kernel/closed_forms.hpp"
 #include "hsig/kernel/exact.hpp"
 #include "hsig/kernel/quadrature.hpp"
-
-#include <Eigen/Dense>
-
-#include <random>
-#include <vector>
 
 namespace hsig::test {
 

@@ -1,22 +1,21 @@
 // The hsig command line: parses arguments into task requests (hsig::tasks) and reports their results.  Exit
 // statuses: 0 success, 1 no path or class within the bounds, 2 bad input or option, 3 a failed correctness check.
-#include "hsig/tasks/errors.hpp"
-#include "hsig/tasks/generate.hpp"
-#include "hsig/tasks/parse.hpp"
-#include "hsig/tasks/plan.hpp"
-#include "hsig/tasks/signature.hpp"
-#include "hsig/io/output_set.hpp"
-
-#include <CLI/CLI.hpp>
-
 #include <unistd.h>
 
+#include <CLI/CLI.hpp>
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <optional>
 #include <string>
+
+#include "hsig/io/output_set.hpp"
+#include "hsig/tasks/errors.hpp"
+#include "hsig/tasks/generate.hpp"
+#include "hsig/tasks/parse.hpp"
+#include "hsig/tasks/plan.hpp"
+#include "hsig/tasks/signature.hpp"
 
 namespace {
 
@@ -52,24 +51,26 @@ struct TerminalProgress {
 
 std::size_t default_max_memory() {
   const long pages = ::sysconf(_SC_PHYS_PAGES), page = ::sysconf(_SC_PAGESIZE);
-  const std::size_t physical = pages > 0 && page > 0 ? static_cast<std::size_t>(pages) * static_cast<std::size_t>(page)
-                                                     : std::size_t{8} << 30;
+  const std::size_t physical =
+      pages > 0 && page > 0 ? static_cast<std::size_t>(pages) * static_cast<std::size_t>(page) : std::size_t{8} << 30;
   return std::min<std::size_t>(std::size_t{4} << 30, physical / 2);
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"hsig: homology-class invariants of cycles in punctured Euclidean spaces, and topology-aware path "
-               "search"};
+  CLI::App app{
+      "hsig: homology-class invariants of cycles in punctured Euclidean spaces, and topology-aware path "
+      "search"};
   app.require_subcommand(0, 1);
   app.footer(kExitStatuses);
   bool version = false;
   app.add_flag("--version", version, "print the version and exit");
 
   // ---- signature ----
-  auto* sig = app.add_subcommand("signature", "phi_S(W) for chain files; without inputs, the paper's 5-D example; "
-                                              "with --cycle LOOPS only, the linking matrix of the loops");
+  auto* sig = app.add_subcommand("signature",
+                                 "phi_S(W) for chain files; without inputs, the paper's 5-D example; "
+                                 "with --cycle LOOPS only, the linking matrix of the loops");
   hsig::tasks::SignatureRequest sq;
   std::string s_tol, s_pieces, s_bcc, s_theta;
   sig->add_option("--singular,-s", sq.singular, "skeleton chain S (.json, .obj, .ply)");
@@ -77,8 +78,10 @@ int main(int argc, char** argv) {
   sig->add_option("--method,-m", sq.method,
                   "auto | exact | closed-form | quadrature; linking matrices: exact | closed-form | barnes-hut")
       ->capture_default_str();
-  auto* o_tol = sig->add_option("--tolerance,-t", s_tol, "quadrature target for each entry's error estimate (default 1e-9)");
-  auto* o_pieces = sig->add_option("--max-pieces", s_pieces, "quadrature budget of simplex-pair pieces per entry (default 4000000)");
+  auto* o_tol =
+      sig->add_option("--tolerance,-t", s_tol, "quadrature target for each entry's error estimate (default 1e-9)");
+  auto* o_pieces =
+      sig->add_option("--max-pieces", s_pieces, "quadrature budget of simplex-pair pieces per entry (default 4000000)");
   auto* o_bcc = sig->add_option("--bcc-samples", s_bcc,
                                 "BCC curves: points per spline span (default 0: the coarsest sampling whose doubling "
                                 "changes no linking number)");
@@ -111,12 +114,13 @@ int main(int argc, char** argv) {
   gen->footer(kExitStatuses);
 
   // ---- plan ----
-  auto* plan = app.add_subcommand("plan", "least-cost paths in the k best homology classes (without --map: the "
-                                         "embedded 200 x 200 demo, start 10,100, goal 190,100)");
+  auto* plan = app.add_subcommand("plan",
+                                  "least-cost paths in the k best homology classes (without --map: the "
+                                  "embedded 200 x 200 demo, start 10,100, goal 190,100)");
   hsig::tasks::PlanRequest pq;
-  std::string p_start, p_goal, p_classes = "1", p_conn, p_heur = "exact", p_sigs, p_threads, p_target, p_block,
-                                p_tpath, p_weight = "1", p_time_cost, p_max_exp, p_max_states, p_max_mem,
-                                p_max_cost, p_max_factor, p_max_seconds;
+  std::string p_start, p_goal, p_classes = "1", p_conn, p_heur = "exact", p_sigs, p_threads, p_target, p_block, p_tpath,
+                               p_weight = "1", p_time_cost, p_max_exp, p_max_states, p_max_mem, p_max_cost,
+                               p_max_factor, p_max_seconds;
   plan->add_option("--map", pq.map,
                    "map: MovingAI .map, .pgm, .png, ROS .yaml, D-dimensional grid .json, moving obstacles "
                    ".time.json, or a .graphml/.dot/.gv roadmap");
@@ -145,7 +149,8 @@ int main(int argc, char** argv) {
   plan->add_option("--target-path", p_tpath,
                    "only the class of this path: cells 'x,y;x,y;...' (roadmaps: vertex ids 'i;j;...')");
   plan->add_flag("--phi", pq.phi, "also report each class path's real-valued phi (closed forms or quadrature)");
-  plan->add_option("--weight", p_weight, "heuristic weight in [1, 100] (weighted A*; 1 is optimal)")->capture_default_str();
+  plan->add_option("--weight", p_weight, "heuristic weight in [1, 100] (weighted A*; 1 is optimal)")
+      ->capture_default_str();
   auto* o_time = plan->add_option("--time-cost", p_time_cost, "time grids: cost added to every step (default 0.1)");
   plan->add_option("--max-expansions", p_max_exp, "bound on expanded states (default: none)");
   plan->add_option("--max-states", p_max_states, "bound on stored states (default 2^31)");
@@ -194,7 +199,9 @@ int main(int argc, char** argv) {
       sq.progress = progress.callback();
       const auto r = hsig::tasks::signature(sq);
       progress.finish();
-      hsig::io::write_output(sq.json_out.empty() ? "-" : sq.json_out, hsig::tasks::signature_json(r).dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
+      hsig::io::write_output(
+          sq.json_out.empty() ? "-" : sq.json_out,
+          hsig::tasks::signature_json(r).dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
       return 0;
     }
     if (*gen) {
@@ -241,7 +248,8 @@ int main(int argc, char** argv) {
     if (!p_tpath.empty()) pq.target_path = hsig::tasks::parse_cells(p_tpath, "--target-path");
     pq.weight = num(p_weight, "--weight");
     if (o_time->count()) pq.time_cost = num(p_time_cost, "--time-cost");
-    if (!p_max_exp.empty()) pq.bounds.max_expansions = static_cast<std::size_t>(integer(p_max_exp, "--max-expansions", 0, 1LL << 50));
+    if (!p_max_exp.empty())
+      pq.bounds.max_expansions = static_cast<std::size_t>(integer(p_max_exp, "--max-expansions", 0, 1LL << 50));
     if (!p_max_states.empty())
       pq.bounds.max_states = static_cast<std::size_t>(integer(p_max_states, "--max-states", 1, 1LL << 31));
     pq.bounds.max_memory_bytes = p_max_mem.empty()

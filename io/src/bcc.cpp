@@ -1,12 +1,12 @@
 #include "hsig/io/bcc.hpp"
 
-#include "hsig/io/detail/input_file.hpp"
-
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <algorithm>
 #include <cstring>
 #include <fstream>
+
+#include "hsig/io/detail/input_file.hpp"
 
 namespace hsig::io {
 
@@ -36,7 +36,8 @@ CurveSet read_bcc(const std::string& path) {
     f.kind = SplineKind::Polyline;
   else
     throw InputError(path + ": bytes 4-5: curve type '" + type + "' is not supported (C0, BS, BZ or PL)");
-  if (header[6] != 3) throw InputError(path + ": byte 6: dimension " + std::to_string(int(header[6])) + " (expected 3)");
+  if (header[6] != 3)
+    throw InputError(path + ": byte 6: dimension " + std::to_string(int(header[6])) + " (expected 3)");
   std::uint64_t curve_count, point_count;
   std::memcpy(&curve_count, header + 8, 8);
   std::memcpy(&point_count, header + 16, 8);
@@ -69,7 +70,8 @@ CurveSet read_bcc(const std::string& path) {
       for (int d = 0; d < 3; ++d) {
         const float v = xyz[3 * i + d];
         if (!std::isfinite(v))
-          throw InputError(path + ": curve " + std::to_string(c) + ", point " + std::to_string(i) + ": non-finite coordinate");
+          throw InputError(path + ": curve " + std::to_string(c) + ", point " + std::to_string(i) +
+                           ": non-finite coordinate");
         curve.control(d, i) = v;
       }
     read_points += count;

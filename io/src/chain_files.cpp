@@ -1,11 +1,5 @@
 #include "hsig/io/chain_files.hpp"
 
-#include "hsig/io/bcc.hpp"
-#include "hsig/io/chain_json.hpp"
-#include "hsig/io/detail/input_file.hpp"
-#include "hsig/io/file_kind.hpp"
-#include "hsig/io/output_set.hpp"
-
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
@@ -16,6 +10,12 @@
 #include <numeric>
 #include <sstream>
 #include <vector>
+
+#include "hsig/io/bcc.hpp"
+#include "hsig/io/chain_json.hpp"
+#include "hsig/io/detail/input_file.hpp"
+#include "hsig/io/file_kind.hpp"
+#include "hsig/io/output_set.hpp"
 
 namespace hsig::io {
 
@@ -330,9 +330,11 @@ Chain read_chain_ply(const std::string& path) {
   std::uint64_t need = 0;
   for (const auto& e : elements) {
     std::uint64_t rec = 0;
-    for (const auto& p : e.props) rec += format == 0 ? 2 : ply_type_size(p.count_type.empty() ? p.type : p.count_type, "");
+    for (const auto& p : e.props)
+      rec += format == 0 ? 2 : ply_type_size(p.count_type.empty() ? p.type : p.count_type, "");
     if (rec == 0) rec = 1;
-    if (e.count > detail::kMaxFileBytes / rec) throw InputError(path + ": element '" + e.name + "' claims too many records");
+    if (e.count > detail::kMaxFileBytes / rec)
+      throw InputError(path + ": element '" + e.name + "' claims too many records");
     need += e.count * rec;
   }
   if (need > f.remaining())
@@ -384,8 +386,7 @@ Chain read_chain_ply(const std::string& path) {
       }
       if (is_vertex) {
         for (double c : xyz)
-          if (!std::isfinite(c))
-            throw InputError(path + ": vertex " + std::to_string(r) + ": needs finite x, y and z");
+          if (!std::isfinite(c)) throw InputError(path + ": vertex " + std::to_string(r) + ": needs finite x, y and z");
         verts.emplace_back(xyz[0], xyz[1], xyz[2]);
       } else if (is_edge) {
         if (ends.size() != 2) throw InputError(path + ": edge " + std::to_string(r) + " needs vertex1 and vertex2");
@@ -457,7 +458,8 @@ std::string chain_ply_text(const Chain& chain) {
   std::ostringstream s;
   s << std::setprecision(17) << "ply\nformat ascii 1.0\ncomment hsig chain\nelement vertex " << f.verts.size()
     << "\nproperty double x\nproperty double y\nproperty double z\n";
-  if (f.order == 2) s << "element edge " << n << "\nproperty int vertex1\nproperty int vertex2\nproperty int component\n";
+  if (f.order == 2)
+    s << "element edge " << n << "\nproperty int vertex1\nproperty int vertex2\nproperty int component\n";
   if (f.order == 3) s << "element face " << n << "\nproperty list uchar int vertex_indices\n";
   s << "end_header\n";
   for (const auto& v : f.verts) s << v(0) << " " << v(1) << " " << v(2) << "\n";

@@ -69,8 +69,8 @@ Chain chain_from_json(const json& j, const std::string& source) {
       if (!C.is_array() || C.size() != S.size())
         throw InputError(source + ": " + where + ".coefficients: must be an array with one integer per simplex");
       for (std::size_t k = 0; k < C.size(); ++k)
-        comp.coefficients.push_back(detail::json_integer(C[k], source, where + ".coefficients[" + std::to_string(k) + "]",
-                                                         -(1LL << 31), 1LL << 31));
+        comp.coefficients.push_back(detail::json_integer(
+            C[k], source, where + ".coefficients[" + std::to_string(k) + "]", -(1LL << 31), 1LL << 31));
     } else {
       comp.coefficients.assign(S.size(), 1);
     }

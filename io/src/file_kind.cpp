@@ -1,8 +1,8 @@
 #include "hsig/io/file_kind.hpp"
 
-#include "hsig/kernel/errors.hpp"
-
 #include <cctype>
+
+#include "hsig/kernel/errors.hpp"
 
 namespace hsig::io {
 
@@ -10,7 +10,8 @@ bool has_extension(const std::string& path, const std::string& extension) {
   if (path.size() < extension.size()) return false;
   const std::size_t off = path.size() - extension.size();
   for (std::size_t i = 0; i < extension.size(); ++i)
-    if (std::tolower(static_cast<unsigned char>(path[off + i])) != std::tolower(static_cast<unsigned char>(extension[i])))
+    if (std::tolower(static_cast<unsigned char>(path[off + i])) !=
+        std::tolower(static_cast<unsigned char>(extension[i])))
       return false;
   return true;
 }
@@ -32,7 +33,8 @@ MapKind map_kind_of(const std::string& path) {
   if (has_extension(path, ".json")) return MapKind::GridND;
   for (const char* e : {".map", ".pgm", ".png", ".yaml", ".yml"})
     if (has_extension(path, e)) return MapKind::Map2D;
-  throw kernel::InputError(path + ": unknown map format (expected .map, .pgm, .png, .yaml/.yml, .json, .time.json, "
+  throw kernel::InputError(path +
+                           ": unknown map format (expected .map, .pgm, .png, .yaml/.yml, .json, .time.json, "
                            ".graphml, .dot or .gv)");
 }
 

@@ -1,8 +1,8 @@
 #include "hsig/io/grid_json.hpp"
 
-#include "hsig/io/detail/json_read.hpp"
-
 #include <algorithm>
+
+#include "hsig/io/detail/json_read.hpp"
 
 namespace hsig::io {
 
@@ -15,8 +15,8 @@ namespace {
 std::vector<int> read_shape(const json& a, const std::string& path, const std::string& key, std::size_t min_axes,
                             std::size_t max_axes) {
   if (a.size() < min_axes || a.size() > max_axes)
-    throw InputError(path + ": \"" + key + "\" must list " + std::to_string(min_axes) + " to " + std::to_string(max_axes) +
-                     " axis lengths");
+    throw InputError(path + ": \"" + key + "\" must list " + std::to_string(min_axes) + " to " +
+                     std::to_string(max_axes) + " axis lengths");
   std::vector<int> shape;
   for (std::size_t d = 0; d < a.size(); ++d)
     shape.push_back(static_cast<int>(detail::json_integer(a[d], path, "\"" + key + "\"[" + std::to_string(d) + "]", 1,
@@ -70,8 +70,8 @@ kernel::GridND read_grid_json(const std::string& path) {
     std::size_t pos = 0;
     bool occupied = false;
     for (std::size_t k = 0; k < runs.size(); ++k) {
-      const auto n = static_cast<std::size_t>(detail::json_integer(runs[k], path, "runs[" + std::to_string(k) + "]", 0,
-                                                                   static_cast<long long>(total)));
+      const auto n = static_cast<std::size_t>(
+          detail::json_integer(runs[k], path, "runs[" + std::to_string(k) + "]", 0, static_cast<long long>(total)));
       if (n > total - pos) throw InputError(path + ": \"runs\" cover more cells than the shape has");
       if (occupied) std::fill(g.occupied.begin() + pos, g.occupied.begin() + pos + n, 1);
       pos += n;
@@ -90,8 +90,8 @@ kernel::GridND read_moving_obstacles_json(const std::string& path) {
   g.shape = read_shape(detail::json_array(j, "space", path, "top level"), path, "space", 1, 3);
   const std::size_t S = g.shape.size();
   if (!j.contains("steps")) throw InputError(path + ": \"steps\": missing");
-  const int T = static_cast<int>(detail::json_integer(j["steps"], path, "\"steps\"", 2,
-                                                      static_cast<long long>(kernel::kMaxGridCells)));
+  const int T = static_cast<int>(
+      detail::json_integer(j["steps"], path, "\"steps\"", 2, static_cast<long long>(kernel::kMaxGridCells)));
   g.shape.push_back(T);
   const std::size_t total = cell_count(g.shape, path);
   g.occupied.assign(total, 0);
@@ -128,7 +128,8 @@ kernel::GridND read_moving_obstacles_json(const std::string& path) {
         // Each moving cell marks T cells: more marks than 8 per grid cell is no real scene, only work.
         work += static_cast<std::size_t>(T);
         if (work > 8 * total + (std::size_t{1} << 24))
-          throw kernel::LimitExceeded(path + ": " + where + ": the moving obstacles mark more than 8 times the grid's " +
+          throw kernel::LimitExceeded(path + ": " + where +
+                                      ": the moving obstacles mark more than 8 times the grid's " +
                                       std::to_string(total) + " cells");
         const auto c = read_cell(cells[k], S, path, where + ".cells[" + std::to_string(k) + "]");
         for (int t = 0; t < T; ++t) {

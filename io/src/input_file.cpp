@@ -1,12 +1,12 @@
 #include "hsig/io/detail/input_file.hpp"
 
-#include "hsig/kernel/errors.hpp"
-
 #include <sys/stat.h>
 
 #include <cerrno>
 #include <cstring>
 #include <vector>
+
+#include "hsig/kernel/errors.hpp"
 
 namespace hsig::io::detail {
 
@@ -60,8 +60,8 @@ bool InputFile::next_line(std::string& line) {
                        std::to_string(kMaxLineBytes) + " bytes (not a text file of this kind?)");
   }
   if (line.size() > kMaxLineBytes)
-    throw InputError(path_ + ": line " + std::to_string(line_ + 1) + ": a line longer than " + std::to_string(kMaxLineBytes) +
-                     " bytes (not a text file of this kind?)");
+    throw InputError(path_ + ": line " + std::to_string(line_ + 1) + ": a line longer than " +
+                     std::to_string(kMaxLineBytes) + " bytes (not a text file of this kind?)");
   if (!any) return false;
   ++line_;
   if (!line.empty() && line.back() == '\r') line.pop_back();

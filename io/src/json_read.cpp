@@ -1,9 +1,9 @@
 #include "hsig/io/detail/json_read.hpp"
 
+#include <cmath>
+
 #include "hsig/io/detail/input_file.hpp"
 #include "hsig/kernel/errors.hpp"
-
-#include <cmath>
 
 namespace hsig::io::detail {
 
@@ -58,7 +58,8 @@ long long json_integer(const json& j, const std::string& source, const std::stri
   }
   if (j.is_number_float()) {
     const double d = j.get<double>();
-    if (d == std::floor(d) && d >= static_cast<double>(lo) && d <= static_cast<double>(hi)) return static_cast<long long>(d);
+    if (d == std::floor(d) && d >= static_cast<double>(lo) && d <= static_cast<double>(hi))
+      return static_cast<long long>(d);
   }
   fail();
   return 0;

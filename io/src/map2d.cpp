@@ -1,8 +1,5 @@
 #include "hsig/io/map2d.hpp"
 
-#include "hsig/io/detail/input_file.hpp"
-#include "hsig/io/file_kind.hpp"
-
 #include <png.h>
 #include <yaml-cpp/yaml.h>
 
@@ -11,6 +8,9 @@
 #include <cstdlib>
 #include <filesystem>
 #include <sstream>
+
+#include "hsig/io/detail/input_file.hpp"
+#include "hsig/io/file_kind.hpp"
 
 namespace hsig::io {
 
@@ -53,7 +53,8 @@ GridMap2D read_movingai_map(const std::string& path) {
     const auto w = words(line);
     if (w.empty()) continue;
     if (w[0] == "map" && w.size() == 1) break;
-    if (w.size() != 2) throw InputError(f.where() + "expected 'type', 'height', 'width' or 'map', got '" + line.substr(0, 40) + "'");
+    if (w.size() != 2)
+      throw InputError(f.where() + "expected 'type', 'height', 'width' or 'map', got '" + line.substr(0, 40) + "'");
     if (w[0] == "type") continue;
     if (w[0] == "height")
       height = parse_header_int(w[1], f.where(), 1, kMaxMapSide);
@@ -73,10 +74,11 @@ GridMap2D read_movingai_map(const std::string& path) {
   m.grid.height = static_cast<int>(height);
   m.grid.occupied.assign(cells, 0);
   for (int y = 0; y < m.grid.height; ++y) {
-    if (!f.next_line(line)) throw InputError(path + ": the map ends after " + std::to_string(y) + " of " +
-                                             std::to_string(height) + " rows");
+    if (!f.next_line(line))
+      throw InputError(path + ": the map ends after " + std::to_string(y) + " of " + std::to_string(height) + " rows");
     if (static_cast<long long>(line.size()) != width)
-      throw InputError(f.where() + "row has " + std::to_string(line.size()) + " cells, expected " + std::to_string(width));
+      throw InputError(f.where() + "row has " + std::to_string(line.size()) + " cells, expected " +
+                       std::to_string(width));
     for (int x = 0; x < m.grid.width; ++x) {
       const char c = line[x];
       // '.', 'G', 'S' passable; '@', 'O', 'T', 'W' not (MovingAI; water and trees block 8-connected agents).
@@ -148,8 +150,9 @@ GreyImage read_pgm_image(const std::string& path) {
       const std::size_t want = static_cast<std::size_t>(std::min<std::uint64_t>(chunk.size(), need - raw.size()));
       f.stream().read(chunk.data(), static_cast<std::streamsize>(want));
       const auto got = static_cast<std::size_t>(f.stream().gcount());
-      if (got == 0) throw InputError(path + ": pixel data ends after " + std::to_string(raw.size()) + " of " +
-                                     std::to_string(need) + " bytes");
+      if (got == 0)
+        throw InputError(path + ": pixel data ends after " + std::to_string(raw.size()) + " of " +
+                         std::to_string(need) + " bytes");
       raw.append(chunk.data(), got);
     }
     img.pixels.resize(n);
@@ -318,9 +321,9 @@ GridMap2D read_ros_yaml(const std::string& path) {
   m.unknown.assign(img.pixels.size(), 0);
   for (std::size_t i = 0; i < img.pixels.size(); ++i) {
     // map_server: a fully transparent pixel is unknown; raw mode reads the grey value as the occupancy percentage
-    // (above 100: unknown; occupied from occupied_thresh x 100); otherwise p = (255 - v) / 255 (v / 255 with negate), occupied above occupied_thresh,
-    // free below free_thresh, unknown between (in scale mode the values between are scaled probabilities: here
-    // they block as unknown cells do).
+    // (above 100: unknown; occupied from occupied_thresh x 100); otherwise p = (255 - v) / 255 (v / 255 with negate),
+    // occupied above occupied_thresh, free below free_thresh, unknown between (in scale mode the values between are
+    // scaled probabilities: here they block as unknown cells do).
     bool occupied = false, unknown = false;
     if (mode != "raw" && !img.alpha.empty() && img.alpha[i] == 0) {
       unknown = true;

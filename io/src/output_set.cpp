@@ -1,6 +1,8 @@
 #include "hsig/io/output_set.hpp"
 
-#include "hsig/kernel/errors.hpp"
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include <csignal>
 #include <cstdio>
@@ -8,9 +10,8 @@
 #include <filesystem>
 #include <iostream>
 #include <mutex>
-#include <fcntl.h>
-#include <sys/stat.h>
-#include <unistd.h>
+
+#include "hsig/kernel/errors.hpp"
 
 namespace fs = std::filesystem;
 

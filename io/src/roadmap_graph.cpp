@@ -1,19 +1,18 @@
 #include "hsig/io/roadmap_graph.hpp"
 
-#include "hsig/io/detail/input_file.hpp"
-#include "hsig/io/file_kind.hpp"
-#include "hsig/kernel/errors.hpp"
-
 #include <boost/graph/adjacency_list.hpp>
 #include <boost/graph/graphml.hpp>
 #include <boost/graph/graphviz.hpp>
 #include <boost/property_map/dynamic_property_map.hpp>
-
 #include <cmath>
 #include <limits>
 #include <map>
 #include <regex>
 #include <sstream>
+
+#include "hsig/io/detail/input_file.hpp"
+#include "hsig/io/file_kind.hpp"
+#include "hsig/kernel/errors.hpp"
 
 namespace hsig::io {
 
@@ -158,8 +157,8 @@ Roadmap read_roadmap(const std::string& path) {
       const bool present = c[d] != kAbsent;
       if (d < m.dimension) {
         if (!present)
-          throw InputError(path + ": vertex " + std::to_string(i) + " has no '" + names[d] + "' (the first vertex has " +
-                           std::to_string(m.dimension) + " coordinates)");
+          throw InputError(path + ": vertex " + std::to_string(i) + " has no '" + names[d] +
+                           "' (the first vertex has " + std::to_string(m.dimension) + " coordinates)");
         if (!std::isfinite(c[d]))
           throw InputError(path + ": vertex " + std::to_string(i) + ": '" + names[d] + "' is not a finite number");
         m.coords(d, static_cast<Eigen::Index>(i)) = c[d];
@@ -171,7 +170,8 @@ Roadmap read_roadmap(const std::string& path) {
   }
   std::size_t k = 0;
   for (auto [it, end] = boost::edges(g); it != end; ++it, ++k) {
-    const auto a = static_cast<std::uint32_t>(boost::source(*it, g)), b = static_cast<std::uint32_t>(boost::target(*it, g));
+    const auto a = static_cast<std::uint32_t>(boost::source(*it, g)),
+               b = static_cast<std::uint32_t>(boost::target(*it, g));
     if (a == b) continue;  // a loop edge carries no path
     const double len = (m.coords.col(a) - m.coords.col(b)).norm();
     const double ws = g[*it].weight;
@@ -180,7 +180,8 @@ Roadmap read_roadmap(const std::string& path) {
       throw InputError(path + ": edge " + std::to_string(k) + " (" + std::to_string(a) + " - " + std::to_string(b) +
                        "): the weight must be a positive finite number");
     if (ws == kAbsent && !(len > 0))
-      throw InputError(path + ": edge " + std::to_string(k) + " joins two vertices at the same place and has no weight");
+      throw InputError(path + ": edge " + std::to_string(k) +
+                       " joins two vertices at the same place and has no weight");
     m.edges.push_back({a, b, w});
   }
   return m;

@@ -1,16 +1,13 @@
 #include "hsig/kernel/chain.hpp"
 
 #include <Eigen/Dense>
-
 #include <algorithm>
 #include <cmath>
 #include <sstream>
 
 namespace hsig::kernel {
 
-void Component::add_simplex(std::initializer_list<int> vs, std::int64_t c) {
-  add_simplex(std::vector<int>(vs), c);
-}
+void Component::add_simplex(std::initializer_list<int> vs, std::int64_t c) { add_simplex(std::vector<int>(vs), c); }
 
 void Component::add_simplex(const std::vector<int>& vs, std::int64_t c) {
   if (static_cast<int>(vs.size()) != simplex_order)

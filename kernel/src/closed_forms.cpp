@@ -138,20 +138,26 @@ inline double atan_core(double x) {
   const double y0 = big ? 0.5 * kPi : mid ? 0.25 * kPi : 0.0;
   const double corr = big ? kMoreBits : mid ? 0.5 * kMoreBits : 0.0;
   const double z = xr * xr;
-  const double p = (((-8.750608600031904122785E-1 * z - 1.615753718733365076637E1) * z - 7.500855792314704667340E1) * z -
-                    1.228866684490136173410E2) * z - 6.485021904942025371773E1;
-  const double q = ((((z + 2.485846490142306297962E1) * z + 1.650270098316988542046E2) * z +
-                     4.328810604912902668951E2) * z + 4.853903996359136964868E2) * z + 1.945506571482613964425E2;
+  const double p =
+      (((-8.750608600031904122785E-1 * z - 1.615753718733365076637E1) * z - 7.500855792314704667340E1) * z -
+       1.228866684490136173410E2) *
+          z -
+      6.485021904942025371773E1;
+  const double q =
+      ((((z + 2.485846490142306297962E1) * z + 1.650270098316988542046E2) * z + 4.328810604912902668951E2) * z +
+       4.853903996359136964868E2) *
+          z +
+      1.945506571482613964425E2;
   const double r = y0 + ((xr * z * p / q + xr) + corr);
   return std::copysign(r, x);
 }
 
 // Vector part of segment_row_sum: per pair value and a flag for pairs that need the careful scalar path.
-HSIG_AVX2_CLONES void segment_row_kernel(
-    double p1x, double p1y, double p1z, double p2x, double p2y, double p2z, const double* __restrict ax,
-    const double* __restrict ay, const double* __restrict az, const double* __restrict bx,
-    const double* __restrict by, const double* __restrict bz, std::size_t n, double* __restrict out,
-    unsigned char* __restrict bad) {
+HSIG_AVX2_CLONES void segment_row_kernel(double p1x, double p1y, double p1z, double p2x, double p2y, double p2z,
+                                         const double* __restrict ax, const double* __restrict ay,
+                                         const double* __restrict az, const double* __restrict bx,
+                                         const double* __restrict by, const double* __restrict bz, std::size_t n,
+                                         double* __restrict out, unsigned char* __restrict bad) {
 #pragma omp simd
   for (std::size_t j = 0; j < n; ++j) {
     // a = q1 - p1, b = q1 - p2, c = q2 - p2, d = q2 - p1

@@ -52,8 +52,8 @@ std::vector<Component> sample_curves(const CurveSet& set, int samples, const std
           }
           case SplineKind::BSpline: {
             const Eigen::Vector3d p0 = at(i - 1), p1 = at(i), p2 = at(i + 1), p3 = at(i + 2);
-            pts.col(k++) = (u * u * u * p0 + (3 * t3 - 6 * t2 + 4) * p1 + (-3 * t3 + 3 * t2 + 3 * t + 1) * p2 +
-                            t3 * p3) / 6.0;
+            pts.col(k++) =
+                (u * u * u * p0 + (3 * t3 - 6 * t2 + 4) * p1 + (-3 * t3 + 3 * t2 + 3 * t + 1) * p2 + t3 * p3) / 6.0;
             break;
           }
           case SplineKind::Bezier: {
@@ -107,8 +107,7 @@ ConvergedLinking linking_at_converged_sampling(const CurveSet& set, const std::s
     current = std::move(finer);
   }
   throw DegenerateGeometry(source + ": linking numbers still change between " + std::to_string(max_samples / 2) +
-                           " and " + std::to_string(max_samples) +
-                           " samples per span (curves too close to resolve)");
+                           " and " + std::to_string(max_samples) + " samples per span (curves too close to resolve)");
 }
 
 }  // namespace hsig::kernel

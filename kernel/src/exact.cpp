@@ -1,16 +1,16 @@
 #include "hsig/kernel/exact.hpp"
 
-#include "hsig/kernel/detail/box_tree.hpp"
-
 #include <CGAL/FPU.h>
 #include <CGAL/Gmpq.h>
 #include <CGAL/Interval_nt.h>
 
 #include <algorithm>
-#include <memory>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <string>
+
+#include "hsig/kernel/detail/box_tree.hpp"
 
 namespace hsig::kernel {
 
@@ -219,7 +219,8 @@ void shadow_box(const double* const* vertices, int count, int D, const double* v
     const double* x = vertices[l];
     for (int d = 0; d < D - 1; ++d) {
       const double p = x[d] - v[d] * x[D - 1];
-      const double slack = eps * (std::abs(x[d]) + std::abs(v[d] * x[D - 1])) + std::numeric_limits<double>::denorm_min();
+      const double slack =
+          eps * (std::abs(x[d]) + std::abs(v[d] * x[D - 1])) + std::numeric_limits<double>::denorm_min();
       box[2 * d] = std::min(box[2 * d], p - slack);
       box[2 * d + 1] = std::max(box[2 * d + 1], p + slack);
     }
@@ -258,8 +259,14 @@ std::vector<std::int64_t> shadow_crossings(const Component& w, const Component& 
     for (int l = 0; l <= k2; ++l) bp[l] = s.vertices.data() + static_cast<std::size_t>(bi[l]) * D;
     switch (shadow_crossing(ap.data(), k1, bp.data(), k2, D, v.data())) {
       case CrossingKind::None: break;
-      case CrossingKind::Positive: out[i] += s.coefficients[j]; ++crossings; break;
-      case CrossingKind::Negative: out[i] -= s.coefficients[j]; ++crossings; break;
+      case CrossingKind::Positive:
+        out[i] += s.coefficients[j];
+        ++crossings;
+        break;
+      case CrossingKind::Negative:
+        out[i] -= s.coefficients[j];
+        ++crossings;
+        break;
       case CrossingKind::Meets:
         throw DegenerateGeometry("W meets S: simplex " + std::to_string(i) + " of '" + w.name + "' meets simplex " +
                                  std::to_string(j) + " of '" + s.name + "'");
@@ -280,8 +287,7 @@ std::vector<std::int64_t> shadow_crossings(const Component& w, const Component& 
       for (std::size_t j = 0; j < s.simplex_count(); ++j) {
         const double* sb = &sboxes[j * 2 * D];
         bool overlap = true;
-        for (int d = 0; d < D && overlap; ++d)
-          overlap = !(wbox[2 * d] > sb[2 * d + 1] || sb[2 * d] > wbox[2 * d + 1]);
+        for (int d = 0; d < D && overlap; ++d) overlap = !(wbox[2 * d] > sb[2 * d + 1] || sb[2 * d] > wbox[2 * d + 1]);
         if (overlap) test(i, j);
       }
     } else {

@@ -96,8 +96,8 @@ std::vector<Component> ring_chain(int rings, int n) {
   std::vector<Component> out;
   out.reserve(rings);
   for (int k = 0; k < rings; ++k)
-    out.push_back(polygon_circle(3, n, 1.0, Eigen::Vector3d(1.5 * k, 0, 0), 0, k % 2 ? 2 : 1,
-                                 "ring" + std::to_string(k)));
+    out.push_back(
+        polygon_circle(3, n, 1.0, Eigen::Vector3d(1.5 * k, 0, 0), 0, k % 2 ? 2 : 1, "ring" + std::to_string(k)));
   return out;
 }
 

@@ -1,15 +1,14 @@
 #include "hsig/kernel/linking.hpp"
 
-#include "hsig/kernel/detail/box_tree.hpp"
-#include "hsig/kernel/closed_forms.hpp"
-#include "hsig/kernel/exact.hpp"
-
 #include <Eigen/Dense>
-
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <numeric>
+
+#include "hsig/kernel/closed_forms.hpp"
+#include "hsig/kernel/detail/box_tree.hpp"
+#include "hsig/kernel/exact.hpp"
 
 namespace hsig::kernel {
 

@@ -1,14 +1,14 @@
 #include "hsig/kernel/partition_sum.hpp"
 
-#include "hsig/kernel/chain.hpp"
-
-#include <Eigen/Dense>
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_integration.h>
 
+#include <Eigen/Dense>
 #include <cmath>
 #include <functional>
 #include <vector>
+
+#include "hsig/kernel/chain.hpp"
 
 namespace hsig::kernel {
 namespace {

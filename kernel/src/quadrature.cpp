@@ -1,14 +1,13 @@
 #include "hsig/kernel/quadrature.hpp"
 
 #include <Eigen/Dense>
-
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <map>
-#include <mutex>
 #include <cstdio>
 #include <functional>
+#include <map>
+#include <mutex>
 #include <queue>
 #include <string>
 
@@ -150,9 +149,8 @@ struct Element {
 // sum_i sum_j w1_i w2_j |x_i - y_j|^{-D}: x points row-major, y points coordinate-major so the loop over j
 // vectorizes (an AVX2 clone is picked at run time where the processor has it).
 template <int D>
-HSIG_AVX2_CLONES double pair_kernel(
-    const double* __restrict xs, std::size_t n1, const double* __restrict w1, const double* __restrict ys,
-    std::size_t n2, const double* __restrict w2) {
+HSIG_AVX2_CLONES double pair_kernel(const double* __restrict xs, std::size_t n1, const double* __restrict w1,
+                                    const double* __restrict ys, std::size_t n2, const double* __restrict w2) {
   double total = 0;
   for (std::size_t i = 0; i < n1; ++i) {
     const double* x = xs + i * D;
@@ -174,8 +172,8 @@ HSIG_AVX2_CLONES double pair_kernel(
   return total;
 }
 
-double pair_kernel_dynamic(int D, const double* xs, std::size_t n1, const double* w1, const double* ys,
-                           std::size_t n2, const double* w2) {
+double pair_kernel_dynamic(int D, const double* xs, std::size_t n1, const double* w1, const double* ys, std::size_t n2,
+                           const double* w2) {
   double total = 0;
   for (std::size_t i = 0; i < n1; ++i) {
     double row = 0;

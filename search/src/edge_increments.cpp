@@ -1,9 +1,9 @@
 #include "hsig/search/edge_increments.hpp"
 
+#include <cmath>
+
 #include "hsig/kernel/closed_forms.hpp"
 #include "hsig/kernel/quadrature.hpp"
-
-#include <cmath>
 
 namespace hsig::search {
 
@@ -83,7 +83,8 @@ SparseSignature EdgeIncrements::segment(const double* a, const double* b) const 
       if (D == 2) {
         for (std::size_t j = 0; j < c.simplex_count(); ++j)
           for (int e = 0; e < 3; ++e)
-            x += c.coefficients[j] * kernel::winding_angle_2d(tri[e], tri[e + 1], c.vertices.col(c.simplex(j)[0]).data());
+            x += c.coefficients[j] *
+                 kernel::winding_angle_2d(tri[e], tri[e + 1], c.vertices.col(c.simplex(j)[0]).data());
       } else if (D == 3) {
         for (int e = 0; e < 3; ++e) x += kernel::segment_row_sum(tri[e], tri[e + 1], soa_[k]);
       } else {

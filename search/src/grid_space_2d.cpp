@@ -1,10 +1,10 @@
 #include "hsig/search/grid_space_2d.hpp"
 
-#include "hsig/search/cost_to_go.hpp"
-
 #include <algorithm>
-#include <limits>
 #include <cmath>
+#include <limits>
+
+#include "hsig/search/cost_to_go.hpp"
 
 namespace hsig::search {
 
@@ -58,9 +58,7 @@ std::uint32_t GridSpace2D::move_increment(int x1, int y1, int x2, int y2) const 
   return x2 > x1 ? inc_right_[c][u] : inc_left_[c][u];
 }
 
-void GridSpace2D::use_exact_heuristic(Vertex goal) {
-  cost_to_go_ = exact_cost_to_go(*this, goal);
-}
+void GridSpace2D::use_exact_heuristic(Vertex goal) { cost_to_go_ = exact_cost_to_go(*this, goal); }
 
 std::vector<std::pair<int, int>> point_cells(const kernel::Chain& points) {
   if (points.dimension != 2) throw kernel::InputError("a 2-D skeleton of points must be in R^2");

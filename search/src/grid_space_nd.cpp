@@ -45,9 +45,10 @@ GridSpaceND::GridSpaceND(std::shared_ptr<const kernel::GridND> grid, const kerne
   if (D < 2) throw kernel::InputError("grids need at least 2 dimensions");
   if (skeleton.dimension != D)
     throw kernel::InputError("the skeleton is in R^" + std::to_string(skeleton.dimension) + " but the grid is " +
-                     std::to_string(D) + "-dimensional");
+                             std::to_string(D) + "-dimensional");
   if (grid_->size() >= 0xFFFFFFFFull) throw kernel::LimitExceeded("grid too large for 32-bit vertex ids");
-  if (grid_->occupied.size() != grid_->size()) throw kernel::InputError("GridSpaceND: occupancy does not match the shape");
+  if (grid_->occupied.size() != grid_->size())
+    throw kernel::InputError("GridSpaceND: occupancy does not match the shape");
   moves_ = grid_moves(D, chebyshev, false, false);
   labels_.reset(grid_->size() * moves_.offsets.size());
 }
@@ -63,12 +64,13 @@ std::uint32_t GridSpaceND::increment(Vertex v, std::size_t o, const std::vector<
 }
 
 void GridSpaceND::precompute_increments(int threads) {
-  detail::precompute_edge_labels(grid_->size(), moves_.offsets.size(), threads, table_, labels_,
-                         [&](std::size_t i, auto&& emit) {
-                           moves(static_cast<Vertex>(i),
-                                 [&](Vertex, double, std::size_t o, const std::vector<int>& a,
-                                     const std::vector<int>& b) { emit(o, cell_segment_increment(edges_, a, b)); });
-                         });
+  detail::precompute_edge_labels(
+      grid_->size(), moves_.offsets.size(), threads, table_, labels_, [&](std::size_t i, auto&& emit) {
+        moves(static_cast<Vertex>(i),
+              [&](Vertex, double, std::size_t o, const std::vector<int>& a, const std::vector<int>& b) {
+                emit(o, cell_segment_increment(edges_, a, b));
+              });
+      });
 }
 
 SparseSignature cell_segment_increment(const EdgeIncrements& edges, const std::vector<int>& a,

@@ -25,10 +25,11 @@ RoadmapSpace::RoadmapSpace(std::shared_ptr<const kernel::Roadmap> map, std::shar
                        skeleton, attempt, kind, threads),
       map_(std::move(map)) {}
 
-SpaceSearch<RoadmapSpace> lifted_astar_roadmap(std::shared_ptr<const kernel::Roadmap> map, const kernel::Chain& skeleton,
-                                               std::uint32_t start, std::uint32_t goal, const ClassQuery& query,
-                                               const SearchBounds& bounds, const BaseGraphOptions& options,
-                                               FunctionVisitor visitor, const QueryPreparation<RoadmapSpace>& prepare) {
+SpaceSearch<RoadmapSpace> lifted_astar_roadmap(std::shared_ptr<const kernel::Roadmap> map,
+                                               const kernel::Chain& skeleton, std::uint32_t start, std::uint32_t goal,
+                                               const ClassQuery& query, const SearchBounds& bounds,
+                                               const BaseGraphOptions& options, FunctionVisitor visitor,
+                                               const QueryPreparation<RoadmapSpace>& prepare) {
   if (start >= map->vertex_count() || goal >= map->vertex_count())
     throw kernel::InputError("start or goal is not a roadmap vertex");
   return lifted_astar_attempts<RoadmapSpace>(

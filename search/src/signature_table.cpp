@@ -56,7 +56,9 @@ std::uint32_t SignatureTable::apply(std::uint32_t sig, std::uint32_t inc) {
   return id;
 }
 
-std::vector<std::int64_t> SignatureTable::dense(std::uint32_t id, std::size_t m) const { return to_dense(sigs_[id], m); }
+std::vector<std::int64_t> SignatureTable::dense(std::uint32_t id, std::size_t m) const {
+  return to_dense(sigs_[id], m);
+}
 
 SparseSignature normalized(SparseSignature s) {
   std::sort(s.begin(), s.end());

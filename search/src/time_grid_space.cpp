@@ -15,8 +15,8 @@ TimeGridSpace::TimeGridSpace(std::shared_ptr<const kernel::GridND> grid, const k
   const int D = dims(), S = D - 1;
   if (S < 1) throw kernel::InputError("time grids need at least one spatial axis");
   if (skeleton.dimension != D)
-    throw kernel::InputError("the skeleton is in R^" + std::to_string(skeleton.dimension) + " but the space-time grid is " +
-                     std::to_string(D) + "-dimensional");
+    throw kernel::InputError("the skeleton is in R^" + std::to_string(skeleton.dimension) +
+                             " but the space-time grid is " + std::to_string(D) + "-dimensional");
   moves_ = grid_moves(S, true, true, true);
   labels_.reset(grid_->size() * moves_.offsets.size());
 }
@@ -27,14 +27,14 @@ std::uint32_t TimeGridSpace::segment_increment(const std::vector<int>& a, const 
 
 void TimeGridSpace::precompute_increments(int threads) {
   detail::precompute_edge_labels(grid_->size(), moves_.offsets.size(), threads, table_, labels_,
-                         [&](std::size_t i, auto&& emit) {
-                           const auto v = static_cast<Vertex>(i);
-                           if (grid_->occupied[i]) return;
-                           const std::vector<int> a = cell(v);
-                           moves(v, [&](Vertex, double, std::size_t o, const std::vector<int>& b) {
-                             emit(o, cell_segment_increment(edges_, a, b));
-                           });
-                         });
+                                 [&](std::size_t i, auto&& emit) {
+                                   const auto v = static_cast<Vertex>(i);
+                                   if (grid_->occupied[i]) return;
+                                   const std::vector<int> a = cell(v);
+                                   moves(v, [&](Vertex, double, std::size_t o, const std::vector<int>& b) {
+                                     emit(o, cell_segment_increment(edges_, a, b));
+                                   });
+                                 });
 }
 
 std::uint32_t TimeGridSpace::increment(Vertex v, std::size_t o, const std::vector<int>& b) const {

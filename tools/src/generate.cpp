@@ -1,23 +1,25 @@
 #include "hsig/tasks/generate.hpp"
 
+#include <cmath>
+
 #include "hsig/io/chain_files.hpp"
 #include "hsig/kernel/generators.hpp"
 #include "hsig/tasks/errors.hpp"
 
-#include <cmath>
-
 namespace hsig::tasks {
 
 const std::vector<std::string>& generate_kinds() {
-  static const std::vector<std::string> kinds = {"circle", "point",  "torus-knot", "hopf", "whitehead", "borromean",
-                                                 "sphere", "torus", "paper5d-sphere", "paper5d-torus"};
+  static const std::vector<std::string> kinds = {"circle",         "point",        "torus-knot", "hopf",
+                                                 "whitehead",      "borromean",    "sphere",     "torus",
+                                                 "paper5d-sphere", "paper5d-torus"};
   return kinds;
 }
 
 kernel::Chain generate(const GenerateRequest& g) {
   if (g.n < 3 || g.n > (1 << 22)) throw OptionError("-n", "must be in 3 .. 4194304");
   if (g.m < 3 || g.m > (1 << 22)) throw OptionError("-m", "must be in 3 .. 4194304");
-  const bool surface = g.kind == "sphere" || g.kind == "torus" || g.kind == "paper5d-sphere" || g.kind == "paper5d-torus";
+  const bool surface =
+      g.kind == "sphere" || g.kind == "torus" || g.kind == "paper5d-sphere" || g.kind == "paper5d-torus";
   if (surface && static_cast<long long>(g.n) * g.m > (1LL << 24))
     throw OptionError("-n", "n x m must be at most 16777216 for surfaces (it is " +
                                 std::to_string(static_cast<long long>(g.n) * g.m) + ")");
@@ -74,7 +76,8 @@ kernel::Chain generate(const GenerateRequest& g) {
     if (D < 3) throw OptionError("--dimension", "a sphere needs D >= 3");
     need_center(D);
     auto a = axes_or({0, 1, 2}, D);
-    ch.components.push_back(kernel::sphere_surface(D, g.radius, center, {a[0], a[1], a[2]}, g.n, g.m, g.parameter_order));
+    ch.components.push_back(
+        kernel::sphere_surface(D, g.radius, center, {a[0], a[1], a[2]}, g.n, g.m, g.parameter_order));
   } else if (g.kind == "torus") {
     ch.dimension = D;
     if (D < 3) throw OptionError("--dimension", "a torus needs D >= 3");

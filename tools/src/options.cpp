@@ -1,11 +1,11 @@
-#include "hsig/tasks/errors.hpp"
-#include "hsig/tasks/parse.hpp"
-
 #include <cerrno>
 #include <climits>
 #include <cmath>
 #include <cstdlib>
 #include <sstream>
+
+#include "hsig/tasks/errors.hpp"
+#include "hsig/tasks/parse.hpp"
 
 namespace hsig::tasks {
 
@@ -116,7 +116,8 @@ std::vector<SignatureSpec> parse_signatures(const std::string& text, const std::
         const auto k = parse_integer(kv[0], option, 0, INT32_MAX);
         const auto v = parse_integer(kv[1], option, INT32_MIN, INT32_MAX);
         for (const auto& [k0, v0] : e)
-          if (k0 == static_cast<std::uint32_t>(k)) throw OptionError(option, "obstacle " + std::to_string(k) + " is given twice");
+          if (k0 == static_cast<std::uint32_t>(k))
+            throw OptionError(option, "obstacle " + std::to_string(k) + " is given twice");
         e.emplace_back(static_cast<std::uint32_t>(k), static_cast<std::int32_t>(v));
         s.max_obstacle = std::max<std::size_t>(s.max_obstacle, static_cast<std::size_t>(k));
       } else {
@@ -134,11 +135,13 @@ std::vector<SignatureSpec> parse_signatures(const std::string& text, const std::
 
 search::SparseSignature signature_for(const SignatureSpec& s, std::size_t obstacles, const std::string& option) {
   if (s.dense_length && *s.dense_length != obstacles)
-    throw OptionError(option, "a dense signature needs " + std::to_string(obstacles) + " entries (one per obstacle), "
-                              "this one has " + std::to_string(*s.dense_length));
+    throw OptionError(option, "a dense signature needs " + std::to_string(obstacles) +
+                                  " entries (one per obstacle), "
+                                  "this one has " +
+                                  std::to_string(*s.dense_length));
   if (!s.dense_length && !s.entries.empty() && s.max_obstacle >= obstacles)
     throw OptionError(option, "obstacle " + std::to_string(s.max_obstacle) + " does not exist (the map has " +
-                              std::to_string(obstacles) + ", numbered from 0)");
+                                  std::to_string(obstacles) + ", numbered from 0)");
   return s.entries;
 }
 

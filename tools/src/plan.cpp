@@ -1,5 +1,9 @@
 #include "hsig/tasks/plan.hpp"
 
+#include <cmath>
+#include <cstdio>
+#include <stdexcept>
+
 #include "hsig/io/chain_files.hpp"
 #include "hsig/io/grid_json.hpp"
 #include "hsig/io/map2d.hpp"
@@ -16,10 +20,6 @@
 #include "hsig/tasks/demo.hpp"
 #include "hsig/tasks/errors.hpp"
 #include "hsig/topology/representative_points.hpp"
-
-#include <cmath>
-#include <cstdio>
-#include <stdexcept>
 
 namespace hsig::tasks {
 
@@ -154,8 +154,7 @@ kernel::Chain load_skeleton(const PlanRequest& r, int D, const std::string& what
 
 std::vector<int> integer_cell(const PointSpec& p, std::size_t dims, const std::string& option, const std::string& map) {
   if (p.vertex) throw OptionError(option, "#vertex applies to roadmaps only");
-  if (p.coords.size() != dims)
-    throw OptionError(option, "needs " + std::to_string(dims) + " coordinates for " + map);
+  if (p.coords.size() != dims) throw OptionError(option, "needs " + std::to_string(dims) + " coordinates for " + map);
   std::vector<int> c;
   for (double x : p.coords) {
     if (x != std::floor(x) || std::abs(x) > 2e9) throw OptionError(option, "cell coordinates must be integers");
@@ -184,8 +183,8 @@ std::pair<int, int> map_cell(const PointSpec& p, const kernel::GridMap2D& m, con
                                     m.source);
   }
   if (m.grid.at(x, y))
-    throw OptionError(option, "cell (" + std::to_string(x) + ", " + std::to_string(y) + ") is inside an obstacle of " +
-                                  m.source);
+    throw OptionError(
+        option, "cell (" + std::to_string(x) + ", " + std::to_string(y) + ") is inside an obstacle of " + m.source);
   return {x, y};
 }
 
@@ -320,8 +319,8 @@ PlanResult plan_nd(const PlanRequest& r) {
   for (int d = 0; d < D; ++d) full *= 3;
   --full;
   if (r.connectivity && *r.connectivity != 2 * D && *r.connectivity != full)
-    throw OptionError("--connectivity", "must be " + std::to_string(2 * D) + " or " + std::to_string(full) + " on this " +
-                                            std::to_string(D) + "-dimensional grid JSON");
+    throw OptionError("--connectivity", "must be " + std::to_string(2 * D) + " or " + std::to_string(full) +
+                                            " on this " + std::to_string(D) + "-dimensional grid JSON");
   const bool chebyshev = !r.connectivity || *r.connectivity == full;
   if (!r.start || !r.goal) throw OptionError(r.start ? "--goal" : "--start", "is required with --map");
   const auto start = integer_cell(*r.start, D, "--start", r.map), goal = integer_cell(*r.goal, D, "--goal", r.map);
@@ -345,9 +344,9 @@ PlanResult plan_nd(const PlanRequest& r) {
         throw OptionError("--target-path", std::string(e.what()) + " (not a legal move on the grid)");
       }
     };
-  const auto ss = search::lifted_astar_grid(grid, skeleton, chebyshev, 1.0, start, goal,
-                                            make_query(r, skeleton.components.size()), r.bounds, base_options(r),
-                                            progress_visitor(r), prepare);
+  const auto ss =
+      search::lifted_astar_grid(grid, skeleton, chebyshev, 1.0, start, goal, make_query(r, skeleton.components.size()),
+                                r.bounds, base_options(r), progress_visitor(r), prepare);
   PlanResult out;
   out.kind = MapKind::GridND;
   out.map = r.map;
@@ -375,9 +374,9 @@ PlanResult plan_time(const PlanRequest& r) {
   if (!grid->free(s0)) throw OptionError("--start", "is outside the space or inside an obstacle at step 0 of " + r.map);
   if (!grid->inside(g0)) throw OptionError("--goal", "is outside the space of " + r.map);
   const double time_cost = r.time_cost.value_or(0.1);
-  const auto ss = search::lifted_astar_time(grid, skeleton, time_cost, start, goal,
-                                            make_query(r, skeleton.components.size()), r.bounds, base_options(r),
-                                            progress_visitor(r));
+  const auto ss =
+      search::lifted_astar_time(grid, skeleton, time_cost, start, goal, make_query(r, skeleton.components.size()),
+                                r.bounds, base_options(r), progress_visitor(r));
   PlanResult out;
   out.kind = MapKind::TimeGrid;
   out.map = r.map;
@@ -408,7 +407,8 @@ std::uint32_t roadmap_vertex(const PointSpec& p, const kernel::Roadmap& m, const
   for (int d = 0; d < m.dimension; ++d) q(d) = p.coords[d];
   std::uint32_t best = 0;
   for (Eigen::Index i = 1; i < m.coords.cols(); ++i)
-    if ((m.coords.col(i) - q).squaredNorm() < (m.coords.col(best) - q).squaredNorm()) best = static_cast<std::uint32_t>(i);
+    if ((m.coords.col(i) - q).squaredNorm() < (m.coords.col(best) - q).squaredNorm())
+      best = static_cast<std::uint32_t>(i);
   return best;
 }
 
@@ -435,8 +435,8 @@ PlanResult plan_roadmap(const PlanRequest& r) {
         throw OptionError("--target-path", std::string(e.what()) + " (not an edge of the roadmap)");
       }
     };
-  const auto ss = search::lifted_astar_roadmap(map, skeleton, s, g, make_query(r, skeleton.components.size()),
-                                               r.bounds, base_options(r), progress_visitor(r), prepare);
+  const auto ss = search::lifted_astar_roadmap(map, skeleton, s, g, make_query(r, skeleton.components.size()), r.bounds,
+                                               base_options(r), progress_visitor(r), prepare);
   PlanResult out;
   out.kind = MapKind::Roadmap;
   out.map = r.map;
@@ -580,10 +580,9 @@ void write_plan_outputs(const PlanRequest& request, const PlanResult& result) {
     }
     std::vector<std::pair<int, int>> pts;
     for (const auto& p : result.obstacle_points) pts.emplace_back(static_cast<int>(p[0]), static_cast<int>(p[1]));
-    out.add(request.svg_out,
-            io::grid_paths_svg(result.map2d->grid, pts, paths,
-                               {static_cast<int>(result.start[0]), static_cast<int>(result.start[1])},
-                               {static_cast<int>(result.goal[0]), static_cast<int>(result.goal[1])}));
+    out.add(request.svg_out, io::grid_paths_svg(result.map2d->grid, pts, paths,
+                                                {static_cast<int>(result.start[0]), static_cast<int>(result.start[1])},
+                                                {static_cast<int>(result.goal[0]), static_cast<int>(result.goal[1])}));
   }
   if (!request.polylines_out.empty()) {
     const bool obj = io::has_extension(request.polylines_out, ".obj");

@@ -1,5 +1,8 @@
 #include "hsig/tasks/signature.hpp"
 
+#include <chrono>
+#include <cmath>
+
 #include "hsig/io/bcc.hpp"
 #include "hsig/io/chain_files.hpp"
 #include "hsig/io/file_kind.hpp"
@@ -8,9 +11,6 @@
 #include "hsig/kernel/linking.hpp"
 #include "hsig/kernel/signature.hpp"
 #include "hsig/tasks/errors.hpp"
-
-#include <chrono>
-#include <cmath>
 
 namespace hsig::tasks {
 
@@ -51,7 +51,8 @@ SignatureResult linking(const SignatureRequest& q) {
   else if (m == "barnes-hut")
     opt.method = kernel::LinkingMethod::BarnesHut;
   else
-    throw OptionError("--method", "linking matrices take auto, exact, closed-form or barnes-hut, not '" + q.method + "'");
+    throw OptionError("--method",
+                      "linking matrices take auto, exact, closed-form or barnes-hut, not '" + q.method + "'");
   if (q.theta && opt.method != kernel::LinkingMethod::BarnesHut)
     throw OptionError("--theta", "applies to --method barnes-hut only");
   opt.theta = q.theta.value_or(0.5);
@@ -120,7 +121,8 @@ SignatureResult pairwise(const SignatureRequest& q) {
     r.mode = SignatureResult::Mode::PaperExample;
     r.example = "paper section 6.1: D = 5, N = 3, torus r = 0.8, R_T = 1.6";
   } else {
-    if (q.singular.empty() || q.cycle.empty()) throw OptionError("--singular", "give both --singular and --cycle (or neither)");
+    if (q.singular.empty() || q.cycle.empty())
+      throw OptionError("--singular", "give both --singular and --cycle (or neither)");
     const bool bcc = io::has_extension(q.singular, ".bcc") || io::has_extension(q.cycle, ".bcc");
     if (q.bcc_samples && !bcc) throw OptionError("--bcc-samples", "applies to BCC curve files only");
     const int samples = q.bcc_samples.value_or(0) == 0 ? 4 : *q.bcc_samples;
@@ -134,7 +136,8 @@ SignatureResult pairwise(const SignatureRequest& q) {
     throw OptionError("--method", "must be auto, exact, closed-form or quadrature, not '" + q.method + "'");
   }
   opt.tolerance = q.tolerance.value_or(1e-9);
-  if (!(opt.tolerance > 0) || !std::isfinite(opt.tolerance)) throw OptionError("--tolerance", "must be a positive number");
+  if (!(opt.tolerance > 0) || !std::isfinite(opt.tolerance))
+    throw OptionError("--tolerance", "must be a positive number");
   opt.max_pieces = q.max_pieces.value_or(4000000);
   if (opt.max_pieces < 1) throw OptionError("--max-pieces", "must be at least 1");
   opt.progress = q.progress;

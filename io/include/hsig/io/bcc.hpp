@@ -2,11 +2,11 @@
 // (negative = closed) and float32 xyz control points, into kernel::CurveSet (types C0, BS, BZ, PL).
 #pragma once
 
-#include "hsig/kernel/chain.hpp"
-#include "hsig/kernel/curves.hpp"
-
 #include <string>
 #include <vector>
+
+#include "hsig/kernel/chain.hpp"
+#include "hsig/kernel/curves.hpp"
 
 namespace hsig::io {
 

@@ -4,9 +4,9 @@
 // or `component`): several loops in one file are several components.
 #pragma once
 
-#include "hsig/kernel/chain.hpp"
-
 #include <string>
+
+#include "hsig/kernel/chain.hpp"
 
 namespace hsig::io {
 

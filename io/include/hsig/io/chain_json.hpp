@@ -2,11 +2,10 @@
 // "coefficients"}]} to and from kernel::Chain, with errors that name the file and the JSON path.
 #pragma once
 
-#include "hsig/kernel/chain.hpp"
-
 #include <nlohmann/json.hpp>
-
 #include <string>
+
+#include "hsig/kernel/chain.hpp"
 
 namespace hsig::io {
 

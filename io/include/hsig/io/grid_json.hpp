@@ -3,10 +3,10 @@
 // first-axis-fastest order; and of moving-obstacle descriptions expanded into space-time grids.
 #pragma once
 
-#include "hsig/kernel/grid.hpp"
-
 #include <string>
 #include <vector>
+
+#include "hsig/kernel/grid.hpp"
 
 namespace hsig::io {
 

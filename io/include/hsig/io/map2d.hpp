@@ -2,11 +2,11 @@
 // YAML + image (resolution, origin, thresholds, negate, trinary/scale/raw modes), into kernel::GridMap2D.
 #pragma once
 
-#include "hsig/kernel/grid.hpp"
-
 #include <cstdint>
 #include <string>
 #include <vector>
+
+#include "hsig/kernel/grid.hpp"
 
 namespace hsig::io {
 
@@ -20,10 +20,10 @@ kernel::GridMap2D read_map_any(const std::string& path);
 
 /// A grey image (0..255 per pixel, row 0 on top) of any PGM or PNG, as the YAML thresholds read it.
 struct GreyImage {
-  int width = 0;                    ///< columns
-  int height = 0;                   ///< rows
+  int width = 0;                     ///< columns
+  int height = 0;                    ///< rows
   std::vector<std::uint8_t> pixels;  ///< row-major, row 0 on top
-  std::vector<std::uint8_t> alpha;  ///< empty when the image has none
+  std::vector<std::uint8_t> alpha;   ///< empty when the image has none
 };
 GreyImage read_grey_image(const std::string& path);
 

@@ -10,9 +10,9 @@ namespace hsig::io {
 
 /// One polyline: points in R^D (D >= 2; missing coordinates are written as 0) and a name for its OBJ object.
 struct Polyline {
-  std::string name;                        ///< the OBJ object's name
+  std::string name;                         ///< the OBJ object's name
   std::vector<std::vector<double>> points;  ///< the vertices in order
-  bool closed = false;  ///< joins the last point to the first
+  bool closed = false;                      ///< joins the last point to the first
 };
 
 /// The text of an OBJ (`obj` true) or ASCII PLY file holding the polylines.

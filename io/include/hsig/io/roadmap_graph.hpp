@@ -2,9 +2,9 @@
 // z, t (coordinates in R^2..R^4), optional edge key weight, into kernel::Roadmap.
 #pragma once
 
-#include "hsig/kernel/roadmap.hpp"
-
 #include <string>
+
+#include "hsig/kernel/roadmap.hpp"
 
 namespace hsig::io {
 

@@ -2,11 +2,11 @@
 // homology class's path in its own colour.
 #pragma once
 
-#include "hsig/kernel/grid.hpp"
-
 #include <string>
 #include <utility>
 #include <vector>
+
+#include "hsig/kernel/grid.hpp"
 
 namespace hsig::io {
 

@@ -2,14 +2,13 @@
 // A component is a list of oriented simplices (ordered vertex indices) of one dimension over a shared vertex array.
 #pragma once
 
-#include "hsig/kernel/errors.hpp"
-
 #include <Eigen/Core>
-
 #include <cstdint>
 #include <initializer_list>
 #include <string>
 #include <vector>
+
+#include "hsig/kernel/errors.hpp"
 
 namespace hsig::kernel {
 
@@ -45,8 +44,8 @@ struct Component {
 
 /// A chain in R^D: a list of components (for a skeleton, one per S_j; for W, one per cycle).
 struct Chain {
-  int dimension = 0;                   ///< the ambient D
-  std::vector<Component> components;   ///< the components, each in R^dimension
+  int dimension = 0;                  ///< the ambient D
+  std::vector<Component> components;  ///< the components, each in R^dimension
 };
 
 /// An empty component of k-simplices in R^D.

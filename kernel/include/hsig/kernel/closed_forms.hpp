@@ -2,9 +2,9 @@
 // angle of a segment pair) and N = 3 (Van Oosterom–Strackee triangle solid angle).  Valid on open chains.
 #pragma once
 
-#include "hsig/kernel/chain.hpp"
-
 #include <vector>
+
+#include "hsig/kernel/chain.hpp"
 
 namespace hsig::kernel {
 
@@ -27,7 +27,7 @@ struct SegmentSoA {
   std::vector<double> bx;    ///< end x
   std::vector<double> by;    ///< end y
   std::vector<double> bz;    ///< end z
-  std::vector<double> coef;                    ///< coefficients
+  std::vector<double> coef;  ///< coefficients
   /// Number of segments.
   std::size_t size() const { return ax.size(); }
   /// Appends the segment a -> b with coefficient c.

@@ -2,13 +2,12 @@
 // of a curve collection at a sampling fine enough that refining it changes no entry.
 #pragma once
 
-#include "hsig/kernel/chain.hpp"
-#include "hsig/kernel/linking.hpp"
-
 #include <Eigen/Core>
-
 #include <string>
 #include <vector>
+
+#include "hsig/kernel/chain.hpp"
+#include "hsig/kernel/linking.hpp"
 
 namespace hsig::kernel {
 

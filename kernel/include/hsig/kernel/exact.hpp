@@ -2,10 +2,10 @@
 // decided by exact determinant signs (CGAL interval filter, GMP rationals when the filter cannot decide).
 #pragma once
 
-#include "hsig/kernel/chain.hpp"
-
 #include <cstdint>
 #include <vector>
+
+#include "hsig/kernel/chain.hpp"
 
 namespace hsig::kernel {
 
@@ -40,10 +40,10 @@ struct ExactOptions {
 
 /// An exact count and its work.
 struct ExactResult {
-  std::int64_t value = 0;       ///< phi_s(w), an integer
-  int direction = 0;            ///< index of the shadow direction that was generic for the input
-  std::size_t candidates = 0;   ///< simplex pairs that passed the box cull (tested by the predicates)
-  std::size_t crossings = 0;    ///< crossings found
+  std::int64_t value = 0;      ///< phi_s(w), an integer
+  int direction = 0;           ///< index of the shadow direction that was generic for the input
+  std::size_t candidates = 0;  ///< simplex pairs that passed the box cull (tested by the predicates)
+  std::size_t crossings = 0;   ///< crossings found
 };
 
 /// Per-simplex signed crossing counts of w with the shadow of s along direction `index` (coefficients of s folded

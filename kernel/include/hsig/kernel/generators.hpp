@@ -2,9 +2,9 @@
 // and Borromean links, triangulated spheres and tori in any R^D, and the paper's 5-D sphere and torus (sec. 6.1).
 #pragma once
 
-#include "hsig/kernel/chain.hpp"
-
 #include <array>
+
+#include "hsig/kernel/chain.hpp"
 
 namespace hsig::kernel {
 

@@ -2,12 +2,12 @@
 // frame for ROS maps) and D-dimensional grids (first axis fastest).  Cell i spans [i, i + 1) on each axis.
 #pragma once
 
-#include "hsig/kernel/errors.hpp"
-
 #include <cstddef>
 #include <cstdint>
 #include <string>
 #include <vector>
+
+#include "hsig/kernel/errors.hpp"
 
 namespace hsig::kernel {
 
@@ -33,8 +33,9 @@ struct Grid2D {
 };
 
 /// A 2-D map: the grid, its resolution and, for ROS maps, the world frame (metres, y up) in which start and goal
-/// are given: map_server's origin (x, y, yaw) is the pose of the lower-left corner of the bottom-left cell.  `unknown` marks cells the map calls unknown (ROS trinary maps); they are also in `grid.occupied`
-/// when the reader was asked to treat unknown space as occupied.
+/// are given: map_server's origin (x, y, yaw) is the pose of the lower-left corner of the bottom-left cell.  `unknown`
+/// marks cells the map calls unknown (ROS trinary maps); they are also in `grid.occupied` when the reader was asked to
+/// treat unknown space as occupied.
 struct GridMap2D {
   Grid2D grid;                        ///< the cells
   double resolution = 1.0;            ///< metres per cell (1 for images and MovingAI maps)
@@ -57,7 +58,7 @@ struct GridND {
   std::vector<std::uint8_t> occupied;  ///< 1 = obstacle, first axis fastest
   /// D, the number of axes.
   int dims() const { return static_cast<int>(shape.size()); }
-  std::size_t size() const;                               ///< number of cells
+  std::size_t size() const;                                 ///< number of cells
   std::uint32_t index(const std::vector<int>& cell) const;  ///< cell -> index (cell must be inside)
   std::vector<int> cell(std::uint32_t index) const;         ///< index -> cell
   bool inside(const std::vector<int>& cell) const;          ///< right length and within the shape

@@ -2,23 +2,22 @@
 // box-tree culling, the direct closed-form double sum, and a Barnes–Hut far-field path with a stated error bound.
 #pragma once
 
-#include "hsig/kernel/chain.hpp"
-
 #include <Eigen/Core>
-
 #include <string>
 #include <vector>
+
+#include "hsig/kernel/chain.hpp"
 
 namespace hsig::kernel {
 
 /// A linking matrix and the work that produced it.
 struct LinkingResult {
-  Eigen::MatrixXd matrix;       ///< L x L, symmetric, zero diagonal: entry (a, b) is Lk(loop a, loop b)
-  double error_bound = 0.0;     ///< Barnes–Hut: bound on |entry - exact| (the largest over entries)
-  std::size_t near_pairs = 0;   ///< segment pairs evaluated in closed form
-  std::size_t far_pairs = 0;    ///< segment-node interactions taken from the expansion
-  std::size_t candidates = 0;   ///< exact: segment pairs that passed the box cull
-  int direction = 0;            ///< exact: the shadow direction used
+  Eigen::MatrixXd matrix;      ///< L x L, symmetric, zero diagonal: entry (a, b) is Lk(loop a, loop b)
+  double error_bound = 0.0;    ///< Barnes–Hut: bound on |entry - exact| (the largest over entries)
+  std::size_t near_pairs = 0;  ///< segment pairs evaluated in closed form
+  std::size_t far_pairs = 0;   ///< segment-node interactions taken from the expansion
+  std::size_t candidates = 0;  ///< exact: segment pairs that passed the box cull
+  int direction = 0;           ///< exact: the shadow direction used
 };
 
 /// Exact integer linking numbers of every pair of loops (1-cycles in R^3, unit coefficients; the paper's
@@ -43,7 +42,7 @@ std::string to_string(LinkingMethod m);
 /// How linking_matrix() computes.
 struct LinkingOptions {
   LinkingMethod method = LinkingMethod::Exact;  ///< the algorithm
-  double theta = 0.5;  ///< Barnes–Hut opening ratio, in (0, 1)
+  double theta = 0.5;                           ///< Barnes–Hut opening ratio, in (0, 1)
 };
 /// The linking matrix by the chosen method.  Throws InputError when there are no loops, a loop is not a closed
 /// 1-chain in R^3 with unit coefficients, or theta is out of range; DegenerateGeometry when loops meet.

@@ -2,11 +2,11 @@
 // product simplex rules on each simplex pair, error estimates from nested rules, bisection of close pairs.
 #pragma once
 
-#include "hsig/kernel/chain.hpp"
-
 #include <cstddef>
 #include <functional>
 #include <vector>
+
+#include "hsig/kernel/chain.hpp"
 
 namespace hsig::kernel {
 

@@ -2,13 +2,12 @@
 // form of DESIGN.md §2), by a chosen or automatically picked evaluator.
 #pragma once
 
-#include "hsig/kernel/chain.hpp"
-
 #include <Eigen/Core>
-
 #include <functional>
 #include <string>
 #include <vector>
+
+#include "hsig/kernel/chain.hpp"
 
 namespace hsig::kernel {
 
@@ -36,13 +35,13 @@ struct SignatureOptions {
 
 /// The matrix phi_{S_j}(W_i) and how it was obtained.
 struct SignatureResult {
-  int dimension = 0;                  ///< D
-  int N = 0;                          ///< W is an (N-1)-chain, S a (D-N)-chain
-  std::vector<Method> row_method;     ///< the evaluator used for each W component
-  Eigen::MatrixXd phi;                ///< rows: W components, columns: S components
-  Eigen::MatrixXd error_estimate;     ///< per entry: 0 for exact; rounding bound for closed forms; quadrature estimate
-  std::vector<bool> closed;           ///< per W component: a cycle (phi is then an integer, Theorem 1)
-  std::size_t evaluations = 0;        ///< quadrature integrand evaluations
+  int dimension = 0;               ///< D
+  int N = 0;                       ///< W is an (N-1)-chain, S a (D-N)-chain
+  std::vector<Method> row_method;  ///< the evaluator used for each W component
+  Eigen::MatrixXd phi;             ///< rows: W components, columns: S components
+  Eigen::MatrixXd error_estimate;  ///< per entry: 0 for exact; rounding bound for closed forms; quadrature estimate
+  std::vector<bool> closed;        ///< per W component: a cycle (phi is then an integer, Theorem 1)
+  std::size_t evaluations = 0;     ///< quadrature integrand evaluations
   std::size_t degenerate_simplices = 0;  ///< flat simplices in S and W (valid; they contribute 0)
 };
 

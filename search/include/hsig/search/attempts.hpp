@@ -3,14 +3,14 @@
 // labelled up front in parallel — and the retry over shadow directions (or phi base points) until one is generic.
 #pragma once
 
+#include <functional>
+#include <memory>
+#include <string>
+
 #include "hsig/kernel/errors.hpp"
 #include "hsig/search/cost_to_go.hpp"
 #include "hsig/search/edge_increments.hpp"
 #include "hsig/search/lifted_astar.hpp"
-
-#include <functional>
-#include <memory>
-#include <string>
 
 namespace hsig::search {
 
@@ -36,9 +36,9 @@ struct FunctionVisitor {
 /// signature table the class ids refer to).
 template <class Space>
 struct SpaceSearch {
-  std::unique_ptr<Space> space;                ///< the space of the attempt that succeeded
+  std::unique_ptr<Space> space;                 ///< the space of the attempt that succeeded
   SearchResult<typename Space::Vertex> result;  ///< its search
-  int attempt = 0;  ///< the shadow direction or base point that was generic
+  int attempt = 0;                              ///< the shadow direction or base point that was generic
 };
 
 /// Adds to a query what depends on the space (e.g. the signature of a given path, via path_signature); called for
@@ -65,7 +65,8 @@ SpaceSearch<Space> lifted_astar_attempts(Make&& make, typename Space::Vertex sta
       if (options.exact_heuristic && !cost_to_go) cost_to_go = exact_cost_to_go(*out.space, goal);
       out.space->set_cost_to_go(cost_to_go);
       if (options.precompute_threads > 0) {
-        if constexpr (has_precompute_increments<Space>::value) out.space->precompute_increments(options.precompute_threads);
+        if constexpr (has_precompute_increments<Space>::value)
+          out.space->precompute_increments(options.precompute_threads);
       }
       ClassQuery q = query;
       if (prepare) prepare(*out.space, q);

@@ -6,8 +6,6 @@
 // paths of each class.  Unreachable vertices get +inf (the lifted search never pushes them).
 #pragma once
 
-#include "hsig/search/space.hpp"
-
 #include <boost/graph/compressed_sparse_row_graph.hpp>
 #include <boost/graph/dijkstra_shortest_paths.hpp>
 #include <boost/graph/dijkstra_shortest_paths_no_color_map.hpp>
@@ -15,13 +13,14 @@
 #include <boost/iterator/counting_iterator.hpp>
 #include <boost/property_map/function_property_map.hpp>
 #include <boost/property_map/property_map.hpp>
-
 #include <cstdint>
 #include <limits>
 #include <memory>
 #include <type_traits>
 #include <utility>
 #include <vector>
+
+#include "hsig/search/space.hpp"
 
 namespace hsig::search {
 

@@ -10,15 +10,14 @@
 // Both are const and thread-safe, so spaces can precompute their edges in parallel.
 #pragma once
 
-#include "hsig/kernel/closed_forms.hpp"
-#include "hsig/kernel/exact.hpp"
-#include "hsig/search/signature_table.hpp"
-
 #include <Eigen/Core>
-
 #include <memory>
 #include <string>
 #include <vector>
+
+#include "hsig/kernel/closed_forms.hpp"
+#include "hsig/kernel/exact.hpp"
+#include "hsig/search/signature_table.hpp"
 
 namespace hsig::search {
 
@@ -52,9 +51,9 @@ class EdgeIncrements {
   EdgeSignatureKind kind_;
   std::size_t components_;
   std::unique_ptr<kernel::ShadowIndex> shadows_;  // Exact
-  kernel::Chain skeleton_;                       // Phi
-  Eigen::VectorXd base_;                         // Phi: b
-  std::vector<kernel::SegmentSoA> soa_;          // Phi in R^3: each component's segments, laid out once
+  kernel::Chain skeleton_;                        // Phi
+  Eigen::VectorXd base_;                          // Phi: b
+  std::vector<kernel::SegmentSoA> soa_;           // Phi in R^3: each component's segments, laid out once
 };
 
 }  // namespace hsig::search

@@ -3,6 +3,18 @@
 // Roadmaps (kernel::Roadmap) are searched through it too (RoadmapSpace).
 #pragma once
 
+#include <Eigen/Core>
+#include <boost/graph/adjacency_list.hpp>
+#include <boost/graph/graph_concepts.hpp>
+#include <boost/graph/graph_traits.hpp>
+#include <boost/property_map/property_map.hpp>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <memory>
+#include <string>
+#include <vector>
+
 #include "hsig/kernel/chain.hpp"
 #include "hsig/kernel/errors.hpp"
 #include "hsig/kernel/roadmap.hpp"
@@ -11,19 +23,6 @@
 #include "hsig/search/detail/parallel.hpp"
 #include "hsig/search/edge_increments.hpp"
 #include "hsig/search/signature_table.hpp"
-
-#include <Eigen/Core>
-#include <boost/graph/adjacency_list.hpp>
-#include <boost/graph/graph_concepts.hpp>
-#include <boost/graph/graph_traits.hpp>
-#include <boost/property_map/property_map.hpp>
-
-#include <cmath>
-#include <cstdint>
-#include <limits>
-#include <memory>
-#include <string>
-#include <vector>
 
 namespace hsig::search {
 
@@ -55,8 +54,8 @@ class GraphSpace {
       : graph_(std::move(graph)) {
     if (!graph_) throw kernel::InputError("GraphSpace: no graph");
     if (skeleton.dimension != dimension)
-      throw kernel::InputError("the skeleton is in R^" + std::to_string(skeleton.dimension) + " but the graph is in R^" +
-                               std::to_string(dimension));
+      throw kernel::InputError("the skeleton is in R^" + std::to_string(skeleton.dimension) +
+                               " but the graph is in R^" + std::to_string(dimension));
     const Graph& g = *graph_;
     const auto index = boost::get(boost::vertex_index, g);
     const std::size_t n = boost::num_vertices(g);
@@ -168,13 +167,15 @@ struct RoadmapPositions {
   using reference = value_type;
   using category = boost::readable_property_map_tag;
   std::shared_ptr<const kernel::Roadmap> map;
-  friend value_type get(const RoadmapPositions& p, std::size_t v) { return p.map->coords.col(static_cast<Eigen::Index>(v)); }
+  friend value_type get(const RoadmapPositions& p, std::size_t v) {
+    return p.map->coords.col(static_cast<Eigen::Index>(v));
+  }
 };
 }  // namespace detail
 
 /// The GraphSpace a RoadmapSpace is.
-using RoadmapSpaceBase =
-    GraphSpace<RoadmapGraph, boost::property_map<RoadmapGraph, boost::edge_weight_t>::const_type, detail::RoadmapPositions>;
+using RoadmapSpaceBase = GraphSpace<RoadmapGraph, boost::property_map<RoadmapGraph, boost::edge_weight_t>::const_type,
+                                    detail::RoadmapPositions>;
 
 /// A roadmap as a Space: GraphSpace over the roadmap's own BGL graph, which it owns.
 class RoadmapSpace : public RoadmapSpaceBase {
@@ -195,10 +196,10 @@ class RoadmapSpace : public RoadmapSpaceBase {
 /// The lifted search on a roadmap with retry over attempts (as lifted_astar_grid); edges are labelled up front, on
 /// options.precompute_threads threads (at least one).  Throws kernel::InputError when start or goal is not a
 /// vertex.
-SpaceSearch<RoadmapSpace> lifted_astar_roadmap(std::shared_ptr<const kernel::Roadmap> map, const kernel::Chain& skeleton,
-                                               std::uint32_t start, std::uint32_t goal, const ClassQuery& query,
-                                               const SearchBounds& bounds, const BaseGraphOptions& options = {},
-                                               FunctionVisitor visitor = {},
+SpaceSearch<RoadmapSpace> lifted_astar_roadmap(std::shared_ptr<const kernel::Roadmap> map,
+                                               const kernel::Chain& skeleton, std::uint32_t start, std::uint32_t goal,
+                                               const ClassQuery& query, const SearchBounds& bounds,
+                                               const BaseGraphOptions& options = {}, FunctionVisitor visitor = {},
                                                const QueryPreparation<RoadmapSpace>& prepare = {});
 
 }  // namespace hsig::search

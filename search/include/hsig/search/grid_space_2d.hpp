@@ -10,15 +10,15 @@
 // kernel's exact evaluator), so equal signatures are equal homology classes.
 #pragma once
 
-#include "hsig/kernel/chain.hpp"
-#include "hsig/kernel/grid.hpp"
-#include "hsig/search/cost_to_go.hpp"
-#include "hsig/search/signature_table.hpp"
-
 #include <cmath>
 #include <cstdint>
 #include <memory>
 #include <vector>
+
+#include "hsig/kernel/chain.hpp"
+#include "hsig/kernel/grid.hpp"
+#include "hsig/search/cost_to_go.hpp"
+#include "hsig/search/signature_table.hpp"
 
 namespace hsig::search {
 
@@ -49,7 +49,9 @@ class GridSpace2D {
   /// The row of vertex v (counted from the top).
   int y_of(Vertex v) const { return static_cast<int>(v / grid_->width); }
   /// True when (x, y) is a cell of the grid and not an obstacle.
-  bool free(int x, int y) const { return x >= 0 && y >= 0 && x < grid_->width && y < grid_->height && !grid_->at(x, y); }
+  bool free(int x, int y) const {
+    return x >= 0 && y >= 0 && x < grid_->width && y < grid_->height && !grid_->at(x, y);
+  }
   /// The number of obstacles (skeleton points): the length of every signature.
   std::size_t obstacle_count() const { return points_.size(); }
   /// The obstacles' representative cells, in signature order.

@@ -4,20 +4,20 @@
 // Coordinates: cell i spans [i, i + 1) on each axis; edges join cell centres, the skeleton is in the same units.
 #pragma once
 
-#include "hsig/kernel/chain.hpp"
-#include "hsig/kernel/grid.hpp"
-#include "hsig/search/attempts.hpp"
-#include "hsig/search/detail/edge_label_store.hpp"
-#include "hsig/search/cost_to_go.hpp"
-#include "hsig/search/lifted_astar.hpp"
-#include "hsig/search/signature_table.hpp"
-
 #include <cmath>
 #include <cstdint>
 #include <memory>
 #include <string>
 #include <unordered_map>
 #include <vector>
+
+#include "hsig/kernel/chain.hpp"
+#include "hsig/kernel/grid.hpp"
+#include "hsig/search/attempts.hpp"
+#include "hsig/search/cost_to_go.hpp"
+#include "hsig/search/detail/edge_label_store.hpp"
+#include "hsig/search/lifted_astar.hpp"
+#include "hsig/search/signature_table.hpp"
 
 namespace hsig::search {
 
@@ -32,7 +32,8 @@ struct GridMoves {
 GridMoves grid_moves(int S, bool chebyshev, bool with_wait, bool with_origin);
 
 /// The signature increment of the segment between the centres of cells a and b (cell i's centre is i + 0.5).
-SparseSignature cell_segment_increment(const EdgeIncrements& edges, const std::vector<int>& a, const std::vector<int>& b);
+SparseSignature cell_segment_increment(const EdgeIncrements& edges, const std::vector<int>& a,
+                                       const std::vector<int>& b);
 
 /// A D-dimensional occupancy grid as a Space (space.hpp): vertex = cell index (first axis fastest); edge labels
 /// from a (D-2)-cycle skeleton by the kernel (EdgeIncrements), computed on first use or up front.

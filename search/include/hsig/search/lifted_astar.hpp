@@ -4,11 +4,6 @@
 // says which bound did.
 #pragma once
 
-#include "hsig/search/detail/open_list.hpp"
-#include "hsig/search/detail/state_index.hpp"
-#include "hsig/search/problem.hpp"
-#include "hsig/search/space.hpp"
-
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -19,6 +14,11 @@
 #include <type_traits>
 #include <utility>
 #include <vector>
+
+#include "hsig/search/detail/open_list.hpp"
+#include "hsig/search/detail/state_index.hpp"
+#include "hsig/search/problem.hpp"
+#include "hsig/search/space.hpp"
 
 namespace hsig::search {
 
@@ -132,8 +132,7 @@ SearchResult<typename Space::Vertex> lifted_astar(const Space& space, typename S
         return id_new;
       }
     }
-    id = index.find_or_insert((static_cast<std::uint64_t>(s) << 32) | static_cast<std::uint32_t>(u), id_new,
-                              inserted);
+    id = index.find_or_insert((static_cast<std::uint64_t>(s) << 32) | static_cast<std::uint32_t>(u), id_new, inserted);
     if (*inserted) {
       nodes.push_back({g2, from, u});
       links.push_back({s, 0u, kNone});

@@ -3,14 +3,14 @@
 // the reason it stopped.
 #pragma once
 
-#include "hsig/search/signature_table.hpp"
-
 #include <cstddef>
 #include <cstdint>
 #include <functional>
 #include <limits>
 #include <string>
 #include <vector>
+
+#include "hsig/search/signature_table.hpp"
 
 namespace hsig::search {
 
@@ -19,7 +19,7 @@ struct ClassQuery {
   std::size_t k = 1;                     ///< how many classes: the k least-cost ones (at most |target| with one)
   std::vector<SparseSignature> target;   ///< if non-empty: only classes with these signatures are accepted
   std::vector<SparseSignature> blocked;  ///< classes never accepted
-  double heuristic_weight = 1.0;    ///< weighted A*: > 1 is faster, each class cost within this factor of optimal
+  double heuristic_weight = 1.0;         ///< weighted A*: > 1 is faster, each class cost within this factor of optimal
   /// Open list: a monotone radix queue when the weight is 1 (a consistent heuristic makes popped f non-decreasing;
   /// cheaper than a heap on the large open lists of multi-class searches), else a 4-ary heap.  false: always the
   /// heap (kept for comparison in the benchmark).
@@ -31,7 +31,7 @@ struct ClassQuery {
 /// composes its PlannerTerminationConditions.
 struct SearchBounds {
   std::size_t max_expansions = std::numeric_limits<std::size_t>::max();  ///< states expanded
-  std::size_t max_states = std::size_t{1} << 31;  ///< lifted states stored (31-bit node ids)
+  std::size_t max_states = std::size_t{1} << 31;                         ///< lifted states stored (31-bit node ids)
   std::size_t max_memory_bytes = std::size_t{4} << 30;  ///< nodes, index, per-vertex heads and open list
   /// Path cost bound: no class costing more is returned, and no state that cannot reach the goal within it
   /// (g + h > max_cost, h admissible) is stored.  It bounds g, whatever the heuristic weight.
@@ -87,11 +87,11 @@ struct SearchResult {
   std::size_t expanded = 0;                ///< states expanded
   std::size_t generated = 0;               ///< states generated (pushed on the open list)
   std::size_t states = 0;                  ///< states stored
-  std::size_t pruned_by_cost = 0;  ///< states not stored because they cannot reach the goal within max_cost
-  std::size_t memory_bytes = 0;    ///< nodes + state index + per-vertex heads + peak open list
+  std::size_t pruned_by_cost = 0;          ///< states not stored because they cannot reach the goal within max_cost
+  std::size_t memory_bytes = 0;            ///< nodes + state index + per-vertex heads + peak open list
   double shortest_cost = std::numeric_limits<double>::infinity();  ///< first goal state's cost, any class
-  StopReason stop = StopReason::Exhausted;  ///< why the search ended
-  double seconds = 0;                       ///< wall-clock time of the search
+  StopReason stop = StopReason::Exhausted;                         ///< why the search ended
+  double seconds = 0;                                              ///< wall-clock time of the search
 };
 
 }  // namespace hsig::search

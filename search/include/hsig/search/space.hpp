@@ -23,13 +23,13 @@
 //   s.precompute_increments(int threads)       labels every edge up front
 #pragma once
 
-#include "hsig/search/signature_table.hpp"
-
 #include <cstddef>
 #include <cstdint>
 #include <limits>
 #include <type_traits>
 #include <utility>
+
+#include "hsig/search/signature_table.hpp"
 
 namespace hsig::search {
 
@@ -57,10 +57,11 @@ struct has_for_each_neighbor<S, std::void_t<decltype(std::declval<const S&>().fo
 template <class S, class = void>
 struct has_heuristic : std::false_type {};
 template <class S>
-struct has_heuristic<S, std::enable_if_t<std::is_convertible_v<
-                            decltype(std::declval<const S&>().heuristic(std::declval<typename S::Vertex>(),
-                                                                        std::declval<typename S::Vertex>())),
-                            double>>> : std::true_type {};
+struct has_heuristic<
+    S,
+    std::enable_if_t<std::is_convertible_v<decltype(std::declval<const S&>().heuristic(
+                                               std::declval<typename S::Vertex>(), std::declval<typename S::Vertex>())),
+                                           double>>> : std::true_type {};
 template <class S, class = void>
 struct has_table : std::false_type {};
 template <class S>
@@ -85,9 +86,8 @@ struct has_goal_set<S, std::void_t<decltype(static_cast<bool>(std::declval<const
 template <class S, class = void>
 struct has_goal_increment : std::false_type {};
 template <class S>
-struct has_goal_increment<S, std::void_t<decltype(static_cast<std::uint32_t>(
-                                 std::declval<const S&>().goal_increment(std::declval<typename S::Vertex>())))>>
-    : std::true_type {};
+struct has_goal_increment<S, std::void_t<decltype(static_cast<std::uint32_t>(std::declval<const S&>().goal_increment(
+                                 std::declval<typename S::Vertex>())))>> : std::true_type {};
 template <class S, class = void>
 struct has_symmetric_moves : std::false_type {};
 template <class S>

@@ -6,17 +6,17 @@
 // in the same units and closes outside the time range (DESIGN.md §3).
 #pragma once
 
-#include "hsig/kernel/chain.hpp"
-#include "hsig/kernel/grid.hpp"
-#include "hsig/search/attempts.hpp"
-#include "hsig/search/detail/edge_label_store.hpp"
-#include "hsig/search/cost_to_go.hpp"
-#include "hsig/search/grid_space_nd.hpp"
-#include "hsig/search/signature_table.hpp"
-
 #include <cmath>
 #include <unordered_map>
 #include <vector>
+
+#include "hsig/kernel/chain.hpp"
+#include "hsig/kernel/grid.hpp"
+#include "hsig/search/attempts.hpp"
+#include "hsig/search/cost_to_go.hpp"
+#include "hsig/search/detail/edge_label_store.hpp"
+#include "hsig/search/grid_space_nd.hpp"
+#include "hsig/search/signature_table.hpp"
 
 namespace hsig::search {
 
@@ -57,7 +57,8 @@ class TimeGridSpace {
   /// Space concept: f(u, cost, increment) for every allowed step v -> u (waiting included).
   template <class F>
   void for_each_neighbor(Vertex v, F&& f) const {
-    moves(v, [&](Vertex u, double cost, std::size_t o, const std::vector<int>& cu) { f(u, cost, increment(v, o, cu)); });
+    moves(v,
+          [&](Vertex u, double cost, std::size_t o, const std::vector<int>& cu) { f(u, cost, increment(v, o, cu)); });
   }
   /// Space concept: the exact cost-to-go to the goal position at any time (exact_cost_to_go; it sees the moving
   /// obstacles) as heuristic; nullptr: the lower bound of heuristic().

@@ -2,10 +2,10 @@
 // 0 success, 1 no path or class within the bounds, 2 bad input or option, 3 a failed correctness check.
 #pragma once
 
-#include "hsig/kernel/errors.hpp"
-
 #include <exception>
 #include <string>
+
+#include "hsig/kernel/errors.hpp"
 
 namespace hsig::tasks {
 
@@ -14,7 +14,8 @@ namespace hsig::tasks {
 class OptionError : public kernel::InputError {
  public:
   /// `option` as the command line spells it ("--threads"), `why` in words.
-  OptionError(const std::string& option, const std::string& why) : kernel::InputError(option + ": " + why), option_(option) {}
+  OptionError(const std::string& option, const std::string& why)
+      : kernel::InputError(option + ": " + why), option_(option) {}
   /// The option's name.
   const std::string& option() const { return option_; }
 

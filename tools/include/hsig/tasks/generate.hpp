@@ -2,31 +2,31 @@
 // example) as a chain file.
 #pragma once
 
-#include "hsig/kernel/chain.hpp"
-
 #include <optional>
 #include <string>
 #include <vector>
+
+#include "hsig/kernel/chain.hpp"
 
 namespace hsig::tasks {
 
 /// What to generate: the kind and its parameters, and where to write it.
 struct GenerateRequest {
-  std::string kind;   ///< circle point torus-knot hopf whitehead borromean sphere torus paper5d-sphere paper5d-torus
-  int n = 64;                  ///< segments (the first grid resolution of surfaces)
-  int m = 32;                  ///< the second grid resolution (surfaces)
-  double radius = 1.0;         ///< circle, sphere, paper5d-sphere R_C
-  std::optional<double> R;     ///< major radius (default per kind)
-  std::optional<double> r;     ///< minor radius (default per kind)
-  int p = 2;                   ///< torus knot: turns about the z axis
-  int q = 3;                   ///< torus knot: turns about the core circle
-  int dimension = 3;           ///< ambient D
-  std::vector<double> center;  ///< empty: the origin
-  std::vector<int> axes;       ///< empty: the kind's default axes
-  double shift = 0.0;          ///< paper5d-sphere: x5 offset
+  std::string kind;     ///< circle point torus-knot hopf whitehead borromean sphere torus paper5d-sphere paper5d-torus
+  int n = 64;           ///< segments (the first grid resolution of surfaces)
+  int m = 32;           ///< the second grid resolution (surfaces)
+  double radius = 1.0;  ///< circle, sphere, paper5d-sphere R_C
+  std::optional<double> R;       ///< major radius (default per kind)
+  std::optional<double> r;       ///< minor radius (default per kind)
+  int p = 2;                     ///< torus knot: turns about the z axis
+  int q = 3;                     ///< torus knot: turns about the core circle
+  int dimension = 3;             ///< ambient D
+  std::vector<double> center;    ///< empty: the origin
+  std::vector<int> axes;         ///< empty: the kind's default axes
+  double shift = 0.0;            ///< paper5d-sphere: x5 offset
   bool parameter_order = false;  ///< surfaces: orient by parameter order instead of outward
   bool reverse = false;          ///< reverse the orientation
-  std::string output;          ///< the chain file to write (.json)
+  std::string output;            ///< the chain file to write (.json)
 };
 
 /// The kinds generate() knows, in the order `hsig generate --help` lists them.

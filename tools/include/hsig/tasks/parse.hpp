@@ -2,12 +2,12 @@
 // signatures.  Every error is an OptionError naming the option.
 #pragma once
 
-#include "hsig/search/signature_table.hpp"
-
 #include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
+
+#include "hsig/search/signature_table.hpp"
 
 namespace hsig::tasks {
 
@@ -27,7 +27,7 @@ std::vector<std::vector<long long>> parse_cells(const std::string& text, const s
 /// A homology signature as given: dense "1,0,-1" (one entry per obstacle, length checked against the map later) or
 /// sparse "3:1,7:-1" (obstacle:value, the others 0).  Entries must be integers within 32 bits.
 struct SignatureSpec {
-  search::SparseSignature entries;         ///< normalized
+  search::SparseSignature entries;          ///< normalized
   std::optional<std::size_t> dense_length;  ///< the number of entries of a dense signature
   std::size_t max_obstacle = 0;             ///< largest obstacle index named (sparse form)
 };

@@ -3,20 +3,19 @@
 // SimpleSetup.  The command line, the examples and the tests all call plan().
 #pragma once
 
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
 #include "hsig/io/file_kind.hpp"
 #include "hsig/kernel/grid.hpp"
 #include "hsig/search/edge_increments.hpp"
 #include "hsig/search/problem.hpp"
 #include "hsig/tasks/parse.hpp"
-
-#include <nlohmann/json.hpp>
-
-#include <cstdint>
-#include <functional>
-#include <memory>
-#include <optional>
-#include <string>
-#include <vector>
 
 namespace hsig::tasks {
 
@@ -27,72 +26,72 @@ enum class Heuristic { Exact, Geometric };
 /// A planning problem.  Fields left empty take their default; an option set for a map kind it does not apply to is
 /// refused (OptionError), never ignored.  The option names in messages are the command line's.
 struct PlanRequest {
-  std::string map;                    ///< path; empty: the embedded 200 x 200 demo map
-  std::optional<PointSpec> start;     ///< cells (x, y[, ...]); metres on ROS maps; coordinates or a vertex on roadmaps
-  std::optional<PointSpec> goal;      ///< as start; on time grids a spatial cell reached at any step
-  std::string skeleton;               ///< chain file; 2-D maps: points (default: one per interior obstacle)
-  std::size_t classes = 1;            ///< k
-  std::optional<int> connectivity;    ///< 2-D: 4 or 8; D-dimensional grids: 2D or 3^D - 1 (default: the latter)
-  Heuristic heuristic = Heuristic::Exact;  ///< what guides the search
+  std::string map;                  ///< path; empty: the embedded 200 x 200 demo map
+  std::optional<PointSpec> start;   ///< cells (x, y[, ...]); metres on ROS maps; coordinates or a vertex on roadmaps
+  std::optional<PointSpec> goal;    ///< as start; on time grids a spatial cell reached at any step
+  std::string skeleton;             ///< chain file; 2-D maps: points (default: one per interior obstacle)
+  std::size_t classes = 1;          ///< k
+  std::optional<int> connectivity;  ///< 2-D: 4 or 8; D-dimensional grids: 2D or 3^D - 1 (default: the latter)
+  Heuristic heuristic = Heuristic::Exact;               ///< what guides the search
   std::optional<search::EdgeSignatureKind> signatures;  ///< grid JSON, time grids, roadmaps (default exact)
   std::optional<int> threads;         ///< grid JSON, time grids, roadmaps: label edges up front on this many
   std::vector<SignatureSpec> target;  ///< only these classes
   std::vector<SignatureSpec> block;   ///< never these classes
   std::vector<std::vector<long long>> target_path;  ///< only the class of this path (cells; roadmaps: vertex ids)
-  bool phi = false;                   ///< also the real-valued phi of each class path
-  double weight = 1.0;                ///< heuristic weight (weighted A*), >= 1
-  std::optional<double> time_cost;    ///< time grids: cost added to every step (default 0.1)
-  search::SearchBounds bounds;        ///< expansions, states, memory, cost, time
-  std::string json_out;               ///< the JSON result (empty or "-": standard output)
-  std::string svg_out;                ///< an SVG picture (2-D maps only)
-  std::string polylines_out;          ///< the class paths as .obj or .ply polylines
+  bool phi = false;                                 ///< also the real-valued phi of each class path
+  double weight = 1.0;                              ///< heuristic weight (weighted A*), >= 1
+  std::optional<double> time_cost;                  ///< time grids: cost added to every step (default 0.1)
+  search::SearchBounds bounds;                      ///< expansions, states, memory, cost, time
+  std::string json_out;                             ///< the JSON result (empty or "-": standard output)
+  std::string svg_out;                              ///< an SVG picture (2-D maps only)
+  std::string polylines_out;                        ///< the class paths as .obj or .ply polylines
   /// Optional: status lines for a terminal (classes found, search progress).
   std::function<void(const std::string&)> progress;
 };
 
 /// One homology class of the result.
 struct PlanClass {
-  std::size_t rank = 0;                            ///< 1 = least cost
-  double cost = 0;                                 ///< the path's cost
-  search::SparseSignature signature;               ///< obstacle -> winding / linking number
-  std::vector<std::vector<double>> path;           ///< cells (2-D maps, grids; time last on time grids) or coordinates
-  std::vector<std::vector<double>> path_world;     ///< ROS maps: cell centres in metres
-  std::vector<std::uint32_t> vertices;             ///< roadmaps: the vertex ids
-  std::vector<std::vector<double>> points;         ///< the path as points in R^D (cell centres), for phi and outputs
-  std::vector<double> phi;                         ///< with PlanRequest::phi: one value per obstacle
-  std::optional<int> arrival_step;                 ///< time grids
+  std::size_t rank = 0;                         ///< 1 = least cost
+  double cost = 0;                              ///< the path's cost
+  search::SparseSignature signature;            ///< obstacle -> winding / linking number
+  std::vector<std::vector<double>> path;        ///< cells (2-D maps, grids; time last on time grids) or coordinates
+  std::vector<std::vector<double>> path_world;  ///< ROS maps: cell centres in metres
+  std::vector<std::uint32_t> vertices;          ///< roadmaps: the vertex ids
+  std::vector<std::vector<double>> points;      ///< the path as points in R^D (cell centres), for phi and outputs
+  std::vector<double> phi;                      ///< with PlanRequest::phi: one value per obstacle
+  std::optional<int> arrival_step;              ///< time grids
 };
 
 /// What plan() found, with everything its outputs need.
 struct PlanResult {
-  io::MapKind kind = io::MapKind::Map2D;  ///< the map's kind
-  std::string map;                        ///< the file, or the demo's description
-  std::vector<int> shape;                 ///< 2-D: {width, height}; grids: the shape (time last)
-  int dimension = 2;                      ///< D of the skeleton and the paths' points
-  double resolution = 1.0;                ///< metres (or units) per cell
-  std::optional<int> connectivity;        ///< grids: the moves per cell
-  std::string heuristic;                  ///< "exact", "octile" or "euclidean"
-  std::string signatures;                 ///< "exact" or "phi"
-  std::optional<double> time_cost;        ///< time grids
-  std::vector<double> start;              ///< as cells / coordinates
-  std::vector<double> goal;               ///< as cells / coordinates
-  std::optional<std::uint32_t> start_vertex;  ///< roadmaps
-  std::optional<std::uint32_t> goal_vertex;   ///< roadmaps
-  std::size_t roadmap_vertices = 0;       ///< roadmaps
-  std::size_t roadmap_edges = 0;          ///< roadmaps
-  std::size_t obstacles = 0;              ///< skeleton components: the length of every signature
-  std::vector<std::vector<double>> obstacle_points;  ///< 2-D maps: representative cells (x, y)
-  std::vector<PlanClass> classes;         ///< in cost order
-  std::size_t expanded = 0;               ///< search statistics (search::SearchResult)
-  std::size_t generated = 0;              ///< search statistics
-  std::size_t states = 0;                 ///< search statistics
-  std::size_t memory_bytes = 0;           ///< search statistics
-  std::size_t pruned_by_cost = 0;         ///< search statistics
+  io::MapKind kind = io::MapKind::Map2D;                    ///< the map's kind
+  std::string map;                                          ///< the file, or the demo's description
+  std::vector<int> shape;                                   ///< 2-D: {width, height}; grids: the shape (time last)
+  int dimension = 2;                                        ///< D of the skeleton and the paths' points
+  double resolution = 1.0;                                  ///< metres (or units) per cell
+  std::optional<int> connectivity;                          ///< grids: the moves per cell
+  std::string heuristic;                                    ///< "exact", "octile" or "euclidean"
+  std::string signatures;                                   ///< "exact" or "phi"
+  std::optional<double> time_cost;                          ///< time grids
+  std::vector<double> start;                                ///< as cells / coordinates
+  std::vector<double> goal;                                 ///< as cells / coordinates
+  std::optional<std::uint32_t> start_vertex;                ///< roadmaps
+  std::optional<std::uint32_t> goal_vertex;                 ///< roadmaps
+  std::size_t roadmap_vertices = 0;                         ///< roadmaps
+  std::size_t roadmap_edges = 0;                            ///< roadmaps
+  std::size_t obstacles = 0;                                ///< skeleton components: the length of every signature
+  std::vector<std::vector<double>> obstacle_points;         ///< 2-D maps: representative cells (x, y)
+  std::vector<PlanClass> classes;                           ///< in cost order
+  std::size_t expanded = 0;                                 ///< search statistics (search::SearchResult)
+  std::size_t generated = 0;                                ///< search statistics
+  std::size_t states = 0;                                   ///< search statistics
+  std::size_t memory_bytes = 0;                             ///< search statistics
+  std::size_t pruned_by_cost = 0;                           ///< search statistics
   search::StopReason stop = search::StopReason::Exhausted;  ///< why the search ended
-  double seconds = 0;                     ///< search time (after the heuristic's precomputation)
-  bool unreachable = false;               ///< the goal cannot be reached at all
-  int status = 0;                         ///< exit status: 0 classes found, 1 none within the bounds
-  std::shared_ptr<const kernel::GridMap2D> map2d;  ///< 2-D maps: for the SVG
+  double seconds = 0;                                       ///< search time (after the heuristic's precomputation)
+  bool unreachable = false;                                 ///< the goal cannot be reached at all
+  int status = 0;                                           ///< exit status: 0 classes found, 1 none within the bounds
+  std::shared_ptr<const kernel::GridMap2D> map2d;           ///< 2-D maps: for the SVG
 };
 
 /// Runs the request.  Throws OptionError / kernel::InputError for bad input or options (exit 2),

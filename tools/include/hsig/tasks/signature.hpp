@@ -3,10 +3,9 @@
 #pragma once
 
 #include <Eigen/Core>
-#include <nlohmann/json.hpp>
-
 #include <cstdint>
 #include <functional>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
@@ -35,24 +34,24 @@ struct SignatureResult {
     Linking,      ///< the linking matrix of one loop collection
     PaperExample  ///< the paper's 5-D example
   };
-  Mode mode = Mode::Pairwise;              ///< what was evaluated
-  int dimension = 0;                       ///< D
-  int N = 0;                               ///< W is an (N-1)-chain
-  std::string method;                      ///< the method used ("mixed" when rows differ)
-  std::vector<std::string> row_methods;    ///< per row when mixed
-  std::vector<std::string> rows;           ///< component names of W (loops for linking matrices)
-  std::vector<std::string> columns;        ///< component names of S (loops for linking matrices)
-  Eigen::MatrixXd phi;                     ///< rows x columns
-  Eigen::MatrixXd error_estimate;          ///< per entry
-  std::vector<bool> closed;                ///< per row
-  std::size_t evaluations = 0;             ///< quadrature integrand evaluations
-  std::size_t degenerate_simplices = 0;    ///< flat simplices in the inputs (valid, counted)
-  std::size_t segments = 0;                ///< linking matrices: segments over all loops
-  std::optional<int> bcc_samples;          ///< BCC input: the samples per span used
-  std::vector<int> bcc_samples_tried;      ///< BCC input: the samplings computed on the way
-  std::optional<double> error_bound;       ///< Barnes–Hut
-  std::string example;                     ///< the paper example's description
-  double seconds = 0;                      ///< wall-clock time
+  Mode mode = Mode::Pairwise;            ///< what was evaluated
+  int dimension = 0;                     ///< D
+  int N = 0;                             ///< W is an (N-1)-chain
+  std::string method;                    ///< the method used ("mixed" when rows differ)
+  std::vector<std::string> row_methods;  ///< per row when mixed
+  std::vector<std::string> rows;         ///< component names of W (loops for linking matrices)
+  std::vector<std::string> columns;      ///< component names of S (loops for linking matrices)
+  Eigen::MatrixXd phi;                   ///< rows x columns
+  Eigen::MatrixXd error_estimate;        ///< per entry
+  std::vector<bool> closed;              ///< per row
+  std::size_t evaluations = 0;           ///< quadrature integrand evaluations
+  std::size_t degenerate_simplices = 0;  ///< flat simplices in the inputs (valid, counted)
+  std::size_t segments = 0;              ///< linking matrices: segments over all loops
+  std::optional<int> bcc_samples;        ///< BCC input: the samples per span used
+  std::vector<int> bcc_samples_tried;    ///< BCC input: the samplings computed on the way
+  std::optional<double> error_bound;     ///< Barnes–Hut
+  std::string example;                   ///< the paper example's description
+  double seconds = 0;                    ///< wall-clock time
 };
 
 /// Runs the request.  Throws OptionError / kernel::InputError for bad input (exit 2), kernel::DegenerateGeometry

@@ -2,10 +2,10 @@
 // border (components by full Chebyshev adjacency, DESIGN.md §4), as a 0-chain per component.
 #pragma once
 
+#include <vector>
+
 #include "hsig/kernel/chain.hpp"
 #include "hsig/kernel/grid.hpp"
-
-#include <vector>
 
 namespace hsig::topology {
 

@@ -11,10 +11,10 @@
 namespace hsig::io::detail {
 
 /// Limits shared by the readers (documented in the README's Robustness section).
-constexpr std::size_t kMaxLineBytes = std::size_t{1} << 20;         ///< 1 MiB per text line
-constexpr std::uint64_t kMaxFileBytes = std::uint64_t{4} << 30;     ///< 4 GiB per input file
-constexpr std::size_t kMaxJsonBytes = std::size_t{1} << 30;         ///< 1 GiB per JSON document
-constexpr std::size_t kMaxJsonDepth = 64;                           ///< nesting of JSON arrays and objects
+constexpr std::size_t kMaxLineBytes = std::size_t{1} << 20;      ///< 1 MiB per text line
+constexpr std::uint64_t kMaxFileBytes = std::uint64_t{4} << 30;  ///< 4 GiB per input file
+constexpr std::size_t kMaxJsonBytes = std::size_t{1} << 30;      ///< 1 GiB per JSON document
+constexpr std::size_t kMaxJsonDepth = 64;                        ///< nesting of JSON arrays and objects
 
 /// An input file opened for reading: refuses directories; knows the size of regular files (0 for streams such as
 /// FIFOs and devices, which are read up to the same limits).

@@ -3,9 +3,8 @@
 // the JSON place in hsig's own words.
 #pragma once
 
-#include <nlohmann/json.hpp>
-
 #include <cstdint>
+#include <nlohmann/json.hpp>
 #include <string>
 
 namespace hsig::io::detail {

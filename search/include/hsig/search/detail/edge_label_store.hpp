@@ -2,14 +2,14 @@
 // parallel precomputation.
 #pragma once
 
-#include "hsig/search/detail/parallel.hpp"
-#include "hsig/search/signature_table.hpp"
-
 #include <algorithm>
 #include <cstdint>
 #include <unordered_map>
 #include <utility>
 #include <vector>
+
+#include "hsig/search/detail/parallel.hpp"
+#include "hsig/search/signature_table.hpp"
 
 namespace hsig::search::detail {
 
