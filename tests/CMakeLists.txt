@@ -15,6 +15,7 @@ add_executable(hsig_tests
   test_search_api.cpp
   test_fuzz_regressions.cpp
   test_robustness.cpp
+  test_topology.cpp
   test_search.cpp
   test_search_nd.cpp)
 target_link_libraries(hsig_tests PRIVATE hsig::tasks GTest::gtest_main hsig_build_flags)

@@ -132,8 +132,11 @@ int main(int argc, char** argv) {
   auto* o_conn = plan->add_option("--connectivity", p_conn,
                                   "2-D maps: 4 or 8 (default 8); D-dimensional grids: 2D or 3^D - 1 (default)");
   plan->add_option("--skeleton", pq.skeleton,
-                   "skeleton chain file ((D-2)-cycles in cell units; 2-D maps: points, default one per interior "
-                   "obstacle); required for grid JSON, time and roadmap maps");
+                   "skeleton chain file ((D-2)-cycles in cell units; 2-D maps: points), checked against the map "
+                   "(exit 3 if wrong); default: extracted from the map (required for roadmaps)");
+  std::string p_min_cells;
+  auto* o_min_cells = plan->add_option("--min-obstacle-cells", p_min_cells,
+                                       "2-D maps: obstacles of fewer cells block paths but carry no class (speckle)");
   plan->add_option("--heuristic", p_heur,
                    "exact (the base graph's cost-to-go, one backward Dijkstra) or octile / euclidean (the geometric "
                    "bound)")
@@ -242,6 +245,8 @@ int main(int argc, char** argv) {
       else
         throw OptionError("--signatures", "must be exact or phi, not '" + p_sigs + "'");
     }
+    if (o_min_cells->count())
+      pq.min_obstacle_cells = static_cast<std::size_t>(integer(p_min_cells, "--min-obstacle-cells", 0, 1LL << 31));
     if (o_threads->count()) pq.threads = static_cast<int>(integer(p_threads, "--threads", 0, 256));
     if (!p_target.empty()) pq.target = hsig::tasks::parse_signatures(p_target, "--target");
     if (!p_block.empty()) pq.block = hsig::tasks::parse_signatures(p_block, "--block");

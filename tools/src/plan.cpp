@@ -19,6 +19,7 @@
 #include "hsig/search/time_grid_space.hpp"
 #include "hsig/tasks/demo.hpp"
 #include "hsig/tasks/errors.hpp"
+#include "hsig/topology/grid_skeleton.hpp"
 #include "hsig/topology/representative_points.hpp"
 
 namespace hsig::tasks {
@@ -41,6 +42,8 @@ void refuse_inapplicable(const PlanRequest& r, MapKind kind) {
   refuse(r.signatures && kind == MapKind::Map2D && *r.signatures != search::EdgeSignatureKind::Exact, "--signatures",
          "2-D maps use exact column-ray labels; give the map as a grid JSON with a point skeleton for phi labels");
   refuse(r.threads && kind == MapKind::Map2D, "--threads", "2-D maps label their moves in constant time, unthreaded");
+  refuse(r.min_obstacle_cells.has_value() && kind != MapKind::Map2D, "--min-obstacle-cells",
+         "it sorts the speckle of 2-D maps out of the skeleton");
   refuse(r.time_cost.has_value() && kind != MapKind::TimeGrid, "--time-cost", "only time grids have time steps");
   refuse(!r.target_path.empty() && kind == MapKind::TimeGrid, "--target-path",
          "a time-grid path's class depends on its arrival time; give the class by --target");
@@ -136,9 +139,7 @@ void copy_stats(PlanResult& out, const search::SearchResult<std::uint32_t>& r) {
 }
 
 // The skeleton chain file of a D-dimensional map: (D-2)-cycles in R^D (cell units).
-kernel::Chain load_skeleton(const PlanRequest& r, int D, const std::string& what) {
-  if (r.skeleton.empty())
-    throw OptionError("--skeleton", r.map + ": a " + what + " needs a skeleton (a (D-2)-cycle chain file)");
+kernel::Chain read_skeleton_file(const PlanRequest& r, int D, const std::string& what) {
   kernel::Chain sk = io::read_chain_any(r.skeleton);
   if (sk.dimension != D)
     throw InputError(r.skeleton + ": the skeleton is in R^" + std::to_string(sk.dimension) + " but the " + what + " " +
@@ -149,6 +150,38 @@ kernel::Chain load_skeleton(const PlanRequest& r, int D, const std::string& what
     if (!kernel::is_closed(c))
       throw InputError(r.skeleton + ": component '" + c.name + "' is not a cycle (its boundary is non-zero)");
   }
+  return sk;
+}
+
+// The skeleton of a grid-like map: the user's file, checked against the grid, or extracted from it (cubical
+// generators of H_{D-2}(obstacles + shell)) and checked too.  A failed check is a kernel::CheckFailed (exit 3)
+// before any search.
+kernel::Chain grid_skeleton_for(const PlanRequest& r, const kernel::GridND& grid, const std::string& what,
+                                PlanResult& out) {
+  const int D = grid.dims();
+  topology::SkeletonReport report;
+  kernel::Chain sk;
+  if (r.skeleton.empty()) {
+    if (r.progress) r.progress("extracting the skeleton of " + r.map);
+    topology::GridSkeletonOptions o;
+    o.N = 2;
+    o.checks.cubical.progress = r.progress;
+    auto g = topology::grid_skeleton(grid, o);
+    sk = std::move(g.skeleton);
+    report = std::move(g.report);
+    out.skeleton_source = "extracted";
+  } else {
+    sk = read_skeleton_file(r, D, what);
+    if (r.progress) r.progress("checking the skeleton " + r.skeleton);
+    topology::CheckOptions co;
+    co.cubical.progress = r.progress;
+    report = topology::check_grid_skeleton(grid, sk, co);
+    out.skeleton_source = r.skeleton;
+  }
+  out.skeleton_checks = report.checks;
+  if (!report.passed())
+    throw kernel::CheckFailed((r.skeleton.empty() ? "the skeleton extracted from " + r.map : r.skeleton) +
+                              " fails its checks: " + report.failures());
   return sk;
 }
 
@@ -164,6 +197,45 @@ std::vector<int> integer_cell(const PointSpec& p, std::size_t dims, const std::s
 }
 
 // ---- 2-D maps ------------------------------------------------------------------------------------------------
+
+// The checks of a user's 2-D skeleton of points: each lies in an interior obstacle (inside), no two in the same one,
+// and every interior obstacle (of at least --min-obstacle-cells cells) has one (rank): then the winding numbers
+// around the points are a complete invariant.  A failure is a kernel::CheckFailed (exit 3).
+std::vector<topology::SkeletonCheck> check_points_2d(const PlanRequest& r, const kernel::Grid2D& grid,
+                                                     const kernel::Chain& skeleton,
+                                                     const std::vector<std::pair<int, int>>& points,
+                                                     const topology::Obstacles2D& obstacles) {
+  int n = 0;
+  const auto label = topology::label_obstacles(grid, &n);
+  std::vector<int> used(n, -1);
+  topology::SkeletonCheck inside{"inside", true, false, ""}, distinct{"one-per-obstacle", true, false, ""};
+  for (std::size_t k = 0; k < points.size(); ++k) {
+    const int l = label[static_cast<std::size_t>(points[k].second) * grid.width + points[k].first];
+    if (obstacles.components[l].touches_border && inside.passed) {
+      inside.passed = false;
+      inside.detail = "point '" + skeleton.components[k].name +
+                      "' lies in an obstacle that touches the map's border (it carries no class)";
+    }
+    if (used[l] >= 0 && distinct.passed) {
+      distinct.passed = false;
+      distinct.detail = "points '" + skeleton.components[used[l]].name + "' and '" + skeleton.components[k].name +
+                        "' lie in the same obstacle";
+    }
+    used[l] = static_cast<int>(k);
+  }
+  std::size_t expected = obstacles.points.components.size();
+  topology::SkeletonCheck rank{"rank", points.size() == expected, false,
+                               std::to_string(points.size()) + " points for " + std::to_string(expected) +
+                                   " interior obstacles" + (obstacles.speckle ? " (of at least --min-obstacle-cells cells)" : "")};
+  if (inside.passed) inside.detail = std::to_string(points.size()) + " points in interior obstacles";
+  if (distinct.passed) distinct.detail = "no two points in one obstacle";
+  std::vector<topology::SkeletonCheck> checks{inside, distinct, rank};
+  std::string failed;
+  for (const auto& c : checks)
+    if (!c.passed) failed += (failed.empty() ? "" : "; ") + c.name + ": " + c.detail;
+  if (!failed.empty()) throw kernel::CheckFailed(r.skeleton + " fails its checks: " + failed);
+  return checks;
+}
 
 std::pair<int, int> map_cell(const PointSpec& p, const kernel::GridMap2D& m, const std::string& option) {
   if (p.vertex) throw OptionError(option, "#vertex applies to roadmaps only");
@@ -197,15 +269,20 @@ PlanResult plan_2d(const PlanRequest& r) {
   const auto goal = map_cell(r.goal ? *r.goal : PointSpec{{190, 100}, {}}, *map, "--goal");
   const int connectivity = r.connectivity.value_or(8);
   if (connectivity != 4 && connectivity != 8) throw OptionError("--connectivity", "must be 4 or 8 on 2-D maps");
+  const topology::Obstacles2D obstacles = topology::obstacles_2d(map->grid, r.min_obstacle_cells.value_or(0));
   kernel::Chain skeleton;
+  PlanResult out;
   if (!r.skeleton.empty()) {
     skeleton = io::read_chain_any(r.skeleton);
     if (skeleton.dimension != 2)
       throw InputError(r.skeleton + ": the skeleton is in R^" + std::to_string(skeleton.dimension) +
                        " but the map is 2-D");
+    out.skeleton_source = r.skeleton;
   } else {
-    skeleton = topology::representative_points(map->grid);
+    skeleton = obstacles.points;
+    out.skeleton_source = "extracted";
   }
+  out.speckle = obstacles.speckle;
   std::vector<std::pair<int, int>> points;
   try {
     points = search::point_cells(skeleton);
@@ -218,6 +295,7 @@ PlanResult plan_2d(const PlanRequest& r) {
       throw InputError(r.skeleton + ": component '" + skeleton.components[k].name +
                        "' is not inside an obstacle cell of " + option_map_name(r));
   }
+  if (!r.skeleton.empty()) out.skeleton_checks = check_points_2d(r, map->grid, skeleton, points, obstacles);
   search::GridSpace2D space(grid, points, connectivity == 8, map->resolution);
   const auto vs = space.vertex(start.first, start.second), vg = space.vertex(goal.first, goal.second);
   if (r.heuristic == Heuristic::Exact) space.use_exact_heuristic(vg);
@@ -241,7 +319,6 @@ PlanResult plan_2d(const PlanRequest& r) {
   auto visitor = progress_visitor(r);
   const auto sr = search::lifted_astar(space, vs, vg, query, r.bounds, visitor);
 
-  PlanResult out;
   out.kind = MapKind::Map2D;
   out.map = map->source;
   out.shape = {map->grid.width, map->grid.height};
@@ -314,7 +391,8 @@ void grid_classes(PlanResult& out, const search::SearchResult<std::uint32_t>& sr
 PlanResult plan_nd(const PlanRequest& r) {
   auto grid = std::make_shared<const kernel::GridND>(io::read_grid_json(r.map));
   const int D = grid->dims();
-  const kernel::Chain skeleton = load_skeleton(r, D, "grid");
+  PlanResult out;
+  const kernel::Chain skeleton = grid_skeleton_for(r, *grid, "grid", out);
   int full = 1;
   for (int d = 0; d < D; ++d) full *= 3;
   --full;
@@ -347,7 +425,6 @@ PlanResult plan_nd(const PlanRequest& r) {
   const auto ss =
       search::lifted_astar_grid(grid, skeleton, chebyshev, 1.0, start, goal, make_query(r, skeleton.components.size()),
                                 r.bounds, base_options(r), progress_visitor(r), prepare);
-  PlanResult out;
   out.kind = MapKind::GridND;
   out.map = r.map;
   out.shape = grid->shape;
@@ -364,7 +441,8 @@ PlanResult plan_nd(const PlanRequest& r) {
 PlanResult plan_time(const PlanRequest& r) {
   auto grid = std::make_shared<const kernel::GridND>(io::read_moving_obstacles_json(r.map));
   const int D = grid->dims();
-  const kernel::Chain skeleton = load_skeleton(r, D, "space-time grid");
+  PlanResult out;
+  const kernel::Chain skeleton = grid_skeleton_for(r, *grid, "space-time grid", out);
   if (!r.start || !r.goal) throw OptionError(r.start ? "--goal" : "--start", "is required with --map");
   const auto start = integer_cell(*r.start, D - 1, "--start", r.map);
   const auto goal = integer_cell(*r.goal, D - 1, "--goal", r.map);
@@ -377,7 +455,6 @@ PlanResult plan_time(const PlanRequest& r) {
   const auto ss =
       search::lifted_astar_time(grid, skeleton, time_cost, start, goal, make_query(r, skeleton.components.size()),
                                 r.bounds, base_options(r), progress_visitor(r));
-  PlanResult out;
   out.kind = MapKind::TimeGrid;
   out.map = r.map;
   out.shape = grid->shape;
@@ -414,7 +491,9 @@ std::uint32_t roadmap_vertex(const PointSpec& p, const kernel::Roadmap& m, const
 
 PlanResult plan_roadmap(const PlanRequest& r) {
   auto map = std::make_shared<const kernel::Roadmap>(io::read_roadmap(r.map));
-  const kernel::Chain skeleton = load_skeleton(r, map->dimension, "roadmap");
+  if (r.skeleton.empty())
+    throw OptionError("--skeleton", r.map + ": a roadmap carries no obstacles to extract a skeleton from: give one");
+  const kernel::Chain skeleton = read_skeleton_file(r, map->dimension, "roadmap");
   if (!r.start || !r.goal) throw OptionError(r.start ? "--goal" : "--start", "is required with --map");
   const std::uint32_t s = roadmap_vertex(*r.start, *map, "--start", r.map);
   const std::uint32_t g = roadmap_vertex(*r.goal, *map, "--goal", r.map);
@@ -532,6 +611,16 @@ json plan_json(const PlanResult& r) {
   j["start"] = numbers(r.start);
   j["goal"] = numbers(r.goal);
   j["obstacles"] = r.obstacles;
+  {
+    json sk;
+    sk["source"] = r.skeleton_source;
+    json checks = json::array();
+    for (const auto& c : r.skeleton_checks)
+      checks.push_back(json{{"name", c.name}, {"passed", c.passed}, {"skipped", c.skipped}, {"detail", c.detail}});
+    sk["checks"] = checks;
+    if (r.kind == MapKind::Map2D) sk["speckle"] = r.speckle;
+    j["skeleton"] = sk;
+  }
   if (r.kind == MapKind::Map2D) {
     json pts = json::array();
     for (const auto& p : r.obstacle_points) pts.push_back(numbers(p));

@@ -1,8 +1,8 @@
 #include "hsig/topology/representative_points.hpp"
 
-#include <deque>
-
 #include "hsig/kernel/generators.hpp"
+
+#include <deque>
 
 namespace hsig::topology {
 
@@ -38,25 +38,40 @@ std::vector<int> label_obstacles(const Grid2D& g, int* count) {
   return label;
 }
 
-Chain representative_points(const Grid2D& g) {
+Obstacles2D obstacles_2d(const Grid2D& g, std::size_t min_cells) {
   int n = 0;
   const auto label = label_obstacles(g, &n);
-  std::vector<bool> touches(n, false), seen(n, false);
+  Obstacles2D out;
+  out.components.resize(n);
+  std::vector<bool> seen(n, false);
   for (int y = 0; y < g.height; ++y)
     for (int x = 0; x < g.width; ++x) {
       const int l = label[y * g.width + x];
-      if (l >= 0 && (x == 0 || y == 0 || x == g.width - 1 || y == g.height - 1)) touches[l] = true;
+      if (l < 0) continue;
+      Obstacle2D& o = out.components[l];
+      ++o.cells;
+      if (x == 0 || y == 0 || x == g.width - 1 || y == g.height - 1) o.touches_border = true;
+      if (!seen[l]) {
+        seen[l] = true;
+        o.x = x;
+        o.y = y;
+      }
     }
-  Chain ch;
-  ch.dimension = 2;
-  for (int y = 0; y < g.height; ++y)
-    for (int x = 0; x < g.width; ++x) {
-      const int l = label[y * g.width + x];
-      if (l < 0 || touches[l] || seen[l]) continue;
-      seen[l] = true;
-      ch.components.push_back(kernel::point_cycle(Eigen::Vector2d(x + 0.5, y + 0.5), "obstacle" + std::to_string(l)));
+  out.points.dimension = 2;
+  for (std::size_t l = 0; l < out.components.size(); ++l) {
+    Obstacle2D& o = out.components[l];
+    if (o.touches_border) continue;
+    if (o.cells < min_cells) {
+      ++out.speckle;
+      continue;
     }
-  return ch;
+    o.has_point = true;
+    out.points.components.push_back(
+        kernel::point_cycle(Eigen::Vector2d(o.x + 0.5, o.y + 0.5), "obstacle" + std::to_string(l)));
+  }
+  return out;
 }
+
+Chain representative_points(const Grid2D& g) { return obstacles_2d(g, 0).points; }
 
 }  // namespace hsig::topology

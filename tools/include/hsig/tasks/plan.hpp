@@ -16,6 +16,7 @@
 #include "hsig/search/edge_increments.hpp"
 #include "hsig/search/problem.hpp"
 #include "hsig/tasks/parse.hpp"
+#include "hsig/topology/skeleton_checks.hpp"
 
 namespace hsig::tasks {
 
@@ -29,7 +30,8 @@ struct PlanRequest {
   std::string map;                  ///< path; empty: the embedded 200 x 200 demo map
   std::optional<PointSpec> start;   ///< cells (x, y[, ...]); metres on ROS maps; coordinates or a vertex on roadmaps
   std::optional<PointSpec> goal;    ///< as start; on time grids a spatial cell reached at any step
-  std::string skeleton;             ///< chain file; 2-D maps: points (default: one per interior obstacle)
+  std::string skeleton;  ///< chain file (checked against the map); empty: extracted from the map
+  std::optional<std::size_t> min_obstacle_cells;  ///< 2-D maps: smaller components block but carry no class
   std::size_t classes = 1;          ///< k
   std::optional<int> connectivity;  ///< 2-D: 4 or 8; D-dimensional grids: 2D or 3^D - 1 (default: the latter)
   Heuristic heuristic = Heuristic::Exact;               ///< what guides the search
@@ -81,6 +83,9 @@ struct PlanResult {
   std::size_t roadmap_edges = 0;                            ///< roadmaps
   std::size_t obstacles = 0;                                ///< skeleton components: the length of every signature
   std::vector<std::vector<double>> obstacle_points;         ///< 2-D maps: representative cells (x, y)
+  std::string skeleton_source;  ///< "extracted", or the skeleton file
+  std::vector<topology::SkeletonCheck> skeleton_checks;  ///< the checks the skeleton passed (or skipped)
+  std::size_t speckle = 0;  ///< 2-D maps: interior obstacles below --min-obstacle-cells
   std::vector<PlanClass> classes;                           ///< in cost order
   std::size_t expanded = 0;                                 ///< search statistics (search::SearchResult)
   std::size_t generated = 0;                                ///< search statistics

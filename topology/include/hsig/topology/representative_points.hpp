@@ -1,19 +1,39 @@
 // 2-D skeleta: one representative point per obstacle component of an occupancy grid that does not touch the
-// border (components by full Chebyshev adjacency, DESIGN.md §4), as a 0-chain per component.
+// border (components by full Chebyshev adjacency, DESIGN.md §4), as a 0-chain per component.  Components smaller
+// than a given number of cells (speckle in real maps) can be left without a point: they still block paths, but
+// paths around them are not told apart.
 #pragma once
-
-#include <vector>
 
 #include "hsig/kernel/chain.hpp"
 #include "hsig/kernel/grid.hpp"
+
+#include <cstddef>
+#include <vector>
 
 namespace hsig::topology {
 
 /// Labels obstacle components (8-adjacency); returns one label per cell (-1 free) and the component count.
 std::vector<int> label_obstacles(const kernel::Grid2D& g, int* count);
 
-/// A skeleton chain in R^2 with one point component per interior obstacle; the point is an occupied cell centre
-/// (x = column + 0.5, y = row + 0.5) of that component, chosen deterministically (the first in row-major order).
+/// One obstacle component of a 2-D grid.
+struct Obstacle2D {
+  std::size_t cells = 0;        ///< its number of cells
+  bool touches_border = false;  ///< connected to the outside: carries no class
+  int x = 0;                    ///< its representative cell's column: the first cell in row-major order
+  int y = 0;                    ///< its representative cell's row
+  bool has_point = false;       ///< interior and at least min_cells large: it has a skeleton point
+};
+
+/// The components in label order, and the skeleton: a point at the centre of the representative cell (x + 0.5,
+/// y + 0.5) of every interior component of at least `min_cells` cells, in label order (the order signatures use).
+struct Obstacles2D {
+  std::vector<Obstacle2D> components;  ///< every component, in label order
+  kernel::Chain points;                ///< the skeleton: one point per component with has_point
+  std::size_t speckle = 0;  ///< interior components without a point because they are smaller than min_cells
+};
+Obstacles2D obstacles_2d(const kernel::Grid2D& g, std::size_t min_cells = 0);
+
+/// The points of obstacles_2d(g, 0): one per interior obstacle.
 kernel::Chain representative_points(const kernel::Grid2D& g);
 
 }  // namespace hsig::topology
