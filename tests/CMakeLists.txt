@@ -16,9 +16,11 @@ add_executable(hsig_tests
   test_fuzz_regressions.cpp
   test_robustness.cpp
   test_topology.cpp
+  test_mesh.cpp
   test_search.cpp
   test_search_nd.cpp)
-target_link_libraries(hsig_tests PRIVATE hsig::tasks GTest::gtest_main hsig_build_flags)
+find_package(assimp REQUIRED)
+target_link_libraries(hsig_tests PRIVATE hsig::tasks GTest::gtest_main assimp::assimp hsig_build_flags)
 target_compile_definitions(hsig_tests PRIVATE
   HSIG_BINARY="$<TARGET_FILE:hsig>"
   HSIG_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

@@ -1,0 +1,260 @@
+// Reading mesh files with assimp in a child process, and writing OFF / OBJ / PLY / STL.
+#include <assimp/cimport.h>
+#include <assimp/postprocess.h>
+#include <assimp/scene.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cmath>
+#include <csignal>
+#include <cstring>
+#include <iomanip>
+#include <sstream>
+
+#include "hsig/io/detail/input_file.hpp"
+#include "hsig/io/file_kind.hpp"
+#include "hsig/io/mesh.hpp"
+
+// AddressSanitizer reserves terabytes of address space: an address-space limit on the child would break it.
+#if defined(__SANITIZE_ADDRESS__)
+#define HSIG_ASAN 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define HSIG_ASAN 1
+#endif
+#endif
+
+namespace hsig::io {
+
+using kernel::InputError;
+
+namespace {
+
+constexpr std::uint64_t kMaxMeshVertices = std::uint64_t{1} << 28;
+constexpr std::uint64_t kMaxMeshFaces = std::uint64_t{1} << 28;
+
+bool write_all(int fd, const void* data, std::size_t n) {
+  const char* p = static_cast<const char*>(data);
+  while (n) {
+    const ssize_t w = ::write(fd, p, n);
+    if (w < 0) {
+      if (errno == EINTR) continue;
+      return false;
+    }
+    p += w;
+    n -= static_cast<std::size_t>(w);
+  }
+  return true;
+}
+
+bool read_all(int fd, void* data, std::size_t n) {
+  char* p = static_cast<char*>(data);
+  while (n) {
+    const ssize_t r = ::read(fd, p, n);
+    if (r < 0 && errno == EINTR) continue;
+    if (r <= 0) return false;
+    p += r;
+    n -= static_cast<std::size_t>(r);
+  }
+  return true;
+}
+
+// The child: import, then send status, counts, coordinates and indices down the pipe.
+[[noreturn]] void load_in_child(const std::string& path, int fd, const MeshReadOptions& opt) {
+#ifndef HSIG_ASAN
+  rlimit mem{static_cast<rlim_t>(opt.memory_limit_bytes), static_cast<rlim_t>(opt.memory_limit_bytes)};
+  ::setrlimit(RLIMIT_AS, &mem);
+#endif
+  ::alarm(static_cast<unsigned>(std::max(1.0, std::ceil(opt.time_limit_seconds))));
+  const unsigned flags = aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_PreTransformVertices |
+                         aiProcess_SortByPType | aiProcess_ValidateDataStructure;
+  const aiScene* scene = aiImportFile(path.c_str(), flags);
+  auto fail = [&](const std::string& why) {
+    const std::uint8_t status = 1;
+    const std::uint64_t n = why.size();
+    write_all(fd, &status, 1);
+    write_all(fd, &n, 8);
+    write_all(fd, why.data(), why.size());
+    ::_exit(0);
+  };
+  if (!scene) fail(std::string("not a readable mesh (") + aiGetErrorString() + ")");
+  std::uint64_t nv = 0, nf = 0, other = 0;
+  for (unsigned m = 0; m < scene->mNumMeshes; ++m) {
+    const aiMesh* mesh = scene->mMeshes[m];
+    nv += mesh->mNumVertices;
+    for (unsigned f = 0; f < mesh->mNumFaces; ++f) (mesh->mFaces[f].mNumIndices == 3 ? nf : other) += 1;
+  }
+  if (nv > kMaxMeshVertices || nf > kMaxMeshFaces) fail("more than 2^28 vertices or faces");
+  const std::uint8_t ok = 0;
+  write_all(fd, &ok, 1);
+  write_all(fd, &nv, 8);
+  write_all(fd, &nf, 8);
+  write_all(fd, &other, 8);
+  for (unsigned m = 0; m < scene->mNumMeshes; ++m) {
+    const aiMesh* mesh = scene->mMeshes[m];
+    for (unsigned v = 0; v < mesh->mNumVertices; ++v) {
+      const double xyz[3] = {mesh->mVertices[v].x, mesh->mVertices[v].y, mesh->mVertices[v].z};
+      write_all(fd, xyz, sizeof xyz);
+    }
+  }
+  std::uint64_t base = 0;
+  for (unsigned m = 0; m < scene->mNumMeshes; ++m) {
+    const aiMesh* mesh = scene->mMeshes[m];
+    for (unsigned f = 0; f < mesh->mNumFaces; ++f) {
+      const aiFace& face = mesh->mFaces[f];
+      if (face.mNumIndices != 3) continue;
+      std::uint64_t idx[3];
+      for (int i = 0; i < 3; ++i) idx[i] = base + face.mIndices[i];
+      write_all(fd, idx, sizeof idx);
+    }
+    base += mesh->mNumVertices;
+  }
+  aiReleaseImport(scene);
+  ::_exit(0);
+}
+
+}  // namespace
+
+kernel::TriangleMesh read_triangle_soup(const std::string& path, std::size_t* other_primitives,
+                                        const MeshReadOptions& opt) {
+  {
+    detail::InputFile check(path, true);  // exists, is not a directory, not beyond the size limit
+    if (check.regular() && check.size() == 0) throw InputError(path + ": the file is empty");
+  }
+  const auto dot = path.rfind('.');
+  if (dot == std::string::npos || !aiIsExtensionSupported(path.substr(dot).c_str()))
+    throw InputError(path + ": not a mesh format assimp reads (by its extension)");
+  int fds[2];
+  if (::pipe(fds) != 0) throw InputError(path + ": cannot start the mesh reader: " + std::strerror(errno));
+  const pid_t pid = ::fork();
+  if (pid < 0) {
+    ::close(fds[0]);
+    ::close(fds[1]);
+    throw InputError(path + ": cannot start the mesh reader: " + std::strerror(errno));
+  }
+  if (pid == 0) {
+    ::close(fds[0]);
+    load_in_child(path, fds[1], opt);
+  }
+  ::close(fds[1]);
+  kernel::TriangleMesh mesh;
+  std::string error;
+  bool complete = false;
+  std::uint8_t status = 2;
+  if (read_all(fds[0], &status, 1)) {
+    if (status == 1) {
+      std::uint64_t n = 0;
+      if (read_all(fds[0], &n, 8) && n < 4096) {
+        error.resize(static_cast<std::size_t>(n));
+        if (read_all(fds[0], error.data(), error.size())) complete = true;
+      }
+    } else if (status == 0) {
+      std::uint64_t nv = 0, nf = 0, other = 0;
+      if (read_all(fds[0], &nv, 8) && read_all(fds[0], &nf, 8) && read_all(fds[0], &other, 8) &&
+          nv <= kMaxMeshVertices && nf <= kMaxMeshFaces) {
+        mesh.vertices.resize(3, static_cast<Eigen::Index>(nv));
+        bool good = read_all(fds[0], mesh.vertices.data(), static_cast<std::size_t>(nv) * 3 * sizeof(double));
+        mesh.faces.reserve(static_cast<std::size_t>(nf));
+        for (std::uint64_t f = 0; good && f < nf; ++f) {
+          std::uint64_t idx[3];
+          good = read_all(fds[0], idx, sizeof idx);
+          if (good) {
+            for (auto i : idx)
+              if (i >= nv) good = false;
+            mesh.faces.push_back({static_cast<std::uint32_t>(idx[0]), static_cast<std::uint32_t>(idx[1]),
+                                  static_cast<std::uint32_t>(idx[2])});
+          }
+        }
+        complete = good;
+        if (other_primitives) *other_primitives = static_cast<std::size_t>(other);
+      }
+    }
+  }
+  ::close(fds[0]);
+  int st = 0;
+  while (::waitpid(pid, &st, 0) < 0 && errno == EINTR) {
+  }
+  if (WIFSIGNALED(st)) {
+    const int sig = WTERMSIG(st);
+    if (sig == SIGALRM)
+      throw InputError(path + ": the mesh reader took longer than " + std::to_string(opt.time_limit_seconds) + " s");
+    throw InputError(path + ": the mesh reader (assimp) failed on this file (signal " + std::to_string(sig) +
+                     (sig == SIGSEGV || sig == SIGABRT ? ", a malformed file" : "") + ")");
+  }
+  if (!complete) throw InputError(path + ": the mesh reader stopped early (out of memory?)");
+  if (status == 1) throw InputError(path + ": " + error);
+  for (Eigen::Index v = 0; v < mesh.vertices.cols(); ++v)
+    for (int d = 0; d < 3; ++d)
+      if (!std::isfinite(mesh.vertices(d, v)))
+        throw InputError(path + ": vertex " + std::to_string(v) + " has a non-finite coordinate");
+  if (mesh.faces.empty()) throw InputError(path + ": no triangles");
+  return mesh;
+}
+
+std::string mesh_file_text(const kernel::TriangleMesh& mesh, const std::string& path, bool binary) {
+  std::ostringstream s;
+  s << std::setprecision(17);
+  const auto& V = mesh.vertices;
+  if (has_extension(path, ".off")) {
+    s << "OFF\n" << V.cols() << " " << mesh.faces.size() << " 0\n";
+    for (Eigen::Index v = 0; v < V.cols(); ++v) s << V(0, v) << " " << V(1, v) << " " << V(2, v) << "\n";
+    for (const auto& f : mesh.faces) s << "3 " << f[0] << " " << f[1] << " " << f[2] << "\n";
+  } else if (has_extension(path, ".obj")) {
+    s << "# hsig mesh\n";
+    for (Eigen::Index v = 0; v < V.cols(); ++v) s << "v " << V(0, v) << " " << V(1, v) << " " << V(2, v) << "\n";
+    for (const auto& f : mesh.faces) s << "f " << f[0] + 1 << " " << f[1] + 1 << " " << f[2] + 1 << "\n";
+  } else if (has_extension(path, ".ply")) {
+    s << "ply\nformat " << (binary ? "binary_little_endian" : "ascii") << " 1.0\nelement vertex " << V.cols()
+      << "\nproperty double x\nproperty double y\nproperty double z\nelement face " << mesh.faces.size()
+      << "\nproperty list uchar int vertex_indices\nend_header\n";
+    if (!binary) {
+      for (Eigen::Index v = 0; v < V.cols(); ++v) s << V(0, v) << " " << V(1, v) << " " << V(2, v) << "\n";
+      for (const auto& f : mesh.faces) s << "3 " << f[0] << " " << f[1] << " " << f[2] << "\n";
+    } else {
+      for (Eigen::Index v = 0; v < V.cols(); ++v) s.write(reinterpret_cast<const char*>(V.col(v).data()), 24);
+      for (const auto& f : mesh.faces) {
+        const std::uint8_t three = 3;
+        const std::int32_t idx[3] = {static_cast<std::int32_t>(f[0]), static_cast<std::int32_t>(f[1]),
+                                     static_cast<std::int32_t>(f[2])};
+        s.write(reinterpret_cast<const char*>(&three), 1);
+        s.write(reinterpret_cast<const char*>(idx), 12);
+      }
+    }
+  } else if (has_extension(path, ".stl")) {
+    auto normal = [&](const std::array<std::uint32_t, 3>& f) {
+      const Eigen::Vector3d a = V.col(f[0]), b = V.col(f[1]), c = V.col(f[2]);
+      const Eigen::Vector3d n = (b - a).cross(c - a);
+      return n.norm() > 0 ? Eigen::Vector3d(n.normalized()) : Eigen::Vector3d::Zero();
+    };
+    if (!binary) {
+      s << "solid hsig\n";
+      for (const auto& f : mesh.faces) {
+        const Eigen::Vector3d n = normal(f);
+        s << "facet normal " << n(0) << " " << n(1) << " " << n(2) << "\n outer loop\n";
+        for (auto i : f) s << "  vertex " << V(0, i) << " " << V(1, i) << " " << V(2, i) << "\n";
+        s << " endloop\nendfacet\n";
+      }
+      s << "endsolid hsig\n";
+    } else {
+      s << std::string(80, '\0');
+      const auto n = static_cast<std::uint32_t>(mesh.faces.size());
+      s.write(reinterpret_cast<const char*>(&n), 4);
+      for (const auto& f : mesh.faces) {
+        const Eigen::Vector3d nn = normal(f);
+        float rec[12];
+        for (int d = 0; d < 3; ++d) rec[d] = static_cast<float>(nn(d));
+        for (int k = 0; k < 3; ++k)
+          for (int d = 0; d < 3; ++d) rec[3 + 3 * k + d] = static_cast<float>(V(d, f[k]));
+        s.write(reinterpret_cast<const char*>(rec), 48);
+        s.write("\0\0", 2);
+      }
+    }
+  } else {
+    throw InputError(path + ": unknown mesh format to write (.off, .obj, .ply or .stl)");
+  }
+  return s.str();
+}
+
+}  // namespace hsig::io
