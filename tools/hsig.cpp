@@ -16,6 +16,7 @@
 #include "hsig/tasks/parse.hpp"
 #include "hsig/tasks/plan.hpp"
 #include "hsig/tasks/signature.hpp"
+#include "hsig/tasks/skeleton.hpp"
 
 namespace {
 
@@ -113,6 +114,30 @@ int main(int argc, char** argv) {
   gen->add_flag("--reverse", gq.reverse, "reverse the orientation");
   gen->footer(kExitStatuses);
 
+  // ---- skeleton ----
+  auto* skel = app.add_subcommand("skeleton",
+                                  "reduce obstacles to skeleta that generate their homology, with the "
+                                  "report of the checks that prove them");
+  hsig::tasks::SkeletonRequest kq;
+  std::string k_workspace, k_resolution, k_N, k_min_cells;
+  skel->add_option("INPUT", kq.inputs,
+                   "mesh files (OBJ, STL, PLY, OFF, glTF/GLB, ... as assimp reads them), or one 2-D map, grid JSON or "
+                   ".time.json")
+      ->required();
+  auto* o_kws = skel->add_option("--workspace", k_workspace,
+                                 "meshes: the planning box xmin,ymin,zmin,xmax,ymax,zmax (obstacles touching it close "
+                                 "through the outside)");
+  skel->add_option("--method", kq.method, "meshes: auto (curve skeleton, exact where a check fails) | mcf | exact")
+      ->capture_default_str();
+  auto* o_kres = skel->add_option("--resolution", k_resolution,
+                                  "meshes with --workspace: voxel side (default: longest side / 64)");
+  auto* o_kN = skel->add_option("--N", k_N, "grids: the skeleton's dimension is D - N (default 2; N = D: points)");
+  auto* o_kmin = skel->add_option("--min-obstacle-cells", k_min_cells, "2-D maps: smaller obstacles carry no class");
+  skel->add_option("--json", kq.json_out, "write the skeleton as a chain file (.json), for plan --skeleton");
+  skel->add_option("--ply", kq.polylines_out, "write the skeleton as .ply or .obj polylines (MeshLab)");
+  skel->add_option("--report,-o", kq.report_out, "write the report here ('-': standard output, the default)");
+  skel->footer(kExitStatuses);
+
   // ---- plan ----
   auto* plan = app.add_subcommand("plan",
                                   "least-cost paths in the k best homology classes (without --map: the "
@@ -124,6 +149,12 @@ int main(int argc, char** argv) {
   plan->add_option("--map", pq.map,
                    "map: MovingAI .map, .pgm, .png, ROS .yaml, D-dimensional grid .json, moving obstacles "
                    ".time.json, or a .graphml/.dot/.gv roadmap");
+  std::string p_workspace, p_resolution;
+  plan->add_option("--obstacles", pq.obstacles,
+                   "mesh files to voxelize over --workspace (instead of --map); start and goal in world coordinates");
+  auto* o_pws = plan->add_option("--workspace", p_workspace, "with --obstacles: the box xmin,ymin,zmin,xmax,ymax,zmax");
+  auto* o_pres = plan->add_option("--resolution", p_resolution,
+                                  "with --obstacles: the voxel side (default: the box's longest side / 64)");
   plan->add_option("--start", p_start,
                    "X,Y[,Z...]: cells (2-D images, grids; time grids: the spatial cell at step 0), metres (ROS "
                    ".yaml), coordinates or #index (roadmaps)");
@@ -207,6 +238,27 @@ int main(int argc, char** argv) {
           hsig::tasks::signature_json(r).dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
       return 0;
     }
+    auto box = [&](const std::string& text, const std::string& name) {
+      const auto v = hsig::tasks::parse_numbers(text, name);
+      if (v.size() != 6) throw OptionError(name, "needs xmin,ymin,zmin,xmax,ymax,zmax");
+      const Eigen::Vector3d lo(v[0], v[1], v[2]), hi(v[3], v[4], v[5]);
+      if (!(lo.array() < hi.array()).all()) throw OptionError(name, "needs xmin < xmax, ymin < ymax, zmin < zmax");
+      return Eigen::AlignedBox3d(lo, hi);
+    };
+    if (*skel) {
+      if (o_kws->count()) kq.workspace = box(k_workspace, "--workspace");
+      if (o_kres->count()) kq.resolution = num(k_resolution, "--resolution");
+      if (o_kN->count()) kq.N = static_cast<int>(integer(k_N, "--N", 2, 8));
+      if (o_kmin->count())
+        kq.min_obstacle_cells = static_cast<std::size_t>(integer(k_min_cells, "--min-obstacle-cells", 0, 1LL << 31));
+      progress.prefix = "hsig skeleton";
+      kq.progress = progress.callback();
+      const auto r = hsig::tasks::skeleton(kq);
+      progress.finish();
+      hsig::tasks::write_skeleton_outputs(kq, r);
+      if (r.status != 0) std::cerr << "hsig skeleton: a check failed (see the report's checks); no skeleton written\n";
+      return r.status;
+    }
     if (*gen) {
       gq.n = static_cast<int>(integer(g_n, "-n", 3, 1 << 22));
       gq.m = static_cast<int>(integer(g_m, "-m", 3, 1 << 22));
@@ -227,6 +279,8 @@ int main(int argc, char** argv) {
       return 0;
     }
     // plan
+    if (o_pws->count()) pq.workspace = box(p_workspace, "--workspace");
+    if (o_pres->count()) pq.resolution = num(p_resolution, "--resolution");
     if (!p_start.empty()) pq.start = hsig::tasks::parse_point(p_start, "--start");
     if (!p_goal.empty()) pq.goal = hsig::tasks::parse_point(p_goal, "--goal");
     pq.classes = static_cast<std::size_t>(integer(p_classes, "--classes", 1, 1000000));

@@ -15,7 +15,6 @@ Chain chain_from_json(const json& j, const std::string& source) {
   Chain ch;
   ch.dimension = static_cast<int>(detail::json_integer(j["dimension"], source, "\"dimension\"", 1, 16));
   const json& comps = detail::json_array(j, "components", source, "top level");
-  if (comps.empty()) throw InputError(source + ": \"components\": empty");
   for (std::size_t ci = 0; ci < comps.size(); ++ci) {
     const auto& c = comps[ci];
     const std::string where = "components[" + std::to_string(ci) + "]";

@@ -22,6 +22,7 @@ std::string to_string(MapKind k) {
     case MapKind::GridND: return "grid JSON";
     case MapKind::TimeGrid: return "space-time grid";
     case MapKind::Roadmap: return "roadmap";
+    case MapKind::MeshScene: return "mesh scene";
   }
   return "?";
 }

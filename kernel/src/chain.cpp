@@ -88,7 +88,6 @@ std::size_t degenerate_simplices(const Chain& chain) {
 
 void validate(const Chain& chain, const std::string& what) {
   if (chain.dimension < 1) throw InputError(what + ": dimension must be at least 1");
-  if (chain.components.empty()) throw InputError(what + ": the chain has no components");
   for (const auto& c : chain.components) validate(c, chain.dimension, what);
 }
 

@@ -41,6 +41,7 @@ SignatureResult signature(const Chain& S, const Chain& W, const SignatureOptions
     throw InputError(w_name + " is in R^" + std::to_string(W.dimension) + " but " + s_name + " is in R^" +
                      std::to_string(S.dimension));
   const int D = W.dimension;
+  if (W.components.empty()) throw InputError(w_name + ": the chain has no components");
   const int N = W.components.front().simplex_order;
   for (const auto& c : W.components)
     if (c.simplex_order != N)

@@ -19,6 +19,7 @@
 #include "hsig/search/time_grid_space.hpp"
 #include "hsig/tasks/demo.hpp"
 #include "hsig/tasks/errors.hpp"
+#include "hsig/tasks/skeleton.hpp"
 #include "hsig/topology/grid_skeleton.hpp"
 #include "hsig/topology/representative_points.hpp"
 
@@ -36,7 +37,8 @@ void refuse_inapplicable(const PlanRequest& r, MapKind kind) {
   auto refuse = [&](bool given, const std::string& option, const std::string& why) {
     if (given) throw OptionError(option, "does not apply to a " + what + " (" + why + ")");
   };
-  refuse(r.connectivity && !(kind == MapKind::Map2D || kind == MapKind::GridND), "--connectivity",
+  refuse(r.connectivity && !(kind == MapKind::Map2D || kind == MapKind::GridND || kind == MapKind::MeshScene),
+         "--connectivity",
          kind == MapKind::TimeGrid ? "time grids move to every Chebyshev neighbour and may wait"
                                    : "a roadmap's edges are its moves");
   refuse(r.signatures && kind == MapKind::Map2D && *r.signatures != search::EdgeSignatureKind::Exact, "--signatures",
@@ -47,6 +49,12 @@ void refuse_inapplicable(const PlanRequest& r, MapKind kind) {
   refuse(r.time_cost.has_value() && kind != MapKind::TimeGrid, "--time-cost", "only time grids have time steps");
   refuse(!r.target_path.empty() && kind == MapKind::TimeGrid, "--target-path",
          "a time-grid path's class depends on its arrival time; give the class by --target");
+  refuse(r.workspace.has_value() && kind != MapKind::MeshScene, "--workspace", "it is the box of --obstacles");
+  refuse(r.resolution.has_value() && kind != MapKind::MeshScene, "--resolution",
+         "it is the voxel size of --obstacles (maps have their own cells)");
+  refuse(!r.target_path.empty() && kind == MapKind::MeshScene, "--target-path",
+         "paths in world coordinates are not cells; give the class by --target");
+  refuse(!r.skeleton.empty() && kind == MapKind::MeshScene, "--skeleton", "the skeleton is extracted from the meshes");
   refuse(!r.svg_out.empty() && kind != MapKind::Map2D, "--svg",
          "pictures are drawn for 2-D maps; write --polylines for 3-D viewers");
 }
@@ -226,7 +234,8 @@ std::vector<topology::SkeletonCheck> check_points_2d(const PlanRequest& r, const
   std::size_t expected = obstacles.points.components.size();
   topology::SkeletonCheck rank{"rank", points.size() == expected, false,
                                std::to_string(points.size()) + " points for " + std::to_string(expected) +
-                                   " interior obstacles" + (obstacles.speckle ? " (of at least --min-obstacle-cells cells)" : "")};
+                                   " interior obstacles" +
+                                   (obstacles.speckle ? " (of at least --min-obstacle-cells cells)" : "")};
   if (inside.passed) inside.detail = std::to_string(points.size()) + " points in interior obstacles";
   if (distinct.passed) distinct.detail = "no two points in one obstacle";
   std::vector<topology::SkeletonCheck> checks{inside, distinct, rank};
@@ -544,6 +553,58 @@ PlanResult plan_roadmap(const PlanRequest& r) {
   return out;
 }
 
+// Mesh obstacles voxelized over a workspace box: a 3-D grid search in world coordinates.
+PlanResult plan_meshes(const PlanRequest& r) {
+  if (!r.workspace) throw OptionError("--workspace", "is required with --obstacles (xmin,ymin,zmin,xmax,ymax,zmax)");
+  const double res = r.resolution.value_or(r.workspace->sizes().maxCoeff() / 64);
+  const MeshScene scene = mesh_scene(r.obstacles, *r.workspace, res, "auto", r.progress);
+  auto grid = std::make_shared<const kernel::GridND>(scene.grid);
+  PlanResult out;
+  out.skeleton_source = scene.source == "meshes" ? "extracted from the meshes" : "extracted from the voxels";
+  out.skeleton_checks = scene.checks;
+  const std::string what = "the workspace";
+  auto cell_of = [&](const std::optional<PointSpec>& p, const std::string& option) {
+    if (!p) throw OptionError(option, "is required with --obstacles");
+    if (p->vertex || p->coords.size() != 3) throw OptionError(option, "needs x,y,z in world coordinates");
+    std::vector<int> c(3);
+    for (int d = 0; d < 3; ++d) {
+      const double x = (p->coords[d] - scene.origin(d)) / scene.resolution;
+      if (!(x >= 0) || x >= grid->shape[d]) throw OptionError(option, "lies outside " + what);
+      c[d] = static_cast<int>(std::floor(x));
+    }
+    if (!grid->free(c)) throw OptionError(option, "lies in a voxel that meets an obstacle");
+    return c;
+  };
+  const auto start = cell_of(r.start, "--start"), goal = cell_of(r.goal, "--goal");
+  const int full = 26;
+  if (r.connectivity && *r.connectivity != 6 && *r.connectivity != full)
+    throw OptionError("--connectivity", "must be 6 or 26 in a mesh scene");
+  const bool chebyshev = !r.connectivity || *r.connectivity == full;
+  const auto ss = search::lifted_astar_grid(grid, scene.skeleton, chebyshev, scene.resolution, start, goal,
+                                            make_query(r, scene.skeleton.components.size()), r.bounds, base_options(r),
+                                            progress_visitor(r));
+  out.kind = MapKind::MeshScene;
+  out.map = "";
+  for (const auto& f : r.obstacles) out.map += (out.map.empty() ? "" : " ") + f;
+  out.shape = grid->shape;
+  out.dimension = 3;
+  out.resolution = scene.resolution;
+  out.origin = {scene.origin.x(), scene.origin.y(), scene.origin.z()};
+  out.connectivity = chebyshev ? full : 6;
+  out.start.assign(start.begin(), start.end());
+  out.goal.assign(goal.begin(), goal.end());
+  out.obstacles = scene.skeleton.components.size();
+  grid_classes(out, ss.result, *ss.space, scene.skeleton, r.phi);
+  for (auto& c : out.classes)
+    for (const auto& cell : c.path) {
+      std::vector<double> w(3);
+      for (int d = 0; d < 3; ++d) w[d] = scene.origin(d) + (cell[d] + 0.5) * scene.resolution;
+      c.path_world.push_back(w);
+    }
+  copy_stats(out, ss.result);
+  return out;
+}
+
 std::string heuristic_name(Heuristic h, MapKind kind) {
   if (h == Heuristic::Exact) return "exact";
   return kind == MapKind::Map2D ? "octile" : "euclidean";
@@ -558,7 +619,10 @@ json sparse_json(const search::SparseSignature& s) {
 }  // namespace
 
 PlanResult plan(const PlanRequest& r) {
-  const MapKind kind = r.map.empty() ? MapKind::Map2D : io::map_kind_of(r.map);
+  if (!r.obstacles.empty() && !r.map.empty()) throw OptionError("--obstacles", "give either --map or --obstacles");
+  const MapKind kind = !r.obstacles.empty() ? MapKind::MeshScene
+                       : r.map.empty()      ? MapKind::Map2D
+                                            : io::map_kind_of(r.map);
   refuse_inapplicable(r, kind);
   check_numbers(r);
   check_outputs(r);
@@ -568,6 +632,7 @@ PlanResult plan(const PlanRequest& r) {
     case MapKind::GridND: out = plan_nd(r); break;
     case MapKind::TimeGrid: out = plan_time(r); break;
     case MapKind::Roadmap: out = plan_roadmap(r); break;
+    case MapKind::MeshScene: out = plan_meshes(r); break;
   }
   out.heuristic = heuristic_name(r.heuristic, kind);
   out.signatures = search::to_string(r.signatures.value_or(search::EdgeSignatureKind::Exact));
@@ -589,6 +654,11 @@ json plan_json(const PlanResult& r) {
       break;
     case MapKind::GridND:
     case MapKind::TimeGrid: j["shape"] = r.shape; break;
+    case MapKind::MeshScene:
+      j["shape"] = r.shape;
+      j["resolution"] = r.resolution;
+      j["origin"] = r.origin;
+      break;
     case MapKind::Roadmap:
       j["vertices"] = r.roadmap_vertices;
       j["edges"] = r.roadmap_edges;
@@ -676,7 +746,9 @@ void write_plan_outputs(const PlanRequest& request, const PlanResult& result) {
   if (!request.polylines_out.empty()) {
     const bool obj = io::has_extension(request.polylines_out, ".obj");
     std::vector<io::Polyline> lines;
-    for (const auto& c : result.classes) lines.push_back({"class" + std::to_string(c.rank), c.points, false});
+    // World coordinates where the map has them (ROS maps, mesh scenes), else cell centres.
+    for (const auto& c : result.classes)
+      lines.push_back({"class" + std::to_string(c.rank), c.path_world.empty() ? c.points : c.path_world, false});
     out.add(request.polylines_out, io::polylines_text(lines, obj));
   }
   out.commit();

@@ -13,7 +13,8 @@ enum class MapKind {
   Map2D,     ///< .map (MovingAI), .pgm, .png, .yaml/.yml (ROS map_server)
   GridND,    ///< .json: a D-dimensional occupancy grid
   TimeGrid,  ///< .time.json: moving obstacles, expanded into a space-time grid
-  Roadmap    ///< .graphml, .dot, .gv: a geometric graph
+  Roadmap,   ///< .graphml, .dot, .gv: a geometric graph
+  MeshScene  ///< mesh files voxelized over a workspace box (not chosen by extension: plan --obstacles)
 };
 std::string to_string(MapKind k);
 

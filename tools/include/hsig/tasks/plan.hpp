@@ -3,6 +3,7 @@
 // SimpleSetup.  The command line, the examples and the tests all call plan().
 #pragma once
 
+#include <Eigen/Geometry>
 #include <cstdint>
 #include <functional>
 #include <memory>
@@ -27,14 +28,17 @@ enum class Heuristic { Exact, Geometric };
 /// A planning problem.  Fields left empty take their default; an option set for a map kind it does not apply to is
 /// refused (OptionError), never ignored.  The option names in messages are the command line's.
 struct PlanRequest {
-  std::string map;                  ///< path; empty: the embedded 200 x 200 demo map
-  std::optional<PointSpec> start;   ///< cells (x, y[, ...]); metres on ROS maps; coordinates or a vertex on roadmaps
-  std::optional<PointSpec> goal;    ///< as start; on time grids a spatial cell reached at any step
-  std::string skeleton;  ///< chain file (checked against the map); empty: extracted from the map
+  std::string map;                               ///< path; empty: the embedded 200 x 200 demo map
+  std::vector<std::string> obstacles;            ///< mesh files (instead of --map): voxelized over `workspace`
+  std::optional<Eigen::AlignedBox3d> workspace;  ///< with obstacles: the planning box (world units)
+  std::optional<double> resolution;  ///< with obstacles: the voxel side (default: the box's longest side / 64)
+  std::optional<PointSpec> start;    ///< cells (x, y[, ...]); metres on ROS maps; coordinates or a vertex on roadmaps
+  std::optional<PointSpec> goal;     ///< as start; on time grids a spatial cell reached at any step
+  std::string skeleton;              ///< chain file (checked against the map); empty: extracted from the map
   std::optional<std::size_t> min_obstacle_cells;  ///< 2-D maps: smaller components block but carry no class
-  std::size_t classes = 1;          ///< k
-  std::optional<int> connectivity;  ///< 2-D: 4 or 8; D-dimensional grids: 2D or 3^D - 1 (default: the latter)
-  Heuristic heuristic = Heuristic::Exact;               ///< what guides the search
+  std::size_t classes = 1;                        ///< k
+  std::optional<int> connectivity;         ///< 2-D: 4 or 8; D-dimensional grids: 2D or 3^D - 1 (default: the latter)
+  Heuristic heuristic = Heuristic::Exact;  ///< what guides the search
   std::optional<search::EdgeSignatureKind> signatures;  ///< grid JSON, time grids, roadmaps (default exact)
   std::optional<int> threads;         ///< grid JSON, time grids, roadmaps: label edges up front on this many
   std::vector<SignatureSpec> target;  ///< only these classes
@@ -66,26 +70,27 @@ struct PlanClass {
 
 /// What plan() found, with everything its outputs need.
 struct PlanResult {
-  io::MapKind kind = io::MapKind::Map2D;                    ///< the map's kind
-  std::string map;                                          ///< the file, or the demo's description
-  std::vector<int> shape;                                   ///< 2-D: {width, height}; grids: the shape (time last)
-  int dimension = 2;                                        ///< D of the skeleton and the paths' points
-  double resolution = 1.0;                                  ///< metres (or units) per cell
-  std::optional<int> connectivity;                          ///< grids: the moves per cell
-  std::string heuristic;                                    ///< "exact", "octile" or "euclidean"
-  std::string signatures;                                   ///< "exact" or "phi"
-  std::optional<double> time_cost;                          ///< time grids
-  std::vector<double> start;                                ///< as cells / coordinates
-  std::vector<double> goal;                                 ///< as cells / coordinates
-  std::optional<std::uint32_t> start_vertex;                ///< roadmaps
-  std::optional<std::uint32_t> goal_vertex;                 ///< roadmaps
-  std::size_t roadmap_vertices = 0;                         ///< roadmaps
-  std::size_t roadmap_edges = 0;                            ///< roadmaps
-  std::size_t obstacles = 0;                                ///< skeleton components: the length of every signature
-  std::vector<std::vector<double>> obstacle_points;         ///< 2-D maps: representative cells (x, y)
-  std::string skeleton_source;  ///< "extracted", or the skeleton file
-  std::vector<topology::SkeletonCheck> skeleton_checks;  ///< the checks the skeleton passed (or skipped)
-  std::size_t speckle = 0;  ///< 2-D maps: interior obstacles below --min-obstacle-cells
+  io::MapKind kind = io::MapKind::Map2D;             ///< the map's kind
+  std::string map;                                   ///< the file, or the demo's description
+  std::vector<int> shape;                            ///< 2-D: {width, height}; grids: the shape (time last)
+  int dimension = 2;                                 ///< D of the skeleton and the paths' points
+  double resolution = 1.0;                           ///< metres (or units) per cell
+  std::vector<double> origin;                        ///< mesh scenes: world position of cell (0, 0, 0)'s lower corner
+  std::optional<int> connectivity;                   ///< grids: the moves per cell
+  std::string heuristic;                             ///< "exact", "octile" or "euclidean"
+  std::string signatures;                            ///< "exact" or "phi"
+  std::optional<double> time_cost;                   ///< time grids
+  std::vector<double> start;                         ///< as cells / coordinates
+  std::vector<double> goal;                          ///< as cells / coordinates
+  std::optional<std::uint32_t> start_vertex;         ///< roadmaps
+  std::optional<std::uint32_t> goal_vertex;          ///< roadmaps
+  std::size_t roadmap_vertices = 0;                  ///< roadmaps
+  std::size_t roadmap_edges = 0;                     ///< roadmaps
+  std::size_t obstacles = 0;                         ///< skeleton components: the length of every signature
+  std::vector<std::vector<double>> obstacle_points;  ///< 2-D maps: representative cells (x, y)
+  std::string skeleton_source;                       ///< "extracted", or the skeleton file
+  std::vector<topology::SkeletonCheck> skeleton_checks;     ///< the checks the skeleton passed (or skipped)
+  std::size_t speckle = 0;                                  ///< 2-D maps: interior obstacles below --min-obstacle-cells
   std::vector<PlanClass> classes;                           ///< in cost order
   std::size_t expanded = 0;                                 ///< search statistics (search::SearchResult)
   std::size_t generated = 0;                                ///< search statistics
