@@ -4,6 +4,9 @@
 // regression test that replays data/fuzz/ (tests/test_fuzz_regressions.cpp).
 #pragma once
 
+#include <array>
+#include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <functional>
 #include <map>
@@ -16,6 +19,7 @@
 #include "hsig/io/chain_json.hpp"
 #include "hsig/io/grid_json.hpp"
 #include "hsig/io/map2d.hpp"
+#include "hsig/io/mesh.hpp"
 #include "hsig/io/roadmap_graph.hpp"
 #include "hsig/tasks/parse.hpp"
 
@@ -34,6 +38,50 @@ inline std::string fixture_pgm() {
   return std::string("P5\n4 3\n255\n") + std::string("\xff\x00\xff\xff\xff\x00\x00\xff\xff\xff\xff\xff", 12);
 }
 
+/// Mesh reading bounded for fuzzing: a hostile file may not hold the fuzzer for more than a few seconds.
+inline io::MeshReadOptions fuzz_mesh_options() {
+  io::MeshReadOptions o;
+  o.time_limit_seconds = 5;
+  o.memory_limit_bytes = std::size_t{1} << 30;
+  return o;
+}
+
+/// A triangle soup decoded from a file's bytes: byte 0 gives 1 + b % 64 vertices, byte 1 gives 1 + b % 128
+/// triangles; then three bytes per vertex (signed, a quarter unit each; -128 .. -123 stand for 1e300, -1e300,
+/// 1e-300, NaN, infinity and 2^-30), then three bytes per triangle (vertex indices, modulo the vertex count
+/// except 255, which is out of range).  Missing bytes read as 0: small coplanar, duplicate and degenerate
+/// configurations are common, which is what exercises the repair.
+inline kernel::TriangleMesh mesh_soup(const std::string& path) {
+  std::FILE* f = std::fopen(path.c_str(), "rb");
+  std::string bytes;
+  if (f) {
+    char buf[4096];
+    std::size_t n;
+    while ((n = std::fread(buf, 1, sizeof buf, f)) > 0 && bytes.size() < (1u << 16)) bytes.append(buf, n);
+    std::fclose(f);
+  }
+  std::size_t at = 0;
+  auto next = [&]() -> std::uint8_t { return at < bytes.size() ? static_cast<std::uint8_t>(bytes[at++]) : 0; };
+  const int nv = 1 + next() % 64, nf = 1 + next() % 128;
+  kernel::TriangleMesh m;
+  m.vertices.resize(3, nv);
+  const double special[] = {1e300, -1e300, 1e-300, std::nan(""), HUGE_VAL, 0x1p-30};
+  for (int v = 0; v < nv; ++v)
+    for (int c = 0; c < 3; ++c) {
+      const int b = static_cast<std::int8_t>(next());
+      m.vertices(c, v) = b <= -123 ? special[b + 128] : 0.25 * b;
+    }
+  for (int t = 0; t < nf; ++t) {
+    std::array<std::uint32_t, 3> tri{};
+    for (auto& i : tri) {
+      const std::uint8_t b = next();
+      i = b == 255 ? static_cast<std::uint32_t>(nv) : b % static_cast<std::uint32_t>(nv);
+    }
+    m.faces.push_back(tri);
+  }
+  return m;
+}
+
 /// Every fuzzed reader, by the name of its folder in data/fuzz/.
 inline const std::map<std::string, ReaderTarget>& reader_targets() {
   static const std::map<std::string, ReaderTarget> targets = {
@@ -49,6 +97,13 @@ inline const std::map<std::string, ReaderTarget>& reader_targets() {
       {"time_json", {".time.json", [](const std::string& p) { io::read_moving_obstacles_json(p); }}},
       {"graphml", {".graphml", [](const std::string& p) { io::read_roadmap(p); }}},
       {"graphviz", {".dot", [](const std::string& p) { io::read_roadmap(p); }}},
+      // Obstacle mesh files: assimp's importer in its sandboxed child, then the CGAL repair.  Replayed by the tests
+      // only (regression corpora): libFuzzer sees no coverage in a forked child, and the child's own death (the
+      // sandbox doing its job) would be reported as a crash.
+      {"mesh_off", {".off", [](const std::string& p) { io::read_obstacle_model({p}, fuzz_mesh_options()); }}},
+      {"mesh_stl", {".stl", [](const std::string& p) { io::read_obstacle_model({p}, fuzz_mesh_options()); }}},
+      // The CGAL repair, orientation, splitting and nesting of hostile triangle soups, in process (mesh_soup()).
+      {"mesh_soup", {".soup", [](const std::string& p) { io::obstacle_model_of(mesh_soup(p), p); }}},
   };
   return targets;
 }

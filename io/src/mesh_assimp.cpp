@@ -6,12 +6,14 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <csignal>
 #include <cstring>
 #include <iomanip>
 #include <sstream>
+#include <vector>
 
 #include "hsig/io/detail/input_file.hpp"
 #include "hsig/io/file_kind.hpp"
@@ -61,6 +63,18 @@ bool read_all(int fd, void* data, std::size_t n) {
   return true;
 }
 
+// assimp repairs some corruption with no more than a log line (an OBJ or OFF face index past the vertices is
+// clamped to the last vertex): the child listens to the log and refuses a file whose import logged an error.
+std::string first_import_error;
+void on_assimp_log(const char* message, char*) {
+  if (first_import_error.empty() && std::strncmp(message, "Error", 5) == 0) {
+    std::string m = message;
+    if (const auto colon = m.find(": "); colon != std::string::npos) m = m.substr(colon + 2);
+    while (!m.empty() && (m.back() == '\n' || m.back() == '\r')) m.pop_back();
+    first_import_error = m.substr(0, 512);
+  }
+}
+
 // The child: import, then send status, counts, coordinates and indices down the pipe.
 [[noreturn]] void load_in_child(const std::string& path, int fd, const MeshReadOptions& opt) {
 #ifndef HSIG_ASAN
@@ -70,6 +84,8 @@ bool read_all(int fd, void* data, std::size_t n) {
   ::alarm(static_cast<unsigned>(std::max(1.0, std::ceil(opt.time_limit_seconds))));
   const unsigned flags = aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_PreTransformVertices |
                          aiProcess_SortByPType | aiProcess_ValidateDataStructure;
+  aiLogStream log{on_assimp_log, nullptr};
+  aiAttachLogStream(&log);
   const aiScene* scene = aiImportFile(path.c_str(), flags);
   auto fail = [&](const std::string& why) {
     const std::uint8_t status = 1;
@@ -79,7 +95,14 @@ bool read_all(int fd, void* data, std::size_t n) {
     write_all(fd, why.data(), why.size());
     ::_exit(0);
   };
-  if (!scene) fail(std::string("not a readable mesh (") + aiGetErrorString() + ")");
+  if (!scene) {
+    const std::string why = aiGetErrorString();
+    if (why.find("bad_alloc") != std::string::npos)
+      fail("the importer ran out of its memory limit (" + std::to_string(opt.memory_limit_bytes >> 20) +
+           " MiB): the file declares more than it holds, or is too large");
+    fail("not a readable mesh (" + why + ")");
+  }
+  if (!first_import_error.empty()) fail("the importer found an error in the file: " + first_import_error);
   std::uint64_t nv = 0, nf = 0, other = 0;
   for (unsigned m = 0; m < scene->mNumMeshes; ++m) {
     const aiMesh* mesh = scene->mMeshes[m];
@@ -154,9 +177,20 @@ kernel::TriangleMesh read_triangle_soup(const std::string& path, std::size_t* ot
       std::uint64_t nv = 0, nf = 0, other = 0;
       if (read_all(fds[0], &nv, 8) && read_all(fds[0], &nf, 8) && read_all(fds[0], &other, 8) &&
           nv <= kMaxMeshVertices && nf <= kMaxMeshFaces) {
-        mesh.vertices.resize(3, static_cast<Eigen::Index>(nv));
-        bool good = read_all(fds[0], mesh.vertices.data(), static_cast<std::size_t>(nv) * 3 * sizeof(double));
-        mesh.faces.reserve(static_cast<std::size_t>(nf));
+        // Memory follows the data that arrives (chunks of 2^16 vertices), not the counts announced: a child that
+        // dies after announcing 2^28 vertices costs nothing.
+        std::vector<double> xyz;
+        bool good = true;
+        constexpr std::uint64_t kChunk = std::uint64_t{1} << 16;
+        for (std::uint64_t done = 0; good && done < nv;) {
+          const std::uint64_t n = std::min(kChunk, nv - done);
+          xyz.resize(static_cast<std::size_t>((done + n) * 3));
+          good = read_all(fds[0], xyz.data() + done * 3, static_cast<std::size_t>(n) * 3 * sizeof(double));
+          done += n;
+        }
+        if (good) mesh.vertices = Eigen::Map<const Eigen::Matrix3Xd>(xyz.data(), 3, static_cast<Eigen::Index>(nv));
+        xyz = {};
+        mesh.faces.reserve(static_cast<std::size_t>(std::min(nf, kChunk)));
         for (std::uint64_t f = 0; good && f < nf; ++f) {
           std::uint64_t idx[3];
           good = read_all(fds[0], idx, sizeof idx);

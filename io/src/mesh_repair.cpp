@@ -193,6 +193,31 @@ int Solid::h1_rank() const {
   return g;
 }
 
+namespace {
+
+// One soup's solids added to the model (its defects summed in); throws when the soup bounds no solid.
+void add_soup(ObstacleModel* model, const std::string& name, const kernel::TriangleMesh& soup, std::size_t other,
+              const MeshReadOptions& opt) {
+  MeshDefects d;
+  d.other_primitives = other;
+  const Mesh mesh = repair(name, soup, &d, opt);
+  if (!d.usable()) throw InputError(name + ": not a closed solid: " + d.summary());
+  for (auto& s : solids_of(mesh)) model->solids.push_back(std::move(s));
+  model->defects.vertices_read += d.vertices_read;
+  model->defects.faces_read += d.faces_read;
+  model->defects.other_primitives += d.other_primitives;
+  model->defects.merged_vertices += d.merged_vertices;
+  model->defects.removed_faces += d.removed_faces;
+}
+
+void finish(ObstacleModel* model) {
+  for (const auto& solid : model->solids)
+    for (const auto& shell : solid.shells)
+      for (Eigen::Index v = 0; v < shell.mesh.vertices.cols(); ++v) model->bounds.extend(shell.mesh.vertices.col(v));
+}
+
+}  // namespace
+
 ObstacleModel read_obstacle_model(const std::vector<std::string>& paths, const MeshReadOptions& opt) {
   if (paths.empty()) throw InputError("no mesh files given");
   ObstacleModel model;
@@ -200,20 +225,27 @@ ObstacleModel read_obstacle_model(const std::vector<std::string>& paths, const M
   for (const auto& path : paths) {
     std::size_t other = 0;
     const kernel::TriangleMesh soup = read_triangle_soup(path, &other, opt);
-    MeshDefects d;
-    d.other_primitives = other;
-    const Mesh mesh = repair(path, soup, &d, opt);
-    if (!d.usable()) throw InputError(path + ": not a closed solid: " + d.summary());
-    for (auto& s : solids_of(mesh)) model.solids.push_back(std::move(s));
-    model.defects.vertices_read += d.vertices_read;
-    model.defects.faces_read += d.faces_read;
-    model.defects.other_primitives += d.other_primitives;
-    model.defects.merged_vertices += d.merged_vertices;
-    model.defects.removed_faces += d.removed_faces;
+    add_soup(&model, path, soup, other, opt);
   }
-  for (const auto& solid : model.solids)
-    for (const auto& shell : solid.shells)
-      for (Eigen::Index v = 0; v < shell.mesh.vertices.cols(); ++v) model.bounds.extend(shell.mesh.vertices.col(v));
+  finish(&model);
+  return model;
+}
+
+ObstacleModel obstacle_model_of(const kernel::TriangleMesh& soup, const std::string& name, const MeshReadOptions& opt) {
+  if (soup.faces.empty()) throw InputError(name + ": no triangles");
+  for (Eigen::Index v = 0; v < soup.vertices.cols(); ++v)
+    for (int c = 0; c < 3; ++c)
+      if (!std::isfinite(soup.vertices(c, v)))
+        throw InputError(name + ": vertex " + std::to_string(v) + " has a non-finite coordinate");
+  for (std::size_t f = 0; f < soup.faces.size(); ++f)
+    for (const auto i : soup.faces[f])
+      if (i >= soup.vertex_count())
+        throw InputError(name + ": triangle " + std::to_string(f) + " names vertex " + std::to_string(i) + " of " +
+                         std::to_string(soup.vertex_count()));
+  ObstacleModel model;
+  model.sources = {name};
+  add_soup(&model, name, soup, 0, opt);
+  finish(&model);
   return model;
 }
 

@@ -73,6 +73,11 @@ kernel::TriangleMesh read_triangle_soup(const std::string& path, std::size_t* ot
 /// unusable (MeshDefects::usable), with the defect counts.
 ObstacleModel read_obstacle_model(const std::vector<std::string>& paths, const MeshReadOptions& options = {});
 
+/// The same for a triangle soup already in memory (`name` stands for the file in messages): checked (finite
+/// coordinates, indices in range), welded, repaired, oriented, split into solids.
+ObstacleModel obstacle_model_of(const kernel::TriangleMesh& soup, const std::string& name = "mesh",
+                                const MeshReadOptions& options = {});
+
 /// The contents of a mesh file in the format of `path`'s extension: .off, .obj, .ply, .stl; `binary` writes
 /// binary PLY (little endian) and binary STL.  Throws kernel::InputError for another extension.
 std::string mesh_file_text(const kernel::TriangleMesh& mesh, const std::string& path, bool binary = false);
