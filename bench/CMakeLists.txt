@@ -7,3 +7,7 @@ target_link_libraries(hsig_search_bench PRIVATE hsig::search hsig::io hsig::topo
   hsig_build_flags)
 target_compile_definitions(hsig_search_bench PRIVATE HSIG_SHARED_DATA="${HSIG_DATA_DIR}/external"
   HSIG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+add_executable(hsig_skeleton_bench bench_skeleton.cpp)
+target_link_libraries(hsig_skeleton_bench PRIVATE hsig::topology hsig::io benchmark::benchmark hsig_build_flags)
+target_compile_definitions(hsig_skeleton_bench PRIVATE HSIG_SHARED_DATA="${HSIG_DATA_DIR}/external")

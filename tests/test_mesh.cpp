@@ -18,6 +18,7 @@
 #include "hsig/kernel/exact.hpp"
 #include "hsig/kernel/generators.hpp"
 #include "hsig/kernel/mesh.hpp"
+#include "hsig/topology/grid_skeleton.hpp"
 #include "hsig/topology/mesh_skeleton.hpp"
 
 using namespace hsig;
@@ -80,6 +81,33 @@ TEST(MeshRead, GeneratedSolidsHaveTheirGenusAndOrientation) {
   EXPECT_GT(roundtrip(inverted, d / "inverted.off").solids[0].shells[0].volume, 0);
 }
 
+TEST(MeshRead, SoupsInMemoryAreCheckedAndRepairedLikeFiles) {
+  // A slab with two holes and a ball with a cavity (a smaller ball inside it, oriented as given: the nesting
+  // decides which way its normals must point), as one soup.
+  TriangleMesh soup = slab_with_holes(2);
+  const TriangleMesh outer = sphere_mesh(Eigen::Vector3d(20, 0, 0), 3, 12, 24);
+  TriangleMesh inner = sphere_mesh(Eigen::Vector3d(20, 0, 0), 1, 12, 24);
+  for (const TriangleMesh* part : std::vector<const TriangleMesh*>{&outer, &inner}) {
+    const auto base = static_cast<std::uint32_t>(soup.vertex_count());
+    soup.vertices.conservativeResize(3, soup.vertices.cols() + part->vertices.cols());
+    soup.vertices.rightCols(part->vertices.cols()) = part->vertices;
+    for (auto f : part->faces) soup.faces.push_back({base + f[0], base + f[1], base + f[2]});
+  }
+  const io::ObstacleModel m = io::obstacle_model_of(soup, "scene");
+  ASSERT_EQ(m.solids.size(), 2u);
+  EXPECT_EQ(m.solids[0].h1_rank() + m.solids[1].h1_rank(), 2);
+  const io::Solid& ball = m.solids[0].shells.size() == 2 ? m.solids[0] : m.solids[1];
+  ASSERT_EQ(ball.shells.size(), 2u);
+  EXPECT_TRUE(ball.shells[1].cavity);
+  EXPECT_NEAR(ball.shells[0].volume + ball.shells[1].volume, 4 * M_PI / 3 * (27 - 1), 4.0);
+  TriangleMesh bad = outer;
+  bad.faces[5][1] = 100000;
+  EXPECT_THROW(io::obstacle_model_of(bad, "bad"), InputError);
+  bad = outer;
+  bad.vertices(2, 7) = std::nan("");
+  EXPECT_THROW(io::obstacle_model_of(bad, "bad"), InputError);
+}
+
 TEST(MeshRead, OneSolidInEveryFormatLoadsToTheSameSolid) {
   TempDir d("hsig_mesh_formats");
   const TriangleMesh mesh = solid_torus(2.5, 0.8, 36, 12);
@@ -128,6 +156,11 @@ TEST(MeshRead, BrokenFilesAreRefusedWithTheirDefects) {
   refused(d / "fin.off", "non-manifold");
   write(d / "nan.obj", "v 0 0 0\nv 1 0 nan\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 2 3 4\nf 3 1 4\n");
   refused(d / "nan.obj", "");  // assimp refuses it or it has a non-finite vertex: either way named
+  // A face index past the vertices, which assimp would clamp to the last vertex (closing this tetrahedron by luck).
+  write(d / "index.off", "OFF\n4 4 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 9\n");
+  refused(d / "index.off", "index is out of range");
+  write(d / "index.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 40\n");
+  refused(d / "index.obj", "index.obj");
   write(d / "empty.stl", "");
   refused(d / "empty.stl", "empty");
   write(d / "mesh.hsigx", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n");
@@ -140,7 +173,8 @@ TEST(MeshRead, BrokenFilesAreRefusedWithTheirDefects) {
 TEST(MeshSkeleton, SolidTorusHasOneLoopLinkingItsMeridianOnce) {
   TempDir d("hsig_mesh_torus");
   const io::ObstacleModel m = roundtrip(solid_torus(), d / "torus.off");
-  for (auto method : {topology::MeshSkeletonMethod::Auto, topology::MeshSkeletonMethod::Exact}) {
+  for (auto method :
+       {topology::MeshSkeletonMethod::Auto, topology::MeshSkeletonMethod::Exact, topology::MeshSkeletonMethod::Mcf}) {
     topology::MeshSkeletonOptions o;
     o.method = method;
     const topology::MeshSkeleton s = topology::mesh_skeleton(m, o);
@@ -148,8 +182,23 @@ TEST(MeshSkeleton, SolidTorusHasOneLoopLinkingItsMeridianOnce) {
     expect_passed(s.solids[0]);
     const Component meridian = polygon_circle(3, 32, 1.6, Eigen::Vector3d(3, 0, 0), 0, 2);
     EXPECT_EQ(std::abs(exact_phi(meridian, s.skeleton.components[0]).value), 1);
-    EXPECT_EQ(s.solids[0].method, method == topology::MeshSkeletonMethod::Exact ? "exact" : "mcf");
+    EXPECT_EQ(s.solids[0].method, method == topology::MeshSkeletonMethod::Mcf ? "mcf" : "exact");
+    EXPECT_EQ(s.solids[0].fallback, "");
   }
+}
+
+TEST(MeshSkeleton, ThinRingTheVoxelsCannotResolveTakesTheCurveSkeleton) {
+  // A ring of radius 40 with a tube of radius 0.3: the finest voxels of the exact route (the solid's side / 192,
+  // 0.42) fit no connected loop inside the tube, so auto falls back to the mean-curvature flow, whose loop passes.
+  TempDir d("hsig_mesh_thin");
+  const io::ObstacleModel m = roundtrip(solid_torus(40, 0.3, 400, 8), d / "thin.off");
+  const topology::MeshSkeleton s = topology::mesh_skeleton(m);
+  ASSERT_EQ(s.skeleton.components.size(), 1u);
+  EXPECT_EQ(s.solids[0].method, "mcf");
+  EXPECT_NE(s.solids[0].fallback.find("the exact route failed"), std::string::npos) << s.solids[0].fallback;
+  expect_passed(s.solids[0]);
+  const Component meridian = polygon_circle(3, 16, 0.8, Eigen::Vector3d(40, 0, 0), 0, 2);
+  EXPECT_EQ(std::abs(exact_phi(meridian, s.skeleton.components[0]).value), 1);
 }
 
 TEST(MeshSkeleton, GenusTwoAndThreeSlabsHaveUnimodularLoops) {
@@ -183,9 +232,9 @@ TEST(MeshSkeleton, KnottedTubeBallAndSeveralSolidsInOneFile) {
   EXPECT_EQ(s.skeleton.components.size(), 3u);
 }
 
-TEST(MeshSkeleton, ThickenedTorusShellTakesTheExactRoute) {
+TEST(MeshSkeleton, ThickenedTorusShellDefeatsTheCurveSkeletonNotTheExactRoute) {
   // An outer torus with a torus-shaped cavity: T^2 x I, rank H_1 = 2.  The curve skeleton of the outer surface has
-  // one loop: the rank check fails and the exact route gives two.
+  // one loop: its rank check fails (reported); the exact route gives two.
   TempDir d("hsig_mesh_shell");
   TriangleMesh shell = solid_torus(4, 1.6, 64, 20);
   TriangleMesh inner = solid_torus(4, 0.8, 64, 20);
@@ -195,10 +244,17 @@ TEST(MeshSkeleton, ThickenedTorusShellTakesTheExactRoute) {
   ASSERT_EQ(m.solids[0].shells.size(), 2u);
   EXPECT_TRUE(m.solids[0].shells[1].cavity);
   EXPECT_EQ(m.solids[0].h1_rank(), 2);
+  topology::MeshSkeletonOptions flow;
+  flow.method = topology::MeshSkeletonMethod::Mcf;
+  const topology::MeshSkeleton f = topology::mesh_skeleton(m, flow);
+  EXPECT_FALSE(f.passed());
+  EXPECT_EQ(f.solids[0].method, "mcf");
+  bool rank_failed = false;
+  for (const auto& c : f.solids[0].checks) rank_failed = rank_failed || (c.name == "rank-genus" && !c.passed);
+  EXPECT_TRUE(rank_failed);
   const topology::MeshSkeleton s = topology::mesh_skeleton(m);
   EXPECT_EQ(s.skeleton.components.size(), 2u);
   EXPECT_EQ(s.solids[0].method, "exact");
-  EXPECT_NE(s.solids[0].fallback.find("rank-genus"), std::string::npos) << s.solids[0].fallback;
   expect_passed(s.solids[0]);
 }
 
@@ -213,5 +269,41 @@ TEST(MeshSkeleton, RealMeshes) {
     expect_passed(s.solids[0]);
     std::cout << name << ": method " << s.solids[0].method << (s.solids[0].fallback.empty() ? "" : ", fallback: ")
               << s.solids[0].fallback << "\n";
+  }
+  // The curve skeleton alone leaves fertility's solid (DESIGN.md §3): the inside check sees it.
+  topology::MeshSkeletonOptions flow;
+  flow.method = topology::MeshSkeletonMethod::Mcf;
+  const topology::MeshSkeleton f = topology::mesh_skeleton(io::read_obstacle_model({kMeshes + "fertility.off"}), flow);
+  bool outside = false;
+  for (const auto& c : f.solids[0].checks) outside = outside || (c.name == "inside" && !c.passed);
+  EXPECT_TRUE(outside);
+  EXPECT_FALSE(f.passed());
+}
+
+TEST(MeshSkeleton, VoxelizedSolidsHaveTheSameRankAsTheSolids) {
+  // The generated solids voxelized (a voxel is occupied when it meets the solid) into grids: the grid skeleton
+  // has as many cycles as the solid's rank, and all its checks pass.
+  TempDir d("hsig_mesh_voxelized");
+  TriangleMesh shell = solid_torus(4, 1.6, 64, 20);
+  append(shell, solid_torus(4, 0.8, 64, 20));
+  const std::vector<std::pair<std::string, TriangleMesh>> solids = {
+      {"torus", solid_torus()},
+      {"slab2", slab_with_holes(2)},
+      {"slab3", slab_with_holes(3)},
+      {"trefoil", tube_mesh(torus_knot(2, 3, 120, 3.0, 1.2), 0.35, 10)},
+      {"ball", sphere_mesh(Eigen::Vector3d(1, 2, 3), 2, 12, 24)},
+      {"shell", shell}};
+  for (const auto& [name, mesh] : solids) {
+    const io::ObstacleModel m = roundtrip(mesh, d / (name + ".off"));
+    ASSERT_EQ(m.solids.size(), 1u) << name;
+    Eigen::AlignedBox3d box = m.bounds;
+    const double h = box.sizes().maxCoeff() / 40;
+    box.min() -= Eigen::Vector3d::Constant(2 * h);
+    box.max() += Eigen::Vector3d::Constant(2 * h);
+    const topology::Voxelization v = topology::voxelize(m, box, h, topology::VoxelRule::Outer);
+    const topology::GridSkeleton g = topology::grid_skeleton(v.grid);
+    EXPECT_EQ(g.skeleton.components.size(), static_cast<std::size_t>(m.solids[0].h1_rank())) << name;
+    for (const auto& c : g.report.checks)
+      EXPECT_TRUE(c.passed && !c.skipped) << name << " " << c.name << ": " << c.detail;
   }
 }

@@ -295,3 +295,63 @@ TEST(SkeletonCli, MeshScenePlansAsTheSameSceneGivenAsAGrid) {
   const json li = json::parse(lk.out)["integer"][0];
   EXPECT_EQ(std::abs(li[0].get<int>()) + std::abs(li[1].get<int>()), 1) << li;
 }
+
+TEST(SkeletonCli, PillarAndArchMeshesCloseThroughTheWorkspaceWalls) {
+  // Two genus-0 meshes in a workspace box: a pillar through floor and ceiling, and an arch whose feet go through
+  // the floor.  Alone they have no loop; in the box each closes through the outside into one: two components,
+  // each linked once by its own test loop (around the pillar; around the arch's bar) and not by the other's.
+  TempDir d("hsig_skeleton_arch");
+  k::GridND unit;
+  unit.shape = {1, 1, 1};
+  unit.occupied = {1};
+  auto box_mesh = [&](const Eigen::Vector3d& lo, const Eigen::Vector3d& hi) {
+    k::TriangleMesh m = k::voxel_boundary_mesh(unit, 1.0, Eigen::Vector3d::Zero());
+    for (Eigen::Index v = 0; v < m.vertices.cols(); ++v)
+      m.vertices.col(v) = lo + (hi - lo).cwiseProduct(Eigen::Vector3d(m.vertices.col(v)));
+    return m;
+  };
+  const k::TriangleMesh pillar = box_mesh({3, 7, -1}, {5, 9, 13});
+  k::GridND arch;
+  arch.shape = {7, 1, 5};
+  arch.occupied.assign(arch.size(), 0);
+  for (int z = 0; z < 5; ++z)
+    for (int x = 0; x < 7; ++x)
+      if (x == 0 || x == 6 || z == 4) arch.occupied[arch.index({x, 0, z})] = 1;
+  // Voxel side 1.5 in x and z, 2 in y; feet from z = -1.5 (below the floor) to the bar at z in [4.5, 6].
+  k::TriangleMesh arch_mesh = k::voxel_boundary_mesh(arch, 1.0, Eigen::Vector3d::Zero());
+  for (Eigen::Index v = 0; v < arch_mesh.vertices.cols(); ++v) {
+    const Eigen::Vector3d p = arch_mesh.vertices.col(v);
+    arch_mesh.vertices.col(v) = Eigen::Vector3d(8 + 1.5 * p.x(), 7 + 2 * p.y(), -1.5 + 1.5 * p.z());
+  }
+  write(d / "pillar.obj", hsig::io::mesh_file_text(pillar, d / "pillar.obj"));
+  write(d / "arch.ply", hsig::io::mesh_file_text(arch_mesh, d / "arch.ply", true));
+  // Alone: genus 0 each, no loops.
+  const CliRun alone = run_cli("skeleton " + (d / "pillar.obj") + " " + (d / "arch.ply") + " -o " + (d / "alone.json"));
+  ASSERT_EQ(alone.status, 0) << alone.err;
+  std::ifstream ain(d / "alone.json");
+  EXPECT_EQ(json::parse(ain)["skeleton_components"], 0);
+  // In the box [0, 20] x [0, 16] x [0, 12].
+  const CliRun r =
+      run_cli("skeleton " + (d / "pillar.obj") + " " + (d / "arch.ply") +
+              " --workspace 0,0,0,20,16,12 --resolution 0.5 --json " + (d / "sk.json") + " -o " + (d / "report.json"));
+  ASSERT_EQ(r.status, 0) << r.err;
+  std::ifstream in(d / "report.json");
+  const json rep = json::parse(in);
+  EXPECT_EQ(rep["skeleton_components"], 2);
+  EXPECT_TRUE(rep["passed"].get<bool>());
+  // Test loops: a horizontal circle around the pillar at mid-height; a circle around the arch's bar (x = 12.5,
+  // y = 8, z = 5.25) in the y-z plane.
+  hsig::io::write_chain_any(d / "tests.json",
+                            k::Chain{3,
+                                     {k::polygon_circle(3, 32, 2.5, Eigen::Vector3d(4, 8, 6)),
+                                      k::polygon_circle(3, 32, 2.2, Eigen::Vector3d(12.5, 8, 5.25), 1, 2)}});
+  const CliRun s = run_cli("signature -s " + (d / "sk.json") + " -w " + (d / "tests.json"));
+  ASSERT_EQ(s.status, 0) << s.err;
+  const json m = json::parse(s.out)["integer"];
+  // A permutation matrix up to signs: each loop links exactly one component, once, and different ones.
+  int ones = 0;
+  for (int i = 0; i < 2; ++i)
+    for (int j = 0; j < 2; ++j) ones += std::abs(m[i][j].get<int>()) == 1;
+  EXPECT_EQ(ones, 2) << m;
+  EXPECT_EQ(std::abs(m[0][0].get<int>() * m[1][1].get<int>() - m[0][1].get<int>() * m[1][0].get<int>()), 1) << m;
+}

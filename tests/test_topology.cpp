@@ -2,16 +2,17 @@
 // known rank of H_{D-N} (a ring 1, a ball 0, a thickened torus 2, a floor-to-ceiling pillar 1 through the shell, a
 // 4-D scene b_2 = 2), every cycle lies in the obstacles, and the linking matrix against the free space's generators
 // is unimodular; wrong skeleta fail the check that names their fault.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <functional>
+#include <random>
+
 #include "hsig/kernel/exact.hpp"
 #include "hsig/kernel/generators.hpp"
 #include "hsig/topology/cubical_homology.hpp"
 #include "hsig/topology/grid_skeleton.hpp"
 #include "hsig/topology/representative_points.hpp"
-
-#include <gtest/gtest.h>
-
-#include <cmath>
-#include <functional>
 
 using namespace hsig;
 using namespace hsig::kernel;
@@ -43,9 +44,13 @@ const SkeletonCheck& check(const SkeletonReport& r, const std::string& name) {
   throw std::runtime_error("no check " + name);
 }
 
+// Every check passed; rank-euler may be skipped only where no elementary formula exists (b_2 in R^4).
 void expect_all_pass(const GridSkeleton& s, std::size_t rank) {
   EXPECT_EQ(s.skeleton.components.size(), rank);
-  for (const auto& c : s.report.checks) EXPECT_TRUE(c.passed && !c.skipped) << c.name << ": " << c.detail;
+  for (const auto& c : s.report.checks) {
+    const bool no_formula = c.name == "rank-euler" && c.detail.find("no elementary formula") != std::string::npos;
+    EXPECT_TRUE((c.passed && !c.skipped) || (c.skipped && no_formula)) << c.name << ": " << c.detail;
+  }
   EXPECT_EQ(s.report.expected_rank, rank);
   EXPECT_EQ(s.report.free_rank, rank);
 }
@@ -62,7 +67,8 @@ TEST(GridSkeleton, RingHasOneLoopLinkingTheMeridianOnce) {
 }
 
 TEST(GridSkeleton, BallHasNoLoopAndAPoint) {
-  const GridND g = voxels({12, 12, 12}, [](const Eigen::VectorXd& p) { return (p - Eigen::Vector3d(6, 6, 6)).norm() <= 3; });
+  const GridND g =
+      voxels({12, 12, 12}, [](const Eigen::VectorXd& p) { return (p - Eigen::Vector3d(6, 6, 6)).norm() <= 3; });
   expect_all_pass(grid_skeleton(g), 0);
   GridSkeletonOptions points;
   points.N = 3;
@@ -123,6 +129,50 @@ TEST(GridSkeleton, FourDimensionalSceneHasTwoSurfaces) {
     EXPECT_EQ(c.simplex_order, 3);
     EXPECT_TRUE(is_closed(c));
   }
+}
+
+TEST(GridSkeleton, RandomGridsThreeIndependentRanksAgree) {
+  // Random voxel sets (many loops, cavities, pieces touching the border): the number of generators found by the
+  // collapsed PHAT reduction must equal GUDHI's Betti number and, where it exists, the elementary one (voxel
+  // components, Euler characteristic), for every N, with and without the shell; and the linking check must pass.
+  std::mt19937 rng(11);
+  struct Case {
+    std::vector<int> shape;
+    double density;
+  };
+  const std::vector<Case> cases = {{{14, 11}, 0.45},   {{9, 8, 7}, 0.3},    {{9, 8, 7}, 0.5},
+                                   {{10, 9, 8}, 0.62}, {{5, 5, 4, 4}, 0.4}, {{5, 4, 4, 5}, 0.55}};
+  int grids = 0;
+  for (const Case& cs : cases)
+    for (int rep = 0; rep < 4; ++rep) {
+      GridND g;
+      g.shape = cs.shape;
+      g.occupied.resize(g.size());
+      std::bernoulli_distribution occupied(cs.density);
+      for (auto& o : g.occupied) o = occupied(rng);
+      const int D = g.dims();
+      for (int N = 2; N <= D; ++N)
+        for (const bool shell : {true, false}) {
+          GridSkeletonOptions o;
+          o.N = N;
+          o.checks.shell = shell;
+          const GridSkeleton sk = grid_skeleton(g, o);
+          const std::string what = "D " + std::to_string(D) + " N " + std::to_string(N) + (shell ? " shell" : "");
+          EXPECT_TRUE(check(sk.report, "rank-gudhi").passed) << what << ": " << check(sk.report, "rank-gudhi").detail;
+          const SkeletonCheck& euler = check(sk.report, "rank-euler");
+          EXPECT_TRUE(euler.passed || euler.skipped) << what << ": " << euler.detail;
+          const int k = D - N;
+          EXPECT_EQ(euler.skipped, !(k == 0 || k == D - 1 || (D == 3 && k == 1))) << what;
+          ASSERT_EQ(sk.report.betti.size(), static_cast<std::size_t>(D));
+          EXPECT_TRUE(check(sk.report, "inside").passed) << what;
+          EXPECT_TRUE(check(sk.report, "rank-duality").passed)
+              << what << ": " << check(sk.report, "rank-duality").detail;
+          EXPECT_TRUE(check(sk.report, "linking-unimodular").passed)
+              << what << ": " << check(sk.report, "linking-unimodular").detail;
+          ++grids;
+        }
+    }
+  EXPECT_EQ(grids, 4 * (2 + 3 * 4 + 2 * 6));
 }
 
 TEST(GridSkeleton, WrongSkeletaFailTheCheckThatNamesTheirFault) {

@@ -127,7 +127,8 @@ int main(int argc, char** argv) {
   auto* o_kws = skel->add_option("--workspace", k_workspace,
                                  "meshes: the planning box xmin,ymin,zmin,xmax,ymax,zmax (obstacles touching it close "
                                  "through the outside)");
-  skel->add_option("--method", kq.method, "meshes: auto (curve skeleton, exact where a check fails) | mcf | exact")
+  skel->add_option("--method", kq.method,
+                   "meshes: auto (exact voxel route, curve skeleton where its checks fail) | mcf | exact")
       ->capture_default_str();
   auto* o_kres = skel->add_option("--resolution", k_resolution,
                                   "meshes with --workspace: voxel side (default: longest side / 64)");

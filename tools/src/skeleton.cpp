@@ -172,7 +172,9 @@ SkeletonResult skeleton(const SkeletonRequest& q) {
           grid.occupied[i] = 0;
       r.dimension = 2;
       r.N = 2;
-      r.checks = topology::check_grid_skeleton(grid, r.skeleton).checks;
+      const topology::SkeletonReport report = topology::check_grid_skeleton(grid, r.skeleton);
+      r.checks = report.checks;
+      r.betti = report.betti;
     } else {
       grid = kind == io::MapKind::GridND ? io::read_grid_json(path) : io::read_moving_obstacles_json(path);
       r.dimension = grid.dims();
@@ -185,8 +187,8 @@ SkeletonResult skeleton(const SkeletonRequest& q) {
       topology::GridSkeleton gs = topology::grid_skeleton(grid, go);
       r.skeleton = std::move(gs.skeleton);
       r.checks = gs.report.checks;
+      r.betti = gs.report.betti;
     }
-    r.betti = topology::gudhi_betti_numbers(grid, true);
     r.status = all_passed(r.checks) ? kSuccess : kCheckFailed;
   }
   if (q.workspace && !all_passed(r.checks)) r.status = kCheckFailed;

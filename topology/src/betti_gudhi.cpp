@@ -1,9 +1,9 @@
 // GUDHI's bitmap cubical complex in a translation unit of its own (its headers are heavy): the independent Betti
 // numbers of the checks.
-#include "hsig/topology/cubical_homology.hpp"
-
 #include <gudhi/Bitmap_cubical_complex.h>
 #include <gudhi/Persistent_cohomology.h>
+
+#include "hsig/topology/cubical_homology.hpp"
 
 namespace hsig::topology {
 

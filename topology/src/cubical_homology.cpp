@@ -68,19 +68,78 @@ struct Complex {
   Lattice lattice;
   std::vector<std::vector<std::uint64_t>> cells;  // by dimension, sorted keys
   std::uint64_t shell_key = ~0ull;                // a vertex of the shell (ObstaclesWithShell), else none
+  std::size_t full_cells = 0;                     // cells of every dimension before the collapses
 };
+
+// Elementary collapses until none is left: a cell with exactly one coface (a free face) is removed with that
+// coface.  The remaining cells form a subcomplex onto which the complex deformation-retracts, so it has the same
+// homology in every degree and its cycles are cycles of the complex — and it is small (a solid block collapses to a
+// point, a thick ring to a loop), which keeps the boundary reduction short: on the 64^3 benchmark grid the
+// obstacles' generators take 3.5x less time this way and the free space's ~25x less.  (The shell around the grid
+// is a thick sphere and does not collapse: it stays the bulk of what is left.)  `keep` (the shell's vertex) is never
+// removed.
+void collapse(const Lattice& L, std::vector<std::uint8_t>& alive, std::uint64_t keep, const CubicalOptions& opt) {
+  const int D = L.dims();
+  std::vector<std::uint8_t> cofaces(alive.size(), 0);
+  std::vector<long long> c;
+  std::vector<std::uint64_t> stack;
+  // The alive cofaces (one dimension up) of a cell: along each even axis, one step either way.
+  auto for_cofaces = [&](std::uint64_t key, auto&& f) {
+    L.coords(key, c);
+    for (int d = 0; d < D; ++d) {
+      if (c[d] & 1) continue;
+      if (c[d] > 0 && alive[key - L.stride(d)]) f(key - L.stride(d));
+      if (c[d] + 1 < L.extent(d) && alive[key + L.stride(d)]) f(key + L.stride(d));
+    }
+  };
+  auto for_faces = [&](std::uint64_t key, auto&& f) {
+    L.coords(key, c);
+    for (int d = 0; d < D; ++d) {
+      if (!(c[d] & 1)) continue;
+      if (alive[key - L.stride(d)]) f(key - L.stride(d));
+      if (alive[key + L.stride(d)]) f(key + L.stride(d));
+    }
+  };
+  for (std::uint64_t k = 0; k < L.size(); ++k) {
+    if (!alive[k]) continue;
+    std::uint8_t n = 0;
+    for_cofaces(k, [&](std::uint64_t) { ++n; });
+    cofaces[k] = n;
+    if (n == 1 && k != keep) stack.push_back(k);
+  }
+  std::size_t removed = 0;
+  while (!stack.empty()) {
+    const std::uint64_t face = stack.back();
+    stack.pop_back();
+    if (!alive[face] || cofaces[face] != 1 || face == keep) continue;
+    std::uint64_t top = ~0ull;
+    for_cofaces(face, [&](std::uint64_t t) { top = t; });
+    // A free face's coface is maximal (a coface of it would contain the face twice over), so removing the pair
+    // leaves a complex.
+    alive[face] = alive[top] = 0;
+    removed += 2;
+    if (opt.progress && (removed & 0x3FFFFF) == 0) opt.progress("collapses: " + std::to_string(removed) + " cells");
+    auto lose = [&](std::uint64_t f) {
+      if (--cofaces[f] == 1 && f != keep) stack.push_back(f);
+    };
+    for_faces(top, lose);
+    for_faces(face, lose);
+  }
+}
 
 Complex build(const kernel::GridND& g, VoxelComplex which, int kmax, const CubicalOptions& opt) {
   const int D = g.dims();
   const bool shell = which == VoxelComplex::ObstaclesWithShell;
-  const bool free = which == VoxelComplex::FreeSpace;
+  const bool free = which == VoxelComplex::FreeSpace || which == VoxelComplex::FreeSpaceUnbounded;
+  const int free_pad = which == VoxelComplex::FreeSpaceUnbounded ? 1 : 0;  // a layer of free voxels around
   std::vector<long long> ext(D);
   for (int d = 0; d < D; ++d) {
     // Obstacles: corner points of the (padded) voxels; free space: the voxel centres themselves.
-    const long long points = free ? g.shape[d] : g.shape[d] + 1 + (shell ? 2 : 0);
+    const long long points = free ? g.shape[d] + 2 * free_pad : g.shape[d] + 1 + (shell ? 2 : 0);
     ext[d] = 2 * points - 1;
   }
-  Complex cx{Lattice(ext, free ? 0.5 : (shell ? -1.0 : 0.0)), std::vector<std::vector<std::uint64_t>>(kmax + 1)};
+  Complex cx{Lattice(ext, free ? 0.5 - free_pad : (shell ? -1.0 : 0.0)),
+             std::vector<std::vector<std::uint64_t>>(kmax + 1)};
   const Lattice& L = cx.lattice;
   if (L.size() > (std::uint64_t{1} << 34))
     throw kernel::LimitExceeded("the cubical complex of this grid has more than 2^34 lattice cells");
@@ -100,51 +159,92 @@ Complex build(const kernel::GridND& g, VoxelComplex which, int kmax, const Cubic
   const int pad = shell ? 1 : 0;
   std::vector<int> lo(D), hi(D);
   for (int d = 0; d < D; ++d) {
-    lo[d] = free ? 0 : -pad;
-    hi[d] = free ? g.shape[d] - 1 : g.shape[d] - 1 + pad;
+    lo[d] = free ? -free_pad : -pad;
+    hi[d] = free ? g.shape[d] - 1 + free_pad : g.shape[d] - 1 + pad;
+  }
+  // The occupancy of every voxel of the visited range and one layer beyond it, in a flat array: the cube tests
+  // below read 3^D voxels per voxel, which through GridND::index cost more than everything else.
+  std::vector<long long> vstride(D);
+  std::size_t vsize = 1;
+  for (int d = 0; d < D; ++d) {
+    vstride[d] = static_cast<long long>(vsize);
+    vsize *= static_cast<std::size_t>(hi[d] - lo[d] + 3);
+  }
+  std::vector<std::uint8_t> vocc(vsize, 0);
+  {
+    std::vector<int> q(D);
+    std::vector<int> r(D, 0);
+    for (std::size_t i = 0; i < vsize; ++i) {
+      for (int d = 0; d < D; ++d) q[d] = r[d] + lo[d] - 1;
+      vocc[i] = occupied(q) ? 1 : 0;
+      for (int d = 0; d < D && ++r[d] == hi[d] - lo[d] + 3; ++d) r[d] = 0;
+    }
+  }
+  // Per pattern: the lattice-key offset of a cell around a voxel, and (free space) the voxel offsets of a cube's
+  // corners.
+  std::vector<std::uint64_t> cell_offset;
+  std::vector<std::vector<long long>> corner_offsets;
+  std::vector<unsigned> cube_axes;
+  if (!free) {
+    std::uint64_t around = 1;
+    for (int d = 0; d < D; ++d) around *= 3;
+    for (std::uint64_t m = 0; m < around; ++m) {
+      std::uint64_t r = m, off = 0;
+      for (int d = 0; d < D; ++d) {
+        off += (r % 3) * L.stride(d);
+        r /= 3;
+      }
+      cell_offset.push_back(off);
+    }
+  } else {
+    for (unsigned m = 0; m < (1u << D); ++m) {
+      std::uint64_t off = 0;
+      for (int d = 0; d < D; ++d)
+        if ((m >> d) & 1) off += L.stride(d);
+      cell_offset.push_back(off);
+      cube_axes.push_back(m);
+      std::vector<long long> corners;
+      for (unsigned sub = m;; sub = (sub - 1) & m) {  // every subset of the cube's axes
+        long long o = 0;
+        for (int d = 0; d < D; ++d)
+          if ((sub >> d) & 1) o += vstride[d];
+        corners.push_back(o);
+        if (sub == 0) break;
+      }
+      corner_offsets.push_back(std::move(corners));
+    }
   }
   // Visit every voxel (padded for the shell) once, marking the cells it makes members.
   std::vector<int> p(lo);
   std::size_t visited = 0;
-  const std::uint64_t around = [&] {
-    std::uint64_t n = 1;
-    for (int d = 0; d < D; ++d) n *= free ? 2 : 3;
-    return n;
-  }();
   while (true) {
     ++visited;
-    if (opt.progress && (visited & 0xFFFFF) == 0) opt.progress("cubical complex: " + std::to_string(visited) + " voxels");
-    const bool occ = occupied(p);
+    if (opt.progress && (visited & 0xFFFFF) == 0)
+      opt.progress("cubical complex: " + std::to_string(visited) + " voxels");
+    long long vi = 0;
+    for (int d = 0; d < D; ++d) vi += (p[d] - lo[d] + 1) * vstride[d];
+    const bool occ = vocc[static_cast<std::size_t>(vi)] != 0;
     if (!free && occ) {
       // All faces of the closed cube: doubled coordinates 2(p + pad) + {0, 1, 2} along every axis.
-      for (std::uint64_t m = 0; m < around; ++m) {
-        std::uint64_t r = m;
-        int dim = 0;
-        for (int d = 0; d < D; ++d) {
-          c[d] = 2 * (p[d] + pad) + static_cast<long long>(r % 3);
-          r /= 3;
-          dim += static_cast<int>(c[d] & 1);
-        }
-        if (dim <= kmax) member[L.key(c)] = 1;
-      }
+      for (int d = 0; d < D; ++d) c[d] = 2 * (p[d] + pad);
+      const std::uint64_t base = L.key(c);
+      for (const std::uint64_t off : cell_offset) member[base + off] = 1;
     } else if (free && !occ) {
       // The cubes this free voxel is the lowest corner of, kept when all their corners are free.
-      for (std::uint64_t m = 0; m < around; ++m) {
-        int dim = 0;
+      for (int d = 0; d < D; ++d) c[d] = 2 * (p[d] + free_pad);
+      const std::uint64_t base = L.key(c);
+      unsigned beyond = 0;  // axes along which this voxel is the last: no cube extends that way
+      for (int d = 0; d < D; ++d)
+        if (p[d] == hi[d]) beyond |= 1u << d;
+      for (std::size_t m = 0; m < cube_axes.size(); ++m) {
+        if (cube_axes[m] & beyond) continue;
         bool ok = true;
-        for (int d = 0; d < D; ++d) {
-          const int up = static_cast<int>((m >> d) & 1);
-          c[d] = 2 * p[d] + up;
-          if (c[d] >= L.extent(d)) ok = false;
-          dim += up;
-        }
-        if (!ok || dim > kmax) continue;
-        // Every corner free.
-        for (std::uint64_t corner = 0; corner < (std::uint64_t{1} << D) && ok; ++corner) {
-          for (int d = 0; d < D; ++d) v[d] = p[d] + ((c[d] & 1) ? static_cast<int>((corner >> d) & 1) : 0);
-          if (occupied(v)) ok = false;
-        }
-        if (ok) member[L.key(c)] = 1;
+        for (const long long o : corner_offsets[m])
+          if (vocc[static_cast<std::size_t>(vi + o)]) {
+            ok = false;
+            break;
+          }
+        if (ok) member[base + cell_offset[m]] = 1;
       }
     }
     int d = 0;
@@ -156,16 +256,20 @@ Complex build(const kernel::GridND& g, VoxelComplex which, int kmax, const Cubic
     ++p[d];
   }
   std::size_t total = 0;
-  for (std::uint64_t k = 0; k < L.size(); ++k) {
-    if (!member[k]) continue;
-    L.coords(k, c);
-    cx.cells[L.dimension(c)].push_back(k);
-    if (++total > opt.max_cells)
+  for (std::uint64_t k = 0; k < L.size(); ++k)
+    if (member[k] && ++total > opt.max_cells)
       throw kernel::LimitExceeded("the cubical complex has more than " + std::to_string(opt.max_cells) + " cells");
-  }
+  cx.full_cells = total;
   if (shell) {
     std::vector<long long> corner(D, 0);
     cx.shell_key = L.key(corner);
+  }
+  collapse(L, member, cx.shell_key, opt);
+  for (std::uint64_t k = 0; k < L.size(); ++k) {
+    if (!member[k]) continue;
+    L.coords(k, c);
+    const int dim = L.dimension(c);
+    if (dim <= kmax) cx.cells[dim].push_back(k);
   }
   return cx;
 }
@@ -269,6 +373,7 @@ HomologyGenerators voxel_homology(const kernel::GridND& grid, VoxelComplex which
   const Lattice& L = cx.lattice;
   HomologyGenerators out;
   out.degree = degree;
+  out.complex_cells = cx.full_cells;
   std::vector<std::size_t> offset(kmax + 2, 0);
   for (int k = 0; k <= kmax; ++k) {
     offset[k + 1] = offset[k] + cx.cells[k].size();
@@ -280,7 +385,9 @@ HomologyGenerators voxel_homology(const kernel::GridND& grid, VoxelComplex which
   auto global = [&](int dim, std::uint64_t key) { return offset[dim] + index_in(cx.cells[dim], key); };
   // PHAT over Z/2 on the cells ordered by dimension: the pairs tell which cells are essential.
   if (opt.progress) opt.progress("boundary reduction (PHAT): " + std::to_string(out.cells) + " cells");
-  phat::boundary_matrix<phat::bit_tree_pivot_column> bm;
+  // Full pivot columns: as fast here as the bit-tree ones, whose bit trick negates INT64_MIN (undefined
+  // behaviour that UBSan reports on some complexes).
+  phat::boundary_matrix<phat::full_pivot_column> bm;
   bm.set_num_cols(static_cast<phat::index>(out.cells));
   std::vector<std::pair<std::uint64_t, int>> faces;
   std::vector<phat::index> col;
@@ -396,10 +503,12 @@ HomologyGenerators voxel_homology(const kernel::GridND& grid, VoxelComplex which
     return out;
   }
   // Degree >= 2: integer reduction of the boundary columns of the negative and the essential k-cells, tracking the
-  // column operations; a zero column's operations are the cycle.
-  if (opt.progress) opt.progress("integer reduction of " + std::to_string(offset[degree + 1] - offset[degree]) + " cells");
+  // column operations; a zero column's operations are the cycle.  A pivot other than +-1 (torsion, or an order of
+  // the reduction that needs one) is refused.
+  if (opt.progress)
+    opt.progress("integer reduction of " + std::to_string(offset[degree + 1] - offset[degree]) + " cells");
   const std::size_t base = offset[degree - 1];
-  std::unordered_map<std::uint32_t, std::size_t> pivot;  // row -> column
+  std::unordered_map<std::uint32_t, std::size_t> pivot;                            // row -> column
   std::unordered_map<std::size_t, std::pair<SparseColumn, SparseColumn>> reduced;  // column -> (R, V)
   for (std::size_t j = offset[degree]; j < offset[degree + 1]; ++j) {
     if (role[j] == 1) continue;  // positive and killed: its column reduces to zero and is never a pivot

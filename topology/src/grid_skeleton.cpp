@@ -39,7 +39,11 @@ GridSkeleton grid_skeleton(const kernel::GridND& grid, const GridSkeletonOptions
     h.cycles[i].name = "generator" + std::to_string(out.skeleton.components.size());
     out.skeleton.components.push_back(std::move(h.cycles[i]));
   }
-  if (opt.check) out.report = check_grid_skeleton(grid, out.skeleton, opt.checks);
+  if (opt.check) {
+    CheckOptions co = opt.checks;
+    co.N = opt.N;  // the skeleton may be empty: say what it is of
+    out.report = check_grid_skeleton(grid, out.skeleton, co);
+  }
   return out;
 }
 

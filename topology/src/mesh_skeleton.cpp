@@ -130,56 +130,78 @@ MeshSkeleton mesh_skeleton(const io::ObstacleModel& model, const MeshSkeletonOpt
     auto say = [&](const std::string& s) {
       if (opt.progress) opt.progress("solid " + std::to_string(i) + ": " + s);
     };
-    kernel::Chain kept;
-    kept.dimension = 3;
-    bool have = false;
-    if (opt.method != MeshSkeletonMethod::Exact) {
+    // One attempt: loops, the checks they passed or failed, the voxel size the checks used.
+    struct Attempt {
+      kernel::Chain loops{3, {}};
+      std::vector<SkeletonCheck> checks;
+      double voxel_size = 0;
+      std::string error;  // the route could not produce loops at all
+      bool passed() const { return error.empty() && all_passed(checks); }
+      std::string why() const { return error.empty() ? failures(checks) : error; }
+    };
+    auto curve_skeleton = [&] {
+      Attempt a;
       say("mean-curvature flow skeleton");
-      kernel::Chain loops;
-      loops.dimension = 3;
       try {
-        loops.components = mcf_loops(solid.shells[0].mesh);
-        say("checking " + std::to_string(loops.components.size()) + " loops");
-        const auto tests = free_test_loops(alone, box_at, h, rep.h1_rank, opt.refinements);
-        rep.checks = check_loops(alone, rep.h1_rank, loops, tests);
-        rep.voxel_size = h;
-        if (all_passed(rep.checks) || opt.method == MeshSkeletonMethod::Mcf) {
-          kept = std::move(loops);
-          rep.method = "mcf";
-          have = true;
-        } else {
-          rep.fallback = failures(rep.checks);
-        }
+        a.loops.components = mcf_loops(solid.shells[0].mesh);
       } catch (const kernel::InputError& e) {
-        rep.fallback = e.what();
-        if (opt.method == MeshSkeletonMethod::Mcf) throw;
+        a.error = e.what();
+        return a;
       }
-    }
-    if (!have) {
-      // The exact route: cubical generators of an inner voxelization, refined until its rank is the solid's.
-      for (int r = 0; r <= opt.refinements; ++r, h /= 2) {
-        say("exact route, voxel size " + std::to_string(h));
-        const Voxelization inner = voxelize(alone, box_at(h), h, VoxelRule::Inner);
+      say("checking " + std::to_string(a.loops.components.size()) + " loops");
+      a.checks =
+          check_loops(alone, rep.h1_rank, a.loops, free_test_loops(alone, box_at, h, rep.h1_rank, opt.refinements));
+      a.voxel_size = h;
+      return a;
+    };
+    // The exact route: cubical generators of an inner voxelization, refined until its rank is the solid's.
+    auto exact_route = [&] {
+      Attempt a;
+      double size = h;
+      for (int r = 0; r <= opt.refinements; ++r, size /= 2) {
+        say("exact route, voxel size " + std::to_string(size));
+        const Voxelization inner = voxelize(alone, box_at(size), size, VoxelRule::Inner);
         GridSkeletonOptions go;
         go.check = false;
         go.checks.shell = false;
         GridSkeleton gs = grid_skeleton(inner.grid, go);
-        kernel::Chain loops;
-        loops.dimension = 3;
-        for (auto& c : gs.skeleton.components) loops.components.push_back(to_world(std::move(c), inner));
-        if (static_cast<int>(loops.components.size()) != rep.h1_rank && r < opt.refinements) continue;
-        rep.checks =
-            check_loops(alone, rep.h1_rank, loops, free_test_loops(alone, box_at, h, rep.h1_rank, opt.refinements));
-        rep.voxel_size = h;
-        kept = std::move(loops);
-        rep.method = "exact";
-        if (all_passed(rep.checks)) break;
+        a.loops.components.clear();
+        for (auto& c : gs.skeleton.components) a.loops.components.push_back(to_world(std::move(c), inner));
+        if (static_cast<int>(a.loops.components.size()) != rep.h1_rank && r < opt.refinements) continue;
+        a.checks = check_loops(alone, rep.h1_rank, a.loops,
+                               free_test_loops(alone, box_at, size, rep.h1_rank, opt.refinements));
+        a.voxel_size = size;
+        if (a.passed()) break;
+      }
+      return a;
+    };
+    // Auto takes the exact route first — always inside, never fooled by shells, and faster than the flow beyond a
+    // few thousand faces (bench/bench_skeleton.cpp) — and the curve skeleton where the voxels cannot resolve the
+    // solid (features thinner than the finest voxel).
+    Attempt kept;
+    if (opt.method == MeshSkeletonMethod::Mcf) {
+      kept = curve_skeleton();
+      if (!kept.error.empty()) throw kernel::InputError(kept.error);
+      rep.method = "mcf";
+    } else {
+      kept = exact_route();
+      rep.method = "exact";
+      if (!kept.passed() && opt.method == MeshSkeletonMethod::Auto) {
+        const std::string why = kept.why();
+        Attempt flow = curve_skeleton();
+        if (flow.passed()) {
+          kept = std::move(flow);
+          rep.method = "mcf";
+          rep.fallback = "the exact route failed: " + why;
+        }
       }
     }
-    rep.loops = kept.components.size();
-    for (std::size_t j = 0; j < kept.components.size(); ++j) {
-      kept.components[j].name = "solid" + std::to_string(i) + ".loop" + std::to_string(j);
-      out.skeleton.components.push_back(std::move(kept.components[j]));
+    rep.checks = kept.checks;
+    rep.voxel_size = kept.voxel_size;
+    rep.loops = kept.loops.components.size();
+    for (std::size_t j = 0; j < kept.loops.components.size(); ++j) {
+      kept.loops.components[j].name = "solid" + std::to_string(i) + ".loop" + std::to_string(j);
+      out.skeleton.components.push_back(std::move(kept.loops.components[j]));
     }
     out.solids.push_back(std::move(rep));
   }

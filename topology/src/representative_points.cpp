@@ -1,8 +1,8 @@
 #include "hsig/topology/representative_points.hpp"
 
-#include "hsig/kernel/generators.hpp"
-
 #include <deque>
+
+#include "hsig/kernel/generators.hpp"
 
 namespace hsig::topology {
 

@@ -1,12 +1,13 @@
 #include "hsig/topology/skeleton_checks.hpp"
 
-#include "hsig/kernel/signature.hpp"
-
 #include <boost/multiprecision/cpp_int.hpp>
-
 #include <climits>
 #include <cmath>
+#include <cstdint>
+#include <numeric>
 #include <sstream>
+
+#include "hsig/kernel/signature.hpp"
 
 namespace hsig::topology {
 
@@ -39,6 +40,156 @@ bool in_obstacle(const kernel::GridND& g, const Eigen::VectorXd& x, bool shell) 
     if (d == D) return false;
     ++v[d];
   }
+}
+
+// Connected components of a voxel set by union-find over the voxels (no cubical complex involved): `adjacent`
+// says which offsets in {-1, 0, 1}^D join two voxels.  Returns the count and whether each root touches the border.
+struct VoxelComponents {
+  std::size_t count = 0;
+  std::size_t touching_border = 0;
+};
+
+VoxelComponents voxel_components(const std::vector<int>& shape, const std::vector<std::uint8_t>& in,
+                                 bool corner_adjacency) {
+  const int D = static_cast<int>(shape.size());
+  std::size_t n = 1;
+  std::vector<std::size_t> stride(D);
+  for (int d = 0; d < D; ++d) {
+    stride[d] = n;
+    n *= static_cast<std::size_t>(shape[d]);
+  }
+  std::vector<std::size_t> parent(n);
+  std::iota(parent.begin(), parent.end(), 0);
+  auto find = [&](std::size_t a) {
+    while (parent[a] != a) a = parent[a] = parent[parent[a]];
+    return a;
+  };
+  // The "earlier" half of the neighbourhood: offsets whose last non-zero entry is -1.
+  std::vector<std::vector<int>> offsets;
+  const int around = static_cast<int>(std::pow(3, D));
+  for (int m = 0; m < around; ++m) {
+    std::vector<int> o(D);
+    int r = m, nonzero = 0, last = 0;
+    for (int d = 0; d < D; ++d) {
+      o[d] = r % 3 - 1;
+      r /= 3;
+      if (o[d]) {
+        ++nonzero;
+        last = o[d];
+      }
+    }
+    if (nonzero == 0 || last != -1 || (!corner_adjacency && nonzero != 1)) continue;
+    offsets.push_back(o);
+  }
+  std::vector<int> p(D, 0);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (in[i]) {
+      for (const auto& o : offsets) {
+        bool inside = true;
+        std::size_t j = i;
+        for (int d = 0; d < D && inside; ++d) {
+          const int q = p[d] + o[d];
+          inside = q >= 0 && q < shape[d];
+          j = j + static_cast<std::size_t>(q) * stride[d] - static_cast<std::size_t>(p[d]) * stride[d];
+        }
+        if (inside && in[j]) parent[find(i)] = find(j);
+      }
+    }
+    for (int d = 0; d < D && ++p[d] == shape[d]; ++d) p[d] = 0;
+  }
+  VoxelComponents c;
+  std::vector<std::uint8_t> border(n, 0);
+  std::fill(p.begin(), p.end(), 0);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (in[i]) {
+      bool b = false;
+      for (int d = 0; d < D; ++d) b = b || p[d] == 0 || p[d] == shape[d] - 1;
+      if (b) border[find(i)] = 1;
+    }
+    for (int d = 0; d < D && ++p[d] == shape[d]; ++d) p[d] = 0;
+  }
+  for (std::size_t i = 0; i < n; ++i)
+    if (in[i] && find(i) == i) {
+      ++c.count;
+      if (border[i]) ++c.touching_border;
+    }
+  return c;
+}
+
+// The Euler characteristic of the closed union of the obstacle voxels (with the shell: the grid padded by a layer
+// of occupied voxels), counting each lattice cell once: a cell belongs when a voxel it bounds is occupied.
+long long euler_characteristic(const std::vector<int>& shape, const std::vector<std::uint8_t>& occ) {
+  const int D = static_cast<int>(shape.size());
+  std::vector<int> ext(D);
+  for (int d = 0; d < D; ++d) ext[d] = 2 * shape[d] + 1;
+  std::vector<int> c(D, 0), v(D);
+  long long chi = 0;
+  auto occupied = [&](const std::vector<int>& x) {
+    std::size_t i = 0, s = 1;
+    for (int d = 0; d < D; ++d) {
+      if (x[d] < 0 || x[d] >= shape[d]) return false;
+      i += static_cast<std::size_t>(x[d]) * s;
+      s *= static_cast<std::size_t>(shape[d]);
+    }
+    return occ[i] != 0;
+  };
+  while (true) {
+    // The voxels around the cell: along an odd (interval) axis the one voxel it spans, along an even (point)
+    // axis the two voxels on either side.
+    int even = 0, dim = 0;
+    for (int d = 0; d < D; ++d) (c[d] & 1) ? ++dim : ++even;
+    bool member = false;
+    for (int m = 0; m < (1 << even) && !member; ++m) {
+      int bit = 0;
+      for (int d = 0; d < D; ++d) v[d] = (c[d] & 1) ? (c[d] - 1) / 2 : c[d] / 2 - 1 + ((m >> bit++) & 1);
+      member = occupied(v);
+    }
+    if (member) chi += (dim % 2) ? -1 : 1;
+    int d = 0;
+    while (d < D && ++c[d] == ext[d]) c[d++] = 0;
+    if (d == D) break;
+  }
+  return chi;
+}
+
+// rank H_k of the closed obstacle voxels (+ shell) by elementary means — voxel components, the components of the
+// free space, the Euler characteristic — where such a formula exists: k = 0, k = D - 1 (Alexander duality: the
+// bounded components of the complement), and k = 1 in R^3 (b_1 = b_0 + b_2 - chi).  -1 otherwise.
+long long elementary_rank(const kernel::GridND& g, int k, bool shell) {
+  const int D = g.dims();
+  std::vector<int> shape = g.shape;
+  std::vector<std::uint8_t> occ;
+  if (shell) {
+    for (auto& s : shape) s += 2;
+    std::size_t n = 1;
+    for (int s : shape) n *= static_cast<std::size_t>(s);
+    occ.assign(n, 1);
+    std::vector<int> p(D, 0);
+    for (std::size_t i = 0; i < n; ++i) {
+      bool inner = true;
+      std::vector<int> q(D);
+      for (int d = 0; d < D; ++d) {
+        q[d] = p[d] - 1;
+        inner = inner && q[d] >= 0 && q[d] < g.shape[d];
+      }
+      if (inner) occ[i] = g.occupied[g.index(q)] ? 1 : 0;
+      for (int d = 0; d < D && ++p[d] == shape[d]; ++d) p[d] = 0;
+    }
+  } else {
+    occ.assign(g.occupied.begin(), g.occupied.end());
+  }
+  std::vector<std::uint8_t> free(occ.size());
+  for (std::size_t i = 0; i < occ.size(); ++i) free[i] = occ[i] ? 0 : 1;
+  auto b0 = [&] { return static_cast<long long>(voxel_components(shape, occ, true).count); };
+  // Bounded free components: open free voxels join through shared (D-1)-faces; with the shell all are bounded.
+  auto bounded_free = [&] {
+    const VoxelComponents f = voxel_components(shape, free, false);
+    return static_cast<long long>(shell ? f.count : f.count - f.touching_border);
+  };
+  if (k == 0) return b0();
+  if (k == D - 1) return bounded_free();
+  if (D == 3 && k == 1) return b0() + bounded_free() - euler_characteristic(shape, occ);
+  return -1;
 }
 
 std::string point_text(const Eigen::VectorXd& p) {
@@ -113,7 +264,14 @@ SkeletonReport check_grid_skeleton(const kernel::GridND& grid, const kernel::Cha
     k = c.simplex_dimension();
     if (!kernel::is_closed(c)) throw kernel::InputError("skeleton component '" + c.name + "' is not a cycle");
   }
-  if (k < 0) k = D - 2;  // an empty skeleton: checked as the usual N = 2
+  if (opt.N != 0) {
+    if (opt.N < 2 || opt.N > D) throw kernel::InputError("check_grid_skeleton: N must lie in 2 .. D");
+    if (k >= 0 && k != D - opt.N)
+      throw kernel::InputError("the skeleton's simplices are of dimension " + std::to_string(k) +
+                               ", not D - N = " + std::to_string(D - opt.N));
+    k = D - opt.N;
+  }
+  if (k < 0) k = D - 2;  // an empty skeleton of unknown N: checked as the usual N = 2
   const int N = D - k;
   SkeletonReport r;
   // 1. Every vertex and every simplex's centroid lies in the closed obstacle voxels (or the shell).
@@ -138,15 +296,44 @@ SkeletonReport check_grid_skeleton(const kernel::GridND& grid, const kernel::Cha
     if (c.passed) c.detail = std::to_string(tested) + " points in the obstacles";
     r.checks.push_back(c);
   }
-  // 2. The number of cycles against the rank by GUDHI (an independent cubical implementation).
+  // 2. The number of cycles against the rank computed independently of the cubical code that made the skeleton:
+  // by elementary formulas where they exist, and by GUDHI (another cubical implementation) within its bound.
+  const std::string of = "(obstacles" + std::string(opt.shell ? " + shell" : "") + ")";
+  const std::string cycles = std::to_string(skeleton.components.size()) + " cycles; ";
+  bool have_rank = false;
   {
-    const std::vector<int> betti = gudhi_betti_numbers(grid, opt.shell);
-    std::size_t rank = static_cast<std::size_t>(betti[k]);
-    if (k == 0 && opt.shell && rank > 0) --rank;  // the shell's own component carries no class
-    r.expected_rank = rank;
-    SkeletonCheck c{"rank-gudhi", skeleton.components.size() == rank, false, ""};
-    c.detail = std::to_string(skeleton.components.size()) + " cycles; GUDHI: b_" + std::to_string(k) +
-               "(obstacles" + (opt.shell ? " + shell" : "") + ") = " + std::to_string(rank);
+    long long rank = elementary_rank(grid, k, opt.shell);
+    SkeletonCheck c{"rank-euler", false, rank < 0, ""};
+    if (rank < 0) {
+      c.detail = "skipped: no elementary formula for b_" + std::to_string(k) + " in R^" + std::to_string(D);
+    } else {
+      if (k == 0 && opt.shell && rank > 0) --rank;  // the shell's own component carries no class
+      r.expected_rank = static_cast<std::size_t>(rank);
+      have_rank = true;
+      c.passed = skeleton.components.size() == r.expected_rank;
+      c.detail = cycles + "b_" + std::to_string(k) + of + " = " + std::to_string(rank) +
+                 (k == 0       ? " (voxel components)"
+                  : k == D - 1 ? " (bounded components of the free space)"
+                               : " (b_0 + b_2 - Euler characteristic)");
+    }
+    r.checks.push_back(c);
+  }
+  {
+    std::size_t bitmap = 1;
+    for (int d = 0; d < D; ++d) bitmap *= static_cast<std::size_t>(2 * (grid.shape[d] + (opt.shell ? 2 : 0)) + 1);
+    SkeletonCheck c{"rank-gudhi", false, bitmap > opt.max_gudhi_cells, ""};
+    if (c.skipped) {
+      c.detail = "skipped: GUDHI's complex would have " + std::to_string(bitmap) + " cells, beyond " +
+                 std::to_string(opt.max_gudhi_cells);
+    } else {
+      r.betti = gudhi_betti_numbers(grid, opt.shell);
+      std::size_t rank = static_cast<std::size_t>(r.betti[k]);
+      if (k == 0 && opt.shell && rank > 0) --rank;
+      if (!have_rank) r.expected_rank = rank;
+      have_rank = true;
+      c.passed = skeleton.components.size() == rank;
+      c.detail = cycles + "GUDHI: b_" + std::to_string(k) + of + " = " + std::to_string(rank);
+    }
     r.checks.push_back(c);
   }
   // 3 and 4. Alexander duality: b_{N-1} of the free space equals that rank, and the linking matrix of the free
@@ -158,7 +345,9 @@ SkeletonReport check_grid_skeleton(const kernel::GridND& grid, const kernel::Cha
     bool have = true;
     std::string why;
     try {
-      tests = voxel_homology(grid, VoxelComplex::FreeSpace, N - 1, co);
+      // With the shell the obstacles' complement in S^D is the free space inside the grid (and a ball around
+      // infinity); without it, R^D minus the obstacles, whose border-touching parts the outside surrounds.
+      tests = voxel_homology(grid, opt.shell ? VoxelComplex::FreeSpace : VoxelComplex::FreeSpaceUnbounded, N - 1, co);
     } catch (const kernel::LimitExceeded& e) {
       have = false;
       why = e.what();
@@ -172,9 +361,16 @@ SkeletonReport check_grid_skeleton(const kernel::GridND& grid, const kernel::Cha
       // Points of the free space: drop nothing (the free space has no shell).
     }
     r.free_rank = tests.cycles.size();
-    r.checks.push_back({"rank-duality", r.free_rank == r.expected_rank, false,
-                        "b_" + std::to_string(N - 1) + "(free space) = " + std::to_string(r.free_rank) +
-                            " against b_" + std::to_string(k) + "(obstacles) = " + std::to_string(r.expected_rank)});
+    // The free space's generators are the test cycles of the linking check: their number must be the rank, or a
+    // unimodular matrix against too few of them would prove nothing.
+    if (have_rank)
+      r.checks.push_back({"rank-duality", r.free_rank == r.expected_rank, false,
+                          "b_" + std::to_string(N - 1) + "(free space) = " + std::to_string(r.free_rank) +
+                              " against b_" + std::to_string(k) + of + " = " + std::to_string(r.expected_rank)});
+    else
+      r.checks.push_back({"rank-duality", false, true,
+                          "skipped: no independent rank to compare b_" + std::to_string(N - 1) +
+                              "(free space) = " + std::to_string(r.free_rank) + " with"});
     SkeletonCheck c{"linking-unimodular", false, false, ""};
     if (tests.cycles.size() != skeleton.components.size()) {
       c.detail = std::to_string(tests.cycles.size()) + " free-space test cycles for " +

@@ -46,7 +46,7 @@ struct SkeletonResult {
   int dimension = 3;                            ///< D
   int N = 2;                                    ///< the skeleton is of dimension D - N
   kernel::Chain skeleton;                       ///< world units for meshes, cell units for grids and maps
-  std::vector<int> betti;                       ///< grids: b_0 .. b_{D-1} of the obstacles (+ shell), by GUDHI
+  std::vector<int> betti;                       ///< grids: b_0 .. b_{D-1} of the obstacles (+ shell), by GUDHI (when it ran)
   std::vector<ObstacleSkeleton> obstacles;      ///< meshes: one per solid
   std::vector<topology::SkeletonCheck> checks;  ///< the checks of the whole skeleton (grids, or a workspace)
   std::string source;                           ///< meshes with a workspace: "meshes" (the solids' loops) or "voxels"

@@ -1,17 +1,18 @@
 // Homology generators of voxel sets as integer cycles: the cubical complex of the closed obstacle voxels (with an
 // optional shell of voxels around the grid, so that obstacles touching the workspace's boundary close through the
-// outside, DESIGN.md §3), or the complex of the free voxels' centres (the open free space).  Pairs by PHAT's
-// boundary-matrix reduction; representatives as fundamental cycles of the pairing's spanning forest (degree 1) or
-// by an integer reduction that tracks its column operations (degree >= 2).
+// outside, DESIGN.md §3), or the complex of the free voxels' centres (the open free space).  Shrunk by elementary
+// collapses (the same homology, a fraction of the cells), then paired by PHAT's boundary-matrix reduction;
+// representatives as fundamental cycles of the pairing's spanning forest (degree 1) or by an integer reduction that
+// tracks its column operations (degree >= 2).
 #pragma once
-
-#include "hsig/kernel/chain.hpp"
-#include "hsig/kernel/grid.hpp"
 
 #include <cstddef>
 #include <functional>
 #include <string>
 #include <vector>
+
+#include "hsig/kernel/chain.hpp"
+#include "hsig/kernel/grid.hpp"
 
 namespace hsig::topology {
 
@@ -19,12 +20,14 @@ namespace hsig::topology {
 enum class VoxelComplex {
   Obstacles,           ///< all faces of the occupied voxels: the closed union of obstacle cubes
   ObstaclesWithShell,  ///< the same with a layer of occupied voxels around the grid (index -1 and n on each axis)
-  FreeSpace            ///< cubes between free voxel centres (a k-cube where all 2^k voxels are free): the open free set
+  FreeSpace,           ///< cubes between free voxel centres (a k-cube where all 2^k voxels are free): the open free set
+              ///< inside the grid, the complement of the obstacles with the shell (S^D minus them, up to a ball)
+  FreeSpaceUnbounded  ///< the same with a layer of free voxels around the grid: R^D minus the obstacles alone
 };
 
 /// Bounds of a computation.
 struct CubicalOptions {
-  std::size_t max_cells = std::size_t{1} << 28;  ///< cells of the complex (dimensions <= degree + 1)
+  std::size_t max_cells = std::size_t{1} << 28;      ///< cells of the complex (every dimension)
   std::function<void(const std::string&)> progress;  ///< optional status lines
 };
 
@@ -36,7 +39,8 @@ struct HomologyGenerators {
   std::vector<kernel::Component> cycles;
   /// Degree 0 with a shell: which component contains the shell (it carries no class).
   std::vector<bool> contains_shell;
-  std::size_t cells = 0;  ///< cells of the complex (dimensions <= degree + 1)
+  std::size_t complex_cells = 0;           ///< cells of the complex, every dimension
+  std::size_t cells = 0;                   ///< cells left after the collapses, dimensions <= degree + 1 (those reduced)
   std::size_t cells_by_dimension[9] = {};  ///< of those, by dimension
 };
 

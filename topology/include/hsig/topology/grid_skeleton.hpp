@@ -19,8 +19,8 @@ struct GridSkeletonOptions {
 
 /// A skeleton with the report of its checks.
 struct GridSkeleton {
-  kernel::Chain skeleton;   ///< one component per generator, named "generator<i>"
-  SkeletonReport report;    ///< empty when options.check is false
+  kernel::Chain skeleton;  ///< one component per generator, named "generator<i>"
+  SkeletonReport report;   ///< empty when options.check is false
 };
 
 /// The skeleton of the obstacles of `grid` (2 <= N <= D).  With N = D, one point per obstacle component that does

@@ -1,10 +1,11 @@
 // Skeleta of mesh obstacles in R^3 (paper section 2, Corollary 2; DESIGN.md §3): loops inside each solid that
 // generate its H_1.  Two routes: CGAL's mean-curvature-flow curve skeleton of the outer surface with the
-// fundamental cycles of its graph (fast, smooth, but wrong for shells and not always inside), and the exact route
+// fundamental cycles of its graph (smooth, but wrong for shells and not always inside), and the exact route
 // — the cubical H_1 generators of an inner voxelization of the solid, refined until the voxels have the solid's
 // topology.  Every solid's loops are checked (their number against the sum of its surfaces' genera, inside the
-// solid, a unimodular linking matrix against loops in the free space around it); the exact route is taken
-// whenever a check of the curve skeleton fails, or when asked.  Also the voxelizations themselves.
+// solid, a unimodular linking matrix against loops in the free space around it).  By default the exact route
+// comes first (it is also the faster beyond a few thousand faces), the curve skeleton where its checks fail.
+// Also the voxelizations themselves.
 #pragma once
 
 #include <Eigen/Geometry>
@@ -38,7 +39,7 @@ Voxelization voxelize(const io::ObstacleModel& model, const Eigen::AlignedBox3d&
 
 /// How mesh_skeleton() works.
 enum class MeshSkeletonMethod {
-  Auto,  ///< mean-curvature flow, the exact route where a check fails
+  Auto,  ///< the exact route, the mean-curvature flow where its checks fail (features thinner than the voxels)
   Mcf,   ///< mean-curvature flow only (a failed check is reported, exit status 3 on the command line)
   Exact  ///< the exact route only
 };

@@ -4,11 +4,11 @@
 // paths around them are not told apart.
 #pragma once
 
-#include "hsig/kernel/chain.hpp"
-#include "hsig/kernel/grid.hpp"
-
 #include <cstddef>
 #include <vector>
+
+#include "hsig/kernel/chain.hpp"
+#include "hsig/kernel/grid.hpp"
 
 namespace hsig::topology {
 
@@ -29,7 +29,7 @@ struct Obstacle2D {
 struct Obstacles2D {
   std::vector<Obstacle2D> components;  ///< every component, in label order
   kernel::Chain points;                ///< the skeleton: one point per component with has_point
-  std::size_t speckle = 0;  ///< interior components without a point because they are smaller than min_cells
+  std::size_t speckle = 0;             ///< interior components without a point because they are smaller than min_cells
 };
 Obstacles2D obstacles_2d(const kernel::Grid2D& g, std::size_t min_cells = 0);
 
