@@ -299,6 +299,8 @@ TEST(Robustness, EveryOptionWorksOrIsRefusedOnEveryMapKind) {
       {"--threads 2", {false, true, true, true}, ""},
       {"--signatures phi", {false, true, true, true}, "signatures"},
       {"--time-cost 0.5", {false, false, true, false}, "time_cost"},
+      {"--max-skeleton-cells 100000000", {false, true, true, false}, ""},
+      {"--min-obstacle-cells 3", {true, false, false, false}, ""},
       {"--heuristic octile", {true, true, true, true}, "heuristic"},
       {"--phi", {true, true, true, true}, "phi"},
       {"--weight 1.5", {true, true, true, true}, ""},

@@ -355,3 +355,32 @@ TEST(SkeletonCli, PillarAndArchMeshesCloseThroughTheWorkspaceWalls) {
   EXPECT_EQ(ones, 2) << m;
   EXPECT_EQ(std::abs(m[0][0].get<int>() * m[1][1].get<int>() - m[0][1].get<int>() * m[1][0].get<int>()), 1) << m;
 }
+
+TEST(SkeletonCli, SkeletonComplexesAreBoundedByAnOption) {
+  TempDir d("hsig_skeleton_bound");
+  // ring_pillar_16 is 16^3 voxels: with the shell its cubical subdivision has (2 * 19 - 1)^3 = 50653 cells.
+  const std::string grid = kSearch + "ring_pillar_16.json";
+  for (const std::string& cmd :
+       {"skeleton " + grid + " --json " + (d / "s.json"), "plan --map " + grid + " --start 0,8,8 --goal 15,8,8"}) {
+    const CliRun small = run_cli(cmd + " --max-skeleton-cells 50652");
+    EXPECT_EQ(small.status, 2) << cmd;
+    EXPECT_NE(small.err.find("--max-skeleton-cells"), std::string::npos) << small.err;
+    EXPECT_NE(small.err.find("ring_pillar_16.json"), std::string::npos) << small.err;
+    EXPECT_NE(small.err.find("50653"), std::string::npos) << small.err;
+    EXPECT_FALSE(std::filesystem::exists(d / "s.json"));
+    // At the complex's size exactly the bound holds; the free-space checks (a smaller subdivision) still run.
+    const CliRun exact = run_cli(cmd + " --max-skeleton-cells 50653");
+    EXPECT_EQ(exact.status, 0) << cmd << "\n" << exact.err;
+    EXPECT_EQ(std::filesystem::exists(d / "s.json"), cmd.rfind("skeleton", 0) == 0) << cmd;
+    std::filesystem::remove(d / "s.json");
+  }
+  // A mesh workspace too fine for the bound is refused before any file is read (the file does not exist).
+  const CliRun mesh = run_cli("skeleton " + (d / "absent.off") +
+                              " --workspace 0,0,0,10,10,10 --resolution 0.01 --max-skeleton-cells 1000000");
+  EXPECT_EQ(mesh.status, 2);
+  EXPECT_NE(mesh.err.find("--max-skeleton-cells"), std::string::npos) << mesh.err;
+  // Planning on a 2-D map builds no cubical complex: the option is refused, naming it.
+  const CliRun map = run_cli("plan --max-skeleton-cells 1000");
+  EXPECT_EQ(map.status, 2);
+  EXPECT_NE(map.err.find("--max-skeleton-cells"), std::string::npos) << map.err;
+}

@@ -119,7 +119,7 @@ int main(int argc, char** argv) {
                                   "reduce obstacles to skeleta that generate their homology, with the "
                                   "report of the checks that prove them");
   hsig::tasks::SkeletonRequest kq;
-  std::string k_workspace, k_resolution, k_N, k_min_cells;
+  std::string k_workspace, k_resolution, k_N, k_min_cells, k_max_cells;
   skel->add_option("INPUT", kq.inputs,
                    "mesh files (OBJ, STL, PLY, OFF, glTF/GLB, ... as assimp reads them), or one 2-D map, grid JSON or "
                    ".time.json")
@@ -134,6 +134,9 @@ int main(int argc, char** argv) {
                                   "meshes with --workspace: voxel side (default: longest side / 64)");
   auto* o_kN = skel->add_option("--N", k_N, "grids: the skeleton's dimension is D - N (default 2; N = D: points)");
   auto* o_kmin = skel->add_option("--min-obstacle-cells", k_min_cells, "2-D maps: smaller obstacles carry no class");
+  auto* o_kmax =
+      skel->add_option("--max-skeleton-cells", k_max_cells,
+                       "bound on the cells of every cubical complex built (default 2^28; beyond it: exit 2)");
   skel->add_option("--json", kq.json_out, "write the skeleton as a chain file (.json), for plan --skeleton");
   skel->add_option("--ply", kq.polylines_out, "write the skeleton as .ply or .obj polylines (MeshLab)");
   skel->add_option("--report,-o", kq.report_out, "write the report here ('-': standard output, the default)");
@@ -166,9 +169,12 @@ int main(int argc, char** argv) {
   plan->add_option("--skeleton", pq.skeleton,
                    "skeleton chain file ((D-2)-cycles in cell units; 2-D maps: points), checked against the map "
                    "(exit 3 if wrong); default: extracted from the map (required for roadmaps)");
-  std::string p_min_cells;
+  std::string p_min_cells, p_max_cells;
   auto* o_min_cells = plan->add_option("--min-obstacle-cells", p_min_cells,
                                        "2-D maps: obstacles of fewer cells block paths but carry no class (speckle)");
+  auto* o_max_cells = plan->add_option("--max-skeleton-cells", p_max_cells,
+                                       "grids, time grids, meshes: bound on the cells of the skeleton's cubical "
+                                       "complexes (default 2^28; beyond it: exit 2)");
   plan->add_option("--heuristic", p_heur,
                    "exact (the base graph's cost-to-go, one backward Dijkstra) or octile / euclidean (the geometric "
                    "bound)")
@@ -252,6 +258,8 @@ int main(int argc, char** argv) {
       if (o_kN->count()) kq.N = static_cast<int>(integer(k_N, "--N", 2, 8));
       if (o_kmin->count())
         kq.min_obstacle_cells = static_cast<std::size_t>(integer(k_min_cells, "--min-obstacle-cells", 0, 1LL << 31));
+      if (o_kmax->count())
+        kq.max_cells = static_cast<std::size_t>(integer(k_max_cells, "--max-skeleton-cells", 1, 1LL << 40));
       progress.prefix = "hsig skeleton";
       kq.progress = progress.callback();
       const auto r = hsig::tasks::skeleton(kq);
@@ -302,6 +310,8 @@ int main(int argc, char** argv) {
     }
     if (o_min_cells->count())
       pq.min_obstacle_cells = static_cast<std::size_t>(integer(p_min_cells, "--min-obstacle-cells", 0, 1LL << 31));
+    if (o_max_cells->count())
+      pq.max_skeleton_cells = static_cast<std::size_t>(integer(p_max_cells, "--max-skeleton-cells", 1, 1LL << 40));
     if (o_threads->count()) pq.threads = static_cast<int>(integer(p_threads, "--threads", 0, 256));
     if (!p_target.empty()) pq.target = hsig::tasks::parse_signatures(p_target, "--target");
     if (!p_block.empty()) pq.block = hsig::tasks::parse_signatures(p_block, "--block");

@@ -47,6 +47,8 @@ void refuse_inapplicable(const PlanRequest& r, MapKind kind) {
   refuse(r.min_obstacle_cells.has_value() && kind != MapKind::Map2D, "--min-obstacle-cells",
          "it sorts the speckle of 2-D maps out of the skeleton");
   refuse(r.time_cost.has_value() && kind != MapKind::TimeGrid, "--time-cost", "only time grids have time steps");
+  refuse(r.max_skeleton_cells.has_value() && (kind == MapKind::Map2D || kind == MapKind::Roadmap),
+         "--max-skeleton-cells", "2-D maps and roadmaps build no cubical complex");
   refuse(!r.target_path.empty() && kind == MapKind::TimeGrid, "--target-path",
          "a time-grid path's class depends on its arrival time; give the class by --target");
   refuse(r.workspace.has_value() && kind != MapKind::MeshScene, "--workspace", "it is the box of --obstacles");
@@ -173,17 +175,18 @@ kernel::Chain grid_skeleton_for(const PlanRequest& r, const kernel::GridND& grid
     if (r.progress) r.progress("extracting the skeleton of " + r.map);
     topology::GridSkeletonOptions o;
     o.N = 2;
-    o.checks.cubical.progress = r.progress;
-    auto g = topology::grid_skeleton(grid, o);
+    o.checks = bounded_checks(r.max_skeleton_cells.value_or(kDefaultMaxSkeletonCells), r.progress);
+    auto g = naming_file(r.map, [&] { return topology::grid_skeleton(grid, o); });
     sk = std::move(g.skeleton);
     report = std::move(g.report);
     out.skeleton_source = "extracted";
   } else {
     sk = read_skeleton_file(r, D, what);
     if (r.progress) r.progress("checking the skeleton " + r.skeleton);
-    topology::CheckOptions co;
-    co.cubical.progress = r.progress;
-    report = topology::check_grid_skeleton(grid, sk, co);
+    report = naming_file(r.map, [&] {
+      return topology::check_grid_skeleton(
+          grid, sk, bounded_checks(r.max_skeleton_cells.value_or(kDefaultMaxSkeletonCells), r.progress));
+    });
     out.skeleton_source = r.skeleton;
   }
   out.skeleton_checks = report.checks;
@@ -557,7 +560,8 @@ PlanResult plan_roadmap(const PlanRequest& r) {
 PlanResult plan_meshes(const PlanRequest& r) {
   if (!r.workspace) throw OptionError("--workspace", "is required with --obstacles (xmin,ymin,zmin,xmax,ymax,zmax)");
   const double res = r.resolution.value_or(r.workspace->sizes().maxCoeff() / 64);
-  const MeshScene scene = mesh_scene(r.obstacles, *r.workspace, res, "auto", r.progress);
+  const MeshScene scene = mesh_scene(r.obstacles, *r.workspace, res, "auto", r.progress,
+                                     r.max_skeleton_cells.value_or(kDefaultMaxSkeletonCells));
   auto grid = std::make_shared<const kernel::GridND>(scene.grid);
   PlanResult out;
   out.skeleton_source = scene.source == "meshes" ? "extracted from the meshes" : "extracted from the voxels";

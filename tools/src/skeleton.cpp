@@ -62,14 +62,43 @@ kernel::Chain cells_to_world(kernel::Chain c, const Eigen::Vector3d& origin, dou
   return c;
 }
 
+// The file names, comma-separated (for messages about several mesh files).
+std::string joined(const std::vector<std::string>& files) {
+  std::string s;
+  for (const auto& f : files) s += (s.empty() ? "" : ", ") + f;
+  return s;
+}
+
 }  // namespace
 
+topology::CheckOptions bounded_checks(std::size_t max_cells, const std::function<void(const std::string&)>& progress) {
+  topology::CheckOptions co;
+  co.cubical.max_cells = max_cells;
+  co.cubical.bound_name = "--max-skeleton-cells";
+  co.cubical.progress = progress;
+  co.max_free_cells = std::min(co.max_free_cells, max_cells);
+  co.max_gudhi_cells = std::min(co.max_gudhi_cells, max_cells);
+  return co;
+}
+
 MeshScene mesh_scene(const std::vector<std::string>& files, const Eigen::AlignedBox3d& workspace, double resolution,
-                     const std::string& method, const std::function<void(const std::string&)>& progress) {
+                     const std::string& method, const std::function<void(const std::string&)>& progress,
+                     std::size_t max_cells) {
+  const topology::CheckOptions co = bounded_checks(max_cells, progress);
   if (!(resolution > 0) || !std::isfinite(resolution)) throw OptionError("--resolution", "must be a positive number");
   if (workspace.isEmpty() || !(workspace.sizes().minCoeff() > 0))
     throw OptionError("--workspace", "the box must have positive extent on every axis (xmin < xmax, ...)");
   const auto m = mesh_method(method);
+  {
+    // The planning grid's cubical subdivision (with its shell) must fit the bound: refuse before reading anything.
+    double lattice = 1;
+    for (int d = 0; d < 3; ++d) lattice *= 2 * std::ceil(workspace.sizes()[d] / resolution) + 5;
+    if (!(lattice <= static_cast<double>(max_cells)))
+      throw OptionError("--max-skeleton-cells", "the workspace at --resolution " + std::to_string(resolution) +
+                                                    " needs a cubical complex of about " +
+                                                    std::to_string(static_cast<long long>(std::min(lattice, 9e18))) +
+                                                    " cells, more than the bound " + std::to_string(max_cells));
+  }
   if (progress) progress("reading " + std::to_string(files.size()) + " mesh file(s)");
   const io::ObstacleModel model = io::read_obstacle_model(files);
   MeshScene scene;
@@ -83,7 +112,8 @@ MeshScene mesh_scene(const std::vector<std::string>& files, const Eigen::Aligned
   topology::MeshSkeletonOptions mo;
   mo.method = m;
   mo.progress = progress;
-  const topology::MeshSkeleton ms = topology::mesh_skeleton(model, mo);
+  mo.cubical = co.cubical;
+  const topology::MeshSkeleton ms = naming_file(joined(files), [&] { return topology::mesh_skeleton(model, mo); });
   kernel::Chain cells;
   cells.dimension = 3;
   for (auto c : ms.skeleton.components) {
@@ -91,7 +121,7 @@ MeshScene mesh_scene(const std::vector<std::string>& files, const Eigen::Aligned
     cells.components.push_back(std::move(c));
   }
   if (progress) progress("checking the skeleton against the planning grid");
-  topology::SkeletonReport report = topology::check_grid_skeleton(scene.grid, cells);
+  topology::SkeletonReport report = topology::check_grid_skeleton(scene.grid, cells, co);
   if (ms.passed() && report.passed()) {
     scene.skeleton = std::move(cells);
     scene.source = "meshes";
@@ -99,7 +129,9 @@ MeshScene mesh_scene(const std::vector<std::string>& files, const Eigen::Aligned
     return scene;
   }
   if (progress) progress("the solids' loops do not fit the grid: the voxels' own generators");
-  topology::GridSkeleton gs = topology::grid_skeleton(scene.grid);
+  topology::GridSkeletonOptions go;
+  go.checks = co;
+  topology::GridSkeleton gs = topology::grid_skeleton(scene.grid, go);
   if (!gs.report.passed())
     throw kernel::CheckFailed("the planning grid's skeleton fails its checks: " + gs.report.failures());
   scene.skeleton = std::move(gs.skeleton);
@@ -129,7 +161,7 @@ SkeletonResult skeleton(const SkeletonRequest& q) {
     r.N = 2;
     if (q.workspace) {
       const double res = q.resolution.value_or(q.workspace->sizes().maxCoeff() / 64);
-      const MeshScene scene = mesh_scene(q.inputs, *q.workspace, res, q.method, q.progress);
+      const MeshScene scene = mesh_scene(q.inputs, *q.workspace, res, q.method, q.progress, q.max_cells);
       r.skeleton = cells_to_world(scene.skeleton, scene.origin, scene.resolution);
       r.checks = scene.checks;
       r.source = scene.source;
@@ -141,7 +173,9 @@ SkeletonResult skeleton(const SkeletonRequest& q) {
       topology::MeshSkeletonOptions mo;
       mo.method = mesh_method(q.method);
       mo.progress = q.progress;
-      const topology::MeshSkeleton ms = topology::mesh_skeleton(model, mo);
+      mo.cubical = bounded_checks(q.max_cells, q.progress).cubical;
+      const topology::MeshSkeleton ms =
+          naming_file(joined(q.inputs), [&] { return topology::mesh_skeleton(model, mo); });
       r.skeleton = ms.skeleton;
       for (const auto& s : ms.solids) r.obstacles.push_back(obstacle_report(s));
       r.status = ms.passed() ? kSuccess : kCheckFailed;
@@ -172,7 +206,9 @@ SkeletonResult skeleton(const SkeletonRequest& q) {
           grid.occupied[i] = 0;
       r.dimension = 2;
       r.N = 2;
-      const topology::SkeletonReport report = topology::check_grid_skeleton(grid, r.skeleton);
+      const topology::SkeletonReport report = naming_file(path, [&] {
+        return topology::check_grid_skeleton(grid, r.skeleton, bounded_checks(q.max_cells, q.progress));
+      });
       r.checks = report.checks;
       r.betti = report.betti;
     } else {
@@ -183,8 +219,8 @@ SkeletonResult skeleton(const SkeletonRequest& q) {
         throw OptionError("--N", "must lie in 2 .. " + std::to_string(r.dimension) + " for this grid");
       topology::GridSkeletonOptions go;
       go.N = r.N;
-      go.checks.cubical.progress = q.progress;
-      topology::GridSkeleton gs = topology::grid_skeleton(grid, go);
+      go.checks = bounded_checks(q.max_cells, q.progress);
+      topology::GridSkeleton gs = naming_file(path, [&] { return topology::grid_skeleton(grid, go); });
       r.skeleton = std::move(gs.skeleton);
       r.checks = gs.report.checks;
       r.betti = gs.report.betti;

@@ -141,8 +141,9 @@ Complex build(const kernel::GridND& g, VoxelComplex which, int kmax, const Cubic
   Complex cx{Lattice(ext, free ? 0.5 - free_pad : (shell ? -1.0 : 0.0)),
              std::vector<std::vector<std::uint64_t>>(kmax + 1)};
   const Lattice& L = cx.lattice;
-  if (L.size() > (std::uint64_t{1} << 34))
-    throw kernel::LimitExceeded("the cubical complex of this grid has more than 2^34 lattice cells");
+  if (L.size() > std::min<std::uint64_t>(opt.max_cells, std::uint64_t{1} << 34))
+    throw kernel::LimitExceeded("the cubical subdivision of this grid has " + std::to_string(L.size()) +
+                                " cells, more than " + opt.bound_name + " = " + std::to_string(opt.max_cells));
   std::vector<std::uint8_t> member(static_cast<std::size_t>(L.size()), 0);
   std::vector<long long> c(D);
   std::vector<int> v(D);
@@ -256,9 +257,7 @@ Complex build(const kernel::GridND& g, VoxelComplex which, int kmax, const Cubic
     ++p[d];
   }
   std::size_t total = 0;
-  for (std::uint64_t k = 0; k < L.size(); ++k)
-    if (member[k] && ++total > opt.max_cells)
-      throw kernel::LimitExceeded("the cubical complex has more than " + std::to_string(opt.max_cells) + " cells");
+  for (std::uint64_t k = 0; k < L.size(); ++k) total += member[k];
   cx.full_cells = total;
   if (shell) {
     std::vector<long long> corner(D, 0);

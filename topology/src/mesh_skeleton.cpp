@@ -21,12 +21,12 @@ kernel::Component to_world(kernel::Component c, const Voxelization& vx) {
 // the solid's rank: a coarse outer voxelization can close thin gaps and add loops that the solid does not have.
 std::vector<kernel::Component> free_test_loops(const io::ObstacleModel& solid,
                                                const std::function<Eigen::AlignedBox3d(double)>& box_at, double size,
-                                               int rank, int refinements) {
+                                               int rank, int refinements, const CubicalOptions& cubical) {
   std::vector<kernel::Component> loops;
   if (rank == 0) return loops;  // a solid without holes: no loop to link, nothing to compute
   for (int r = 0; r <= refinements; ++r, size /= 2) {
     const Voxelization outer = voxelize(solid, box_at(size), size, VoxelRule::Outer);
-    HomologyGenerators h = voxel_homology(outer.grid, VoxelComplex::FreeSpace, 1);
+    HomologyGenerators h = voxel_homology(outer.grid, VoxelComplex::FreeSpace, 1, cubical);
     loops.clear();
     for (auto& c : h.cycles) loops.push_back(to_world(std::move(c), outer));
     if (static_cast<int>(loops.size()) == rank) break;
@@ -149,8 +149,8 @@ MeshSkeleton mesh_skeleton(const io::ObstacleModel& model, const MeshSkeletonOpt
         return a;
       }
       say("checking " + std::to_string(a.loops.components.size()) + " loops");
-      a.checks =
-          check_loops(alone, rep.h1_rank, a.loops, free_test_loops(alone, box_at, h, rep.h1_rank, opt.refinements));
+      a.checks = check_loops(alone, rep.h1_rank, a.loops,
+                             free_test_loops(alone, box_at, h, rep.h1_rank, opt.refinements, opt.cubical));
       a.voxel_size = h;
       return a;
     };
@@ -164,12 +164,13 @@ MeshSkeleton mesh_skeleton(const io::ObstacleModel& model, const MeshSkeletonOpt
         GridSkeletonOptions go;
         go.check = false;
         go.checks.shell = false;
+        go.checks.cubical = opt.cubical;
         GridSkeleton gs = grid_skeleton(inner.grid, go);
         a.loops.components.clear();
         for (auto& c : gs.skeleton.components) a.loops.components.push_back(to_world(std::move(c), inner));
         if (static_cast<int>(a.loops.components.size()) != rep.h1_rank && r < opt.refinements) continue;
         a.checks = check_loops(alone, rep.h1_rank, a.loops,
-                               free_test_loops(alone, box_at, size, rep.h1_rank, opt.refinements));
+                               free_test_loops(alone, box_at, size, rep.h1_rank, opt.refinements, opt.cubical));
         a.voxel_size = size;
         if (a.passed()) break;
       }

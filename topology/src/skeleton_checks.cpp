@@ -341,7 +341,10 @@ SkeletonReport check_grid_skeleton(const kernel::GridND& grid, const kernel::Cha
   {
     HomologyGenerators tests;
     CubicalOptions co = opt.cubical;
-    co.max_cells = std::min(co.max_cells, opt.max_free_cells);
+    if (opt.max_free_cells < co.max_cells) {
+      co.max_cells = opt.max_free_cells;
+      co.bound_name = "the free-space checks' bound";
+    }
     bool have = true;
     std::string why;
     try {

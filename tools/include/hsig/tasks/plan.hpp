@@ -36,6 +36,7 @@ struct PlanRequest {
   std::optional<PointSpec> goal;     ///< as start; on time grids a spatial cell reached at any step
   std::string skeleton;              ///< chain file (checked against the map); empty: extracted from the map
   std::optional<std::size_t> min_obstacle_cells;  ///< 2-D maps: smaller components block but carry no class
+  std::optional<std::size_t> max_skeleton_cells;  ///< grids, time grids, meshes: bound on the skeleton's complexes
   std::size_t classes = 1;                        ///< k
   std::optional<int> connectivity;         ///< 2-D: 4 or 8; D-dimensional grids: 2D or 3^D - 1 (default: the latter)
   Heuristic heuristic = Heuristic::Exact;  ///< what guides the search

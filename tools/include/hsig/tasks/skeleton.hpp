@@ -11,10 +11,30 @@
 #include <vector>
 
 #include "hsig/kernel/chain.hpp"
+#include "hsig/kernel/errors.hpp"
 #include "hsig/kernel/grid.hpp"
 #include "hsig/topology/skeleton_checks.hpp"
 
 namespace hsig::tasks {
+
+/// The default bound on the cells of a skeleton's cubical complexes (`--max-skeleton-cells`).
+inline constexpr std::size_t kDefaultMaxSkeletonCells = std::size_t{1} << 28;
+
+/// Check options whose cubical computations stay within `max_cells` cells: the complexes themselves (beyond it,
+/// kernel::LimitExceeded naming --max-skeleton-cells), the free-space checks and GUDHI's rank check (beyond it,
+/// skipped and reported).
+topology::CheckOptions bounded_checks(std::size_t max_cells, const std::function<void(const std::string&)>& progress);
+
+/// Runs `compute` (a skeleton computation on the contents of `file`); a kernel::LimitExceeded it throws (a complex
+/// beyond --max-skeleton-cells) comes out with the file named in front of its message.
+template <class Compute>
+auto naming_file(const std::string& file, Compute&& compute) -> decltype(compute()) {
+  try {
+    return compute();
+  } catch (const kernel::LimitExceeded& e) {
+    throw kernel::LimitExceeded(file + ": " + e.what());
+  }
+}
 
 /// What to reduce and how.
 struct SkeletonRequest {
@@ -23,10 +43,11 @@ struct SkeletonRequest {
   std::string method = "auto";                   ///< meshes: auto | mcf | exact
   std::optional<double> resolution;  ///< meshes with a workspace: the voxel side (default: longest side / 64)
   std::optional<int> N;              ///< grids: the skeleton is of dimension D - N (default 2)
-  std::optional<std::size_t> min_obstacle_cells;  ///< 2-D maps: smaller obstacles carry no class
-  std::string json_out;                           ///< the skeleton as a chain file (.json)
-  std::string polylines_out;                      ///< the skeleton as .ply or .obj polylines (or points), for MeshLab
-  std::string report_out;                         ///< the report (default: standard output)
+  std::optional<std::size_t> min_obstacle_cells;     ///< 2-D maps: smaller obstacles carry no class
+  std::size_t max_cells = kDefaultMaxSkeletonCells;  ///< bound on the cells of every cubical complex
+  std::string json_out;                              ///< the skeleton as a chain file (.json)
+  std::string polylines_out;  ///< the skeleton as .ply or .obj polylines (or points), for MeshLab
+  std::string report_out;     ///< the report (default: standard output)
   std::function<void(const std::string&)> progress;  ///< optional status lines
 };
 
@@ -42,11 +63,11 @@ struct ObstacleSkeleton {
 
 /// The skeleton and its report.
 struct SkeletonResult {
-  std::string kind;                             ///< "meshes", "2-D map", "grid JSON", "space-time grid"
-  int dimension = 3;                            ///< D
-  int N = 2;                                    ///< the skeleton is of dimension D - N
-  kernel::Chain skeleton;                       ///< world units for meshes, cell units for grids and maps
-  std::vector<int> betti;                       ///< grids: b_0 .. b_{D-1} of the obstacles (+ shell), by GUDHI (when it ran)
+  std::string kind;        ///< "meshes", "2-D map", "grid JSON", "space-time grid"
+  int dimension = 3;       ///< D
+  int N = 2;               ///< the skeleton is of dimension D - N
+  kernel::Chain skeleton;  ///< world units for meshes, cell units for grids and maps
+  std::vector<int> betti;  ///< grids: b_0 .. b_{D-1} of the obstacles (+ shell), by GUDHI (when it ran)
   std::vector<ObstacleSkeleton> obstacles;      ///< meshes: one per solid
   std::vector<topology::SkeletonCheck> checks;  ///< the checks of the whole skeleton (grids, or a workspace)
   std::string source;                           ///< meshes with a workspace: "meshes" (the solids' loops) or "voxels"
@@ -79,6 +100,7 @@ struct MeshScene {
   std::vector<topology::SkeletonCheck> checks;  ///< the grid checks the skeleton passed
 };
 MeshScene mesh_scene(const std::vector<std::string>& files, const Eigen::AlignedBox3d& workspace, double resolution,
-                     const std::string& method, const std::function<void(const std::string&)>& progress);
+                     const std::string& method, const std::function<void(const std::string&)>& progress,
+                     std::size_t max_cells = kDefaultMaxSkeletonCells);
 
 }  // namespace hsig::tasks

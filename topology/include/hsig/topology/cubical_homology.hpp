@@ -27,7 +27,10 @@ enum class VoxelComplex {
 
 /// Bounds of a computation.
 struct CubicalOptions {
-  std::size_t max_cells = std::size_t{1} << 28;      ///< cells of the complex (every dimension)
+  /// Bound on the cells of the cubical subdivision of the (padded) grid that the complex is built in (every
+  /// dimension; one byte each is enumerated): beyond it kernel::LimitExceeded, before anything that size is allocated.
+  std::size_t max_cells = std::size_t{1} << 28;
+  std::string bound_name = "max_cells";              ///< how the LimitExceeded message names the bound (e.g. an option)
   std::function<void(const std::string&)> progress;  ///< optional status lines
 };
 

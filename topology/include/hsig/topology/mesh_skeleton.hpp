@@ -50,6 +50,7 @@ struct MeshSkeletonOptions {
   int voxels_across = 48;  ///< the exact route's first voxel size: the solid's longest side / this
   int refinements = 2;     ///< halvings of the voxel size while the voxels' topology differs from the solid's
   std::function<void(const std::string&)> progress;  ///< optional status lines
+  CubicalOptions cubical;  ///< bounds of the cubical computations (the exact route's and the checks' voxel complexes)
 };
 
 /// What happened to one solid.
