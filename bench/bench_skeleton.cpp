@@ -11,9 +11,10 @@
 //    check).  Inputs: 64^3 and 96^3 grids with rings and floor-to-ceiling pillars, and an X-Y-Z-T grid of two
 //    rings moving for 24 and 32 steps (24^4 and 32^4, 2-cycles in R^4).
 // Counters: faces or cells of the input, skeleton components, and peak_MB: the memory one run adds at its peak
-// (measured in a forked child: its peak resident set minus the resident set it started with).
+// (measured in a forked child: its peak resident set, reset before the run, minus its resident set then).
 // Run: build/bench/hsig_skeleton_bench
 #include <benchmark/benchmark.h>
+#include <malloc.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -21,6 +22,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <cstring>
 #include <map>
 #include <random>
 #include <string>
@@ -36,30 +39,54 @@ using namespace hsig;
 
 namespace {
 
-// The resident set of this process now, in kB.
-long resident_kb() {
-  long pages = 0, resident = 0;
-  if (FILE* f = std::fopen("/proc/self/statm", "r")) {
-    if (std::fscanf(f, "%ld %ld", &pages, &resident) != 2) resident = 0;
+// A field of /proc/self/status in kB (VmRSS, VmHWM), or -1.
+long status_kb(const char* field) {
+  long kb = -1;
+  if (FILE* f = std::fopen("/proc/self/status", "r")) {
+    char line[256];
+    const std::size_t n = std::strlen(field);
+    while (std::fgets(line, sizeof line, f))
+      if (std::strncmp(line, field, n) == 0 && line[n] == ':') {
+        kb = std::strtol(line + n + 1, nullptr, 10);
+        break;
+      }
     std::fclose(f);
   }
-  return resident * (sysconf(_SC_PAGESIZE) / 1024);
+  return kb;
 }
 
-// The memory `run` adds at its peak, in MB: run once in a forked child, whose peak resident set (wait4) less the
-// resident set at the fork (the parent's, which the child starts with) is what the run allocated and touched.
+// The memory `run` adds at its peak, in MB: run once in a forked child that first returns its free heap to the
+// system (malloc_trim) and resets its peak resident set (/proc/self/clear_refs, "5"), so that the peak it reaches
+// less its resident set before the run is what the run allocated and touched — pages the benchmark's earlier
+// iterations left resident cannot hide it.  -1 where the kernel does not allow the reset.
 template <class F>
 double peak_extra_mb(F&& run) {
-  const long before = resident_kb();
+  int fds[2];
+  if (pipe(fds) != 0) return -1;
   const pid_t pid = fork();
   if (pid == 0) {
-    run();
+    close(fds[0]);
+    malloc_trim(0);
+    double mb = -1;
+    if (FILE* c = std::fopen("/proc/self/clear_refs", "w")) {
+      const bool reset = std::fputs("5", c) >= 0;
+      if (std::fclose(c) == 0 && reset) {
+        const long before = status_kb("VmRSS");
+        run();
+        const long peak = status_kb("VmHWM");
+        if (before >= 0 && peak >= 0) mb = std::max(0L, peak - before) / 1024.0;
+      }
+    }
+    if (write(fds[1], &mb, sizeof mb) != static_cast<ssize_t>(sizeof mb)) _exit(1);
     _exit(0);
   }
+  close(fds[1]);
+  double mb = -1;
+  if (pid < 0 || read(fds[0], &mb, sizeof mb) != static_cast<ssize_t>(sizeof mb)) mb = -1;
+  close(fds[0]);
   int status = 0;
-  rusage usage{};
-  if (pid < 0 || wait4(pid, &status, 0, &usage) < 0) return -1;
-  return std::max(0L, usage.ru_maxrss - before) / 1024.0;
+  if (pid > 0) waitpid(pid, &status, 0);
+  return mb;
 }
 
 // A trefoil tube with about `faces` triangles (2 n m of them: n along the knot, m around it).
