@@ -30,6 +30,8 @@ add_executable(grid_3d grid_3d.cpp)
 target_link_libraries(grid_3d PRIVATE hsig::search)
 add_executable(custom_space custom_space.cpp)
 target_link_libraries(custom_space PRIVATE hsig::search)
+add_executable(collapse_2d collapse_2d.cpp)
+target_link_libraries(collapse_2d PRIVATE hsig::search)
 
 # Maps from files and the whole plan task.
 find_package(hsig 0.2 REQUIRED COMPONENTS io topology tasks)
@@ -38,6 +40,6 @@ target_link_libraries(plan_2d PRIVATE hsig::search hsig::io hsig::topology)
 add_executable(plan_task plan_task.cpp)
 target_link_libraries(plan_task PRIVATE hsig::tasks)
 
-foreach(example grid_3d custom_space plan_2d plan_task)
+foreach(example grid_3d custom_space collapse_2d plan_2d plan_task)
   add_test(NAME ${example} COMMAND ${example})
 endforeach()

@@ -169,6 +169,15 @@ int main(int argc, char** argv) {
   plan->add_option("--skeleton", pq.skeleton,
                    "skeleton chain file ((D-2)-cycles in cell units; 2-D maps: points), checked against the map "
                    "(exit 3 if wrong); default: extracted from the map (required for roadmaps)");
+  std::string p_collapse_cost;
+  plan->add_option("--collapse", pq.collapse,
+                   "collapse a region L of free space (paper sec. 7): a mask of the map's size (2-D maps: an image "
+                   "or map, its occupied cells are L; grid JSON: a grid JSON of the same shape); roadmaps: "
+                   "'collapse', the vertex key (1 = in L). The goal must lie in L");
+  auto* o_collapse_cost =
+      plan->add_option("--collapse-cost", p_collapse_cost, "with --collapse: cost of an edge inside L (default 0)");
+  plan->add_flag("--connected", pq.connected,
+                 "with --collapse: keep each path's part outside L connected (the paper's two-phase search)");
   std::string p_min_cells, p_max_cells;
   auto* o_min_cells = plan->add_option("--min-obstacle-cells", p_min_cells,
                                        "2-D maps: obstacles of fewer cells block paths but carry no class (speckle)");
@@ -310,6 +319,7 @@ int main(int argc, char** argv) {
     }
     if (o_min_cells->count())
       pq.min_obstacle_cells = static_cast<std::size_t>(integer(p_min_cells, "--min-obstacle-cells", 0, 1LL << 31));
+    if (o_collapse_cost->count()) pq.collapse_cost = num(p_collapse_cost, "--collapse-cost");
     if (o_max_cells->count())
       pq.max_skeleton_cells = static_cast<std::size_t>(integer(p_max_cells, "--max-skeleton-cells", 1, 1LL << 40));
     if (o_threads->count()) pq.threads = static_cast<int>(integer(p_threads, "--threads", 0, 256));

@@ -108,7 +108,7 @@ std::string reader_error(const std::string& path, const char* format, const std:
 
 Roadmap read_roadmap(const std::string& path) {
   struct V {
-    double x = kAbsent, y = kAbsent, z = kAbsent, t = kAbsent;
+    double x = kAbsent, y = kAbsent, z = kAbsent, t = kAbsent, collapse = kAbsent;
   };
   struct E {
     double weight = kAbsent;
@@ -127,6 +127,7 @@ Roadmap read_roadmap(const std::string& path) {
   dp.property("y", boost::get(&V::y, g));
   dp.property("z", boost::get(&V::z, g));
   dp.property("t", boost::get(&V::t, g));
+  dp.property("collapse", boost::get(&V::collapse, g));
   dp.property("weight", boost::get(&E::weight, g));
   try {
     std::istringstream in(text);
@@ -167,6 +168,13 @@ Roadmap read_roadmap(const std::string& path) {
                          std::to_string(m.dimension) + " coordinates");
       }
     }
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    const double c = g[i].collapse;
+    if (c == kAbsent) continue;
+    if (c != 0 && c != 1) throw InputError(path + ": vertex " + std::to_string(i) + ": 'collapse' must be 0 or 1");
+    if (m.collapse.empty()) m.collapse.assign(n, 0);
+    m.collapse[i] = static_cast<std::uint8_t>(c);
   }
   std::size_t k = 0;
   for (auto [it, end] = boost::edges(g); it != end; ++it, ++k) {

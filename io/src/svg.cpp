@@ -7,35 +7,54 @@
 namespace hsig::io {
 
 std::string grid_paths_svg(const kernel::Grid2D& grid, const std::vector<std::pair<int, int>>& points,
-                           const std::vector<SvgPath>& paths, std::pair<int, int> start, std::pair<int, int> goal) {
+                           const std::vector<SvgPath>& paths, std::pair<int, int> start, std::pair<int, int> goal,
+                           const std::vector<std::uint8_t>& region) {
   const double scale = std::max(1.0, 800.0 / std::max(grid.width, grid.height));
   std::ostringstream s;
   s << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << grid.width * scale << "\" height=\""
     << grid.height * scale << "\" viewBox=\"0 0 " << grid.width << " " << grid.height << "\">\n";
   s << "<rect width=\"" << grid.width << "\" height=\"" << grid.height << "\" fill=\"white\"/>\n";
-  // Obstacles as horizontal runs of occupied cells (one rect per run keeps large maps small).
-  s << "<g fill=\"#444\" shape-rendering=\"crispEdges\">\n";
-  for (int y = 0; y < grid.height; ++y)
-    for (int x = 0; x < grid.width;) {
-      if (!grid.at(x, y)) {
-        ++x;
-        continue;
+  // Cells as horizontal runs (one rect per run keeps large maps small): the collapsed region, then the obstacles.
+  auto runs = [&](const char* fill, auto&& member) {
+    s << "<g fill=\"" << fill << "\" shape-rendering=\"crispEdges\">\n";
+    for (int y = 0; y < grid.height; ++y)
+      for (int x = 0; x < grid.width;) {
+        if (!member(x, y)) {
+          ++x;
+          continue;
+        }
+        int e = x;
+        while (e < grid.width && member(e, y)) ++e;
+        s << "<rect x=\"" << x << "\" y=\"" << y << "\" width=\"" << e - x << "\" height=\"1\"/>\n";
+        x = e;
       }
-      int e = x;
-      while (e < grid.width && grid.at(e, y)) ++e;
-      s << "<rect x=\"" << x << "\" y=\"" << y << "\" width=\"" << e - x << "\" height=\"1\"/>\n";
-      x = e;
-    }
-  s << "</g>\n";
+    s << "</g>\n";
+  };
+  const bool has_region = region.size() == grid.occupied.size();
+  if (has_region)
+    runs("#f7e08a", [&](int x, int y) { return region[static_cast<std::size_t>(y) * grid.width + x] != 0; });
+  runs("#444", [&](int x, int y) { return grid.at(x, y); });
   for (const auto& [x, y] : points)
     s << "<circle cx=\"" << x + 0.5 << "\" cy=\"" << y + 0.5 << "\" r=\"0.6\" fill=\"#e33\"/>\n";
   for (std::size_t i = 0; i < paths.size(); ++i) {
     // Evenly spaced hues, one per class.
     const double hue = std::fmod(360.0 * i * 0.618034, 360.0);
-    s << "<polyline fill=\"none\" stroke=\"hsl(" << hue << ",80%,40%)\" stroke-width=\"0.5\" stroke-opacity=\"0.85\""
-      << " points=\"";
-    for (const auto& [x, y] : paths[i].cells) s << x + 0.5 << "," << y + 0.5 << " ";
-    s << "\"><title>" << paths[i].label << "</title></polyline>\n";
+    const auto& cells = paths[i].cells;
+    const auto& in = paths[i].in_region;
+    auto dashed = [&](std::size_t k) { return in.size() == cells.size() && in[k] && in[k + 1]; };
+    // Runs of steps with the same style, each a polyline (a step inside the collapsed region is dashed).
+    for (std::size_t a = 0; a + 1 < cells.size() || (a == 0 && cells.size() == 1);) {
+      std::size_t b = a + 1;
+      const bool d = cells.size() > 1 && dashed(a);
+      while (b + 1 < cells.size() && dashed(b) == d) ++b;
+      s << "<polyline fill=\"none\" stroke=\"hsl(" << hue << ",80%,40%)\" stroke-width=\"0.5\" stroke-opacity=\"0.85\""
+        << (d ? " stroke-dasharray=\"1,0.7\"" : "") << " points=\"";
+      for (std::size_t k = a; k <= b && k < cells.size(); ++k)
+        s << cells[k].first + 0.5 << "," << cells[k].second + 0.5 << " ";
+      s << "\"><title>" << paths[i].label << "</title></polyline>\n";
+      a = b;
+      if (cells.size() == 1) break;
+    }
   }
   s << "<circle cx=\"" << start.first + 0.5 << "\" cy=\"" << start.second + 0.5 << "\" r=\"1\" fill=\"#2a2\"/>\n";
   s << "<circle cx=\"" << goal.first + 0.5 << "\" cy=\"" << goal.second + 0.5 << "\" r=\"1\" fill=\"#22a\"/>\n";

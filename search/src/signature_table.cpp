@@ -7,7 +7,15 @@
 
 namespace hsig::search {
 
-std::uint32_t SignatureTable::intern(const SparseSignature& s) {
+void SignatureTable::set_canonical_form(std::function<SparseSignature(const SparseSignature&)> canonical) {
+  if (sigs_.size() > 1 || !transitions_.empty())
+    throw std::logic_error("SignatureTable: the canonical form must be set before signatures are interned");
+  canonical_ = std::move(canonical);
+}
+
+std::uint32_t SignatureTable::intern(const SparseSignature& raw) {
+  const SparseSignature reduced = canonical_ ? canonical_(raw) : SparseSignature{};
+  const SparseSignature& s = canonical_ ? reduced : raw;
   auto it = index_.find(s);
   if (it != index_.end()) return it->second;
   if (sigs_.size() >= 0xFFFFFFFFu) throw std::length_error("too many homology signatures");

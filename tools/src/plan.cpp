@@ -13,6 +13,7 @@
 #include "hsig/io/svg.hpp"
 #include "hsig/kernel/generators.hpp"
 #include "hsig/kernel/signature.hpp"
+#include "hsig/search/collapsed_space.hpp"
 #include "hsig/search/graph_space.hpp"
 #include "hsig/search/grid_space_2d.hpp"
 #include "hsig/search/grid_space_nd.hpp"
@@ -57,6 +58,16 @@ void refuse_inapplicable(const PlanRequest& r, MapKind kind) {
   refuse(!r.target_path.empty() && kind == MapKind::MeshScene, "--target-path",
          "paths in world coordinates are not cells; give the class by --target");
   refuse(!r.skeleton.empty() && kind == MapKind::MeshScene, "--skeleton", "the skeleton is extracted from the meshes");
+  refuse(!r.collapse.empty() && (kind == MapKind::TimeGrid || kind == MapKind::MeshScene), "--collapse",
+         "collapsed regions are searched on 2-D maps, grid JSON and roadmaps");
+  if (r.collapse.empty()) {
+    if (r.collapse_cost) throw OptionError("--collapse-cost", "needs --collapse (the region whose edges it prices)");
+    if (r.connected) throw OptionError("--connected", "needs --collapse (the region the paths end in)");
+  } else if (r.heuristic != Heuristic::Exact) {
+    throw OptionError("--heuristic",
+                      "with --collapse only 'exact' (the geometric bounds overestimate once the "
+                      "region's edges cost less than their length)");
+  }
   refuse(!r.svg_out.empty() && kind != MapKind::Map2D, "--svg",
          "pictures are drawn for 2-D maps; write --polylines for 3-D viewers");
 }
@@ -272,6 +283,113 @@ std::pair<int, int> map_cell(const PointSpec& p, const kernel::GridMap2D& m, con
   return {x, y};
 }
 
+search::BaseGraphOptions base_options(const PlanRequest& r) {
+  search::BaseGraphOptions o;
+  o.exact_heuristic = r.heuristic == Heuristic::Exact;
+  o.signatures = r.signatures.value_or(search::EdgeSignatureKind::Exact);
+  o.precompute_threads = r.threads.value_or(0);
+  return o;
+}
+
+// ---- collapsed regions (paper section 7) ------------------------------------------------------------------------
+
+// The region L as search options; the cells of L that are not free are refused, naming the first few.
+search::CollapseOptions collapse_options(const PlanRequest& r, std::vector<std::uint8_t> in,
+                                         const std::function<bool(std::size_t)>& free,
+                                         const std::function<std::string(std::size_t)>& name) {
+  if (r.collapse_cost && (!(*r.collapse_cost >= 0) || !std::isfinite(*r.collapse_cost)))
+    throw OptionError("--collapse-cost", "must be a finite number >= 0");
+  std::string bad;
+  std::size_t n_bad = 0, n_in = 0;
+  for (std::size_t v = 0; v < in.size(); ++v) {
+    if (!in[v]) continue;
+    ++n_in;
+    if (free(v)) continue;
+    if (n_bad++ < 5) bad += (bad.empty() ? "" : ", ") + name(v);
+  }
+  if (n_bad)
+    throw InputError(r.collapse + ": the collapsed region must lie in free space, but " + std::to_string(n_bad) +
+                     " of its cells are obstacles of " + r.map + " (" + bad + (n_bad > 5 ? ", ..." : "") + ")");
+  if (n_in == 0) throw InputError(r.collapse + ": the collapsed region is empty");
+  search::CollapseOptions o;
+  o.in_region = std::move(in);
+  o.collapse_cost = r.collapse_cost.value_or(0.0);
+  o.mode = r.connected ? search::CollapseMode::Connected : search::CollapseMode::Identified;
+  return o;
+}
+
+// Start and goal against L: the goal must lie in it; with --connected the start outside it.
+void check_collapse_ends(const PlanRequest& r, const search::CollapseOptions& o, std::uint32_t start,
+                         std::uint32_t goal) {
+  if (!o.in_region[goal])
+    throw OptionError("--goal", "must lie in the collapsed region " + r.collapse +
+                                    " (the classes are of paths to the collapsed region)");
+  if (r.connected && o.in_region[start])
+    throw OptionError(
+        "--start", "lies in the collapsed region " + r.collapse + "; --connected searches the paths from outside it");
+}
+
+// The query with every given class tagged with the goal's component (component 0): a class of a collapsed space
+// names the component of L its paths end in.
+search::ClassQuery tagged_query(search::ClassQuery q) {
+  for (auto* list : {&q.target, &q.blocked})
+    for (auto& t : *list) t.emplace_back(search::kComponentTag, 1);
+  return q;
+}
+
+// The lifted search on a collapsed space over a base built afresh for each attempt (as lifted_astar_attempts);
+// a --target-path's class is the base signature of the path, tagged with the goal's component.
+template <class Base, class MakeBase>
+search::SpaceSearch<search::CollapsedSpace<Base>> collapsed_search(const PlanRequest& r, MakeBase&& make_base,
+                                                                   const search::CollapseOptions& co,
+                                                                   std::uint32_t start, std::uint32_t goal,
+                                                                   const search::ClassQuery& query,
+                                                                   const std::vector<std::uint32_t>& target_path,
+                                                                   const std::string& what) {
+  using Space = search::CollapsedSpace<Base>;
+  search::QueryPreparation<Space> prepare;
+  if (!target_path.empty())
+    prepare = [&](const Space& sp, search::ClassQuery& q) {
+      try {
+        auto raw = search::path_signature(sp.base(), target_path);
+        raw.emplace_back(search::kComponentTag, 1);
+        q.target.push_back(std::move(raw));
+      } catch (const std::invalid_argument& e) {
+        throw OptionError("--target-path", std::string(e.what()) + " (not a move of the " + what + ")");
+      }
+    };
+  return search::lifted_astar_attempts<Space>(
+      [&](int attempt) { return std::make_unique<Space>(make_base(attempt), co, goal); }, start, goal,
+      tagged_query(query), r.bounds, base_options(r), what, progress_visitor(r), prepare);
+}
+
+// What the collapsed search adds to the result: per class the component reached, the canonical signature without
+// its tag, the path's own signature and which of its vertices lie in L; the region's summary.
+template <class Base>
+void add_collapse(PlanResult& out, const PlanRequest& r, const search::CollapsedSpace<Base>& space,
+                  const search::SearchResult<std::uint32_t>& sr,
+                  const std::function<std::vector<double>(std::uint32_t)>& where) {
+  for (std::size_t i = 0; i < out.classes.size(); ++i) {
+    PlanClass& pc = out.classes[i];
+    const auto split = search::split_collapsed(sr.classes[i].signature);
+    pc.signature = split.signature;
+    pc.collapse_component = split.component;
+    pc.raw_signature = search::path_signature(space.base(), sr.classes[i].path);
+    for (auto v : sr.classes[i].path) pc.in_collapse.push_back(space.in_region(v));
+  }
+  CollapseSummary c;
+  c.source = r.collapse;
+  c.mode = r.connected ? "connected" : "identified";
+  c.cost = space.options().collapse_cost;
+  for (auto x : space.options().in_region) c.vertices += x;
+  for (std::size_t k = 0; k < space.component_count(); ++k) {
+    c.component_goals.push_back(where(space.component_goal(k)));
+    c.component_sizes.push_back(space.component_size(k));
+  }
+  for (const auto& row : space.lattice().basis()) c.lattice.push_back(search::to_dense(row.entries, out.obstacles));
+  out.collapse = std::move(c);
+}
+
 PlanResult plan_2d(const PlanRequest& r) {
   const bool demo = r.map.empty();
   auto map = std::make_shared<kernel::GridMap2D>(demo ? demo_map() : io::read_map_any(r.map));
@@ -308,28 +426,48 @@ PlanResult plan_2d(const PlanRequest& r) {
                        "' is not inside an obstacle cell of " + option_map_name(r));
   }
   if (!r.skeleton.empty()) out.skeleton_checks = check_points_2d(r, map->grid, skeleton, points, obstacles);
-  search::GridSpace2D space(grid, points, connectivity == 8, map->resolution);
+  auto base = std::make_shared<search::GridSpace2D>(grid, points, connectivity == 8, map->resolution);
+  search::GridSpace2D& space = *base;
   const auto vs = space.vertex(start.first, start.second), vg = space.vertex(goal.first, goal.second);
-  if (r.heuristic == Heuristic::Exact) space.use_exact_heuristic(vg);
   search::ClassQuery query = make_query(r, points.size());
-  if (!r.target_path.empty()) {
-    std::vector<std::uint32_t> path;
-    for (const auto& c : r.target_path) {
-      if (c.size() != 2) throw OptionError("--target-path", "cells are X,Y");
-      if (!map->grid.inside(static_cast<int>(c[0]), static_cast<int>(c[1])))
-        throw OptionError("--target-path", "a cell is outside the map");
-      path.push_back(space.vertex(static_cast<int>(c[0]), static_cast<int>(c[1])));
-    }
-    if (path.size() < 2 || path.front() != vs || path.back() != vg)
-      throw OptionError("--target-path", "must run from --start to --goal");
-    try {
-      query.target.push_back(search::path_signature(space, path));
-    } catch (const std::invalid_argument& e) {
-      throw OptionError("--target-path", std::string(e.what()) + " (not a legal move on the map)");
-    }
+  std::vector<std::uint32_t> path;
+  for (const auto& c : r.target_path) {
+    if (c.size() != 2) throw OptionError("--target-path", "cells are X,Y");
+    if (!map->grid.inside(static_cast<int>(c[0]), static_cast<int>(c[1])))
+      throw OptionError("--target-path", "a cell is outside the map");
+    path.push_back(space.vertex(static_cast<int>(c[0]), static_cast<int>(c[1])));
   }
-  auto visitor = progress_visitor(r);
-  const auto sr = search::lifted_astar(space, vs, vg, query, r.bounds, visitor);
+  if (!r.target_path.empty() && (path.size() < 2 || path.front() != vs || path.back() != vg))
+    throw OptionError("--target-path", "must run from --start to --goal");
+  search::SearchResult<std::uint32_t> sr;
+  std::unique_ptr<search::CollapsedSpace<search::GridSpace2D>> collapsed;
+  if (!r.collapse.empty()) {
+    const kernel::GridMap2D mask = io::read_map_any(r.collapse);
+    if (mask.grid.width != map->grid.width || mask.grid.height != map->grid.height)
+      throw InputError(r.collapse + ": the mask is " + std::to_string(mask.grid.width) + " x " +
+                       std::to_string(mask.grid.height) + " but the map is " + std::to_string(map->grid.width) + " x " +
+                       std::to_string(map->grid.height));
+    const int w = map->grid.width;
+    const auto co = collapse_options(
+        r, mask.grid.occupied, [&](std::size_t v) { return map->grid.occupied[v] == 0; },
+        [&](std::size_t v) { return "cell " + std::to_string(v % w) + "," + std::to_string(v / w); });
+    check_collapse_ends(r, co, vs, vg);
+    auto ss = collapsed_search<search::GridSpace2D>(
+        r, [&](int) { return base; }, co, vs, vg, query, path, "map");
+    sr = std::move(ss.result);
+    collapsed = std::move(ss.space);
+  } else {
+    if (r.heuristic == Heuristic::Exact) space.use_exact_heuristic(vg);
+    if (!path.empty()) {
+      try {
+        query.target.push_back(search::path_signature(space, path));
+      } catch (const std::invalid_argument& e) {
+        throw OptionError("--target-path", std::string(e.what()) + " (not a legal move on the map)");
+      }
+    }
+    auto visitor = progress_visitor(r);
+    sr = search::lifted_astar(space, vs, vg, query, r.bounds, visitor);
+  }
 
   out.kind = MapKind::Map2D;
   out.map = map->source;
@@ -365,19 +503,17 @@ PlanResult plan_2d(const PlanRequest& r) {
     }
     out.classes.push_back(std::move(pc));
   }
+  if (collapsed) {
+    add_collapse(out, r, *collapsed, sr, [&](std::uint32_t v) {
+      return std::vector<double>{double(space.x_of(v)), double(space.y_of(v))};
+    });
+    out.collapse->cells = collapsed->options().in_region;
+  }
   copy_stats(out, sr);
   return out;
 }
 
 // ---- D-dimensional and time grids, roadmaps ------------------------------------------------------------------
-
-search::BaseGraphOptions base_options(const PlanRequest& r) {
-  search::BaseGraphOptions o;
-  o.exact_heuristic = r.heuristic == Heuristic::Exact;
-  o.signatures = r.signatures.value_or(search::EdgeSignatureKind::Exact);
-  o.precompute_threads = r.threads.value_or(0);
-  return o;
-}
 
 // Classes of a grid-like space: cells as paths, cell centres as points.
 template <class Space>
@@ -425,6 +561,42 @@ PlanResult plan_nd(const PlanRequest& r) {
   if (!r.target_path.empty() &&
       (target_path.size() < 2 || target_path.front() != grid->index(start) || target_path.back() != grid->index(goal)))
     throw OptionError("--target-path", "must run from --start to --goal");
+  if (!r.collapse.empty()) {
+    const kernel::GridND mask = io::read_grid_json(r.collapse);
+    if (mask.shape != grid->shape)
+      throw InputError(r.collapse + ": the mask's shape differs from the shape of " + r.map);
+    const auto co = collapse_options(
+        r, mask.occupied, [&](std::size_t v) { return grid->occupied[v] == 0; },
+        [&](std::size_t v) {
+          std::string c;
+          for (int x : grid->cell(static_cast<std::uint32_t>(v))) c += (c.empty() ? "cell " : ",") + std::to_string(x);
+          return c;
+        });
+    const std::uint32_t vs = grid->index(start), vg = grid->index(goal);
+    check_collapse_ends(r, co, vs, vg);
+    const auto kind = base_options(r).signatures;
+    auto cs = collapsed_search<search::GridSpaceND>(
+        r,
+        [&](int attempt) {
+          return std::make_shared<search::GridSpaceND>(grid, skeleton, chebyshev, 1.0, attempt, kind);
+        },
+        co, vs, vg, make_query(r, skeleton.components.size()), target_path, "grid");
+    out.kind = MapKind::GridND;
+    out.map = r.map;
+    out.shape = grid->shape;
+    out.dimension = D;
+    out.connectivity = chebyshev ? full : 2 * D;
+    out.start.assign(start.begin(), start.end());
+    out.goal.assign(goal.begin(), goal.end());
+    out.obstacles = skeleton.components.size();
+    grid_classes(out, cs.result, cs.space->base(), skeleton, r.phi);
+    add_collapse(out, r, *cs.space, cs.result, [&](std::uint32_t v) {
+      const auto c = grid->cell(v);
+      return std::vector<double>(c.begin(), c.end());
+    });
+    copy_stats(out, cs.result);
+    return out;
+  }
   search::QueryPreparation<search::GridSpaceND> prepare;
   if (!target_path.empty())
     prepare = [&](const search::GridSpaceND& s, search::ClassQuery& q) {
@@ -526,8 +698,30 @@ PlanResult plan_roadmap(const PlanRequest& r) {
         throw OptionError("--target-path", std::string(e.what()) + " (not an edge of the roadmap)");
       }
     };
-  const auto ss = search::lifted_astar_roadmap(map, skeleton, s, g, make_query(r, skeleton.components.size()), r.bounds,
-                                               base_options(r), progress_visitor(r), prepare);
+  std::unique_ptr<search::CollapsedSpace<search::RoadmapSpace>> collapsed;
+  search::SpaceSearch<search::RoadmapSpace> ss;
+  if (!r.collapse.empty()) {
+    if (r.collapse != "collapse")
+      throw OptionError("--collapse", "on roadmaps names the vertex key that marks the region: 'collapse' (1 = in L)");
+    if (map->collapse.empty()) throw InputError(r.map + ": no vertex has the key 'collapse' that --collapse names");
+    const auto co = collapse_options(
+        r, map->collapse, [](std::size_t) { return true; },
+        [](std::size_t v) { return "vertex " + std::to_string(v); });
+    check_collapse_ends(r, co, s, g);
+    const auto o = base_options(r);
+    auto cs = collapsed_search<search::RoadmapSpace>(
+        r,
+        [&](int attempt) {
+          return std::make_shared<search::RoadmapSpace>(map, skeleton, attempt, o.signatures,
+                                                        std::max(1, o.precompute_threads));
+        },
+        co, s, g, make_query(r, skeleton.components.size()), target_path, "roadmap");
+    ss.result = std::move(cs.result);
+    collapsed = std::move(cs.space);
+  } else {
+    ss = search::lifted_astar_roadmap(map, skeleton, s, g, make_query(r, skeleton.components.size()), r.bounds,
+                                      base_options(r), progress_visitor(r), prepare);
+  }
   PlanResult out;
   out.kind = MapKind::Roadmap;
   out.map = r.map;
@@ -552,6 +746,10 @@ PlanResult plan_roadmap(const PlanRequest& r) {
     if (r.phi) pc.phi = path_phi(pc.points, skeleton);
     out.classes.push_back(std::move(pc));
   }
+  if (collapsed)
+    add_collapse(out, r, *collapsed, ss.result, [&](std::uint32_t v) {
+      return std::vector<double>(map->coords.col(v).data(), map->coords.col(v).data() + map->dimension);
+    });
   copy_stats(out, ss.result);
   return out;
 }
@@ -714,9 +912,23 @@ json plan_json(const PlanResult& r) {
     if (!c.vertices.empty()) jc["vertices"] = c.vertices;
     if (c.arrival_step) jc["arrival_step"] = *c.arrival_step;
     if (!c.phi.empty()) jc["phi"] = c.phi;
+    if (c.collapse_component) {
+      jc["collapse_component"] = *c.collapse_component;
+      jc["raw_signature"] = search::to_dense(c.raw_signature, r.obstacles);
+      jc["raw_signature_sparse"] = sparse_json(c.raw_signature);
+    }
     classes.push_back(jc);
   }
   j["classes"] = classes;
+  if (r.collapse) {
+    const CollapseSummary& c = *r.collapse;
+    json comps = json::array();
+    for (std::size_t k = 0; k < c.component_goals.size(); ++k)
+      comps.push_back(json{{"goal", numbers(c.component_goals[k])}, {"vertices", c.component_sizes[k]}});
+    j["collapse"] =
+        json{{"region", c.source},  {"mode", c.mode},       {"cost", c.cost},          {"vertices", c.vertices},
+             {"components", comps}, {"lattice", c.lattice}, {"rank", c.lattice.size()}};
+  }
   if (r.classes.empty()) j["unreachable"] = r.unreachable;
   j["expanded"] = r.expanded;
   j["generated"] = r.generated;
@@ -739,13 +951,16 @@ void write_plan_outputs(const PlanRequest& request, const PlanResult& result) {
       io::SvgPath p;
       for (const auto& cell : c.path) p.cells.emplace_back(static_cast<int>(cell[0]), static_cast<int>(cell[1]));
       p.label = "class " + std::to_string(c.rank) + ", cost " + std::to_string(c.cost);
+      p.in_region = c.in_collapse;
       paths.push_back(std::move(p));
     }
     std::vector<std::pair<int, int>> pts;
     for (const auto& p : result.obstacle_points) pts.emplace_back(static_cast<int>(p[0]), static_cast<int>(p[1]));
-    out.add(request.svg_out, io::grid_paths_svg(result.map2d->grid, pts, paths,
-                                                {static_cast<int>(result.start[0]), static_cast<int>(result.start[1])},
-                                                {static_cast<int>(result.goal[0]), static_cast<int>(result.goal[1])}));
+    out.add(request.svg_out,
+            io::grid_paths_svg(result.map2d->grid, pts, paths,
+                               {static_cast<int>(result.start[0]), static_cast<int>(result.start[1])},
+                               {static_cast<int>(result.goal[0]), static_cast<int>(result.goal[1])},
+                               result.collapse ? result.collapse->cells : std::vector<std::uint8_t>{}));
   }
   if (!request.polylines_out.empty()) {
     const bool obj = io::has_extension(request.polylines_out, ".obj");

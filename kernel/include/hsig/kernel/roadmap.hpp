@@ -18,6 +18,9 @@ struct Roadmap {
     double cost;      ///< > 0: the file's weight, or the Euclidean length
   };
   std::vector<Edge> edges;  ///< the edges, each once
+  /// Per vertex: the file's vertex key `collapse` (1 = in the collapsed region of a quotient-space search, 0 or
+  /// absent = not); empty when no vertex has the key.
+  std::vector<std::uint8_t> collapse;
   /// n, the number of vertices.
   std::size_t vertex_count() const { return static_cast<std::size_t>(coords.cols()); }
 };

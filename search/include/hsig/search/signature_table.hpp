@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <unordered_map>
 #include <utility>
 #include <vector>
@@ -36,6 +37,14 @@ class SignatureTable {
   std::uint32_t add_increment(const SparseSignature& inc);
   /// The id of get(sig) + increment(inc), cached.  Throws std::overflow_error past 32-bit entries.
   std::uint32_t apply(std::uint32_t sig, std::uint32_t inc);
+  /// The increment of an id from add_increment.
+  const SparseSignature& increment(std::uint32_t id) const { return increments_[id]; }
+  /// The number of increments registered (ids 0 .. n-1).
+  std::size_t increment_count() const { return increments_.size(); }
+  /// From now on every signature is interned as `canonical(s)`: a quotient space's representative modulo its
+  /// lattice (IntegerLattice::reduce).  Set it before the table interns anything but zero (std::logic_error
+  /// otherwise), and canonical(0) must be 0.
+  void set_canonical_form(std::function<SparseSignature(const SparseSignature&)> canonical);
   /// The dense form of id over `m` obstacles.
   std::vector<std::int64_t> dense(std::uint32_t id, std::size_t m) const;
 
@@ -55,6 +64,7 @@ class SignatureTable {
   std::vector<SparseSignature> increments_{SparseSignature{}};
   std::unordered_map<SparseSignature, std::uint32_t, Hash> increment_index_;
   std::unordered_map<std::uint64_t, std::uint32_t> transitions_;
+  std::function<SparseSignature(const SparseSignature&)> canonical_;
 };
 
 }  // namespace hsig::search

@@ -3,8 +3,8 @@
 // Required, for `const S& s`, `typename S::Vertex v, goal`:
 //   typename S::Vertex                         an unsigned integer type of at most 32 bits (vertex ids)
 //   s.for_each_neighbor(v, f)                  calls f(Vertex u, double cost, std::uint32_t increment) for every
-//                                              edge v -> u; cost > 0 and finite; increment is an id registered in
-//                                              s.table() (0: the edge crosses nothing)
+//                                              edge v -> u; cost >= 0 and finite (0: inside a collapsed region);
+//                                              increment is an id registered in s.table() (0: the edge crosses nothing)
 //   s.heuristic(v, goal) -> double             admissible and consistent lower bound on the cost from v to goal;
 //                                              +inf when the goal cannot be reached from v
 //   s.table() -> SignatureTable&               the table the increments are registered in (the search interns

@@ -37,7 +37,13 @@ struct PlanRequest {
   std::string skeleton;              ///< chain file (checked against the map); empty: extracted from the map
   std::optional<std::size_t> min_obstacle_cells;  ///< 2-D maps: smaller components block but carry no class
   std::optional<std::size_t> max_skeleton_cells;  ///< grids, time grids, meshes: bound on the skeleton's complexes
-  std::size_t classes = 1;                        ///< k
+  /// The collapsed region L (paper section 7): a mask of the map's size (2-D maps: an image or map file, cells the
+  /// map reader calls occupied are in L; grid JSON: a grid JSON of the same shape); roadmaps: "collapse", the
+  /// vertex key (1 = in L).  Empty: no collapse.
+  std::string collapse;
+  std::optional<double> collapse_cost;  ///< with collapse: the cost of an edge with both ends in L (default 0)
+  bool connected = false;   ///< with collapse: the two-phase search that keeps each path's part outside L connected
+  std::size_t classes = 1;  ///< k
   std::optional<int> connectivity;         ///< 2-D: 4 or 8; D-dimensional grids: 2D or 3^D - 1 (default: the latter)
   Heuristic heuristic = Heuristic::Exact;  ///< what guides the search
   std::optional<search::EdgeSignatureKind> signatures;  ///< grid JSON, time grids, roadmaps (default exact)
@@ -58,15 +64,31 @@ struct PlanRequest {
 
 /// One homology class of the result.
 struct PlanClass {
-  std::size_t rank = 0;                         ///< 1 = least cost
-  double cost = 0;                              ///< the path's cost
-  search::SparseSignature signature;            ///< obstacle -> winding / linking number
-  std::vector<std::vector<double>> path;        ///< cells (2-D maps, grids; time last on time grids) or coordinates
-  std::vector<std::vector<double>> path_world;  ///< ROS maps: cell centres in metres
-  std::vector<std::uint32_t> vertices;          ///< roadmaps: the vertex ids
-  std::vector<std::vector<double>> points;      ///< the path as points in R^D (cell centres), for phi and outputs
-  std::vector<double> phi;                      ///< with PlanRequest::phi: one value per obstacle
-  std::optional<int> arrival_step;              ///< time grids
+  std::size_t rank = 0;                           ///< 1 = least cost
+  double cost = 0;                                ///< the path's cost
+  search::SparseSignature signature;              ///< obstacle -> winding / linking number
+  std::vector<std::vector<double>> path;          ///< cells (2-D maps, grids; time last on time grids) or coordinates
+  std::vector<std::vector<double>> path_world;    ///< ROS maps: cell centres in metres
+  std::vector<std::uint32_t> vertices;            ///< roadmaps: the vertex ids
+  std::vector<std::vector<double>> points;        ///< the path as points in R^D (cell centres), for phi and outputs
+  std::vector<double> phi;                        ///< with PlanRequest::phi: one value per obstacle
+  std::optional<int> arrival_step;                ///< time grids
+  std::optional<std::size_t> collapse_component;  ///< with a collapsed region: the component of L the path ends in
+  search::SparseSignature raw_signature;  ///< with a collapsed region: the path's own signature (`signature` is its
+                                          ///< canonical form modulo Q)
+  std::vector<bool> in_collapse;          ///< with a collapsed region: per path vertex, whether it lies in L
+};
+
+/// The collapsed region of a quotient-space search and what was computed from it.
+struct CollapseSummary {
+  std::string source;                                ///< the mask file (or the roadmap's vertex key)
+  std::string mode;                                  ///< "identified" or "connected"
+  double cost = 0;                                   ///< cost of an edge inside L
+  std::size_t vertices = 0;                          ///< vertices (cells) in L
+  std::vector<std::vector<double>> component_goals;  ///< per component of L: its goal (cells or coordinates)
+  std::vector<std::size_t> component_sizes;          ///< per component of L: its vertices
+  std::vector<std::vector<std::int64_t>> lattice;    ///< Q's basis (Hermite normal form), dense over the obstacles
+  std::vector<std::uint8_t> cells;                   ///< 2-D maps: the region per cell, for the SVG
 };
 
 /// What plan() found, with everything its outputs need.
@@ -103,6 +125,7 @@ struct PlanResult {
   bool unreachable = false;                                 ///< the goal cannot be reached at all
   int status = 0;                                           ///< exit status: 0 classes found, 1 none within the bounds
   std::shared_ptr<const kernel::GridMap2D> map2d;           ///< 2-D maps: for the SVG
+  std::optional<CollapseSummary> collapse;                  ///< with a collapsed region
 };
 
 /// Runs the request.  Throws OptionError / kernel::InputError for bad input or options (exit 2),
