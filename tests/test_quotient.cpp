@@ -521,6 +521,27 @@ TEST(CollapseCli, PaperExampleBothModesWithLatticeAndPicture) {
   EXPECT_NEAR(costs[0][0], costs[1][0], 1e-9);
 }
 
+TEST(CollapseCli, TwoStripsAreTwoComponents) {
+  using nlohmann::json;
+  const std::string q = kSearch + "quotient/";
+  const auto r = hsig::test::run_cli("plan --map " + q + "two_obstacles.map --start 29,6 --goal 1,20 -k 6 --collapse " +
+                                     q + "two_strips.mask.map");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const json j = json::parse(r.out);
+  ASSERT_EQ(j["collapse"]["components"].size(), 2u);
+  EXPECT_EQ(j["collapse"]["components"][0]["goal"], json::parse("[1, 20]"));
+  EXPECT_EQ(j["collapse"]["components"][1]["goal"], json::parse("[56, 10]"));  // the lowest vertex of the other
+  EXPECT_EQ(j["collapse"]["rank"], 0);
+  std::set<int> reached;
+  for (const auto& c : j["classes"]) {
+    reached.insert(c["collapse_component"].get<int>());
+    EXPECT_EQ(c["signature"], c["raw_signature"]);  // Q = 0: nothing to reduce
+    const auto goal = j["collapse"]["components"][c["collapse_component"].get<int>()]["goal"];
+    EXPECT_EQ(c["path"].back(), goal);
+  }
+  EXPECT_EQ(reached.size(), 2u);
+}
+
 TEST(CollapseCli, BadRegionsAndOptionsAreRefused) {
   hsig::test::TempDir d("hsig_collapse_bad");
   const std::string q = kSearch + "quotient/";
