@@ -7,7 +7,7 @@ find_package(Threads REQUIRED)
 hsig_library(kernel SOURCES
   kernel/src/chain.cpp kernel/src/grid.cpp kernel/src/curves.cpp kernel/src/mesh.cpp kernel/src/closed_forms.cpp
   kernel/src/quadrature.cpp kernel/src/exact.cpp kernel/src/partition_sum.cpp kernel/src/signature.cpp
-  kernel/src/generators.cpp kernel/src/linking.cpp kernel/src/box_tree.cpp)
+  kernel/src/generators.cpp kernel/src/linking.cpp kernel/src/box_tree.cpp kernel/src/certified_linking.cpp)
 # The floating-point kernels (quadrature, closed forms) vectorize only with sqrt free of errno and selects free of
 # FP-trap semantics; nothing there reads errno or exception flags.  The exact predicates (exact.cpp) keep the
 # default floating-point semantics that CGAL's interval arithmetic relies on.

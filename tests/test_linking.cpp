@@ -7,6 +7,8 @@
 #include <sstream>
 
 #include "hsig/io/bcc.hpp"
+#include "hsig/kernel/certified_linking.hpp"
+#include "hsig/kernel/errors.hpp"
 #include "hsig/kernel/generators.hpp"
 #include "hsig/kernel/linking.hpp"
 
@@ -52,7 +54,113 @@ TEST_P(YarnCertificates, ExactLinkingMatchesCertificateAtConvergedSampling) {
   EXPECT_EQ(linking_matrix_exact(finer).matrix, cert);
 }
 
+TEST_P(YarnCertificates, CertifiedLinkingMatchesCertificate) {
+  const std::string name = GetParam();
+  if (!std::filesystem::exists(kCurves + name + ".bcc")) GTEST_SKIP() << "shared data not present";
+  const CurveSet file = io::read_bcc(kCurves + name + ".bcc");
+  const Eigen::MatrixXd cert = certificate(kCurves + name + ".linking.txt");
+  const CertifiedLinking c = certified_linking(file, name);
+  EXPECT_EQ(c.linking.matrix, cert) << name;
+  EXPECT_GE(c.segments, c.spans);
+  std::size_t edges = 0;
+  for (const auto& l : c.loops) edges += l.simplex_count();
+  EXPECT_EQ(edges, c.segments);
+  // The proof itself, checked from outside: the polygons' vertices lie on the splines (the chords' ends are
+  // de Casteljau points, parameters k / 2^d of their spans), so a fine uniform sampling links the same way.
+  EXPECT_EQ(linking_matrix_exact(sample_curves(file, 16, name)).matrix, cert) << name;
+}
+
 INSTANTIATE_TEST_SUITE_P(SharedData, YarnCertificates, ::testing::Values("glove", "knittubeinit", "knittubebroken"));
+
+namespace {
+
+// A closed cubic Bézier curve from straight segments through the given corners (control points at thirds).
+SplineCurve bezier_polygon(const std::vector<Eigen::Vector3d>& corners) {
+  SplineCurve c;
+  c.closed = true;
+  c.control.resize(3, 3 * static_cast<long>(corners.size()));
+  for (std::size_t i = 0; i < corners.size(); ++i) {
+    const Eigen::Vector3d a = corners[i], b = corners[(i + 1) % corners.size()];
+    c.control.col(3 * i) = a;
+    c.control.col(3 * i + 1) = (2 * a + b) / 3;
+    c.control.col(3 * i + 2) = (a + 2 * b) / 3;
+  }
+  return c;
+}
+
+// The unit circle in the z = `z` plane as 4 cubic Bézier spans (the standard 0.5523 handles), centred at (cx, 0, z)
+// in the plane spanned by axes (a, b).
+SplineCurve bezier_circle(const Eigen::Vector3d& centre, int a, int b) {
+  const double k = 0.5522847498;
+  SplineCurve c;
+  c.closed = true;
+  c.control.resize(3, 12);
+  const double px[12] = {1, 1, k, 0, -k, -1, -1, -1, -k, 0, k, 1};
+  const double py[12] = {0, k, 1, 1, 1, k, 0, -k, -1, -1, -1, -k};
+  for (int i = 0; i < 12; ++i) {
+    Eigen::Vector3d p = centre;
+    p[a] += px[i];
+    p[b] += py[i];
+    c.control.col(i) = p;
+  }
+  return c;
+}
+
+}  // namespace
+
+TEST(CertifiedLinking, ResolvesWhatOneSamplePerSpanGetsWrong) {
+  // A vertical loop through (0.6, 0.6): inside the unit circle (distance 0.85), outside the square of its four
+  // span ends (|x| + |y| = 1.2 > 1).  The circle links it once; its chords do not.
+  CurveSet set;
+  set.kind = SplineKind::Bezier;
+  set.curves.push_back(bezier_circle(Eigen::Vector3d::Zero(), 0, 1));
+  set.curves.push_back(bezier_polygon({{0.6, 0.6, -2}, {0.6, 0.6, 2}, {5, 5, 2}, {5, 5, -2}}));
+  const double coarse = linking_matrix_exact(sample_curves(set, 1, "test")).matrix(0, 1);
+  EXPECT_EQ(coarse, 0) << "one sample per span misses the link";
+  const CertifiedLinking c = certified_linking(set, "test");
+  EXPECT_EQ(std::abs(c.linking.matrix(0, 1)), 1);
+  EXPECT_EQ(c.linking.matrix(0, 1), linking_matrix_exact(sample_curves(set, 64, "test")).matrix(0, 1));
+  EXPECT_GT(c.segments, c.spans);
+  EXPECT_GE(c.rounds, 1);
+  // Moved outside the circle (distance 1.13), it is not linked, and certification says so.
+  set.curves[1] = bezier_polygon({{0.8, 0.8, -2}, {0.8, 0.8, 2}, {5, 5, 2}, {5, 5, -2}});
+  EXPECT_EQ(certified_linking(set, "test").linking.matrix(0, 1), 0);
+}
+
+TEST(CertifiedLinking, CurvesThatMeetAreRefused) {
+  // A circle in the xz-plane through (1, 0, 0), a point of the unit circle in the xy-plane.
+  CurveSet set;
+  set.kind = SplineKind::Bezier;
+  set.curves.push_back(bezier_circle(Eigen::Vector3d::Zero(), 0, 1));
+  set.curves.push_back(bezier_circle(Eigen::Vector3d(1, 0, 1), 0, 2));
+  try {
+    certified_linking(set, "touching.bcc");
+    FAIL() << "touching curves were certified";
+  } catch (const DegenerateGeometry& e) {
+    EXPECT_NE(std::string(e.what()).find("touching.bcc"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("curves 0 and 1"), std::string::npos) << e.what();
+  }
+}
+
+TEST(CertifiedLinking, EveryCurveKindAgreesWithFineSampling) {
+  // Two linked loops written as Catmull-Rom, B-spline and polyline control polygons: the certified matrix equals
+  // a fine sampling's, and the link is the Hopf link's +-1.
+  const Chain hopf = hopf_link(12);
+  for (const SplineKind kind : {SplineKind::CatmullRom, SplineKind::BSpline, SplineKind::Polyline}) {
+    CurveSet set;
+    set.kind = kind;
+    for (const auto& comp : hopf.components) {
+      SplineCurve c;
+      c.closed = true;
+      c.control = comp.vertices;
+      set.curves.push_back(c);
+    }
+    const CertifiedLinking cert = certified_linking(set, "hopf");
+    EXPECT_EQ(std::abs(cert.linking.matrix(0, 1)), 1) << static_cast<int>(kind);
+    EXPECT_EQ(cert.linking.matrix, linking_matrix_exact(sample_curves(set, 32, "hopf")).matrix)
+        << static_cast<int>(kind);
+  }
+}
 
 TEST(Linking, ThousandsOfLoops) {
   // 2000 rings of 50 segments (10^5 segments): neighbours link, with the sign worked out in generators.hpp.

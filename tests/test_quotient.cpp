@@ -627,4 +627,16 @@ TEST(CollapseCli, GridJsonAndRoadmapRegions) {
                                        " --start '#5' --goal '#3' --collapse other");
   EXPECT_EQ(bad.status, 2);
   EXPECT_NE(bad.err.find("--collapse"), std::string::npos) << bad.err;
+  // A key value other than 0 or 1 is refused by the reader, naming the file and the vertex.
+  {
+    std::ifstream in(d / "ring.graphml");
+    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    text.replace(text.find("<data key=\"c\">1</data>"), 22, "<data key=\"c\">2</data>");
+    std::ofstream(d / "bad.graphml") << text;
+  }
+  const auto two = hsig::test::run_cli("plan --map " + (d / "bad.graphml") + " --skeleton " + (d / "centre.json") +
+                                       " --start '#5' --goal '#3' --collapse collapse");
+  EXPECT_EQ(two.status, 2);
+  EXPECT_NE(two.err.find("bad.graphml"), std::string::npos) << two.err;
+  EXPECT_NE(two.err.find("vertex 0"), std::string::npos) << two.err;
 }

@@ -13,7 +13,10 @@ BoxTree::BoxTree(int m, std::vector<double> boxes) : m_(m), boxes_(std::move(box
   order_.resize(count_);
   std::iota(order_.begin(), order_.end(), 0);
   if (count_) {
-    nodes_.reserve(2 * count_ / 4 + 8);
+    // Leaves hold 2..4 boxes and every split halves, so there are fewer than count_ / 2 leaves: 2 count_ nodes
+    // bound the tree.
+    nodes_.reserve(count_ + 8);
+    node_boxes_.reserve((count_ + 8) * 2 * m_);
     build(0, count_, 0);
   }
 }
@@ -23,18 +26,21 @@ void BoxTree::query(const double* box, const std::function<void(std::size_t)>& f
 std::size_t BoxTree::build(std::size_t first, std::size_t count, int depth) {
   const std::size_t id = nodes_.size();
   nodes_.emplace_back();
+  node_boxes_.resize(node_boxes_.size() + 2 * m_);
   Node n;
+  double box[32];  // this node's box, m <= 16
   for (int d = 0; d < m_; ++d) {
-    n.box[2 * d] = INFINITY;
-    n.box[2 * d + 1] = -INFINITY;
+    box[2 * d] = INFINITY;
+    box[2 * d + 1] = -INFINITY;
   }
   for (std::size_t k = first; k < first + count; ++k) {
     const double* b = &boxes_[order_[k] * 2 * m_];
     for (int d = 0; d < m_; ++d) {
-      n.box[2 * d] = std::min(n.box[2 * d], b[2 * d]);
-      n.box[2 * d + 1] = std::max(n.box[2 * d + 1], b[2 * d + 1]);
+      box[2 * d] = std::min(box[2 * d], b[2 * d]);
+      box[2 * d + 1] = std::max(box[2 * d + 1], b[2 * d + 1]);
     }
   }
+  std::copy(box, box + 2 * m_, node_boxes_.begin() + static_cast<std::ptrdiff_t>(id * 2 * m_));
   if (count <= 4 || depth > 60) {
     n.first = first;
     n.count = count;
@@ -45,7 +51,7 @@ std::size_t BoxTree::build(std::size_t first, std::size_t count, int depth) {
   int axis = 0;
   double widest = -1;
   for (int d = 0; d < m_; ++d) {
-    const double w = n.box[2 * d + 1] - n.box[2 * d];
+    const double w = box[2 * d + 1] - box[2 * d];
     if (std::isfinite(w) && w > widest) {
       widest = w;
       axis = d;

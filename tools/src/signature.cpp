@@ -6,6 +6,7 @@
 #include "hsig/io/bcc.hpp"
 #include "hsig/io/chain_files.hpp"
 #include "hsig/io/file_kind.hpp"
+#include "hsig/kernel/certified_linking.hpp"
 #include "hsig/kernel/curves.hpp"
 #include "hsig/kernel/generators.hpp"
 #include "hsig/kernel/linking.hpp"
@@ -68,21 +69,23 @@ SignatureResult linking(const SignatureRequest& q) {
   kernel::LinkingResult lr;
   bool have = false;
   if (bcc && q.bcc_samples.value_or(0) == 0) {
-    // Sampling chosen so that doubling it changes no linking number (exact counts decide).
+    // The splines' own linking numbers: spans refined until no two curves' control hulls meet (certified_linking).
     const kernel::CurveSet curves = io::read_bcc(q.cycle);
     if (curves.curves.empty()) throw kernel::InputError(q.cycle + ": the file holds no curves");
-    auto conv = kernel::linking_at_converged_sampling(curves, q.cycle);
-    loops = std::move(conv.loops);
-    r.bcc_samples = conv.samples;
-    r.bcc_samples_tried = conv.tried;
+    auto cert = kernel::certified_linking(curves, q.cycle);
+    loops = std::move(cert.loops);
+    r.bcc_sampling = "certified";
+    r.bcc_spans = cert.spans;
+    r.bcc_rounds = cert.rounds;
     if (opt.method == kernel::LinkingMethod::Exact) {
-      lr = std::move(conv.linking);
+      lr = std::move(cert.linking);
       have = true;
     }
   } else if (bcc) {
     if (*q.bcc_samples < 1 || *q.bcc_samples > 4096) throw OptionError("--bcc-samples", "must be in 0 .. 4096");
     loops = io::read_bcc_loops(q.cycle, *q.bcc_samples);
     r.bcc_samples = *q.bcc_samples;
+    r.bcc_sampling = "fixed";
   } else {
     const kernel::Chain W = io::read_chain_any(q.cycle);
     if (W.dimension != 3) throw kernel::InputError(q.cycle + ": linking matrices need loops in R^3");
@@ -210,8 +213,10 @@ json signature_json(const SignatureResult& r) {
   if (r.mode == SignatureResult::Mode::Linking) {
     j["loops"] = r.rows.size();
     j["segments"] = r.segments;
+    if (!r.bcc_sampling.empty()) j["bcc_sampling"] = r.bcc_sampling;
     if (r.bcc_samples) j["bcc_samples"] = *r.bcc_samples;
-    if (!r.bcc_samples_tried.empty()) j["bcc_samples_tried"] = r.bcc_samples_tried;
+    if (r.bcc_spans) j["bcc_spans"] = *r.bcc_spans;
+    if (r.bcc_rounds) j["bcc_refinement_rounds"] = *r.bcc_rounds;
     if (r.error_bound) j["error_bound"] = *r.error_bound;
     json nz = json::array();
     for (Eigen::Index a = 0; a < r.phi.rows(); ++a)

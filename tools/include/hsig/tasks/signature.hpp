@@ -20,7 +20,7 @@ struct SignatureRequest {
   std::string method = "auto";
   std::optional<double> tolerance;        ///< quadrature: target for each entry's error estimate (default 1e-9)
   std::optional<std::size_t> max_pieces;  ///< quadrature: simplex-pair pieces per entry (default 4,000,000)
-  std::optional<int> bcc_samples;         ///< BCC input: points per span (0 or none: converged sampling)
+  std::optional<int> bcc_samples;         ///< BCC input: points per span (0 or none: certified refinement)
   std::optional<double> theta;            ///< Barnes–Hut opening ratio (default 0.5)
   std::string json_out;                   ///< empty or "-": standard output
   std::function<void(const std::string&)> progress;  ///< optional status lines
@@ -47,8 +47,10 @@ struct SignatureResult {
   std::size_t evaluations = 0;           ///< quadrature integrand evaluations
   std::size_t degenerate_simplices = 0;  ///< flat simplices in the inputs (valid, counted)
   std::size_t segments = 0;              ///< linking matrices: segments over all loops
-  std::optional<int> bcc_samples;        ///< BCC input: the samples per span used
-  std::vector<int> bcc_samples_tried;    ///< BCC input: the samplings computed on the way
+  std::string bcc_sampling;              ///< BCC input: "certified" (refined until proven) or "fixed" (--bcc-samples)
+  std::optional<int> bcc_samples;        ///< BCC input with --bcc-samples: the samples per span used
+  std::optional<std::size_t> bcc_spans;  ///< BCC input, certified: the spans of the splines (`segments`: after)
+  std::optional<int> bcc_rounds;         ///< BCC input, certified: refinement rounds
   std::optional<double> error_bound;     ///< Barnes–Hut
   std::string example;                   ///< the paper example's description
   double seconds = 0;                    ///< wall-clock time

@@ -23,8 +23,9 @@ class BoxTree {
     int top = 0;
     stack[top++] = 0;
     while (top) {
-      const Node& n = nodes_[stack[--top]];
-      if (!overlaps(n.box, box)) continue;
+      const std::size_t id = stack[--top];
+      const Node& n = nodes_[id];
+      if (!overlaps(&node_boxes_[id * 2 * m_], box)) continue;
       if (n.count) {
         for (std::size_t k = n.first; k < n.first + n.count; ++k)
           if (overlaps(&boxes_[order_[k] * 2 * m_], box)) f(order_[k]);
@@ -36,8 +37,8 @@ class BoxTree {
   }
 
  private:
+  // A node's box is kept apart, in node_boxes_ (2 m doubles per node), so that a node is 32 bytes whatever m is.
   struct Node {
-    double box[32];  // up to m = 16
     std::size_t first = 0, count = 0, left = 0, right = 0;
   };
   bool overlaps(const double* a, const double* b) const {
@@ -52,6 +53,7 @@ class BoxTree {
   std::vector<double> boxes_;
   std::vector<std::size_t> order_;
   std::vector<Node> nodes_;
+  std::vector<double> node_boxes_;
 };
 
 }  // namespace hsig::kernel::detail

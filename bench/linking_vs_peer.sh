@@ -1,0 +1,60 @@
+#!/usr/bin/env bash
+# Whole-process linking matrices of the yarn models, hsig against the reference code of Qu & James, "Fast Linking
+# Numbers for Topology Verification of Loopy Structures" (SIGGRAPH 2021), measured in the same run: wall time
+# (median of REPS runs) and peak resident memory, and whether each tool's matrix matches the model's certificate.
+# The peer is not part of hsig: build it yourself outside this tree and pass its `verifycurves`, e.g.
+#   git clone https://github.com/antequ/fastlinkingnumbers /tmp/peer/src && cmake -S /tmp/peer/src -B /tmp/peer/build
+#   -DCMAKE_BUILD_TYPE=Release && make -C /tmp/peer/build verifycurves     (needs libgflags-dev; it builds with
+#   -O3 -march=native, hsig's Release with -O3 for generic x86-64)
+# Usage: bench/linking_vs_peer.sh HSIG_BINARY [VERIFYCURVES] [REPS]   (from the repository root)
+set -euo pipefail
+hsig=${1:?usage: bench/linking_vs_peer.sh HSIG_BINARY [VERIFYCURVES] [REPS]}
+peer=${2:-}
+reps=${3:-5}
+data=data/external/curves
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+
+# median wall seconds and max peak MiB of REPS runs of a command; sets $med and $mem
+measure() {
+  local times=() mems=()
+  for _ in $(seq "$reps"); do
+    /usr/bin/time -f "%e %M" -o "$work/t" "$@" > /dev/null 2>&1
+    local t kb
+    read -r t kb < "$work/t"
+    times+=("$t")
+    mems+=("$kb")
+  done
+  med=$(printf '%s\n' "${times[@]}" | sort -g | awk '{a[NR]=$1} END {print a[int((NR+1)/2)]}')
+  mem=$(printf '%s\n' "${mems[@]}" | sort -g | tail -1 | awk '{printf "%.1f", $1/1024}')
+}
+
+# The certificate's pairs (i,j,lk with i < j, non-zero) sorted, from a peer certificate file or hsig's JSON.
+cert_pairs() { tail -n +2 "$1" | awk -F, '$3 != 0 {i=$1; j=$2; if (i > j) {t=i; i=j; j=t}; print i","j","$3}' | sort; }
+hsig_pairs() {
+  python3 -c 'import json,sys; [print("%d,%d,%d" % (a, b, v)) for a, b, v in json.load(open(sys.argv[1]))["nonzero"]]' "$1" | sort
+}
+
+echo "| model | spans -> certified segments | hsig exact, certified | peer Barnes-Hut, 1 thread | peer BH, 2 threads | ratio hsig / peer 1 thread | memory hsig / peer (MiB) | both match the certificate |"
+echo "|---|---|---|---|---|---|---|---|"
+for m in glove knittubeinit knittubebroken; do
+  "$hsig" signature --cycle "$data/$m.bcc" -o "$work/$m.json"
+  spans=$(python3 -c 'import json,sys; j=json.load(open(sys.argv[1])); print(j["bcc_spans"], "->", j["segments"])' "$work/$m.json")
+  ok=yes
+  cmp -s <(hsig_pairs "$work/$m.json") <(cert_pairs "$data/$m.linking.txt") || ok="hsig differs"
+  measure "$hsig" signature --cycle "$data/$m.bcc" -o "$work/$m.json"
+  h=$med
+  hm=$mem
+  p1=- p2=- ratio=- pm=-
+  if [ -n "$peer" ]; then
+    OMP_NUM_THREADS=1 "$peer" -input "$data/$m.bcc" -output "$work/$m.peer.txt" > /dev/null 2>&1
+    cmp -s <(cert_pairs "$work/$m.peer.txt") <(cert_pairs "$data/$m.linking.txt") || ok="$ok; peer differs"
+    OMP_NUM_THREADS=1 measure "$peer" -input "$data/$m.bcc" -output "$work/$m.peer.txt"
+    p1=$med
+    pm=$mem
+    OMP_NUM_THREADS=2 measure "$peer" -input "$data/$m.bcc" -output "$work/$m.peer.txt"
+    p2=$med
+    ratio=$(awk -v a="$h" -v b="$p1" 'BEGIN {printf "%.2f", a / b}')
+  fi
+  echo "| $m | $spans | $h s | $p1 s | $p2 s | $ratio | $hm / $pm | $ok |"
+done
