@@ -501,7 +501,8 @@ TEST(CollapseCli, PaperExampleBothModesWithLatticeAndPicture) {
     EXPECT_NEAR(j["classes"][0]["cost"].get<double>(), costs[0][2], 1e-9);
     const auto b = hsig::test::run_cli(base + " --block '1,3'");
     ASSERT_EQ(b.status, 0) << b.err;
-    for (const auto& c : json::parse(b.out)["classes"]) EXPECT_NE(c["signature"], json::parse("[0, 2]"));
+    const json jb = json::parse(b.out);  // kept: a range-for over a member of a temporary would dangle
+    for (const auto& c : jb["classes"]) EXPECT_NE(c["signature"], json::parse("[0, 2]"));
     std::string around = "29,6";
     for (int y = 5; y >= 0; --y) around += ";29," + std::to_string(y);
     for (int x = 30; x <= 59; ++x) around += ";" + std::to_string(x) + ",0";
