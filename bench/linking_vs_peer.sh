@@ -35,17 +35,19 @@ hsig_pairs() {
   python3 -c 'import json,sys; [print("%d,%d,%d" % (a, b, v)) for a, b, v in json.load(open(sys.argv[1]))["nonzero"]]' "$1" | sort
 }
 
-echo "| model | spans -> certified segments | hsig exact, certified | peer Barnes-Hut, 1 thread | peer BH, 2 threads | ratio hsig / peer 1 thread | memory hsig / peer (MiB) | both match the certificate |"
-echo "|---|---|---|---|---|---|---|---|"
+echo "| model | spans -> certified segments | hsig exact, certified, 1 / 2 threads | peer Barnes-Hut, 1 / 2 threads | ratio hsig / peer, 1 / 2 threads | memory hsig / peer, 1 thread (MiB) | both match the certificate |"
+echo "|---|---|---|---|---|---|---|"
 for m in glove knittubeinit knittubebroken; do
   "$hsig" signature --cycle "$data/$m.bcc" -o "$work/$m.json"
   spans=$(python3 -c 'import json,sys; j=json.load(open(sys.argv[1])); print(j["bcc_spans"], "->", j["segments"])' "$work/$m.json")
   ok=yes
   cmp -s <(hsig_pairs "$work/$m.json") <(cert_pairs "$data/$m.linking.txt") || ok="hsig differs"
-  measure "$hsig" signature --cycle "$data/$m.bcc" -o "$work/$m.json"
+  measure "$hsig" signature --cycle "$data/$m.bcc" --threads 1 -o "$work/$m.json"
   h=$med
   hm=$mem
-  p1=- p2=- ratio=- pm=-
+  measure "$hsig" signature --cycle "$data/$m.bcc" --threads 2 -o "$work/$m.json"
+  h2=$med
+  p1=- p2=- ratio=- ratio2=- pm=-
   if [ -n "$peer" ]; then
     OMP_NUM_THREADS=1 "$peer" -input "$data/$m.bcc" -output "$work/$m.peer.txt" > /dev/null 2>&1
     cmp -s <(cert_pairs "$work/$m.peer.txt") <(cert_pairs "$data/$m.linking.txt") || ok="$ok; peer differs"
@@ -55,6 +57,7 @@ for m in glove knittubeinit knittubebroken; do
     OMP_NUM_THREADS=2 measure "$peer" -input "$data/$m.bcc" -output "$work/$m.peer.txt"
     p2=$med
     ratio=$(awk -v a="$h" -v b="$p1" 'BEGIN {printf "%.2f", a / b}')
+    ratio2=$(awk -v a="$h2" -v b="$p2" 'BEGIN {printf "%.2f", a / b}')
   fi
-  echo "| $m | $spans | $h s | $p1 s | $p2 s | $ratio | $hm / $pm | $ok |"
+  echo "| $m | $spans | $h / $h2 s | $p1 / $p2 s | $ratio / $ratio2 | $hm / $pm | $ok |"
 done

@@ -201,3 +201,42 @@ TEST(Linking, BarnesHutWithinItsBoundAndDirectAgrees) {
     EXPECT_GT(bh.far_pairs, 0u);
   }
 }
+
+TEST(Linking, ResultsDoNotDependOnTheThreadCount) {
+  // Generated links of several loops: every method gives bit-identical matrices on 1, 2, 3 and 8 threads.
+  std::vector<Component> loops = ring_chain(40, 60);
+  const Chain b = borromean_rings(90);
+  for (const auto& c : b.components)
+    loops.push_back(transformed(c, Eigen::Matrix3d::Identity(), Eigen::Vector3d(0, 30, 0)));
+  for (const LinkingMethod m : {LinkingMethod::Exact, LinkingMethod::Direct, LinkingMethod::BarnesHut}) {
+    LinkingOptions o;
+    o.method = m;
+    o.threads = 1;
+    const LinkingResult one = linking_matrix(loops, o);
+    for (const int t : {2, 3, 8}) {
+      o.threads = t;
+      const LinkingResult r = linking_matrix(loops, o);
+      EXPECT_TRUE(r.matrix == one.matrix) << to_string(m) << " on " << t << " threads";
+      EXPECT_EQ(r.near_pairs, one.near_pairs) << to_string(m);
+      EXPECT_EQ(r.far_pairs, one.far_pairs) << to_string(m);
+      EXPECT_EQ(r.candidates, one.candidates) << to_string(m);
+      EXPECT_EQ(r.error_bound, one.error_bound) << to_string(m);
+    }
+  }
+}
+
+TEST_P(YarnCertificates, CertifiedLinkingDoesNotDependOnTheThreadCount) {
+  const std::string name = GetParam();
+  if (!std::filesystem::exists(kCurves + name + ".bcc")) GTEST_SKIP() << "shared data not present";
+  const CurveSet file = io::read_bcc(kCurves + name + ".bcc");
+  CertifyOptions o;
+  o.threads = 1;
+  const CertifiedLinking one = certified_linking(file, name, o);
+  o.threads = 3;
+  const CertifiedLinking three = certified_linking(file, name, o);
+  EXPECT_EQ(one.segments, three.segments);
+  EXPECT_EQ(one.rounds, three.rounds);
+  EXPECT_TRUE(one.linking.matrix == three.linking.matrix);
+  ASSERT_EQ(one.loops.size(), three.loops.size());
+  for (std::size_t i = 0; i < one.loops.size(); ++i) EXPECT_TRUE(one.loops[i].vertices == three.loops[i].vertices) << i;
+}

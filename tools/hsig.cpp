@@ -84,8 +84,11 @@ int main(int argc, char** argv) {
   auto* o_pieces =
       sig->add_option("--max-pieces", s_pieces, "quadrature budget of simplex-pair pieces per entry (default 4000000)");
   auto* o_bcc = sig->add_option("--bcc-samples", s_bcc,
-                                "BCC curves: points per spline span (default 0: the coarsest sampling whose doubling "
-                                "changes no linking number)");
+                                "BCC curves: points per spline span (default 0: certified, every span refined until "
+                                "no two curves' control hulls meet)");
+  std::string s_threads;
+  auto* o_sthreads =
+      sig->add_option("--threads", s_threads, "linking matrices: threads (default 0: every core; same result)");
   auto* o_theta = sig->add_option("--theta", s_theta, "Barnes-Hut opening ratio in (0, 1) (default 0.5)");
   sig->add_option("--json,-o", sq.json_out, "write the JSON result here ('-': standard output, the default)");
   sig->footer(kExitStatuses);
@@ -245,6 +248,7 @@ int main(int argc, char** argv) {
       if (o_pieces->count()) sq.max_pieces = static_cast<std::size_t>(integer(s_pieces, "--max-pieces", 1, 1LL << 40));
       if (o_bcc->count()) sq.bcc_samples = static_cast<int>(integer(s_bcc, "--bcc-samples", 0, 4096));
       if (o_theta->count()) sq.theta = num(s_theta, "--theta");
+      if (o_sthreads->count()) sq.threads = static_cast<int>(integer(s_threads, "--threads", 0, 1024));
       progress.prefix = "hsig signature";
       sq.progress = progress.callback();
       const auto r = hsig::tasks::signature(sq);

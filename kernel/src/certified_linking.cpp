@@ -7,6 +7,7 @@
 #include <limits>
 
 #include "hsig/kernel/detail/box_tree.hpp"
+#include "hsig/kernel/detail/threads.hpp"
 #include "hsig/kernel/errors.hpp"
 
 namespace hsig::kernel {
@@ -101,8 +102,9 @@ void bezier_spans(const CurveSet& set, std::uint32_t c, const std::string& sourc
 }
 
 // For every piece, the pieces of other curves whose boxes meet its box (a bounding-box hierarchy over all of them,
-// queried with each), as lists in both directions.
-std::vector<std::vector<std::uint32_t>> overlapping(const std::vector<Piece>& pieces) {
+// queried with each, in chunks on `threads` threads), as lists in both directions, in an order that does not depend
+// on the thread count (chunk by chunk).
+std::vector<std::vector<std::uint32_t>> overlapping(const std::vector<Piece>& pieces, int threads) {
   const std::size_t n = pieces.size();
   std::vector<double> flat(6 * n);
   for (std::size_t i = 0; i < n; ++i)
@@ -111,13 +113,21 @@ std::vector<std::vector<std::uint32_t>> overlapping(const std::vector<Piece>& pi
       flat[6 * i + 2 * d + 1] = pieces[i].box.hi[d];
     }
   const detail::BoxTree tree(3, flat);
+  constexpr std::size_t kChunk = 4096;
+  std::vector<std::vector<std::pair<std::uint32_t, std::uint32_t>>> found((n + kChunk - 1) / kChunk);
+  detail::for_each_chunk(n, kChunk, detail::resolve_threads(threads), [&](std::size_t k, std::size_t begin, std::size_t end) {
+    for (std::size_t i = begin; i < end; ++i)
+      tree.query_fast(&flat[6 * i], [&](std::size_t j) {
+        if (j > i && pieces[j].curve != pieces[i].curve)
+          found[k].emplace_back(static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(j));
+      });
+  });
   std::vector<std::vector<std::uint32_t>> out(n);
-  for (std::size_t i = 0; i < n; ++i)
-    tree.query_fast(&flat[6 * i], [&](std::size_t j) {
-      if (j <= i || pieces[j].curve == pieces[i].curve) return;
-      out[i].push_back(static_cast<std::uint32_t>(j));
-      out[j].push_back(static_cast<std::uint32_t>(i));
-    });
+  for (const auto& chunk : found)
+    for (const auto& [i, j] : chunk) {
+      out[i].push_back(j);
+      out[j].push_back(i);
+    }
   return out;
 }
 
@@ -144,7 +154,7 @@ CertifiedLinking certified_linking(const CurveSet& set, const std::string& sourc
   if (set.kind != SplineKind::Polyline) {
     // Split every piece that meets another curve's; the halves' candidates are the halves (or the unsplit selves) of
     // the parent's candidates — boxes only shrink, so nothing else can meet them.  One hierarchy query, at the start.
-    std::vector<std::vector<std::uint32_t>> near = overlapping(pieces);
+    std::vector<std::vector<std::uint32_t>> near = overlapping(pieces, options.threads);
     for (;;) {
       std::size_t split_count = 0;
       for (const auto& c : near) split_count += !c.empty();
@@ -217,7 +227,7 @@ CertifiedLinking certified_linking(const CurveSet& set, const std::string& sourc
     out.loops.push_back(std::move(comp));
     i = j;
   }
-  out.linking = linking_matrix_exact(out.loops);
+  out.linking = linking_matrix_exact(out.loops, options.threads);
   return out;
 }
 

@@ -1,13 +1,16 @@
 #include "hsig/kernel/linking.hpp"
 
 #include <Eigen/Dense>
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <numeric>
+#include <unordered_map>
 
 #include "hsig/kernel/closed_forms.hpp"
 #include "hsig/kernel/detail/box_tree.hpp"
+#include "hsig/kernel/detail/threads.hpp"
 #include "hsig/kernel/exact.hpp"
 
 namespace hsig::kernel {
@@ -36,13 +39,26 @@ std::vector<Segment> segments_of(const std::vector<Component>& loops) {
   return out;
 }
 
+// Per loop, the box of its vertices.  Two loops in disjoint boxes are separated by a plane, so they do not link:
+// their entry is exactly 0, and the direct and Barnes–Hut sums skip them (the loop-pair cull).
+std::vector<Eigen::AlignedBox3d> loop_boxes(const std::vector<Segment>& segs, std::size_t L) {
+  std::vector<Eigen::AlignedBox3d> boxes(L);
+  for (const auto& s : segs) {
+    boxes[s.loop].extend(s.a);
+    boxes[s.loop].extend(s.b);
+  }
+  return boxes;
+}
+
 }  // namespace
 
-LinkingResult linking_matrix_exact(const std::vector<Component>& loops) {
+LinkingResult linking_matrix_exact(const std::vector<Component>& loops, int threads) {
   const auto segs = segments_of(loops);
   const std::size_t L = loops.size();
+  const int T = detail::resolve_threads(threads);
   ExactOptions opt;
   std::string last;
+  constexpr std::size_t kChunk = 2048;
   for (int dir = 0; dir < opt.max_directions; ++dir) {
     const std::vector<double> v = shadow_direction(3, dir);
     auto box = [&](const Segment& s, bool shadow, double* b) {
@@ -52,54 +68,85 @@ LinkingResult linking_matrix_exact(const std::vector<Component>& loops) {
     std::vector<double> boxes(segs.size() * 6);
     for (std::size_t i = 0; i < segs.size(); ++i) box(segs[i], true, &boxes[i * 6]);
     BoxTree tree(3, std::move(boxes));
-    Eigen::MatrixXd M = Eigen::MatrixXd::Zero(L, L);
+    // Lk(a, b) is the signed count of crossings of a's segments over b's shadow, for any one ordered pair: only
+    // a < b is counted, and mirrored.  Integers, so the chunks' partial counts add up alike in any order.
+    const std::size_t chunks = (segs.size() + kChunk - 1) / kChunk;
+    std::vector<std::unordered_map<std::uint64_t, std::int64_t>> counts(chunks);
+    std::vector<std::size_t> candidates(chunks, 0);
     LinkingResult r;
     r.direction = dir;
     try {
-      double q[6];
-      for (std::size_t i = 0; i < segs.size(); ++i) {
-        box(segs[i], false, q);
-        const double* ap[2] = {segs[i].a.data(), segs[i].b.data()};
-        tree.query_fast(q, [&](std::size_t j) {
-          if (segs[j].loop == segs[i].loop) return;
-          ++r.candidates;
-          const double* bp[2] = {segs[j].a.data(), segs[j].b.data()};
-          switch (shadow_crossing(ap, 1, bp, 1, 3, v.data())) {
-            case CrossingKind::None: break;
-            case CrossingKind::Positive: M(segs[i].loop, segs[j].loop) += 1; break;
-            case CrossingKind::Negative: M(segs[i].loop, segs[j].loop) -= 1; break;
-            case CrossingKind::Meets:
-              throw DegenerateGeometry("loops " + std::to_string(segs[i].loop) + " and " +
-                                       std::to_string(segs[j].loop) + " meet");
-            case CrossingKind::Degenerate: throw DegenerateDirection("direction not generic");
-          }
-        });
-      }
+      detail::for_each_chunk(segs.size(), kChunk, T, [&](std::size_t k, std::size_t begin, std::size_t end) {
+        double q[6];
+        for (std::size_t i = begin; i < end; ++i) {
+          box(segs[i], false, q);
+          const double* ap[2] = {segs[i].a.data(), segs[i].b.data()};
+          tree.query_fast(q, [&](std::size_t j) {
+            if (segs[j].loop <= segs[i].loop) return;
+            ++candidates[k];
+            const double* bp[2] = {segs[j].a.data(), segs[j].b.data()};
+            const std::uint64_t key = static_cast<std::uint64_t>(segs[i].loop) * L + segs[j].loop;
+            switch (shadow_crossing(ap, 1, bp, 1, 3, v.data())) {
+              case CrossingKind::None: break;
+              case CrossingKind::Positive: counts[k][key] += 1; break;
+              case CrossingKind::Negative: counts[k][key] -= 1; break;
+              case CrossingKind::Meets:
+                throw DegenerateGeometry("loops " + std::to_string(segs[i].loop) + " and " +
+                                         std::to_string(segs[j].loop) + " meet");
+              case CrossingKind::Degenerate: throw DegenerateDirection("direction not generic");
+            }
+          });
+        }
+      });
     } catch (const DegenerateDirection& e) {
       last = e.what();
       continue;
     }
-    r.matrix = M;
+    r.matrix = Eigen::MatrixXd::Zero(L, L);
+    for (std::size_t k = 0; k < chunks; ++k) {
+      r.candidates += candidates[k];
+      for (const auto& [key, c] : counts[k]) {
+        const auto a = static_cast<Eigen::Index>(key / L), b = static_cast<Eigen::Index>(key % L);
+        r.matrix(a, b) += static_cast<double>(c);
+        r.matrix(b, a) += static_cast<double>(c);
+      }
+    }
     return r;
   }
   throw DegenerateGeometry("no generic shadow direction for the loop collection: " + last);
 }
 
-LinkingResult linking_matrix_direct(const std::vector<Component>& loops) {
+LinkingResult linking_matrix_direct(const std::vector<Component>& loops, int threads) {
   const auto segs = segments_of(loops);
   const std::size_t L = loops.size();
   LinkingResult r;
   r.matrix = Eigen::MatrixXd::Zero(L, L);
   // One structure-of-arrays per loop feeds the vectorized closed-form row sum.
   std::vector<SegmentSoA> soa(L);
-  for (const auto& s : segs) soa[s.loop].push(s.a.data(), s.b.data(), 1.0);
-  for (const auto& s : segs)
-    for (std::size_t b = static_cast<std::size_t>(s.loop) + 1; b < L; ++b) {  // upper triangle, mirrored below
-      r.matrix(s.loop, b) += segment_row_sum(s.a.data(), s.b.data(), soa[b]);
-      r.near_pairs += soa[b].size();
-    }
-  for (std::size_t a = 0; a < L; ++a)
+  std::vector<std::vector<const Segment*>> of(L);
+  for (const auto& s : segs) {
+    soa[s.loop].push(s.a.data(), s.b.data(), 1.0);
+    of[s.loop].push_back(&s);
+  }
+  // Row a (the upper triangle, mirrored below) is summed by one thread, segment by segment in loop order: the same
+  // additions in the same order whatever the thread count.
+  std::vector<std::size_t> pairs(L, 0);
+  const auto boxes = loop_boxes(segs, L);
+  detail::for_each_chunk(L, 1, detail::resolve_threads(threads), [&](std::size_t a, std::size_t, std::size_t) {
+    std::vector<std::size_t> near;
+    for (std::size_t b = a + 1; b < L; ++b)
+      if (boxes[a].intersects(boxes[b])) near.push_back(b);
+    for (const Segment* s : of[a])
+      for (const std::size_t b : near) {
+        r.matrix(static_cast<Eigen::Index>(a), static_cast<Eigen::Index>(b)) +=
+            segment_row_sum(s->a.data(), s->b.data(), soa[b]);
+        pairs[a] += soa[b].size();
+      }
+  });
+  for (std::size_t a = 0; a < L; ++a) {
+    r.near_pairs += pairs[a];
     for (std::size_t b = 0; b < a; ++b) r.matrix(a, b) = r.matrix(b, a);
+  }
   return r;
 }
 
@@ -225,7 +272,7 @@ class SegmentTree {
 
 }  // namespace
 
-LinkingResult linking_matrix_barnes_hut(const std::vector<Component>& loops, double theta) {
+LinkingResult linking_matrix_barnes_hut(const std::vector<Component>& loops, double theta, int threads) {
   const auto segs = segments_of(loops);
   const std::size_t L = loops.size();
   std::vector<std::vector<Segment>> per(L);
@@ -236,13 +283,26 @@ LinkingResult linking_matrix_barnes_hut(const std::vector<Component>& loops, dou
   LinkingResult r;
   r.matrix = Eigen::MatrixXd::Zero(L, L);
   Eigen::MatrixXd bounds = Eigen::MatrixXd::Zero(L, L);
-  for (std::size_t a = 0; a < L; ++a)
+  // Each entry is summed by one thread in a fixed order: independent of the thread count.
+  std::vector<std::size_t> near(L, 0), far(L, 0);
+  const auto boxes = loop_boxes(segs, L);
+  detail::for_each_chunk(L, 1, detail::resolve_threads(threads), [&](std::size_t a, std::size_t, std::size_t) {
     for (std::size_t b = a + 1; b < L; ++b) {
+      if (!boxes[a].intersects(boxes[b])) continue;  // apart: not linked, the entry is exactly 0
       double v = 0, e = 0;
-      for (const auto& s : per[a]) trees[b].evaluate(s.a, s.b, theta, &v, &e, &r.near_pairs, &r.far_pairs);
-      r.matrix(a, b) = r.matrix(b, a) = v;
-      bounds(a, b) = bounds(b, a) = e;
+      for (const auto& s : per[a]) trees[b].evaluate(s.a, s.b, theta, &v, &e, &near[a], &far[a]);
+      r.matrix(static_cast<Eigen::Index>(a), static_cast<Eigen::Index>(b)) = v;
+      bounds(static_cast<Eigen::Index>(a), static_cast<Eigen::Index>(b)) = e;
     }
+  });
+  for (std::size_t a = 0; a < L; ++a) {
+    r.near_pairs += near[a];
+    r.far_pairs += far[a];
+    for (std::size_t b = 0; b < a; ++b) {
+      r.matrix(a, b) = r.matrix(b, a);
+      bounds(a, b) = bounds(b, a);
+    }
+  }
   r.error_bound = L ? bounds.maxCoeff() : 0.0;
   return r;
 }
@@ -259,12 +319,12 @@ std::string to_string(LinkingMethod m) {
 LinkingResult linking_matrix(const std::vector<Component>& loops, const LinkingOptions& options) {
   if (loops.empty()) throw InputError("a linking matrix needs at least one loop");
   switch (options.method) {
-    case LinkingMethod::Exact: return linking_matrix_exact(loops);
-    case LinkingMethod::Direct: return linking_matrix_direct(loops);
+    case LinkingMethod::Exact: return linking_matrix_exact(loops, options.threads);
+    case LinkingMethod::Direct: return linking_matrix_direct(loops, options.threads);
     case LinkingMethod::BarnesHut:
       if (!(options.theta > 0 && options.theta < 1))
         throw InputError("the Barnes-Hut opening ratio theta must lie in (0, 1)");
-      return linking_matrix_barnes_hut(loops, options.theta);
+      return linking_matrix_barnes_hut(loops, options.theta, options.threads);
   }
   throw InputError("unknown linking method");
 }

@@ -57,6 +57,8 @@ SignatureResult linking(const SignatureRequest& q) {
   if (q.theta && opt.method != kernel::LinkingMethod::BarnesHut)
     throw OptionError("--theta", "applies to --method barnes-hut only");
   opt.theta = q.theta.value_or(0.5);
+  if (q.threads && (*q.threads < 0 || *q.threads > 1024)) throw OptionError("--threads", "must be in 0 .. 1024");
+  opt.threads = q.threads.value_or(0);
   if (!(opt.theta > 0 && opt.theta < 1)) throw OptionError("--theta", "must lie in (0, 1)");
   const bool bcc = io::has_extension(q.cycle, ".bcc");
   if (q.bcc_samples && !bcc) throw OptionError("--bcc-samples", "applies to BCC curve files only");
@@ -72,7 +74,9 @@ SignatureResult linking(const SignatureRequest& q) {
     // The splines' own linking numbers: spans refined until no two curves' control hulls meet (certified_linking).
     const kernel::CurveSet curves = io::read_bcc(q.cycle);
     if (curves.curves.empty()) throw kernel::InputError(q.cycle + ": the file holds no curves");
-    auto cert = kernel::certified_linking(curves, q.cycle);
+    kernel::CertifyOptions co;
+    co.threads = opt.threads;
+    auto cert = kernel::certified_linking(curves, q.cycle, co);
     loops = std::move(cert.loops);
     r.bcc_sampling = "certified";
     r.bcc_spans = cert.spans;
@@ -114,6 +118,7 @@ SignatureResult linking(const SignatureRequest& q) {
 
 SignatureResult pairwise(const SignatureRequest& q) {
   if (q.theta) throw OptionError("--theta", "applies to linking matrices with --method barnes-hut only");
+  if (q.threads) throw OptionError("--threads", "applies to linking matrices (one loop collection) only");
   kernel::Chain S, W;
   std::string s_name = q.singular, w_name = q.cycle;
   SignatureResult r;

@@ -23,6 +23,7 @@ struct CertifyOptions {
   /// Each box is widened by this fraction of the scene's extent before the disjointness test, so that rounding
   /// in the subdivision (about 1e-16 relative per level) cannot make two boxes look apart that are not.
   double margin = 1e-12;
+  int threads = 1;  ///< for the overlap queries and the exact count (0: every core); the result does not depend on it
 };
 
 /// What certified_linking found.

@@ -21,14 +21,17 @@ struct LinkingResult {
 };
 
 /// Exact integer linking numbers of every pair of loops (1-cycles in R^3, unit coefficients; the paper's
-/// D = 3, N = 2 case).  Throws InputError for a loop that is not one, DegenerateGeometry when loops meet.
-LinkingResult linking_matrix_exact(const std::vector<Component>& loops);
-/// The double sum of the closed-form segment-pair term over all pairs of segments (the O(n^2) baseline).
-LinkingResult linking_matrix_direct(const std::vector<Component>& loops);
+/// D = 3, N = 2 case), on `threads` threads (0: every core; the result does not depend on it).  Throws InputError
+/// for a loop that is not one, DegenerateGeometry when loops meet.
+LinkingResult linking_matrix_exact(const std::vector<Component>& loops, int threads = 1);
+/// The double sum of the closed-form segment-pair term over all pairs of segments (the O(n^2) baseline), rows on
+/// `threads` threads (each entry summed in a fixed order: the result does not depend on the thread count).
+LinkingResult linking_matrix_direct(const std::vector<Component>& loops, int threads = 1);
 /// Barnes–Hut: per loop a tree of segments with monopole + dipole moments; a node is used whole when
 /// (node radius + half segment length) < theta * distance.  error_bound bounds the truncation and 2-point
 /// Gauss–Legendre error of the far-field terms (Taylor remainder with |d^2 K| <= 6/r^4, |d^4 K| <= 120/r^6).
-LinkingResult linking_matrix_barnes_hut(const std::vector<Component>& loops, double theta = 0.5);
+/// Entries on `threads` threads, each summed in a fixed order (the result does not depend on the thread count).
+LinkingResult linking_matrix_barnes_hut(const std::vector<Component>& loops, double theta = 0.5, int threads = 1);
 
 /// The three ways to compute a linking matrix.
 enum class LinkingMethod {
@@ -43,6 +46,7 @@ std::string to_string(LinkingMethod m);
 struct LinkingOptions {
   LinkingMethod method = LinkingMethod::Exact;  ///< the algorithm
   double theta = 0.5;                           ///< Barnes–Hut opening ratio, in (0, 1)
+  int threads = 1;                              ///< threads (0: every core); the result does not depend on it
 };
 /// The linking matrix by the chosen method.  Throws InputError when there are no loops, a loop is not a closed
 /// 1-chain in R^3 with unit coefficients, or theta is out of range; DegenerateGeometry when loops meet.

@@ -22,6 +22,7 @@ struct SignatureRequest {
   std::optional<std::size_t> max_pieces;  ///< quadrature: simplex-pair pieces per entry (default 4,000,000)
   std::optional<int> bcc_samples;         ///< BCC input: points per span (0 or none: certified refinement)
   std::optional<double> theta;            ///< Barnes–Hut opening ratio (default 0.5)
+  std::optional<int> threads;             ///< linking matrices: threads (0 or none: every core)
   std::string json_out;                   ///< empty or "-": standard output
   std::function<void(const std::string&)> progress;  ///< optional status lines
 };
