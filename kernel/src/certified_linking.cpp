@@ -25,7 +25,8 @@ bool overlap(const Box& a, const Box& b) {
 
 struct Piece {
   std::array<Eigen::Vector3d, 4> b;
-  Box box;  // contains the piece and its chord (the control points' box, widened by the rounding margin)
+  Box box{Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};  // contains the piece and its chord (the control points'
+                                                              // box, widened by the rounding margin)
   std::uint32_t curve = 0;
   std::uint32_t span = 0;
   std::uint64_t num = 0;
@@ -101,10 +102,9 @@ void bezier_spans(const CurveSet& set, std::uint32_t c, const std::string& sourc
   }
 }
 
-// For every piece, the pieces of other curves whose boxes meet its box (a bounding-box hierarchy over all of them,
-// queried with each, in chunks on `threads` threads), as lists in both directions, in an order that does not depend
-// on the thread count (chunk by chunk).
-std::vector<std::vector<std::uint32_t>> overlapping(const std::vector<Piece>& pieces, int threads) {
+// The pairs (i, j), i < j, of pieces of different curves whose boxes meet (a bounding-box hierarchy over all of
+// them, queried with each, in chunks on `threads` threads), in an order that does not depend on the thread count.
+std::vector<std::pair<std::uint32_t, std::uint32_t>> overlapping(const std::vector<Piece>& pieces, int threads) {
   const std::size_t n = pieces.size();
   std::vector<double> flat(6 * n);
   for (std::size_t i = 0; i < n; ++i)
@@ -112,22 +112,19 @@ std::vector<std::vector<std::uint32_t>> overlapping(const std::vector<Piece>& pi
       flat[6 * i + 2 * d] = pieces[i].box.lo[d];
       flat[6 * i + 2 * d + 1] = pieces[i].box.hi[d];
     }
-  const detail::BoxTree tree(3, flat);
+  const detail::BoxTree tree(3, flat, detail::resolve_threads(threads));
   constexpr std::size_t kChunk = 4096;
   std::vector<std::vector<std::pair<std::uint32_t, std::uint32_t>>> found((n + kChunk - 1) / kChunk);
-  detail::for_each_chunk(n, kChunk, detail::resolve_threads(threads), [&](std::size_t k, std::size_t begin, std::size_t end) {
-    for (std::size_t i = begin; i < end; ++i)
-      tree.query_fast(&flat[6 * i], [&](std::size_t j) {
-        if (j > i && pieces[j].curve != pieces[i].curve)
-          found[k].emplace_back(static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(j));
-      });
-  });
-  std::vector<std::vector<std::uint32_t>> out(n);
-  for (const auto& chunk : found)
-    for (const auto& [i, j] : chunk) {
-      out[i].push_back(j);
-      out[j].push_back(i);
-    }
+  detail::for_each_chunk(n, kChunk, detail::resolve_threads(threads),
+                         [&](std::size_t k, std::size_t begin, std::size_t end) {
+                           for (std::size_t i = begin; i < end; ++i)
+                             tree.query_fast(&flat[6 * i], [&](std::size_t j) {
+                               if (j > i && pieces[j].curve != pieces[i].curve)
+                                 found[k].emplace_back(static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(j));
+                             });
+                         });
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> out;
+  for (auto& chunk : found) out.insert(out.end(), chunk.begin(), chunk.end());
   return out;
 }
 
@@ -136,6 +133,13 @@ std::vector<std::vector<std::uint32_t>> overlapping(const std::vector<Piece>& pi
 CertifiedLinking certified_linking(const CurveSet& set, const std::string& source, const CertifyOptions& options) {
   CertifiedLinking out;
   std::vector<Piece> pieces;
+  {
+    std::size_t spans = 0;
+    for (std::uint32_t c = 0; c < set.curves.size(); ++c)
+      spans += static_cast<std::size_t>(spline_spans(set.kind, set.curves[c].control.cols(), set.curves[c].closed,
+                                                     source + ": curve " + std::to_string(c)));
+    pieces.reserve(spans + spans / 4);  // refinement usually adds a few tenths
+  }
   for (std::uint32_t c = 0; c < set.curves.size(); ++c) bezier_spans(set, c, source, &pieces);
   out.spans = pieces.size();
   if (pieces.empty()) throw InputError(source + ": no curves");
@@ -152,55 +156,51 @@ CertifiedLinking certified_linking(const CurveSet& set, const std::string& sourc
   const double pad = options.margin * scale;
   for (auto& p : pieces) p.box = box_of(p, pad);
   if (set.kind != SplineKind::Polyline) {
-    // Split every piece that meets another curve's; the halves' candidates are the halves (or the unsplit selves) of
-    // the parent's candidates — boxes only shrink, so nothing else can meet them.  One hierarchy query, at the start.
-    std::vector<std::vector<std::uint32_t>> near = overlapping(pieces, options.threads);
-    for (;;) {
-      std::size_t split_count = 0;
-      for (const auto& c : near) split_count += !c.empty();
-      if (split_count == 0) break;
+    // Split both pieces of every meeting pair; the halves' meeting pairs are among the four pairs of halves of the
+    // parents' pairs — boxes only shrink, so nothing else can meet.  One hierarchy query, at the start; each round
+    // then costs in proportion to the pairs still meeting.  A split piece keeps its index for its first half, the
+    // second is appended (the order is restored by the sort below).
+    auto pairs = overlapping(pieces, options.threads);
+    std::vector<std::uint32_t> second(pieces.size(), 0);  // split piece -> its second half's index
+    std::vector<std::uint32_t> split_now;
+    while (!pairs.empty()) {
       ++out.rounds;
-      if (pieces.size() + split_count > options.max_segments)
+      split_now.clear();
+      for (const auto& [i, j] : pairs)
+        for (const std::uint32_t k : {i, j})
+          if (second[k] == 0) {
+            second[k] = 1;  // marked; the index is set below
+            split_now.push_back(k);
+          }
+      std::sort(split_now.begin(), split_now.end());  // halves appended in index order: deterministic
+      if (pieces.size() + split_now.size() > options.max_segments)
         throw LimitExceeded(source + ": certifying the linking numbers needs more than " +
                             std::to_string(options.max_segments) + " sub-spans");
-      std::vector<Piece> next;
-      next.reserve(pieces.size() + split_count);
-      std::vector<std::uint32_t> first(pieces.size());  // old piece -> its first new index (two when split)
-      for (std::size_t i = 0; i < pieces.size(); ++i) {
-        first[i] = static_cast<std::uint32_t>(next.size());
-        if (near[i].empty()) {
-          next.push_back(pieces[i]);
-          continue;
-        }
-        if (pieces[i].depth >= options.max_depth) {
-          const std::uint32_t other = pieces[near[i].front()].curve;
-          throw DegenerateGeometry(source + ": curves " + std::to_string(std::min(pieces[i].curve, other)) + " and " +
-                                   std::to_string(std::max(pieces[i].curve, other)) + " cannot be separated after " +
+      for (const std::uint32_t k : split_now) {
+        if (pieces[k].depth >= options.max_depth) {
+          std::uint32_t other = pieces[k].curve;
+          for (const auto& [i, j] : pairs)
+            if (i == k || j == k) other = pieces[i == k ? j : i].curve;
+          throw DegenerateGeometry(source + ": curves " + std::to_string(std::min(pieces[k].curve, other)) + " and " +
+                                   std::to_string(std::max(pieces[k].curve, other)) + " cannot be separated after " +
                                    std::to_string(options.max_depth) +
                                    " halvings of a span (they meet, or come within rounding of each other): their "
                                    "linking number is not defined");
         }
-        auto [a, b] = split(pieces[i], pad);
+        auto [a, b] = split(pieces[k], pad);
         out.max_depth = std::max(out.max_depth, a.depth);
-        next.push_back(a);
-        next.push_back(b);
+        pieces[k] = a;
+        second[k] = static_cast<std::uint32_t>(pieces.size());
+        pieces.push_back(b);
       }
-      std::vector<std::vector<std::uint32_t>> next_near(next.size());
-      for (std::size_t i = 0; i < pieces.size(); ++i) {
-        const std::uint32_t ni = near[i].empty() ? 1 : 2;
-        for (const std::uint32_t j : near[i]) {
-          if (j < i) continue;  // each pair once; both directions recorded below
-          const std::uint32_t nj = near[j].empty() ? 1 : 2;
-          for (std::uint32_t x = first[i]; x < first[i] + ni; ++x)
-            for (std::uint32_t y = first[j]; y < first[j] + nj; ++y)
-              if (overlap(next[x].box, next[y].box)) {
-                next_near[x].push_back(y);
-                next_near[y].push_back(x);
-              }
-        }
-      }
-      pieces = std::move(next);
-      near = std::move(next_near);
+      second.resize(pieces.size(), 0);
+      std::vector<std::pair<std::uint32_t, std::uint32_t>> next;
+      for (const auto& [i, j] : pairs)
+        for (const std::uint32_t x : {i, second[i]})
+          for (const std::uint32_t y : {j, second[j]})
+            if (overlap(pieces[x].box, pieces[y].box)) next.emplace_back(std::min(x, y), std::max(x, y));
+      for (const std::uint32_t k : split_now) second[k] = 0;
+      pairs = std::move(next);
     }
   }
   out.segments = pieces.size();

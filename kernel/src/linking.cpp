@@ -67,7 +67,7 @@ LinkingResult linking_matrix_exact(const std::vector<Component>& loops, int thre
     };
     std::vector<double> boxes(segs.size() * 6);
     for (std::size_t i = 0; i < segs.size(); ++i) box(segs[i], true, &boxes[i * 6]);
-    BoxTree tree(3, std::move(boxes));
+    BoxTree tree(3, std::move(boxes), T);
     // Lk(a, b) is the signed count of crossings of a's segments over b's shadow, for any one ordered pair: only
     // a < b is counted, and mirrored.  Integers, so the chunks' partial counts add up alike in any order.
     const std::size_t chunks = (segs.size() + kChunk - 1) / kChunk;

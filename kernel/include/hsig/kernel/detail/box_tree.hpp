@@ -10,8 +10,9 @@ namespace hsig::kernel::detail {
 
 class BoxTree {
  public:
-  // boxes: n boxes of m intervals each, laid out [lo_0, hi_0, lo_1, hi_1, ...] per box.
-  BoxTree(int m, std::vector<double> boxes);
+  // boxes: n boxes of m intervals each, laid out [lo_0, hi_0, lo_1, hi_1, ...] per box.  threads > 1 builds the
+  // root's two subtrees on two threads (large inputs only); the tree is the same node for node.
+  BoxTree(int m, std::vector<double> boxes, int threads = 1);
   int dims() const { return m_; }
   std::size_t size() const { return count_; }
   // Calls f(i) for every stored box i that overlaps the query box (closed intervals).
@@ -46,7 +47,8 @@ class BoxTree {
       if (a[2 * d] > b[2 * d + 1] || b[2 * d] > a[2 * d + 1]) return false;
     return true;
   }
-  std::size_t build(std::size_t first, std::size_t count, int depth);
+  std::size_t build(std::vector<Node>& nodes, std::vector<double>& node_boxes, std::size_t first, std::size_t count,
+                    int depth, bool root_only = false);
 
   int m_;
   std::size_t count_;
