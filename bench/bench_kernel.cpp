@@ -14,6 +14,7 @@
 #include "hsig/kernel/linking.hpp"
 #include "hsig/kernel/partition_sum.hpp"
 #include "hsig/kernel/quadrature.hpp"
+#include "peak_memory.hpp"
 
 using namespace hsig;
 using namespace hsig::kernel;
@@ -160,6 +161,26 @@ void BM_RingChainExact(benchmark::State& state) {
   state.counters["max_error"] = err;
 }
 
+// Scaling of the exact linking matrix: a chain of 2000 rings (neighbours link +-1) with 5 ... 5000 segments per
+// ring, 10^4 ... 10^7 segments, on 1 or 2 threads; time, peak memory of one run (peak_MB), and the largest
+// deviation from the known matrix.
+void BM_LinkingScaling(benchmark::State& state) {
+  const int per_ring = static_cast<int>(state.range(0)), threads = static_cast<int>(state.range(1));
+  const auto rings = ring_chain(2000, per_ring);
+  LinkingResult r;
+  for (auto _ : state) benchmark::DoNotOptimize(r = linking_matrix_exact(rings, threads));
+  double err = 0;
+  for (int a = 0; a < 2000; ++a)
+    for (int b = 0; b < 2000; ++b) {
+      const double e = (b == a + 1) ? (a % 2 ? 1 : -1) : (a == b + 1) ? (b % 2 ? 1 : -1) : 0;
+      err = std::max(err, std::abs(r.matrix(a, b) - e));
+    }
+  state.counters["segments"] = static_cast<double>(segments(rings));
+  state.counters["max_error"] = err;
+  state.counters["peak_MB"] =
+      hsig::bench::peak_extra_mb([&] { benchmark::DoNotOptimize(linking_matrix_exact(rings, threads)); });
+}
+
 void BM_GloveBarnesHut(benchmark::State& state) {
   if (!std::filesystem::exists(kGlove)) return state.SkipWithError("shared data not present");
   const auto loops = glove_loops();
@@ -198,6 +219,11 @@ BENCHMARK(BM_Exact<Surface>)->Name("exact/D3N3")->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Exact<Paper5D>)->Name("exact/D5N3")->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_GloveExact)->Name("glove/exact")->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_RingChainExact)->Name("ring_chain_2000/exact")->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_LinkingScaling)
+    ->Name("linking_scaling/ring_chain_2000")
+    ->ArgsProduct({{5, 50, 500, 5000}, {1, 2}})
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1);
 BENCHMARK(BM_GloveBarnesHut)
     ->Name("glove/barnes_hut/theta")
     ->Arg(5)

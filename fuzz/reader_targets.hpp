@@ -18,6 +18,7 @@
 #include "hsig/io/chain_files.hpp"
 #include "hsig/io/chain_json.hpp"
 #include "hsig/io/grid_json.hpp"
+#include "hsig/io/linking_certificate.hpp"
 #include "hsig/io/map2d.hpp"
 #include "hsig/io/mesh.hpp"
 #include "hsig/io/roadmap_graph.hpp"
@@ -89,6 +90,7 @@ inline const std::map<std::string, ReaderTarget>& reader_targets() {
       {"obj", {".obj", [](const std::string& p) { io::read_chain_any(p); }}},
       {"ply", {".ply", [](const std::string& p) { io::read_chain_any(p); }}},
       {"bcc", {".bcc", [](const std::string& p) { io::read_bcc(p); }}},
+      {"certificate", {".txt", [](const std::string& p) { io::read_linking_certificate(p); }}},
       {"pgm", {".pgm", [](const std::string& p) { io::read_map_any(p); }}},
       {"png", {".png", [](const std::string& p) { io::read_map_any(p); }}},
       {"ros_yaml", {".yaml", [](const std::string& p) { io::read_map_any(p); }, {{"img.pgm", fixture_pgm()}}}},

@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <string>
@@ -126,6 +127,60 @@ TEST(Cli, LinkingMatrixOfYarnLoops) {
   const json j = json::parse(r.out);
   EXPECT_EQ(j["loops"], 39);
   EXPECT_EQ(j["nonzero"], json::parse("[[5, 6, -2]]"));  // the certificate knittubebroken.linking.txt
+}
+
+TEST(Cli, LinkingCertificatesOutAndCompared) {
+  const std::string curves = std::string(HSIG_SHARED_DATA) + "/curves/";
+  if (!fs::exists(curves + "knittubebroken.bcc")) GTEST_SKIP() << "shared data not present";
+  const fs::path dir = fs::temp_directory_path() / "hsig_cli_certificate";
+  fs::create_directories(dir);
+  const std::string cert = (dir / "out.txt").string();
+  // The certificate written is the model's own, byte for byte (the peer's format).
+  const CliRun r =
+      run("signature -w " + curves + "knittubebroken.bcc --certificate " + cert + " -o " + (dir / "out.json").string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  std::ifstream a(cert), b(curves + "knittubebroken.linking.txt");
+  const std::string ours((std::istreambuf_iterator<char>(a)), std::istreambuf_iterator<char>());
+  const std::string theirs((std::istreambuf_iterator<char>(b)), std::istreambuf_iterator<char>());
+  EXPECT_EQ(ours, theirs);
+  // Compared with the model's certificate: it matches.
+  const CliRun same =
+      run("signature -w " + curves + "knittubebroken.bcc --compare-with " + curves + "knittubebroken.linking.txt");
+  ASSERT_EQ(same.status, 0) << same.err;
+  EXPECT_TRUE(json::parse(same.out)["comparison"]["matches"].get<bool>());
+  // With a wrong one (5,6 linking -1 and 1,2 linking 3): exit 3, both pairs named.
+  {
+    std::ofstream w(dir / "wrong.txt");
+    w << "39\n5,6,-1\n2,1,3\n";
+  }
+  const CliRun differ =
+      run("signature -w " + curves + "knittubebroken.bcc --compare-with " + (dir / "wrong.txt").string());
+  EXPECT_EQ(differ.status, 3) << differ.err;
+  const json j = json::parse(differ.out);
+  EXPECT_FALSE(j["comparison"]["matches"].get<bool>());
+  EXPECT_EQ(j["comparison"]["differences"], json::parse("[[1, 2, 0, 3], [5, 6, -2, -1]]"));
+  EXPECT_NE(differ.err.find("(5, 6): -2 here, -1 certified"), std::string::npos) << differ.err;
+  // A certificate for another number of loops, or a malformed one: exit 2 naming the file (and the line).
+  {
+    std::ofstream w(dir / "count.txt");
+    w << "38\n";
+  }
+  const CliRun count =
+      run("signature -w " + curves + "knittubebroken.bcc --compare-with " + (dir / "count.txt").string());
+  EXPECT_EQ(count.status, 2);
+  EXPECT_NE(count.err.find("count.txt"), std::string::npos) << count.err;
+  {
+    std::ofstream w(dir / "bad.txt");
+    w << "39\n5;6;-2\n";
+  }
+  const CliRun bad = run("signature -w " + curves + "knittubebroken.bcc --compare-with " + (dir / "bad.txt").string());
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_NE(bad.err.find("bad.txt: line 2"), std::string::npos) << bad.err;
+  // Pairwise signatures have no certificate.
+  const CliRun pairwise = run("signature --certificate " + cert);
+  EXPECT_EQ(pairwise.status, 2);
+  EXPECT_NE(pairwise.err.find("--certificate"), std::string::npos) << pairwise.err;
+  fs::remove_all(dir);
 }
 
 TEST(CliPlan, AbsoluteCostBound) {

@@ -91,6 +91,10 @@ int main(int argc, char** argv) {
       sig->add_option("--threads", s_threads, "linking matrices: threads (default 0: every core; same result)");
   auto* o_theta = sig->add_option("--theta", s_theta, "Barnes-Hut opening ratio in (0, 1) (default 0.5)");
   sig->add_option("--json,-o", sq.json_out, "write the JSON result here ('-': standard output, the default)");
+  sig->add_option("--certificate", sq.certificate_out,
+                  "linking matrices: also write the certificate (loop count, then i,j,lk per linked pair)");
+  sig->add_option("--compare-with", sq.compare_with,
+                  "linking matrices: compare with a certificate; the pairs that differ are listed, exit 3");
   sig->footer(kExitStatuses);
 
   // ---- generate ----
@@ -253,10 +257,16 @@ int main(int argc, char** argv) {
       sq.progress = progress.callback();
       const auto r = hsig::tasks::signature(sq);
       progress.finish();
-      hsig::io::write_output(
-          sq.json_out.empty() ? "-" : sq.json_out,
-          hsig::tasks::signature_json(r).dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
-      return 0;
+      hsig::tasks::write_signature_outputs(sq, r);
+      if (r.status != 0) {
+        std::cerr << "hsig signature: the linking matrix differs from " << r.compared_with << " on "
+                  << r.differences.size() << " pair(s):";
+        for (std::size_t k = 0; k < r.differences.size() && k < 20; ++k)
+          std::cerr << (k ? "," : "") << " (" << r.differences[k].i << ", " << r.differences[k].j
+                    << "): " << r.differences[k].computed << " here, " << r.differences[k].certified << " certified";
+        std::cerr << (r.differences.size() > 20 ? ", ..." : "") << "\n";
+      }
+      return r.status;
     }
     auto box = [&](const std::string& text, const std::string& name) {
       const auto v = hsig::tasks::parse_numbers(text, name);

@@ -2,10 +2,12 @@
 
 #include <chrono>
 #include <cmath>
+#include <optional>
 
 #include "hsig/io/bcc.hpp"
 #include "hsig/io/chain_files.hpp"
 #include "hsig/io/file_kind.hpp"
+#include "hsig/io/output_set.hpp"
 #include "hsig/kernel/certified_linking.hpp"
 #include "hsig/kernel/curves.hpp"
 #include "hsig/kernel/generators.hpp"
@@ -43,6 +45,9 @@ json matrix_json(const Eigen::MatrixXd& m) {
 SignatureResult linking(const SignatureRequest& q) {
   if (q.tolerance) throw OptionError("--tolerance", "does not apply to linking matrices (no quadrature)");
   if (q.max_pieces) throw OptionError("--max-pieces", "does not apply to linking matrices (no quadrature)");
+  // The certificate is read first: a bad one must not cost a whole computation.
+  std::optional<io::LinkingCertificate> certificate;
+  if (!q.compare_with.empty()) certificate = io::read_linking_certificate(q.compare_with);
   kernel::LinkingOptions opt;
   const std::string m = q.method == "auto" ? "exact" : q.method;
   if (m == "exact")
@@ -113,11 +118,20 @@ SignatureResult linking(const SignatureRequest& q) {
   r.error_estimate = Eigen::MatrixXd::Zero(lr.matrix.rows(), lr.matrix.cols());
   r.closed.assign(loops.size(), true);
   if (opt.method == kernel::LinkingMethod::BarnesHut) r.error_bound = lr.error_bound;
+  if (certificate) {
+    r.compared_with = q.compare_with;
+    r.differences = io::compare_with_certificate(lr.matrix, *certificate, q.compare_with);
+    r.status = r.differences.empty() ? 0 : 3;
+  }
   return r;
 }
 
 SignatureResult pairwise(const SignatureRequest& q) {
   if (q.theta) throw OptionError("--theta", "applies to linking matrices with --method barnes-hut only");
+  if (!q.certificate_out.empty())
+    throw OptionError("--certificate", "applies to linking matrices (one loop collection) only");
+  if (!q.compare_with.empty())
+    throw OptionError("--compare-with", "applies to linking matrices (one loop collection) only");
   if (q.threads) throw OptionError("--threads", "applies to linking matrices (one loop collection) only");
   kernel::Chain S, W;
   std::string s_name = q.singular, w_name = q.cycle;
@@ -230,9 +244,23 @@ json signature_json(const SignatureResult& r) {
         if (v != 0) nz.push_back({a, b, v});
       }
     j["nonzero"] = nz;
+    if (!r.compared_with.empty()) {
+      json diff = json::array();
+      for (const auto& d : r.differences) diff.push_back({d.i, d.j, d.computed, d.certified});
+      j["comparison"] =
+          json{{"certificate", r.compared_with}, {"matches", r.differences.empty()}, {"differences", diff}};
+    }
   }
   j["seconds"] = r.seconds;
   return j;
+}
+
+void write_signature_outputs(const SignatureRequest& request, const SignatureResult& result) {
+  io::OutputSet out;
+  out.add(request.json_out.empty() ? "-" : request.json_out,
+          signature_json(result).dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
+  if (!request.certificate_out.empty()) out.add(request.certificate_out, io::linking_certificate_text(result.phi));
+  out.commit();
 }
 
 }  // namespace hsig::tasks

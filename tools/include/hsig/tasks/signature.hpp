@@ -10,6 +10,8 @@
 #include <string>
 #include <vector>
 
+#include "hsig/io/linking_certificate.hpp"
+
 namespace hsig::tasks {
 
 /// What to evaluate (see the file comment) and how.
@@ -24,6 +26,8 @@ struct SignatureRequest {
   std::optional<double> theta;            ///< Barnes–Hut opening ratio (default 0.5)
   std::optional<int> threads;             ///< linking matrices: threads (0 or none: every core)
   std::string json_out;                   ///< empty or "-": standard output
+  std::string certificate_out;            ///< linking matrices: also write the certificate ("i,j,lk" lines) here
+  std::string compare_with;               ///< linking matrices: a certificate to compare with (exit 3 if it differs)
   std::function<void(const std::string&)> progress;  ///< optional status lines
 };
 
@@ -53,8 +57,11 @@ struct SignatureResult {
   std::optional<std::size_t> bcc_spans;  ///< BCC input, certified: the spans of the splines (`segments`: after)
   std::optional<int> bcc_rounds;         ///< BCC input, certified: refinement rounds
   std::optional<double> error_bound;     ///< Barnes–Hut
-  std::string example;                   ///< the paper example's description
-  double seconds = 0;                    ///< wall-clock time
+  std::string compared_with;             ///< with compare_with: the certificate file
+  std::vector<io::CertificateDifference> differences;  ///< with compare_with: the pairs that differ
+  int status = 0;                                      ///< exit status: 0, or 3 when the certificate differs
+  std::string example;                                 ///< the paper example's description
+  double seconds = 0;                                  ///< wall-clock time
 };
 
 /// Runs the request.  Throws OptionError / kernel::InputError for bad input (exit 2), kernel::DegenerateGeometry
@@ -63,5 +70,7 @@ SignatureResult signature(const SignatureRequest& request);
 
 /// The JSON the command line prints (docs/json-output.md, schema docs/schema/signature.schema.json).
 nlohmann::json signature_json(const SignatureResult& result);
+/// Writes the request's outputs (the JSON, and the certificate when asked) together, all or nothing.
+void write_signature_outputs(const SignatureRequest& request, const SignatureResult& result);
 
 }  // namespace hsig::tasks
