@@ -28,7 +28,8 @@ std::string linking_certificate_text(const Eigen::MatrixXd& linking);
 
 /// A pair on which a matrix and a certificate disagree.
 struct CertificateDifference {
-  std::uint32_t i = 0, j = 0;  ///< the loops, i < j
+  std::uint32_t i = 0;          ///< one loop
+  std::uint32_t j = 0;          ///< the other loop, j > i
   std::int64_t computed = 0;   ///< the matrix's entry (rounded)
   std::int64_t certified = 0;  ///< the certificate's (0 when absent)
 };
