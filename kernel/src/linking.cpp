@@ -23,19 +23,26 @@ struct Segment {
   int loop;
 };
 
-std::vector<Segment> segments_of(const std::vector<Component>& loops) {
-  std::vector<Segment> out;
+// The loops' segments, loop by loop (each loop checked and filled on one of `threads` threads, at its offset).
+std::vector<Segment> segments_of(const std::vector<Component>& loops, int threads = 1) {
+  std::vector<std::size_t> offset(loops.size() + 1, 0);
   for (std::size_t l = 0; l < loops.size(); ++l) {
     const Component& c = loops[l];
     if (c.dimension() != 3 || c.simplex_order != 2)
       throw InputError("loop " + std::to_string(l) + " ('" + c.name + "') is not a 1-chain in R^3");
-    if (!is_closed(c)) throw InputError("loop " + std::to_string(l) + " ('" + c.name + "') is not closed");
-    for (std::size_t s = 0; s < c.simplex_count(); ++s) {
-      if (c.coefficients[s] != 1)
-        throw InputError("loop " + std::to_string(l) + ": linking matrices take unit coefficients");
-      out.push_back({c.vertices.col(c.simplex(s)[0]), c.vertices.col(c.simplex(s)[1]), static_cast<int>(l)});
-    }
+    offset[l + 1] = offset[l] + c.simplex_count();
   }
+  std::vector<Segment> out(offset.back());
+  detail::for_each_chunk(
+      loops.size(), 1, detail::resolve_threads(threads), [&](std::size_t l, std::size_t, std::size_t) {
+        const Component& c = loops[l];
+        if (!is_closed(c)) throw InputError("loop " + std::to_string(l) + " ('" + c.name + "') is not closed");
+        for (std::size_t s = 0; s < c.simplex_count(); ++s) {
+          if (c.coefficients[s] != 1)
+            throw InputError("loop " + std::to_string(l) + ": linking matrices take unit coefficients");
+          out[offset[l] + s] = {c.vertices.col(c.simplex(s)[0]), c.vertices.col(c.simplex(s)[1]), static_cast<int>(l)};
+        }
+      });
   return out;
 }
 
@@ -53,9 +60,9 @@ std::vector<Eigen::AlignedBox3d> loop_boxes(const std::vector<Segment>& segs, st
 }  // namespace
 
 LinkingResult linking_matrix_exact(const std::vector<Component>& loops, int threads) {
-  const auto segs = segments_of(loops);
-  const std::size_t L = loops.size();
   const int T = detail::resolve_threads(threads);
+  const auto segs = segments_of(loops, T);
+  const std::size_t L = loops.size();
   ExactOptions opt;
   std::string last;
   constexpr std::size_t kChunk = 2048;
@@ -66,7 +73,9 @@ LinkingResult linking_matrix_exact(const std::vector<Component>& loops, int thre
       shadow_box(ends, 2, 3, v.data(), shadow, b);
     };
     std::vector<double> boxes(segs.size() * 6);
-    for (std::size_t i = 0; i < segs.size(); ++i) box(segs[i], true, &boxes[i * 6]);
+    detail::for_each_chunk(segs.size(), kChunk * 8, T, [&](std::size_t, std::size_t begin, std::size_t end) {
+      for (std::size_t i = begin; i < end; ++i) box(segs[i], true, &boxes[i * 6]);
+    });
     BoxTree tree(3, std::move(boxes), T);
     // Lk(a, b) is the signed count of crossings of a's segments over b's shadow, for any one ordered pair: only
     // a < b is counted, and mirrored.  Integers, so the chunks' partial counts add up alike in any order.
