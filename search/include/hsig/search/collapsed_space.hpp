@@ -107,7 +107,8 @@ class CollapsedSpace {
       tree_cost[root] = 0;
       heap.push({0.0, root});
       while (!heap.empty()) {
-        const auto [d, v] = heap.top();
+        const double d = heap.top().first;  // not a structured binding: C++17 lambdas cannot capture one
+        const Vertex v = heap.top().second;
         heap.pop();
         if (component_[v] >= 0) continue;
         component_[v] = c;
