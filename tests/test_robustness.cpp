@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -69,6 +70,15 @@ TEST(Robustness, SizesAreCheckedWithoutOverflow) {
 // 2. Declared sizes are checked against the data that follows before anything is allocated.
 TEST(Robustness, DeclaredSizesMustFitTheFile) {
   TempDir d("hsig_robust_declared");
+  {
+    // The fuzzer's find: 188 bytes whose tEXt chunk claims 1.9 GB (libpng allocated it before noticing the end).
+    std::ifstream in(
+        std::string(HSIG_SOURCE_DIR) + "/data/fuzz/png/regression-oom-51b4b655e6a2252d30fe35abbfca572345ff33e6",
+        std::ios::binary);
+    write(d / "chunk.png", std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>()));
+    expect_refused(run_cli("plan --map " + (d / "chunk.png") + " --start 0,0 --goal 1,1"),
+                   {d / "chunk.png", "chunk 'tEXt'", "declares 1949171741 bytes"}, "PNG chunk longer than the file");
+  }
   write(d / "short.pgm", "P5\n40000 40000\n255\n");  // 19 bytes claiming 1.6 GB of pixels
   expect_refused(run_cli("plan --map " + (d / "short.pgm") + " --start 0,0 --goal 1,1"), {d / "short.pgm", "bytes"},
                  "PGM header larger than the file");

@@ -175,9 +175,28 @@ GreyImage read_pgm_image(const std::string& path) {
   return img;
 }
 
+// Walks the chunk structure (signature, then length, type, data and CRC per chunk up to IEND) and refuses a chunk
+// whose declared length does not fit in the bytes that follow: libpng would allocate from the declared length (a
+// 188-byte file with a tEXt chunk claiming 1.9 GB held the reader for seconds and 1.9 GB, found by fuzzing).
+void check_png_chunks(const std::string& data, const std::string& path) {
+  std::size_t at = 8;  // the signature, which libpng checks
+  while (at + 8 <= data.size()) {
+    const auto byte = [&](std::size_t i) { return static_cast<std::uint32_t>(static_cast<unsigned char>(data[i])); };
+    const std::uint32_t length = byte(at) << 24 | byte(at + 1) << 16 | byte(at + 2) << 8 | byte(at + 3);
+    const std::string type = data.substr(at + 4, 4);
+    if (length > 0x7FFFFFFFu || length + std::uint64_t{12} > data.size() - at)
+      throw InputError(path + ": PNG chunk '" + type + "' at byte " + std::to_string(at) + " declares " +
+                       std::to_string(length) + " bytes, but the file has " + std::to_string(data.size() - at - 8) +
+                       " after its header");
+    if (type == "IEND") return;
+    at += 12 + static_cast<std::size_t>(length);
+  }
+}
+
 GreyImage read_png_image(const std::string& path) {
   detail::InputFile f(path, true);
   const std::string data = f.read_all(std::size_t{1} << 30);
+  check_png_chunks(data, path);
   png_image image{};
   image.version = PNG_IMAGE_VERSION;
   if (!png_image_begin_read_from_memory(&image, data.data(), data.size()))
