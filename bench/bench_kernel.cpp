@@ -146,19 +146,25 @@ void BM_GloveExact(benchmark::State& state) {
   state.counters["candidates"] = static_cast<double>(r.candidates);
 }
 
+// The largest deviation of a ring_chain(rings, n) linking matrix from the known one (neighbours link +-1, the
+// sign as generators.hpp works it out).
+double ring_chain_error(const LinkingResult& r, int rings) {
+  double err = 0;
+  for (int a = 0; a < rings; ++a)
+    for (int b = 0; b < rings; ++b) {
+      const double e = (b == a + 1) ? (a % 2 ? 1 : -1) : (a == b + 1) ? (b % 2 ? 1 : -1) : 0;
+      err = std::max(err, std::abs(r.matrix(a, b) - e));
+    }
+  return err;
+}
+
 // 2000 linked rings, 10^5 segments: error = largest deviation from the known matrix (neighbours +-1).
 void BM_RingChainExact(benchmark::State& state) {
   const auto rings = ring_chain(2000, 50);
   LinkingResult r;
   for (auto _ : state) benchmark::DoNotOptimize(r = linking_matrix_exact(rings));
-  double err = 0;
-  for (int a = 0; a < 2000; ++a)
-    for (int b = 0; b < 2000; ++b) {
-      const double e = (b == a + 1) ? (a % 2 ? 1 : -1) : (a == b + 1) ? (b % 2 ? 1 : -1) : 0;
-      err = std::max(err, std::abs(r.matrix(a, b) - e));
-    }
   state.counters["segments"] = static_cast<double>(segments(rings));
-  state.counters["max_error"] = err;
+  state.counters["max_error"] = ring_chain_error(r, 2000);
 }
 
 // Scaling of the exact linking matrix: a chain of 2000 rings (neighbours link +-1) with 5 ... 5000 segments per
@@ -169,14 +175,8 @@ void BM_LinkingScaling(benchmark::State& state) {
   const auto rings = ring_chain(2000, per_ring);
   LinkingResult r;
   for (auto _ : state) benchmark::DoNotOptimize(r = linking_matrix_exact(rings, threads));
-  double err = 0;
-  for (int a = 0; a < 2000; ++a)
-    for (int b = 0; b < 2000; ++b) {
-      const double e = (b == a + 1) ? (a % 2 ? 1 : -1) : (a == b + 1) ? (b % 2 ? 1 : -1) : 0;
-      err = std::max(err, std::abs(r.matrix(a, b) - e));
-    }
   state.counters["segments"] = static_cast<double>(segments(rings));
-  state.counters["max_error"] = err;
+  state.counters["max_error"] = ring_chain_error(r, 2000);
   state.counters["peak_MB"] =
       hsig::bench::peak_extra_mb([&] { benchmark::DoNotOptimize(linking_matrix_exact(rings, threads)); });
 }

@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <vector>
 
 namespace hsig::test {
 
@@ -49,5 +50,20 @@ struct TempDir {
   ~TempDir() { std::filesystem::remove_all(path); }
   std::string operator/(const std::string& f) const { return (path / f).string(); }
 };
+
+// Validates JSON files against a schema of docs/schema/ with tests/validate_json.py; returns its exit status
+// (0: all valid) and appends its report to *report.
+inline int validate_json(const std::string& schema, const std::vector<std::string>& files, std::string* report) {
+  const std::string src = HSIG_SOURCE_DIR;
+  std::string cmd = "/usr/bin/python3 " + src + "/tests/validate_json.py " + src + "/docs/schema/" + schema;
+  for (const auto& f : files) cmd += " " + f;
+  FILE* p = ::popen((cmd + " 2>&1").c_str(), "r");
+  if (!p) return -1;
+  std::array<char, 4096> buf;
+  std::size_t n;
+  while ((n = std::fread(buf.data(), 1, buf.size(), p)) > 0) report->append(buf.data(), n);
+  const int st = ::pclose(p);
+  return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+}
 
 }  // namespace hsig::test

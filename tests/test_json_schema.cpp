@@ -16,18 +16,8 @@ const std::string kSource = HSIG_SOURCE_DIR;
 const std::string kSearch = kSource + "/data/search/";
 const std::string kKernel = kSource + "/data/kernel/";
 
-// Runs the validator; returns its exit status and appends its report to *report.
-int validate(const std::string& schema, const std::vector<std::string>& files, std::string* report) {
-  std::string cmd = "/usr/bin/python3 " + kSource + "/tests/validate_json.py " + kSource + "/docs/schema/" + schema;
-  for (const auto& f : files) cmd += " " + f;
-  FILE* p = ::popen((cmd + " 2>&1").c_str(), "r");
-  if (!p) return -1;
-  char buf[4096];
-  std::size_t n;
-  while ((n = std::fread(buf, 1, sizeof buf, p)) > 0) report->append(buf, n);
-  const int st = ::pclose(p);
-  return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-}
+// The shared validator (cli_support.hpp).
+using hsig::test::validate_json;
 
 TEST(JsonSchema, PlanOutputsOfEveryMapKind) {
   TempDir dir("hsig_schema_plan");
@@ -61,7 +51,7 @@ TEST(JsonSchema, PlanOutputsOfEveryMapKind) {
     files.push_back(dir / "none.json");
   }
   std::string report;
-  EXPECT_EQ(validate("plan.schema.json", files, &report), 0) << report;
+  EXPECT_EQ(validate_json("plan.schema.json", files, &report), 0) << report;
 }
 
 TEST(JsonSchema, SignatureOutputsOfEveryMode) {
@@ -80,7 +70,7 @@ TEST(JsonSchema, SignatureOutputsOfEveryMode) {
     files.push_back(dir / name);
   }
   std::string report;
-  EXPECT_EQ(validate("signature.schema.json", files, &report), 0) << report;
+  EXPECT_EQ(validate_json("signature.schema.json", files, &report), 0) << report;
 }
 
 TEST(JsonSchema, TheValidatorRejectsWhatTheSchemaForbids) {
@@ -102,12 +92,12 @@ TEST(JsonSchema, TheValidatorRejectsWhatTheSchemaForbids) {
     o << t;
   }
   std::string report;
-  EXPECT_EQ(validate("plan.schema.json", {dir / "good.json"}, &report), 0) << report;
+  EXPECT_EQ(validate_json("plan.schema.json", {dir / "good.json"}, &report), 0) << report;
   report.clear();
-  EXPECT_EQ(validate("plan.schema.json", {dir / "extra.json"}, &report), 1);
+  EXPECT_EQ(validate_json("plan.schema.json", {dir / "extra.json"}, &report), 1);
   EXPECT_NE(report.find("surprise"), std::string::npos) << report;
   report.clear();
-  EXPECT_EQ(validate("plan.schema.json", {dir / "renamed.json"}, &report), 1);
+  EXPECT_EQ(validate_json("plan.schema.json", {dir / "renamed.json"}, &report), 1);
   EXPECT_NE(report.find("stopped_by"), std::string::npos) << report;
 }
 

@@ -433,22 +433,6 @@ TEST(CollapsedSpace, SlabsOfAThreeDimensionalGrid) {
 
 #include "cli_support.hpp"
 
-namespace {
-
-int validate_plan(const std::string& file, std::string* report) {
-  const std::string src = HSIG_SOURCE_DIR;
-  const std::string cmd =
-      "/usr/bin/python3 " + src + "/tests/validate_json.py " + src + "/docs/schema/plan.schema.json " + file + " 2>&1";
-  FILE* p = ::popen(cmd.c_str(), "r");
-  char buf[4096];
-  std::size_t n;
-  while ((n = std::fread(buf, 1, sizeof buf, p)) > 0) report->append(buf, n);
-  const int st = ::pclose(p);
-  return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-}
-
-}  // namespace
-
 TEST(CollapseCli, PaperExampleBothModesWithLatticeAndPicture) {
   using nlohmann::json;
   hsig::test::TempDir d("hsig_collapse_cli");
@@ -462,7 +446,7 @@ TEST(CollapseCli, PaperExampleBothModesWithLatticeAndPicture) {
     const auto r = hsig::test::run_cli(base + (mode ? " --connected" : "") + " --json " + out + " --svg " + svg);
     ASSERT_EQ(r.status, 0) << r.err;
     std::string report;
-    EXPECT_EQ(validate_plan(out, &report), 0) << report;
+    EXPECT_EQ(hsig::test::validate_json("plan.schema.json", {out}, &report), 0) << report;
     std::ifstream in(out);
     const json j = json::parse(in);
     EXPECT_EQ(j["collapse"]["mode"], mode ? "connected" : "identified");

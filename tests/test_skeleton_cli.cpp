@@ -30,17 +30,6 @@ void write(const std::string& path, const std::string& content) {
   o << content;
 }
 
-int validate(const std::string& schema, const std::string& file, std::string* report) {
-  const std::string cmd = "/usr/bin/python3 " + kSource + "/tests/validate_json.py " + kSource + "/docs/schema/" +
-                          schema + " " + file + " 2>&1";
-  FILE* p = ::popen(cmd.c_str(), "r");
-  char buf[4096];
-  std::size_t n;
-  while ((n = std::fread(buf, 1, sizeof buf, p)) > 0) report->append(buf, n);
-  const int st = ::pclose(p);
-  return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-}
-
 std::vector<double> costs(const json& j) {
   std::vector<double> c;
   for (const auto& x : j["classes"]) c.push_back(x["cost"].get<double>());
@@ -57,7 +46,7 @@ TEST(SkeletonCli, MeshesMapsAndGridsWithTheirReports) {
                            (d / "torus.skel.ply") + " -o " + (d / "report.json"));
   ASSERT_EQ(r.status, 0) << r.err;
   std::string report;
-  EXPECT_EQ(validate("skeleton.schema.json", d / "report.json", &report), 0) << report;
+  EXPECT_EQ(hsig::test::validate_json("skeleton.schema.json", {d / "report.json"}, &report), 0) << report;
   const k::Chain sk = hsig::io::read_chain_any(d / "torus.skel.json");
   EXPECT_EQ(sk.components.size(), 1u);
   EXPECT_EQ(hsig::io::read_chain_any(d / "torus.skel.ply").components.size(), 1u);
@@ -77,7 +66,7 @@ TEST(SkeletonCli, MeshesMapsAndGridsWithTheirReports) {
     const json j = json::parse(in);
     for (const auto& c : j["checks"]) EXPECT_TRUE(c["passed"].get<bool>() || c["skipped"].get<bool>()) << input << c;
     report.clear();
-    EXPECT_EQ(validate("skeleton.schema.json", out, &report), 0) << report;
+    EXPECT_EQ(hsig::test::validate_json("skeleton.schema.json", {out}, &report), 0) << report;
   }
   // Options that do not apply are refused, naming them.
   CliRun bad = run_cli("skeleton " + kSearch + "ring_pillar_16.json --method mcf");
@@ -271,7 +260,7 @@ TEST(SkeletonCli, MeshScenePlansAsTheSameSceneGivenAsAGrid) {
     EXPECT_NEAR(cl["path_world"][0][0].get<double>(), 1.5, 1e-12);
   }
   std::string report;
-  EXPECT_EQ(validate("plan.schema.json", d / "mesh.json", &report), 0) << report;
+  EXPECT_EQ(hsig::test::validate_json("plan.schema.json", {d / "mesh.json"}, &report), 0) << report;
   EXPECT_EQ(hsig::io::read_chain_any(d / "paths.obj").components.size(), 5u);
   // `skeleton` over the same workspace: the pillar closes through the floor and ceiling, which the solids alone
   // cannot see (a genus-0 solid has no loop), so the planning grid's own generators are taken, in world units.
@@ -285,7 +274,7 @@ TEST(SkeletonCli, MeshScenePlansAsTheSameSceneGivenAsAGrid) {
   EXPECT_EQ(ws["skeleton_components"], 2);
   EXPECT_TRUE(ws["passed"].get<bool>());
   report.clear();
-  EXPECT_EQ(validate("skeleton.schema.json", d / "ws-report.json", &report), 0) << report;
+  EXPECT_EQ(hsig::test::validate_json("skeleton.schema.json", {d / "ws-report.json"}, &report), 0) << report;
   // World units: a loop around the frame's left bar (voxels x in [3, 6], z in [5, 7]; through the hole, voxel
   // x in [6, 7]) links exactly one component once.
   hsig::io::write_chain_any(d / "bar.json",

@@ -561,6 +561,14 @@ PlanResult plan_nd(const PlanRequest& r) {
   if (!r.target_path.empty() &&
       (target_path.size() < 2 || target_path.front() != grid->index(start) || target_path.back() != grid->index(goal)))
     throw OptionError("--target-path", "must run from --start to --goal");
+  out.kind = MapKind::GridND;
+  out.map = r.map;
+  out.shape = grid->shape;
+  out.dimension = D;
+  out.connectivity = chebyshev ? full : 2 * D;
+  out.start.assign(start.begin(), start.end());
+  out.goal.assign(goal.begin(), goal.end());
+  out.obstacles = skeleton.components.size();
   if (!r.collapse.empty()) {
     const kernel::GridND mask = io::read_grid_json(r.collapse);
     if (mask.shape != grid->shape)
@@ -581,14 +589,6 @@ PlanResult plan_nd(const PlanRequest& r) {
           return std::make_shared<search::GridSpaceND>(grid, skeleton, chebyshev, 1.0, attempt, kind);
         },
         co, vs, vg, make_query(r, skeleton.components.size()), target_path, "grid");
-    out.kind = MapKind::GridND;
-    out.map = r.map;
-    out.shape = grid->shape;
-    out.dimension = D;
-    out.connectivity = chebyshev ? full : 2 * D;
-    out.start.assign(start.begin(), start.end());
-    out.goal.assign(goal.begin(), goal.end());
-    out.obstacles = skeleton.components.size();
     grid_classes(out, cs.result, cs.space->base(), skeleton, r.phi);
     add_collapse(out, r, *cs.space, cs.result, [&](std::uint32_t v) {
       const auto c = grid->cell(v);
@@ -609,14 +609,6 @@ PlanResult plan_nd(const PlanRequest& r) {
   const auto ss =
       search::lifted_astar_grid(grid, skeleton, chebyshev, 1.0, start, goal, make_query(r, skeleton.components.size()),
                                 r.bounds, base_options(r), progress_visitor(r), prepare);
-  out.kind = MapKind::GridND;
-  out.map = r.map;
-  out.shape = grid->shape;
-  out.dimension = D;
-  out.connectivity = chebyshev ? full : 2 * D;
-  out.start.assign(start.begin(), start.end());
-  out.goal.assign(goal.begin(), goal.end());
-  out.obstacles = skeleton.components.size();
   grid_classes(out, ss.result, *ss.space, skeleton, r.phi);
   copy_stats(out, ss.result);
   return out;
