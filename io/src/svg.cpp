@@ -41,19 +41,26 @@ std::string grid_paths_svg(const kernel::Grid2D& grid, const std::vector<std::pa
     const double hue = std::fmod(360.0 * i * 0.618034, 360.0);
     const auto& cells = paths[i].cells;
     const auto& in = paths[i].in_region;
-    auto dashed = [&](std::size_t k) { return in.size() == cells.size() && in[k] && in[k + 1]; };
-    // Runs of steps with the same style, each a polyline (a step inside the collapsed region is dashed).
-    for (std::size_t a = 0; a + 1 < cells.size() || (a == 0 && cells.size() == 1);) {
-      std::size_t b = a + 1;
-      const bool d = cells.size() > 1 && dashed(a);
-      while (b + 1 < cells.size() && dashed(b) == d) ++b;
+    // Points [a, b) as one polyline, dashed or not.
+    auto polyline = [&](std::size_t a, std::size_t b, bool dashed) {
       s << "<polyline fill=\"none\" stroke=\"hsl(" << hue << ",80%,40%)\" stroke-width=\"0.5\" stroke-opacity=\"0.85\""
-        << (d ? " stroke-dasharray=\"1,0.7\"" : "") << " points=\"";
-      for (std::size_t k = a; k <= b && k < cells.size(); ++k)
-        s << cells[k].first + 0.5 << "," << cells[k].second + 0.5 << " ";
+        << (dashed ? " stroke-dasharray=\"1,0.7\"" : "") << " points=\"";
+      for (std::size_t k = a; k < b; ++k) s << cells[k].first + 0.5 << "," << cells[k].second + 0.5 << " ";
       s << "\"><title>" << paths[i].label << "</title></polyline>\n";
+    };
+    if (cells.size() < 2) {
+      polyline(0, cells.size(), false);
+      continue;
+    }
+    // Step k (cells k -> k + 1) is dashed when both cells lie in the collapsed region; each run of steps of one
+    // style is a polyline.
+    auto dashed = [&](std::size_t k) { return in.size() == cells.size() && in[k] && in[k + 1]; };
+    for (std::size_t a = 0; a + 1 < cells.size();) {
+      const bool d = dashed(a);
+      std::size_t b = a + 1;  // steps a .. b - 1 share the style
+      while (b + 1 < cells.size() && dashed(b) == d) ++b;
+      polyline(a, b + 1, d);
       a = b;
-      if (cells.size() == 1) break;
     }
   }
   s << "<circle cx=\"" << start.first + 0.5 << "\" cy=\"" << start.second + 0.5 << "\" r=\"1\" fill=\"#2a2\"/>\n";

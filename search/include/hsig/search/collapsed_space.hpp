@@ -134,20 +134,14 @@ class CollapsedSpace {
       if (!options_.in_region[v]) continue;
       base_->for_each_neighbor(static_cast<Vertex>(v), [&](Vertex u, double, std::uint32_t inc) {
         if (u >= n || !options_.in_region[u]) return;
+        if (u == parent_[v]) parent_increment_[v] = own(inc);  // the tree edge v -> parent, for the connected mode
         const std::uint32_t through = scratch.apply(p[v], scratch.add_increment(base_->table().increment(inc)));
         if (through == p[u]) return;  // interned: equal ids, equal signatures — a cycle of signature 0
         // p(v) + inc(v -> u) - p(u), as a sparse sum.
         SparseSignature cyc = scratch.get(through);
         for (const auto& [k, x] : scratch.get(p[u])) cyc.emplace_back(k, -x);
         cyc = normalized(std::move(cyc));
-        if (!cyc.empty() && !lattice_.contains(cyc)) lattice_.add(cyc);
-      });
-    }
-    // The tree edge from v to its parent, as seen from v: the increment of v -> parent.
-    for (std::size_t v = 0; v < n; ++v) {
-      if (parent_[v] == kNone) continue;
-      base_->for_each_neighbor(static_cast<Vertex>(v), [&](Vertex u, double, std::uint32_t inc) {
-        if (u == parent_[v]) parent_increment_[v] = own(inc);
+        if (!lattice_.contains(cyc)) lattice_.add(cyc);
       });
     }
     const IntegerLattice* q = &lattice_;
@@ -177,12 +171,6 @@ class CollapsedSpace {
   int component_of(Vertex v) const { return component_[v]; }
   /// True when v is in L.
   bool in_region(Vertex v) const { return options_.in_region[v] != 0; }
-  /// The tree path inside L from v to its component's goal (v first); {v} for a goal.
-  std::vector<Vertex> tree_path(Vertex v) const {
-    std::vector<Vertex> path{v};
-    while (parent_[path.back()] != kNone) path.push_back(parent_[path.back()]);
-    return path;
-  }
   /// The options the space was built with.
   const CollapseOptions& options() const { return options_; }
 
