@@ -22,6 +22,7 @@
 #include "hsig/io/map2d.hpp"
 #include "hsig/io/mesh.hpp"
 #include "hsig/io/roadmap_graph.hpp"
+#include "hsig/io/scenarios.hpp"
 #include "hsig/tasks/parse.hpp"
 
 namespace hsig::fuzz {
@@ -95,6 +96,7 @@ inline const std::map<std::string, ReaderTarget>& reader_targets() {
       {"png", {".png", [](const std::string& p) { io::read_map_any(p); }}},
       {"ros_yaml", {".yaml", [](const std::string& p) { io::read_map_any(p); }, {{"img.pgm", fixture_pgm()}}}},
       {"movingai", {".map", [](const std::string& p) { io::read_map_any(p); }}},
+      {"scen", {".scen", [](const std::string& p) { io::read_movingai_scenarios(p); }}},
       {"grid_json", {".json", [](const std::string& p) { io::read_grid_json(p); }}},
       {"time_json", {".time.json", [](const std::string& p) { io::read_moving_obstacles_json(p); }}},
       {"graphml", {".graphml", [](const std::string& p) { io::read_roadmap(p); }}},
@@ -139,6 +141,10 @@ inline void parse_options(const std::string& text) {
   }
   try {
     tasks::parse_point(text, "--x");
+  } catch (const kernel::InputError&) {
+  }
+  try {
+    tasks::split_range(text, "--x");
   } catch (const kernel::InputError&) {
   }
   try {

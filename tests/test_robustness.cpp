@@ -315,7 +315,9 @@ TEST(Robustness, EveryOptionWorksOrIsRefusedOnEveryMapKind) {
       {"--phi", {true, true, true, true}, "phi"},
       {"--weight 1.5", {true, true, true, true}, ""},
       {"--max-expansions 5", {true, true, true, true}, "stopped_by"},
-      {"--svg " + (d / "p.svg"), {true, false, false, false}, ""},
+      {"--svg " + (d / "p.svg"), {true, true, true, true}, ""},
+      {"--inflate 0.5", {true, true, false, false}, "inflate"},
+      {"--unknown free", {false, false, false, false}, ""},
       {"--polylines " + (d / "p.ply"), {true, true, true, true}, ""},
   };
   for (std::size_t k = 0; k < kinds.size(); ++k)
@@ -331,6 +333,8 @@ TEST(Robustness, EveryOptionWorksOrIsRefusedOnEveryMapKind) {
       if (o.field == "phi") {
         ASSERT_FALSE(j["classes"].empty()) << what;
         EXPECT_TRUE(j["classes"][0].contains("phi")) << what;
+      } else if (o.field == "inflate") {
+        EXPECT_DOUBLE_EQ(j["inflate"]["radius_cells"].get<double>(), 0.5) << what;
       } else if (o.field == "stopped_by") {
         EXPECT_EQ(j["stopped_by"], "max-expansions") << what;
       } else if (!o.field.empty()) {

@@ -170,7 +170,24 @@ int main(int argc, char** argv) {
                    "X,Y[,Z...]: cells (2-D images, grids; time grids: the spatial cell at step 0), metres (ROS "
                    ".yaml), coordinates or #index (roadmaps)");
   plan->add_option("--goal", p_goal, "as --start; on time grids a spatial cell reached at any step");
-  plan->add_option("--classes,-k", p_classes, "number of homology classes")->capture_default_str();
+  plan->add_option("--classes,-k", p_classes,
+                   "number of homology classes (with --scen also a list 'K1,K2,...', each run on every scenario)")
+      ->capture_default_str();
+  std::string p_scen, p_scenarios, p_csv, p_plot, p_inflate, p_unknown;
+  plan->add_option("--scen", p_scen,
+                   "2-D maps: run the MovingAI scenarios of this .scen file instead of --start / --goal; each first "
+                   "cost is checked against the scenario's optimum (exit 3 on a mismatch)");
+  auto* o_scenarios = plan->add_option("--scenarios", p_scenarios,
+                                       "with --scen: FROM:TO[:STEP], 0-based, TO exclusive and either end may be "
+                                       "empty ('::10': every 10th; default: all)");
+  auto* o_csv = plan->add_option("--csv", p_csv, "with --scen: also write one CSV row per scenario and k");
+  auto* o_plot =
+      plan->add_option("--plot", p_plot, "with --scen: an SVG of search time and expansions against scenario bucket");
+  auto* o_inflate = plan->add_option("--inflate", p_inflate,
+                                     "2-D maps, grid JSON: grow obstacles by this radius (metres on ROS maps, cells "
+                                     "elsewhere), as nav2's inflation does for a robot (default 0: none)");
+  auto* o_unknown =
+      plan->add_option("--unknown", p_unknown, "ROS maps: the unknown cells are 'occupied' (the default) or 'free'");
   auto* o_conn = plan->add_option("--connectivity", p_conn,
                                   "2-D maps: 4 or 8 (default 8); D-dimensional grids: 2D or 3^D - 1 (default)");
   plan->add_option("--skeleton", pq.skeleton,
@@ -217,7 +234,12 @@ int main(int argc, char** argv) {
   plan->add_option("--max-cost-factor", p_max_factor, "no class costing more than this factor over the least cost");
   plan->add_option("--max-seconds", p_max_seconds, "wall-clock bound on the search (default: none)");
   plan->add_option("--json", pq.json_out, "write the JSON result here ('-': standard output, the default)");
-  plan->add_option("--svg", pq.svg_out, "2-D maps: write an SVG picture of the classes");
+  plan->add_option("--svg", pq.svg_out,
+                   "write an SVG picture of the classes with a legend (grids, time grids, meshes: the x-y "
+                   "projection; roadmaps: x-y)");
+  plan->add_flag("--crop", pq.svg_options.crop, "with --svg: draw only the region the paths use");
+  plan->add_flag("--panels", pq.svg_options.panels,
+                 "with --svg: also one small panel per class, the first class greyed beneath");
   plan->add_option("--polylines", pq.polylines_out, "write the class paths as .obj or .ply polylines");
   plan->footer(kExitStatuses);
 
@@ -315,7 +337,39 @@ int main(int argc, char** argv) {
     if (o_pres->count()) pq.resolution = num(p_resolution, "--resolution");
     if (!p_start.empty()) pq.start = hsig::tasks::parse_point(p_start, "--start");
     if (!p_goal.empty()) pq.goal = hsig::tasks::parse_point(p_goal, "--goal");
-    pq.classes = static_cast<std::size_t>(integer(p_classes, "--classes", 1, 1000000));
+    if (!p_scen.empty()) {
+      hsig::tasks::ScenarioBatchRequest b;
+      b.file = p_scen;
+      for (double k : hsig::tasks::parse_numbers(p_classes, "--classes")) {
+        if (k != std::floor(k) || k < 1 || k > 1000000)
+          throw OptionError("--classes", "each k must be an integer in 1 .. 1000000");
+        b.classes.push_back(static_cast<std::size_t>(k));
+      }
+      if (o_scenarios->count()) {
+        const auto parts = hsig::tasks::split_range(p_scenarios, "--scenarios");
+        b.from = parts[0].value_or(0);
+        b.to = parts[1].value_or(b.to);
+        b.step = parts[2].value_or(1);
+      }
+      b.csv_out = p_csv;
+      b.plot_out = p_plot;
+      pq.batch = b;
+      pq.classes = b.classes.front();
+    } else {
+      for (auto [given, name] : {std::pair{o_scenarios->count() > 0, "--scenarios"},
+                                 std::pair{o_csv->count() > 0, "--csv"}, std::pair{o_plot->count() > 0, "--plot"}})
+        if (given) throw OptionError(name, "needs --scen (the scenario file it selects from or reports on)");
+      pq.classes = static_cast<std::size_t>(integer(p_classes, "--classes", 1, 1000000));
+    }
+    if (o_inflate->count()) pq.inflate = num(p_inflate, "--inflate");
+    if (o_unknown->count()) {
+      if (p_unknown == "occupied")
+        pq.unknown = hsig::tasks::UnknownCells::Occupied;
+      else if (p_unknown == "free")
+        pq.unknown = hsig::tasks::UnknownCells::Free;
+      else
+        throw OptionError("--unknown", "must be occupied or free, not '" + p_unknown + "'");
+    }
     if (o_conn->count()) pq.connectivity = static_cast<int>(integer(p_conn, "--connectivity", 1, 6560));
     if (p_heur == "exact")
       pq.heuristic = hsig::tasks::Heuristic::Exact;
@@ -357,6 +411,14 @@ int main(int argc, char** argv) {
     const auto r = hsig::tasks::plan(pq);
     progress.finish();
     hsig::tasks::write_plan_outputs(pq, r);
+    if (r.batch) {
+      for (const auto& sum : r.batch->summary)
+        std::cerr << "hsig plan: k " << sum.k << ": " << sum.solved << " of " << sum.scenarios << " scenarios solved, "
+                  << sum.mismatches << " first cost(s) differ from the optimum"
+                  << (r.batch->comparable ? "" : " (" + r.batch->rule_difference + ")") << ", " << sum.blocked
+                  << " blocked\n";
+      return r.status;
+    }
     if (r.status != 0) {
       progress.finish();
       std::string why = "no class found within the bounds (stopped by " + hsig::search::to_string(r.stop) + ")";

@@ -1,5 +1,6 @@
 #include "hsig/kernel/grid.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -78,6 +79,85 @@ GridND to_grid_nd(const Grid2D& g) {
   n.shape = {g.width, g.height};
   n.occupied = g.occupied;
   return n;
+}
+
+}  // namespace hsig::kernel
+
+namespace hsig::kernel {
+
+namespace {
+
+// One axis of the squared Euclidean distance transform: f[i] <- min_j f[j] + (i - j)^2 over the n values at
+// f[0], f[stride], ...  (the lower envelope of parabolas).  Distances are squared integers below 2^53, exact in
+// doubles; infinity marks "no obstacle yet".
+void distance_transform_1d(double* f, std::size_t n, std::size_t stride, std::vector<double>& d,
+                           std::vector<std::size_t>& v, std::vector<double>& z) {
+  const double inf = std::numeric_limits<double>::infinity();
+  d.resize(n);
+  v.resize(n);
+  z.resize(n + 1);
+  std::size_t k = 0;
+  bool any = false;
+  for (std::size_t q = 0; q < n; ++q) {
+    const double fq = f[q * stride];
+    if (fq == inf) continue;
+    if (!any) {
+      v[0] = q;
+      z[0] = -inf;
+      z[1] = inf;
+      any = true;
+      continue;
+    }
+    // Pop the parabolas the new one hides; z[0] = -inf stops the loop at the first.
+    const double dq = static_cast<double>(q);
+    auto meet = [&](std::size_t p_index) {
+      const double p = static_cast<double>(p_index);
+      return ((fq + dq * dq) - (f[p_index * stride] + p * p)) / (2 * (dq - p));
+    };
+    double s = meet(v[k]);
+    while (s <= z[k]) s = meet(v[--k]);
+    ++k;
+    v[k] = q;
+    z[k] = s;
+    z[k + 1] = inf;
+  }
+  if (!any) return;
+  k = 0;
+  for (std::size_t q = 0; q < n; ++q) {
+    while (z[k + 1] < static_cast<double>(q)) ++k;
+    const double dq = static_cast<double>(q) - static_cast<double>(v[k]);
+    d[q] = dq * dq + f[v[k] * stride];
+  }
+  for (std::size_t q = 0; q < n; ++q) f[q * stride] = d[q];
+}
+
+}  // namespace
+
+std::vector<std::uint8_t> inflate_cells(const std::vector<std::uint8_t>& occupied, const std::vector<int>& shape,
+                                        double radius) {
+  if (!(radius >= 0) || !std::isfinite(radius)) throw InputError("the inflation radius must be finite and >= 0");
+  std::vector<long long> s(shape.begin(), shape.end());
+  const std::size_t n = checked_cell_count(s, "the grid to inflate");
+  if (occupied.size() != n) throw InputError("inflate_cells: the occupancy does not match the shape");
+  const double inf = std::numeric_limits<double>::infinity();
+  std::vector<double> f(n);
+  for (std::size_t i = 0; i < n; ++i) f[i] = occupied[i] ? 0.0 : inf;
+  std::vector<double> d, z;
+  std::vector<std::size_t> v;
+  std::size_t stride = 1;
+  for (std::size_t axis = 0; axis < shape.size(); ++axis) {
+    const auto len = static_cast<std::size_t>(shape[axis]);
+    // Every line along this axis: its first element at (below, above) with below < stride.
+    for (std::size_t above = 0; above < n; above += stride * len)
+      for (std::size_t below = 0; below < stride; ++below)
+        distance_transform_1d(f.data() + above + below, len, stride, d, v, z);
+    stride *= len;
+  }
+  // The squared distance is an integer: compare against r^2 with a relative margin for r^2's own rounding.
+  const double r2 = radius * radius * (1 + 1e-12);
+  std::vector<std::uint8_t> out(n);
+  for (std::size_t i = 0; i < n; ++i) out[i] = f[i] <= r2;
+  return out;
 }
 
 }  // namespace hsig::kernel

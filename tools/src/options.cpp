@@ -89,6 +89,21 @@ PointSpec parse_point(const std::string& text, const std::string& option) {
   return p;
 }
 
+std::vector<std::optional<std::size_t>> split_range(const std::string& text, const std::string& option) {
+  const auto parts = split(text, ':');
+  if (parts.size() < 2 || parts.size() > 3) throw OptionError(option, "expected FROM:TO or FROM:TO:STEP");
+  std::vector<std::optional<std::size_t>> out(3);
+  for (std::size_t i = 0; i < parts.size(); ++i) {
+    const std::string& t = parts[i];
+    if (t.empty()) continue;
+    if (t.size() > 12 || t.find_first_not_of("0123456789") != std::string::npos)
+      throw OptionError(option, "'" + t.substr(0, 20) + "' is not a non-negative integer below 10^12");
+    out[i] = static_cast<std::size_t>(std::stoull(t));
+  }
+  if (out[2] && *out[2] == 0) throw OptionError(option, "the step must be at least 1");
+  return out;
+}
+
 std::vector<std::vector<long long>> parse_cells(const std::string& text, const std::string& option) {
   std::vector<std::vector<long long>> cells;
   for (const auto& part : split(text, ';')) {

@@ -1,8 +1,11 @@
 #include "hsig/tasks/plan.hpp"
 
+#include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
+#include <tuple>
 
 #include "hsig/io/chain_files.hpp"
 #include "hsig/io/grid_json.hpp"
@@ -10,6 +13,7 @@
 #include "hsig/io/output_set.hpp"
 #include "hsig/io/polylines.hpp"
 #include "hsig/io/roadmap_graph.hpp"
+#include "hsig/io/scenarios.hpp"
 #include "hsig/io/svg.hpp"
 #include "hsig/kernel/generators.hpp"
 #include "hsig/kernel/signature.hpp"
@@ -47,6 +51,11 @@ void refuse_inapplicable(const PlanRequest& r, MapKind kind) {
   refuse(r.threads && kind == MapKind::Map2D, "--threads", "2-D maps label their moves in constant time, unthreaded");
   refuse(r.min_obstacle_cells.has_value() && kind != MapKind::Map2D, "--min-obstacle-cells",
          "it sorts the speckle of 2-D maps out of the skeleton");
+  refuse(r.inflate.has_value() && !(kind == MapKind::Map2D || kind == MapKind::GridND), "--inflate",
+         kind == MapKind::TimeGrid  ? "growing moving obstacles in space-time is not a robot radius"
+         : kind == MapKind::Roadmap ? "a roadmap has no cells to grow"
+                                    : "grow the meshes instead; the voxels already cover every cell an obstacle meets");
+  refuse(r.unknown.has_value() && kind != MapKind::Map2D, "--unknown", "only ROS map_server maps have unknown cells");
   refuse(r.time_cost.has_value() && kind != MapKind::TimeGrid, "--time-cost", "only time grids have time steps");
   refuse(r.max_skeleton_cells.has_value() && (kind == MapKind::Map2D || kind == MapKind::Roadmap),
          "--max-skeleton-cells", "2-D maps and roadmaps build no cubical complex");
@@ -68,8 +77,26 @@ void refuse_inapplicable(const PlanRequest& r, MapKind kind) {
                       "with --collapse only 'exact' (the geometric bounds overestimate once the "
                       "region's edges cost less than their length)");
   }
-  refuse(!r.svg_out.empty() && kind != MapKind::Map2D, "--svg",
-         "pictures are drawn for 2-D maps; write --polylines for 3-D viewers");
+  if (r.batch) {
+    refuse(kind != MapKind::Map2D, "--scen", "scenario batches run on 2-D maps");
+    auto batch_refuse = [&](bool given, const std::string& option, const std::string& why) {
+      if (given) throw OptionError(option, "does not apply to a scenario batch (" + why + ")");
+    };
+    batch_refuse(r.start.has_value(), "--start", "each scenario gives its start");
+    batch_refuse(r.goal.has_value(), "--goal", "each scenario gives its goal");
+    batch_refuse(!r.target_path.empty(), "--target-path", "a path runs between one start and goal");
+    batch_refuse(!r.svg_out.empty(), "--svg", "pictures are of one problem; --plot draws the batch");
+    batch_refuse(!r.polylines_out.empty(), "--polylines", "polylines are of one problem's paths");
+    batch_refuse(!r.collapse.empty(), "--collapse", "a collapsed region holds one goal");
+    batch_refuse(r.phi, "--phi", "the batch reports costs and statistics, not paths");
+    if (r.batch->step < 1) throw OptionError("--scenarios", "the step must be at least 1");
+    for (std::size_t k : r.batch->classes)
+      if (k < 1) throw OptionError("--classes", "every k must be at least 1");
+  }
+  if (r.svg_out.empty()) {
+    if (r.svg_options.crop) throw OptionError("--crop", "needs --svg (the picture it crops)");
+    if (r.svg_options.panels) throw OptionError("--panels", "needs --svg (the picture it adds panels to)");
+  }
 }
 
 // Output paths checked before any work: a bad one must not cost a whole search.
@@ -81,10 +108,17 @@ void check_outputs(const PlanRequest& r) {
   if (!r.json_out.empty()) probe.add(r.json_out, "");
   if (!r.svg_out.empty()) probe.add(r.svg_out, "");
   if (!r.polylines_out.empty()) probe.add(r.polylines_out, "");
+  if (r.batch && !r.batch->csv_out.empty()) probe.add(r.batch->csv_out, "");
+  if (r.batch && !r.batch->plot_out.empty()) {
+    if (!io::has_extension(r.batch->plot_out, ".svg")) throw OptionError("--plot", "the file must end in .svg");
+    probe.add(r.batch->plot_out, "");
+  }
 }
 
 void check_numbers(const PlanRequest& r) {
   if (r.classes < 1) throw OptionError("--classes", "must be at least 1");
+  if (r.inflate && !(*r.inflate >= 0 && *r.inflate <= 1e9))
+    throw OptionError("--inflate", "must be a number in [0, 1e9]");
   if (!(r.weight >= 1.0 && r.weight <= 100.0)) throw OptionError("--weight", "must be a number in [1, 100]");
   if (r.threads && (*r.threads < 0 || *r.threads > 256)) throw OptionError("--threads", "must be in 0 .. 256");
   if (r.time_cost && !(*r.time_cost >= 0 && std::isfinite(*r.time_cost)))
@@ -260,7 +294,9 @@ std::vector<topology::SkeletonCheck> check_points_2d(const PlanRequest& r, const
   return checks;
 }
 
-std::pair<int, int> map_cell(const PointSpec& p, const kernel::GridMap2D& m, const std::string& option) {
+// `inflated` (empty, or per cell): the cells --inflate closed, for the message.
+std::pair<int, int> map_cell(const PointSpec& p, const kernel::GridMap2D& m, const std::string& option,
+                             const std::vector<std::uint8_t>& inflated) {
   if (p.vertex) throw OptionError(option, "#vertex applies to roadmaps only");
   if (p.coords.size() != 2) throw OptionError(option, "expected X,Y");
   int x, y;
@@ -277,6 +313,9 @@ std::pair<int, int> map_cell(const PointSpec& p, const kernel::GridMap2D& m, con
                                     std::to_string(m.grid.width) + " x " + std::to_string(m.grid.height) + " map " +
                                     m.source);
   }
+  if (!inflated.empty() && inflated[static_cast<std::size_t>(y) * m.grid.width + x])
+    throw OptionError(option, "cell (" + std::to_string(x) + ", " + std::to_string(y) +
+                                  ") lies within the --inflate radius of an obstacle of " + m.source);
   if (m.grid.at(x, y))
     throw OptionError(
         option, "cell (" + std::to_string(x) + ", " + std::to_string(y) + ") is inside an obstacle of " + m.source);
@@ -390,18 +429,56 @@ void add_collapse(PlanResult& out, const PlanRequest& r, const search::Collapsed
   out.collapse = std::move(c);
 }
 
-PlanResult plan_2d(const PlanRequest& r) {
+// --unknown and --inflate on a 2-D map, before anything else sees its cells: the unknown cells block or not, and the
+// occupied ones (not the unknown ones) grow by the radius.
+void apply_map_options(const PlanRequest& r, kernel::GridMap2D& map, PlanResult& out) {
+  auto& occ = map.grid.occupied;
+  if (!map.unknown.empty()) {
+    const bool free = r.unknown.value_or(UnknownCells::Occupied) == UnknownCells::Free;
+    out.unknown = free ? "free" : "occupied";
+    for (std::size_t i = 0; i < occ.size(); ++i) {
+      out.unknown_count += map.unknown[i];
+      if (map.unknown[i]) occ[i] = !free;
+    }
+  } else if (r.unknown) {
+    throw OptionError("--unknown", "does not apply to the 2-D map " + map.source +
+                                       ": it has no unknown cells (ROS map_server maps, .yaml, have them)");
+  }
+  if (!r.inflate) return;
+  const double cells = map.world_coordinates ? *r.inflate / map.resolution : *r.inflate;
+  out.inflate_cells = cells;
+  std::vector<std::uint8_t> sources = occ;
+  if (!map.unknown.empty())
+    for (std::size_t i = 0; i < occ.size(); ++i) sources[i] = sources[i] && !map.unknown[i];
+  const auto grown = kernel::inflate_cells(sources, {map.grid.width, map.grid.height}, cells);
+  out.inflated_cells.assign(occ.size(), 0);
+  for (std::size_t i = 0; i < occ.size(); ++i)
+    if (grown[i] && !occ[i]) {
+      occ[i] = 1;
+      out.inflated_cells[i] = 1;
+      ++out.inflated;
+    }
+}
+
+// A 2-D map made ready for searches: read, --unknown and --inflate applied, its skeleton points (extracted or the
+// user's, checked) and the lifted space over them; `out` receives the map's part of the result.
+struct Map2DSetup {
+  std::shared_ptr<kernel::GridMap2D> map;
+  std::vector<std::pair<int, int>> points;
+  std::shared_ptr<search::GridSpace2D> space;
+};
+
+Map2DSetup setup_2d(const PlanRequest& r, PlanResult& out) {
   const bool demo = r.map.empty();
-  auto map = std::make_shared<kernel::GridMap2D>(demo ? demo_map() : io::read_map_any(r.map));
+  Map2DSetup m;
+  m.map = std::make_shared<kernel::GridMap2D>(demo ? demo_map() : io::read_map_any(r.map));
+  auto& map = m.map;
+  apply_map_options(r, *map, out);
   const auto grid = std::shared_ptr<const kernel::Grid2D>(map, &map->grid);
-  if (!demo && (!r.start || !r.goal)) throw OptionError(r.start ? "--goal" : "--start", "is required with --map");
-  const auto start = map_cell(r.start ? *r.start : PointSpec{{10, 100}, {}}, *map, "--start");
-  const auto goal = map_cell(r.goal ? *r.goal : PointSpec{{190, 100}, {}}, *map, "--goal");
   const int connectivity = r.connectivity.value_or(8);
   if (connectivity != 4 && connectivity != 8) throw OptionError("--connectivity", "must be 4 or 8 on 2-D maps");
   const topology::Obstacles2D obstacles = topology::obstacles_2d(map->grid, r.min_obstacle_cells.value_or(0));
   kernel::Chain skeleton;
-  PlanResult out;
   if (!r.skeleton.empty()) {
     skeleton = io::read_chain_any(r.skeleton);
     if (skeleton.dimension != 2)
@@ -413,7 +490,7 @@ PlanResult plan_2d(const PlanRequest& r) {
     out.skeleton_source = "extracted";
   }
   out.speckle = obstacles.speckle;
-  std::vector<std::pair<int, int>> points;
+  auto& points = m.points;
   try {
     points = search::point_cells(skeleton);
   } catch (const InputError& e) {
@@ -426,7 +503,28 @@ PlanResult plan_2d(const PlanRequest& r) {
                        "' is not inside an obstacle cell of " + option_map_name(r));
   }
   if (!r.skeleton.empty()) out.skeleton_checks = check_points_2d(r, map->grid, skeleton, points, obstacles);
-  auto base = std::make_shared<search::GridSpace2D>(grid, points, connectivity == 8, map->resolution);
+  m.space = std::make_shared<search::GridSpace2D>(grid, points, connectivity == 8, map->resolution);
+  out.kind = MapKind::Map2D;
+  out.map = map->source;
+  out.shape = {map->grid.width, map->grid.height};
+  out.resolution = map->resolution;
+  out.connectivity = connectivity;
+  out.obstacles = points.size();
+  for (const auto& [x, y] : points) out.obstacle_points.push_back({double(x), double(y)});
+  out.map2d = map;
+  return m;
+}
+
+PlanResult plan_2d(const PlanRequest& r) {
+  const bool demo = r.map.empty();
+  if (!demo && (!r.start || !r.goal)) throw OptionError(r.start ? "--goal" : "--start", "is required with --map");
+  PlanResult out;
+  const Map2DSetup setup = setup_2d(r, out);
+  const auto& map = setup.map;
+  const auto& points = setup.points;
+  const auto& base = setup.space;
+  const auto start = map_cell(r.start ? *r.start : PointSpec{{10, 100}, {}}, *map, "--start", out.inflated_cells);
+  const auto goal = map_cell(r.goal ? *r.goal : PointSpec{{190, 100}, {}}, *map, "--goal", out.inflated_cells);
   search::GridSpace2D& space = *base;
   const auto vs = space.vertex(start.first, start.second), vg = space.vertex(goal.first, goal.second);
   search::ClassQuery query = make_query(r, points.size());
@@ -469,16 +567,8 @@ PlanResult plan_2d(const PlanRequest& r) {
     sr = search::lifted_astar(space, vs, vg, query, r.bounds, visitor);
   }
 
-  out.kind = MapKind::Map2D;
-  out.map = map->source;
-  out.shape = {map->grid.width, map->grid.height};
-  out.resolution = map->resolution;
-  out.connectivity = connectivity;
   out.start = {double(start.first), double(start.second)};
   out.goal = {double(goal.first), double(goal.second)};
-  out.obstacles = points.size();
-  for (const auto& [x, y] : points) out.obstacle_points.push_back({double(x), double(y)});
-  out.map2d = map;
   for (const auto& c : sr.classes) {
     PlanClass pc;
     pc.rank = c.rank;
@@ -513,6 +603,152 @@ PlanResult plan_2d(const PlanRequest& r) {
   return out;
 }
 
+// ---- scenario batches ---------------------------------------------------------------------------------------
+
+// Nearest-rank percentiles p50, p90, p99 and the maximum.
+std::vector<double> percentiles(std::vector<double> v) {
+  if (v.empty()) return {};
+  std::sort(v.begin(), v.end());
+  std::vector<double> out;
+  for (double q : {0.5, 0.9, 0.99}) {
+    const auto rank = static_cast<std::size_t>(std::ceil(q * static_cast<double>(v.size())));
+    out.push_back(v[std::max<std::size_t>(rank, 1) - 1]);
+  }
+  out.push_back(v.back());
+  return out;
+}
+
+// Why a batch's first costs may differ from the .scen optima (empty: they must be equal).  The .scen optimum is
+// the octile length with diagonal moves only where both side cells are free — hsig's box rule on 8-connected maps.
+std::string rule_difference(const PlanRequest& r, const PlanResult& out) {
+  std::string why;
+  auto add = [&](const std::string& w) { why += (why.empty() ? "" : "; ") + w; };
+  if (out.connectivity && *out.connectivity != 8) add("4-connected moves (the optimum allows diagonals)");
+  if (r.weight != 1.0) add("weighted A* (the first cost is at most weight x optimum)");
+  if (r.inflate) add("--inflate closes cells the optimum may use");
+  if (!r.target.empty() || !r.block.empty()) add("--target / --block restrict the classes");
+  if (out.resolution != 1.0) add("the map's resolution scales costs");
+  return why;
+}
+
+PlanResult plan_2d_batch(const PlanRequest& r) {
+  const ScenarioBatchRequest& b = *r.batch;
+  const auto scenarios = io::read_movingai_scenarios(b.file);
+  PlanResult out;
+  const Map2DSetup setup = setup_2d(r, out);
+  const auto& map = *setup.map;
+  search::GridSpace2D& space = *setup.space;
+  ScenarioBatchResult batch;
+  batch.file = b.file;
+  batch.total = scenarios.size();
+  batch.from = std::min(b.from, scenarios.size());
+  batch.to = std::min(b.to, scenarios.size());
+  batch.step = b.step;
+  batch.rule_difference = rule_difference(r, out);
+  batch.comparable = batch.rule_difference.empty();
+  std::vector<std::size_t> ks = b.classes.empty() ? std::vector<std::size_t>{r.classes} : b.classes;
+  std::vector<std::size_t> selected;
+  for (std::size_t i = batch.from; i < batch.to; i += batch.step) selected.push_back(i);
+  const search::ClassQuery base_query = make_query(r, setup.points.size());
+  for (std::size_t n = 0; n < selected.size(); ++n) {
+    const io::Scenario& sc = scenarios[selected[n]];
+    if (sc.map_width != map.grid.width || sc.map_height != map.grid.height)
+      throw InputError(b.file + ": line " + std::to_string(sc.line) + ": the scenario's map is " +
+                       std::to_string(sc.map_width) + " x " + std::to_string(sc.map_height) + " but " + map.source +
+                       " is " + std::to_string(map.grid.width) + " x " + std::to_string(map.grid.height));
+    // The printed optimum has max(6, printed) significant digits (hog2 prints %g's six, some files more).
+    const int digits = std::max(6, sc.optimal_digits);
+    const double tolerance =
+        sc.optimal > 0 ? 0.5 * std::pow(10.0, std::floor(std::log10(sc.optimal)) - (digits - 1)) : 0.0;
+    std::string blocked;
+    for (const auto& [x, y, what] :
+         {std::tuple{sc.start_x, sc.start_y, "start"}, std::tuple{sc.goal_x, sc.goal_y, "goal"}})
+      if (blocked.empty() && map.grid.at(x, y))
+        blocked = std::string(what) + " (" + std::to_string(x) + ", " + std::to_string(y) + ") is " +
+                  (!out.inflated_cells.empty() && out.inflated_cells[static_cast<std::size_t>(y) * map.grid.width + x]
+                       ? "within the --inflate radius of an obstacle"
+                       : "an obstacle cell");
+    const auto vs = space.vertex(sc.start_x, sc.start_y), vg = space.vertex(sc.goal_x, sc.goal_y);
+    double heuristic_seconds = 0;
+    if (blocked.empty() && r.heuristic == Heuristic::Exact) {
+      const auto t0 = std::chrono::steady_clock::now();
+      space.use_exact_heuristic(vg);
+      heuristic_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    }
+    for (std::size_t k : ks) {
+      ScenarioRow row;
+      row.index = sc.index;
+      row.line = sc.line;
+      row.bucket = sc.bucket;
+      row.start = {sc.start_x, sc.start_y};
+      row.goal = {sc.goal_x, sc.goal_y};
+      row.optimal = sc.optimal;
+      row.tolerance = tolerance;
+      row.k = k;
+      row.blocked = blocked;
+      if (r.progress) {
+        char line[160];
+        std::snprintf(line, sizeof line, "scenario %zu of %zu (line %zu, bucket %d, k %zu)", n + 1, selected.size(),
+                      sc.line, sc.bucket, k);
+        r.progress(line);
+      }
+      if (blocked.empty()) {
+        search::ClassQuery q = base_query;
+        q.k = k;
+        const auto sr = search::lifted_astar(space, vs, vg, q, r.bounds);
+        row.heuristic_seconds = heuristic_seconds;
+        row.classes_found = sr.classes.size();
+        row.expanded = sr.expanded;
+        row.states = sr.states;
+        row.seconds = sr.seconds;
+        row.stopped_by = search::to_string(sr.stop);
+        if (!sr.classes.empty()) {
+          const double c = sr.classes[0].cost;
+          row.first_cost = c;
+          if (batch.comparable)
+            row.check = std::abs(c - sc.optimal) <= tolerance + 1e-9 ? "equal" : "mismatch";
+          else if (r.weight != 1.0 || out.resolution != 1.0)
+            row.check = "not compared";
+          else
+            row.check = c >= sc.optimal - tolerance - 1e-9 ? "at-least" : "mismatch";
+        }
+      }
+      batch.rows.push_back(std::move(row));
+    }
+  }
+  for (std::size_t k : ks) {
+    ScenarioSummary sum;
+    sum.k = k;
+    std::vector<double> secs, exps;
+    for (const auto& row : batch.rows) {
+      if (row.k != k) continue;
+      ++sum.scenarios;
+      if (!row.blocked.empty()) {
+        ++sum.blocked;
+        continue;
+      }
+      sum.solved += row.first_cost.has_value();
+      sum.all_classes += row.classes_found == k;
+      sum.mismatches += row.check == "mismatch";
+      sum.seconds += row.seconds;
+      sum.heuristic_seconds += row.heuristic_seconds;
+      sum.expanded += row.expanded;
+      secs.push_back(row.seconds);
+      exps.push_back(static_cast<double>(row.expanded));
+    }
+    sum.seconds_percentiles = percentiles(secs);
+    sum.expanded_percentiles = percentiles(exps);
+    batch.summary.push_back(std::move(sum));
+  }
+  out.status = kSuccess;
+  for (const auto& s : batch.summary) {
+    if (s.mismatches) out.status = kCheckFailed;
+    if (out.status == kSuccess && s.solved + s.blocked < s.scenarios) out.status = kNoResult;
+  }
+  out.batch = std::move(batch);
+  return out;
+}
+
 // ---- D-dimensional and time grids, roadmaps ------------------------------------------------------------------
 
 // Classes of a grid-like space: cells as paths, cell centres as points.
@@ -537,9 +773,21 @@ void grid_classes(PlanResult& out, const search::SearchResult<std::uint32_t>& sr
 }
 
 PlanResult plan_nd(const PlanRequest& r) {
-  auto grid = std::make_shared<const kernel::GridND>(io::read_grid_json(r.map));
-  const int D = grid->dims();
+  kernel::GridND read = io::read_grid_json(r.map);
   PlanResult out;
+  std::vector<std::uint8_t> inflated;  // the cells --inflate closed, for the start and goal messages
+  if (r.inflate) {
+    out.inflate_cells = *r.inflate;
+    const auto grown = kernel::inflate_cells(read.occupied, read.shape, *r.inflate);
+    inflated.assign(grown.size(), 0);
+    for (std::size_t i = 0; i < grown.size(); ++i)
+      if (grown[i] && !read.occupied[i]) {
+        read.occupied[i] = inflated[i] = 1;
+        ++out.inflated;
+      }
+  }
+  auto grid = std::make_shared<const kernel::GridND>(std::move(read));
+  const int D = grid->dims();
   const kernel::Chain skeleton = grid_skeleton_for(r, *grid, "grid", out);
   int full = 1;
   for (int d = 0; d < D; ++d) full *= 3;
@@ -550,8 +798,11 @@ PlanResult plan_nd(const PlanRequest& r) {
   const bool chebyshev = !r.connectivity || *r.connectivity == full;
   if (!r.start || !r.goal) throw OptionError(r.start ? "--goal" : "--start", "is required with --map");
   const auto start = integer_cell(*r.start, D, "--start", r.map), goal = integer_cell(*r.goal, D, "--goal", r.map);
-  if (!grid->free(start)) throw OptionError("--start", "is outside the grid or inside an obstacle of " + r.map);
-  if (!grid->free(goal)) throw OptionError("--goal", "is outside the grid or inside an obstacle of " + r.map);
+  for (const auto& [cell, option] : {std::pair{&start, "--start"}, std::pair{&goal, "--goal"}}) {
+    if (!inflated.empty() && grid->inside(*cell) && inflated[grid->index(*cell)])
+      throw OptionError(option, "lies within the --inflate radius of an obstacle of " + r.map);
+    if (!grid->free(*cell)) throw OptionError(option, "is outside the grid or inside an obstacle of " + r.map);
+  }
   std::vector<std::uint32_t> target_path;
   for (const auto& c : r.target_path) {
     std::vector<int> cell(c.begin(), c.end());
@@ -569,6 +820,8 @@ PlanResult plan_nd(const PlanRequest& r) {
   out.start.assign(start.begin(), start.end());
   out.goal.assign(goal.begin(), goal.end());
   out.obstacles = skeleton.components.size();
+  out.grid = grid;
+  out.skeleton = std::make_shared<const kernel::Chain>(skeleton);
   if (!r.collapse.empty()) {
     const kernel::GridND mask = io::read_grid_json(r.collapse);
     if (mask.shape != grid->shape)
@@ -639,6 +892,8 @@ PlanResult plan_time(const PlanRequest& r) {
   out.start.assign(start.begin(), start.end());
   out.goal.assign(goal.begin(), goal.end());
   out.obstacles = skeleton.components.size();
+  out.grid = grid;
+  out.skeleton = std::make_shared<const kernel::Chain>(skeleton);
   grid_classes(out, ss.result, *ss.space, skeleton, r.phi);
   for (auto& c : out.classes) c.arrival_step = static_cast<int>(c.path.back().back());
   copy_stats(out, ss.result);
@@ -725,6 +980,8 @@ PlanResult plan_roadmap(const PlanRequest& r) {
   out.roadmap_vertices = map->vertex_count();
   out.roadmap_edges = map->edges.size();
   out.obstacles = skeleton.components.size();
+  out.roadmap = map;
+  out.skeleton = std::make_shared<const kernel::Chain>(skeleton);
   for (const auto& c : ss.result.classes) {
     PlanClass pc;
     pc.rank = c.rank;
@@ -788,6 +1045,8 @@ PlanResult plan_meshes(const PlanRequest& r) {
   out.start.assign(start.begin(), start.end());
   out.goal.assign(goal.begin(), goal.end());
   out.obstacles = scene.skeleton.components.size();
+  out.grid = grid;
+  out.skeleton = std::make_shared<const kernel::Chain>(scene.skeleton);
   grid_classes(out, ss.result, *ss.space, scene.skeleton, r.phi);
   for (auto& c : out.classes)
     for (const auto& cell : c.path) {
@@ -822,7 +1081,7 @@ PlanResult plan(const PlanRequest& r) {
   check_outputs(r);
   PlanResult out;
   switch (kind) {
-    case MapKind::Map2D: out = plan_2d(r); break;
+    case MapKind::Map2D: out = r.batch ? plan_2d_batch(r) : plan_2d(r); break;
     case MapKind::GridND: out = plan_nd(r); break;
     case MapKind::TimeGrid: out = plan_time(r); break;
     case MapKind::Roadmap: out = plan_roadmap(r); break;
@@ -833,7 +1092,124 @@ PlanResult plan(const PlanRequest& r) {
   return out;
 }
 
+namespace {
+
+json batch_json(const PlanResult& r) {
+  const ScenarioBatchResult& b = *r.batch;
+  json j;
+  j["map"] = r.map;
+  j["kind"] = "scenario batch";
+  j["scenarios"] = b.file;
+  j["selection"] = json{{"from", b.from}, {"to", b.to}, {"step", b.step}, {"total", b.total}};
+  j["connectivity"] = *r.connectivity;
+  j["heuristic"] = r.heuristic;
+  j["obstacles"] = r.obstacles;
+  if (r.inflate_cells) j["inflate"] = json{{"radius_cells", *r.inflate_cells}, {"cells_closed", r.inflated}};
+  j["comparable"] = b.comparable;
+  if (!b.comparable) j["rule_difference"] = b.rule_difference;
+  json rows = json::array();
+  for (const auto& w : b.rows) {
+    json jr{{"index", w.index},     {"line", w.line}, {"bucket", w.bucket}, {"start", w.start}, {"goal", w.goal},
+            {"optimal", w.optimal}, {"k", w.k}};
+    if (!w.blocked.empty()) {
+      jr["blocked"] = w.blocked;
+    } else {
+      jr["first_cost"] = w.first_cost ? json(*w.first_cost) : json(nullptr);
+      jr["check"] = w.first_cost ? json(w.check) : json(nullptr);
+      jr["classes_found"] = w.classes_found;
+      jr["expanded"] = w.expanded;
+      jr["states"] = w.states;
+      jr["seconds"] = w.seconds;
+      jr["heuristic_seconds"] = w.heuristic_seconds;
+      jr["stopped_by"] = w.stopped_by;
+    }
+    rows.push_back(std::move(jr));
+  }
+  j["rows"] = rows;
+  json summary = json::array();
+  for (const auto& s : b.summary) {
+    auto pct = [](const std::vector<double>& p) {
+      return p.empty() ? json(nullptr) : json{{"p50", p[0]}, {"p90", p[1]}, {"p99", p[2]}, {"max", p[3]}};
+    };
+    summary.push_back(json{{"k", s.k},
+                           {"scenarios", s.scenarios},
+                           {"solved", s.solved},
+                           {"all_classes", s.all_classes},
+                           {"mismatches", s.mismatches},
+                           {"blocked", s.blocked},
+                           {"seconds", s.seconds},
+                           {"heuristic_seconds", s.heuristic_seconds},
+                           {"expanded", s.expanded},
+                           {"seconds_percentiles", pct(s.seconds_percentiles)},
+                           {"expanded_percentiles", pct(s.expanded_percentiles)}});
+  }
+  j["summary"] = summary;
+  return j;
+}
+
+}  // namespace
+
+std::string scenario_csv(const ScenarioBatchResult& b) {
+  std::string s =
+      "index,line,bucket,start_x,start_y,goal_x,goal_y,optimal,k,first_cost,check,classes_found,expanded,states,"
+      "seconds,heuristic_seconds,stopped_by,blocked\n";
+  char buf[512];
+  for (const auto& w : b.rows) {
+    std::snprintf(buf, sizeof buf, "%zu,%zu,%d,%d,%d,%d,%d,%.17g,%zu,", w.index, w.line, w.bucket, w.start[0],
+                  w.start[1], w.goal[0], w.goal[1], w.optimal, w.k);
+    s += buf;
+    if (w.first_cost) {
+      std::snprintf(buf, sizeof buf, "%.17g", *w.first_cost);
+      s += buf;
+    }
+    std::snprintf(buf, sizeof buf, ",%s,%zu,%zu,%zu,%.9g,%.9g,%s,", w.check.c_str(), w.classes_found, w.expanded,
+                  w.states, w.seconds, w.heuristic_seconds, w.stopped_by.c_str());
+    s += buf;
+    // The only free text: quoted as CSV asks.
+    if (!w.blocked.empty()) s += "\"" + w.blocked + "\"";
+    s += "\n";
+  }
+  return s;
+}
+
+namespace {
+
+// How class `c` differs from class 1, in words, per obstacle whose entry differs by d = c - first.  The difference
+// is the winding (2-D) or linking number of the loop "class c, then class 1 backwards" with that obstacle; d > 0 is
+// a counter-clockwise turn in the coordinates (x, y).  Maps and grids are drawn with y down (row 0 at the top), so
+// there d = +1 is one clockwise turn as drawn; roadmaps are drawn with y up.  For simple paths a clockwise loop
+// means class c has the obstacle on its right where class 1 has it on its left.
+json relative_to_first(const search::SparseSignature& c, const search::SparseSignature& first, std::size_t obstacles,
+                       bool planar, bool y_down) {
+  const auto a = search::to_dense(c, obstacles), b = search::to_dense(first, obstacles);
+  json diff = json::object(), words = json::array();
+  for (std::size_t i = 0; i < obstacles; ++i) {
+    const long long d = static_cast<long long>(a[i]) - static_cast<long long>(b[i]);
+    if (d == 0) continue;
+    diff[std::to_string(i)] = d;
+    const std::string o = "obstacle " + std::to_string(i);
+    const bool clockwise = (d > 0) == y_down;  // as drawn
+    const std::string turn = clockwise ? "clockwise" : "counter-clockwise";
+    std::string w;
+    if (planar && (d == 1 || d == -1))
+      w = "passes " + o + " on the other side: on its " + (clockwise ? "right" : "left") +
+          " where class 1 has it on its " + (clockwise ? "left" : "right") + " (the loop with class 1 turns once " +
+          turn + " around it as drawn)";
+    else if (planar)
+      w = "winds around " + o + " " + std::to_string(d > 0 ? d : -d) + " times " + turn +
+          " (as drawn) relative to class 1";
+    else
+      w = "links " + o + " " + std::to_string(d) + " times relative to class 1 (the linking number of the loop it " +
+          "closes with class 1)";
+    words.push_back(w);
+  }
+  return json{{"difference", diff}, {"words", words}};
+}
+
+}  // namespace
+
 json plan_json(const PlanResult& r) {
+  if (r.batch) return batch_json(r);
   json j;
   j["map"] = r.map;
   j["kind"] = io::to_string(r.kind);
@@ -861,6 +1237,8 @@ json plan_json(const PlanResult& r) {
       break;
   }
   if (r.connectivity) j["connectivity"] = *r.connectivity;
+  if (r.inflate_cells) j["inflate"] = json{{"radius_cells", *r.inflate_cells}, {"cells_closed", r.inflated}};
+  if (r.unknown) j["unknown"] = json{{"treated_as", *r.unknown}, {"cells", r.unknown_count}};
   if (r.time_cost) j["time_cost"] = *r.time_cost;
   auto numbers = [&](const std::vector<double>& v) {
     json a = json::array();
@@ -903,6 +1281,9 @@ json plan_json(const PlanResult& r) {
     if (!c.path_world.empty()) jc["path_world"] = c.path_world;
     if (!c.vertices.empty()) jc["vertices"] = c.vertices;
     if (c.arrival_step) jc["arrival_step"] = *c.arrival_step;
+    if (c.rank > 1)
+      jc["relative_to_first"] = relative_to_first(c.signature, r.classes.front().signature, r.obstacles,
+                                                  r.dimension == 2, r.kind != MapKind::Roadmap);
     if (!c.phi.empty()) jc["phi"] = c.phi;
     if (c.collapse_component) {
       jc["collapse_component"] = *c.collapse_component;
@@ -931,29 +1312,194 @@ json plan_json(const PlanResult& r) {
   return j;
 }
 
+namespace {
+
+std::string sparse_text(const search::SparseSignature& sig) {
+  std::string t = "{";
+  for (std::size_t i = 0; i < sig.size(); ++i)
+    t += (i ? ", " : "") + std::to_string(sig[i].first) + ": " + std::to_string(sig[i].second);
+  return t + "}";
+}
+
+// The picture of a result: cells (or a roadmap's edges) in picture units, the skeleton, numbered obstacles and the
+// classes' paths.  2-D maps as they are; D-dimensional grids, time grids and mesh scenes projected onto their first
+// two axes; roadmaps by their first two coordinates, scaled into an 800-unit box with y up.
+io::SvgScene plan_scene(const PlanResult& r) {
+  io::SvgScene sc;
+  std::string name = r.map.empty() ? "demo" : r.map;
+  if (const auto slash = name.find_last_of('/'); slash != std::string::npos && r.kind != MapKind::MeshScene)
+    name = name.substr(slash + 1);
+  sc.title = name + ": " + std::to_string(r.classes.size()) + " classes, " + std::to_string(r.obstacles) + " obstacles";
+  // Picture units from the result's coordinates: cells + 0.5, or the roadmap's scaled frame.
+  double rx0 = 0, ry1 = 0, rscale = 1;
+  if (r.kind == MapKind::Roadmap) {
+    const auto& c = r.roadmap->coords;
+    rx0 = c.row(0).minCoeff();
+    ry1 = c.row(1).maxCoeff();
+    const double span = std::max(c.row(0).maxCoeff() - rx0, ry1 - c.row(1).minCoeff());
+    rscale = span > 0 ? 760.0 / span : 1.0;
+    sc.width = static_cast<int>(std::ceil((c.row(0).maxCoeff() - rx0) * rscale)) + 40;
+    sc.height = static_cast<int>(std::ceil((ry1 - c.row(1).minCoeff()) * rscale)) + 40;
+  }
+  auto at = [&](const std::vector<double>& p) -> std::pair<double, double> {
+    if (r.kind == MapKind::Roadmap) return {20 + (p[0] - rx0) * rscale, 20 + (ry1 - p[1]) * rscale};
+    return {p[0] + 0.5, p[1] + 0.5};
+  };
+  const std::size_t W = r.kind == MapKind::Roadmap ? 0 : static_cast<std::size_t>(r.shape[0]);
+  const std::size_t H = r.kind == MapKind::Roadmap ? 0 : static_cast<std::size_t>(r.shape[1]);
+  if (r.kind != MapKind::Roadmap) {
+    sc.width = static_cast<int>(W);
+    sc.height = static_cast<int>(H);
+  }
+  if (r.kind == MapKind::Map2D) {
+    const auto& m = *r.map2d;
+    const std::size_t n = m.grid.occupied.size();
+    io::SvgCellLayer region{"collapsed region L (--collapse)", "#f7e08a", 1, {}},
+        unknown{
+            r.unknown == std::optional<std::string>("free") ? "unknown (free: --unknown free)" : "unknown (occupied)",
+            "#aab6cf",
+            1,
+            {}},
+        inflated{"", "#bdbdbd", 1, {}}, occupied{"occupied", "#444", 1, {}};
+    if (r.collapse) region.cells = r.collapse->cells;
+    if (!m.unknown.empty() && r.unknown_count) unknown.cells = m.unknown;
+    if (!r.inflated_cells.empty()) {
+      inflated.cells = r.inflated_cells;
+      char t[96];
+      std::snprintf(t, sizeof t, "closed by --inflate (%.3g cells)", *r.inflate_cells);
+      inflated.name = t;
+    }
+    occupied.cells.assign(n, 0);
+    for (std::size_t i = 0; i < n; ++i)
+      occupied.cells[i] = m.grid.occupied[i] && (m.unknown.empty() || !m.unknown[i]) &&
+                          (r.inflated_cells.empty() || !r.inflated_cells[i]);
+    for (auto* l : {&region, &unknown, &inflated, &occupied})
+      if (!l->cells.empty()) sc.layers.push_back(std::move(*l));
+    for (std::size_t k = 0; k < r.obstacle_points.size(); ++k)
+      sc.markers.push_back({r.obstacle_points[k][0] + 0.5, r.obstacle_points[k][1] + 0.5, k});
+    char note[160];
+    std::snprintf(note, sizeof note, "%zu x %zu cells%s", W, H,
+                  m.world_coordinates ? (", " + std::to_string(m.resolution) + " m each").c_str() : "");
+    sc.notes.push_back(note);
+  } else if (r.kind != MapKind::Roadmap) {
+    // Projections onto the first two axes.
+    const auto& g = *r.grid;
+    const bool time = r.kind == MapKind::TimeGrid;
+    const int T = time ? g.shape.back() : 1;
+    const std::size_t depth = g.size() / (W * H);
+    constexpr int kBands = 6;
+    std::vector<io::SvgCellLayer> bands(kBands);
+    if (time) {
+      // Time as colour: the obstacle cells of steps in each band of time, translucent, early light to late dark.
+      const char* colours[kBands] = {"#fdd49e", "#fdbb84", "#fc8d59", "#e34a33", "#b30000", "#7f0000"};
+      for (int b = 0; b < kBands; ++b) {
+        const int t0 = b * T / kBands, t1 = (b + 1) * T / kBands - 1;
+        bands[b] = {
+            t1 >= t0 ? "obstacles at steps " + std::to_string(t0) + (t1 > t0 ? "-" + std::to_string(t1) : "") : "",
+            colours[b], 0.55, std::vector<std::uint8_t>(W * H, 0)};
+      }
+      const std::size_t per_step = g.size() / static_cast<std::size_t>(T);
+      for (std::size_t i = 0; i < g.size(); ++i)
+        if (g.occupied[i]) {
+          const int t = static_cast<int>(i / per_step);
+          bands[std::min(kBands - 1, t * kBands / T)].cells[(i % per_step) % (W * H)] = 1;
+        }
+      sc.notes.push_back("x-y projection; colour: the time step of the obstacle cells");
+    } else {
+      // Darker where the obstacle fills more of the column over the other axes.
+      std::vector<std::uint32_t> count(W * H, 0);
+      for (std::size_t i = 0; i < g.size(); ++i) count[i % (W * H)] += g.occupied[i];
+      for (int b = 0; b < kBands; ++b)
+        bands[b] = {"obstacles over " + std::to_string(100 * b / kBands + (b > 0)) + "-" +
+                        std::to_string(100 * (b + 1) / kBands) + " % of the column",
+                    "#333", (b + 1.0) / kBands, std::vector<std::uint8_t>(W * H, 0)};
+      for (std::size_t c = 0; c < W * H; ++c)
+        if (count[c]) bands[std::min<std::size_t>(kBands - 1, (count[c] * kBands - 1) / depth)].cells[c] = 1;
+      sc.notes.push_back("projection of the " + std::to_string(g.dims()) + "-D grid onto its axes 0 (x) and 1 (y)");
+    }
+    for (auto& b : bands)
+      if (!b.name.empty()) sc.layers.push_back(std::move(b));
+  } else {
+    const auto& m = *r.roadmap;
+    for (const auto& e : m.edges) {
+      const auto a = at({m.coords(0, e.a), m.coords(1, e.a)}), b = at({m.coords(0, e.b), m.coords(1, e.b)});
+      sc.segments.push_back({a.first, a.second, b.first, b.second});
+    }
+    sc.notes.push_back(std::to_string(m.vertex_count()) + " vertices, " + std::to_string(m.edges.size()) +
+                       " edges (grey)" + (m.dimension > 2 ? ", projected onto x-y" : ""));
+  }
+  // The skeleton of D-dimensional kinds: its edges projected (points where it is 0-dimensional), numbered at its
+  // first vertex.  Skeleton coordinates are cell units (grids) or the roadmap's.
+  if (r.skeleton && r.kind != MapKind::Map2D) {
+    std::size_t k = 0;
+    for (const auto& c : r.skeleton->components) {
+      auto vp = [&](int i) {
+        std::vector<double> p{c.vertices(0, i), c.vertices(1, i)};
+        if (r.kind == MapKind::Roadmap) return at(p);
+        return std::pair<double, double>{p[0], p[1]};  // cell units already (cell i spans [i, i + 1))
+      };
+      if (c.vertices.cols() > 0) {
+        const auto p0 = vp(0);
+        sc.markers.push_back({p0.first, p0.second, k});
+      }
+      const std::size_t order = static_cast<std::size_t>(c.simplex_order);
+      for (std::size_t s = 0; s < c.simplex_count() && sc.skeleton.size() < 200000; ++s)
+        for (std::size_t a = 0; a < order; ++a)
+          for (std::size_t b = a + 1; b < order; ++b) {
+            const auto p = vp(c.simplex(s)[a]), q = vp(c.simplex(s)[b]);
+            sc.skeleton.push_back({p.first, p.second, q.first, q.second});
+          }
+      ++k;
+    }
+  }
+  for (const auto& c : r.classes) {
+    io::SvgPath p;
+    for (const auto& q : c.path) p.points.push_back(at(q));
+    char cost[64];
+    std::snprintf(cost, sizeof cost, "%.6g", c.cost);
+    p.label = "class " + std::to_string(c.rank) + " · cost " + cost + " · " + sparse_text(c.signature);
+    std::snprintf(cost, sizeof cost, "%.17g", c.cost);
+    p.data = {{"cost", cost}, {"signature", sparse_json(c.signature).dump()}};
+    p.in_region = c.in_collapse;
+    sc.paths.push_back(std::move(p));
+  }
+  sc.start = at(r.start);
+  sc.goal = at(r.goal);
+  return sc;
+}
+
+}  // namespace
+
 void write_plan_outputs(const PlanRequest& request, const PlanResult& result) {
   io::OutputSet out;
   // Strings that are not UTF-8 (a file name, say) are written with replacement characters rather than refused.
   out.add(request.json_out.empty() ? "-" : request.json_out,
           plan_json(result).dump(2, ' ', false, json::error_handler_t::replace) + "\n");
-  if (!request.svg_out.empty()) {
-    if (!result.map2d) throw OptionError("--svg", "pictures are drawn for 2-D maps only");
-    std::vector<io::SvgPath> paths;
-    for (const auto& c : result.classes) {
-      io::SvgPath p;
-      for (const auto& cell : c.path) p.cells.emplace_back(static_cast<int>(cell[0]), static_cast<int>(cell[1]));
-      p.label = "class " + std::to_string(c.rank) + ", cost " + std::to_string(c.cost);
-      p.in_region = c.in_collapse;
-      paths.push_back(std::move(p));
+  if (result.batch && request.batch) {
+    const ScenarioBatchResult& b = *result.batch;
+    if (!request.batch->csv_out.empty()) out.add(request.batch->csv_out, scenario_csv(b));
+    if (!request.batch->plot_out.empty()) {
+      io::PlotPanel time{"Search time per scenario (the lifted A*, after the heuristic)", "milliseconds", true, {}};
+      io::PlotPanel expansions{"Expanded states per scenario", "expansions", true, {}};
+      for (const auto& sum : b.summary) {
+        io::PlotSeries ts{"k = " + std::to_string(sum.k), {}}, es{ts.label, {}};
+        for (const auto& w : b.rows)
+          if (w.k == sum.k && w.blocked.empty()) {
+            ts.points.emplace_back(w.bucket, 1e3 * w.seconds);
+            es.points.emplace_back(w.bucket, static_cast<double>(w.expanded));
+          }
+        time.series.push_back(std::move(ts));
+        expansions.series.push_back(std::move(es));
+      }
+      std::string name = result.map;
+      if (const auto slash = name.find_last_of('/'); slash != std::string::npos) name = name.substr(slash + 1);
+      out.add(request.batch->plot_out,
+              io::plot_svg(name + ": " + std::to_string(b.rows.size() / std::max<std::size_t>(1, b.summary.size())) +
+                               " scenarios of " + b.file.substr(b.file.find_last_of('/') + 1),
+                           "scenario bucket (optimal length / 4)", {time, expansions}));
     }
-    std::vector<std::pair<int, int>> pts;
-    for (const auto& p : result.obstacle_points) pts.emplace_back(static_cast<int>(p[0]), static_cast<int>(p[1]));
-    out.add(request.svg_out,
-            io::grid_paths_svg(result.map2d->grid, pts, paths,
-                               {static_cast<int>(result.start[0]), static_cast<int>(result.start[1])},
-                               {static_cast<int>(result.goal[0]), static_cast<int>(result.goal[1])},
-                               result.collapse ? result.collapse->cells : std::vector<std::uint8_t>{}));
   }
+  if (!request.svg_out.empty()) out.add(request.svg_out, io::scene_svg(plan_scene(result), request.svg_options));
   if (!request.polylines_out.empty()) {
     const bool obj = io::has_extension(request.polylines_out, ".obj");
     std::vector<io::Polyline> lines;

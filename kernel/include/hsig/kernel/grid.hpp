@@ -68,4 +68,11 @@ struct GridND {
 /// The same cells as a D = 2 GridND (shape {width, height}; the memory layouts agree).
 GridND to_grid_nd(const Grid2D& g);
 
+/// Obstacles grown by a ball, as a robot of radius `radius` (in cells) sees them: a cell is set in the result when its
+/// centre lies within `radius` (Euclidean, inclusive) of the centre of a cell set in `occupied` (layout as GridND,
+/// first axis fastest).  Exact squared distances by the separable distance transform of Felzenszwalb and
+/// Huttenlocher, O(cells x axes) whatever the radius.  `radius` must be finite and >= 0.
+std::vector<std::uint8_t> inflate_cells(const std::vector<std::uint8_t>& occupied, const std::vector<int>& shape,
+                                        double radius);
+
 }  // namespace hsig::kernel

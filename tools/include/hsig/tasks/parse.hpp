@@ -21,6 +21,9 @@ struct PointSpec {
 };
 PointSpec parse_point(const std::string& text, const std::string& option);
 
+/// "FROM:TO:STEP" (or "FROM:TO"), non-negative integers, any of them empty (then nullopt).
+std::vector<std::optional<std::size_t>> split_range(const std::string& text, const std::string& option);
+
 /// Integer cells "x,y[,...]" separated by ';' (a path, given cell by cell).
 std::vector<std::vector<long long>> parse_cells(const std::string& text, const std::string& option);
 

@@ -13,7 +13,10 @@
 #include <vector>
 
 #include "hsig/io/file_kind.hpp"
+#include "hsig/io/svg.hpp"
+#include "hsig/kernel/chain.hpp"
 #include "hsig/kernel/grid.hpp"
+#include "hsig/kernel/roadmap.hpp"
 #include "hsig/search/edge_increments.hpp"
 #include "hsig/search/problem.hpp"
 #include "hsig/tasks/parse.hpp"
@@ -21,9 +24,23 @@
 
 namespace hsig::tasks {
 
+/// What the unknown cells of a map (ROS map_server's unknown value) are for the search.
+enum class UnknownCells { Occupied, Free };
+
 /// How the search is guided: the base graph's exact cost-to-go (one backward Dijkstra) or the geometric bound
 /// (octile or Manhattan on 2-D maps, Euclidean elsewhere).
 enum class Heuristic { Exact, Geometric };
+
+/// A batch of MovingAI scenarios (`.scen`) on one 2-D map: every selected scenario is planned for each k asked.
+struct ScenarioBatchRequest {
+  std::string file;                               ///< the .scen file
+  std::size_t from = 0;                           ///< first scenario (0-based)
+  std::size_t to = static_cast<std::size_t>(-1);  ///< one past the last (clamped to the file)
+  std::size_t step = 1;                           ///< every step-th from `from`
+  std::vector<std::size_t> classes;               ///< each k to run (empty: PlanRequest::classes)
+  std::string csv_out;                            ///< one CSV row per scenario and k
+  std::string plot_out;                           ///< SVG: time and expansions against bucket
+};
 
 /// A planning problem.  Fields left empty take their default; an option set for a map kind it does not apply to is
 /// refused (OptionError), never ignored.  The option names in messages are the command line's.
@@ -36,6 +53,11 @@ struct PlanRequest {
   std::optional<PointSpec> goal;     ///< as start; on time grids a spatial cell reached at any step
   std::string skeleton;              ///< chain file (checked against the map); empty: extracted from the map
   std::optional<std::size_t> min_obstacle_cells;  ///< 2-D maps: smaller components block but carry no class
+  /// 2-D maps and grid JSON: obstacles grown by a disc (ball) of this radius, as nav2's inflation does for a robot's
+  /// radius — metres on ROS maps, cells elsewhere.  A free cell's centre is then farther than the radius from every
+  /// occupied cell's centre.  Unknown cells are not grown.
+  std::optional<double> inflate;
+  std::optional<UnknownCells> unknown;            ///< ROS maps: unknown cells block (Occupied, the default) or are free
   std::optional<std::size_t> max_skeleton_cells;  ///< grids, time grids, meshes: bound on the skeleton's complexes
   /// The collapsed region L (paper section 7): a mask of the map's size (2-D maps: an image or map file, cells the
   /// map reader calls occupied are in L; grid JSON: a grid JSON of the same shape); roadmaps: "collapse", the
@@ -56,8 +78,10 @@ struct PlanRequest {
   std::optional<double> time_cost;                  ///< time grids: cost added to every step (default 0.1)
   search::SearchBounds bounds;                      ///< expansions, states, memory, cost, time
   std::string json_out;                             ///< the JSON result (empty or "-": standard output)
-  std::string svg_out;                              ///< an SVG picture (2-D maps only)
+  std::string svg_out;                              ///< an SVG picture (other than 2-D maps: the x-y projection)
+  io::SvgOptions svg_options;                       ///< --crop, --panels
   std::string polylines_out;                        ///< the class paths as .obj or .ply polylines
+  std::optional<ScenarioBatchRequest> batch;        ///< 2-D maps: scenarios instead of --start / --goal
   /// Optional: status lines for a terminal (classes found, search progress).
   std::function<void(const std::string&)> progress;
 };
@@ -91,6 +115,57 @@ struct CollapseSummary {
   std::vector<std::uint8_t> cells;                   ///< 2-D maps: the region per cell, for the SVG
 };
 
+/// One scenario of a batch, run for one k.
+struct ScenarioRow {
+  std::size_t index = 0;             ///< 0-based in the .scen file
+  std::size_t line = 0;              ///< its line
+  int bucket = 0;                    ///< the benchmark's bucket
+  std::vector<int> start;            ///< cell
+  std::vector<int> goal;             ///< cell
+  double optimal = 0;                ///< the .scen optimum
+  double tolerance = 0;              ///< half a unit of the optimum's last printed digit
+  std::size_t k = 1;                 ///< classes asked
+  std::optional<double> first_cost;  ///< the least cost found (none: no class)
+  std::string check;                 ///< "equal", "mismatch", or "at-least" / "below" when the rules differ
+  std::size_t classes_found = 0;     ///< classes found
+  std::size_t expanded = 0;          ///< search statistics
+  std::size_t states = 0;            ///< search statistics
+  double seconds = 0;                ///< the lifted search
+  double heuristic_seconds = 0;      ///< the exact heuristic's backward Dijkstra (0 with a geometric one)
+  std::string stopped_by;            ///< why the search ended
+  std::string blocked;               ///< non-empty: why the scenario could not run (start or goal blocked)
+};
+
+/// Totals and percentiles over a batch's rows for one k.
+struct ScenarioSummary {
+  std::size_t k = 1;                         ///< classes asked
+  std::size_t scenarios = 0;                 ///< rows
+  std::size_t solved = 0;                    ///< rows with at least one class
+  std::size_t all_classes = 0;               ///< rows with k classes
+  std::size_t mismatches = 0;                ///< rows whose first cost fails the check
+  std::size_t blocked = 0;                   ///< rows that could not run
+  double seconds = 0;                        ///< total search seconds
+  double heuristic_seconds = 0;              ///< total heuristic seconds
+  std::size_t expanded = 0;                  ///< total expansions
+  std::vector<double> seconds_percentiles;   ///< p50, p90, p99, max of the search seconds
+  std::vector<double> expanded_percentiles;  ///< p50, p90, p99, max of the expansions
+};
+
+/// What a scenario batch found.
+struct ScenarioBatchResult {
+  std::string file;       ///< the .scen file
+  std::size_t from = 0;   ///< the selection, clamped: first
+  std::size_t to = 0;     ///< one past the last
+  std::size_t step = 1;   ///< every step-th
+  std::size_t total = 0;  ///< scenarios in the file
+  /// Whether the first cost must equal the optimum: 8-connected moves without corner cutting (the .scen rule),
+  /// weight 1, no --inflate, --target or --block.  Otherwise `rule_difference` says why the costs may differ.
+  bool comparable = true;
+  std::string rule_difference;           ///< empty when comparable
+  std::vector<ScenarioRow> rows;         ///< per scenario, per k (scenario order, then k)
+  std::vector<ScenarioSummary> summary;  ///< per k
+};
+
 /// What plan() found, with everything its outputs need.
 struct PlanResult {
   io::MapKind kind = io::MapKind::Map2D;             ///< the map's kind
@@ -114,6 +189,11 @@ struct PlanResult {
   std::string skeleton_source;                       ///< "extracted", or the skeleton file
   std::vector<topology::SkeletonCheck> skeleton_checks;     ///< the checks the skeleton passed (or skipped)
   std::size_t speckle = 0;                                  ///< 2-D maps: interior obstacles below --min-obstacle-cells
+  std::optional<double> inflate_cells;                      ///< with --inflate: the radius in cells
+  std::size_t inflated = 0;                                 ///< with --inflate: free cells made occupied
+  std::vector<std::uint8_t> inflated_cells;                 ///< 2-D maps with --inflate: per cell, added by it
+  std::optional<std::string> unknown;                       ///< maps with unknown cells: "occupied" or "free"
+  std::size_t unknown_count = 0;                            ///< maps with unknown cells: how many
   std::vector<PlanClass> classes;                           ///< in cost order
   std::size_t expanded = 0;                                 ///< search statistics (search::SearchResult)
   std::size_t generated = 0;                                ///< search statistics
@@ -125,7 +205,11 @@ struct PlanResult {
   bool unreachable = false;                                 ///< the goal cannot be reached at all
   int status = 0;                                           ///< exit status: 0 classes found, 1 none within the bounds
   std::shared_ptr<const kernel::GridMap2D> map2d;           ///< 2-D maps: for the SVG
+  std::shared_ptr<const kernel::GridND> grid;               ///< grids, time grids, mesh scenes: for the SVG
+  std::shared_ptr<const kernel::Roadmap> roadmap;           ///< roadmaps: for the SVG
+  std::shared_ptr<const kernel::Chain> skeleton;            ///< D-dimensional kinds: the skeleton, for the SVG
   std::optional<CollapseSummary> collapse;                  ///< with a collapsed region
+  std::optional<ScenarioBatchResult> batch;                 ///< with a scenario batch (no classes then)
 };
 
 /// Runs the request.  Throws OptionError / kernel::InputError for bad input or options (exit 2),
@@ -135,7 +219,11 @@ PlanResult plan(const PlanRequest& request);
 /// The result as the JSON the command line prints (docs/json-output.md, schema docs/schema/plan.schema.json).
 nlohmann::json plan_json(const PlanResult& result);
 
-/// Writes the request's outputs (JSON to json_out or standard output, SVG, polylines) together, all or nothing.
+/// A scenario batch as CSV: a header, then one row per scenario and k.
+std::string scenario_csv(const ScenarioBatchResult& batch);
+
+/// Writes the request's outputs (JSON to json_out or standard output, SVG, polylines; a batch's CSV and plot)
+/// together, all or nothing.
 void write_plan_outputs(const PlanRequest& request, const PlanResult& result);
 
 }  // namespace hsig::tasks
