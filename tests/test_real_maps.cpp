@@ -6,12 +6,15 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <random>
 #include <regex>
+#include <set>
 #include <sstream>
 
 #include "cli_support.hpp"
+#include "hsig/io/grid_json.hpp"
 #include "hsig/io/map2d.hpp"
 #include "hsig/io/scenarios.hpp"
 #include "hsig/kernel/grid.hpp"
@@ -363,6 +366,162 @@ TEST(Words, ObstaclesAreNumberedInRowMajorOrder) {
     const auto b = std::make_pair(pts[i][1].get<int>(), pts[i][0].get<int>());
     EXPECT_LT(a, b) << i;
   }
+}
+
+}  // namespace
+
+namespace {
+
+// The 3-D scene for MeshLab: its faces are exactly the voxel faces between an occupied voxel and a free one or the
+// outside (counted here from the grid), outward and closed — every edge is used as often in one direction as in
+// the other — and it holds one polyline per class and per skeleton loop.
+TEST(Pictures, SceneIsTheObstaclesClosedSurface) {
+  TempDir d("hsig_scene");
+  const std::string s = kData + "search/";
+  const auto r = run_cli("plan --map " + s + "ring_pillar_16.json --skeleton " + s +
+                         "ring_pillar_skeleton.json --start 0,8,8 --goal 15,8,8 -k 3 --scene " + (d / "s.ply"));
+  ASSERT_EQ(r.status, 0) << r.err;
+  const json grid = json::parse(slurp(s + "ring_pillar_16.json"));
+  const auto g = hsig::io::read_grid_json(s + "ring_pillar_16.json");
+  std::size_t expected_faces = 0;
+  auto occ = [&](int x, int y, int z) {
+    return x >= 0 && y >= 0 && z >= 0 && x < g.shape[0] && y < g.shape[1] && z < g.shape[2] &&
+           g.occupied[(static_cast<std::size_t>(z) * g.shape[1] + y) * g.shape[0] + x];
+  };
+  for (int z = 0; z < g.shape[2]; ++z)
+    for (int y = 0; y < g.shape[1]; ++y)
+      for (int x = 0; x < g.shape[0]; ++x)
+        if (occ(x, y, z))
+          expected_faces += !occ(x - 1, y, z) + !occ(x + 1, y, z) + !occ(x, y - 1, z) + !occ(x, y + 1, z) +
+                            !occ(x, y, z - 1) + !occ(x, y, z + 1);
+  std::istringstream in(slurp(d / "s.ply"));
+  std::string line;
+  std::size_t vertices = 0, faces = 0, edges = 0;
+  while (std::getline(in, line) && line != "end_header") {
+    std::istringstream w(line);
+    std::string a, b;
+    std::size_t n = 0;
+    w >> a >> b >> n;
+    if (a == "element" && b == "vertex") vertices = n;
+    if (a == "element" && b == "face") faces = n;
+    if (a == "element" && b == "edge") edges = n;
+  }
+  EXPECT_EQ(faces, expected_faces);
+  std::vector<std::array<double, 3>> xyz(vertices);
+  for (auto& p : xyz) {
+    std::getline(in, line);
+    std::istringstream(line) >> p[0] >> p[1] >> p[2];
+  }
+  std::map<std::pair<std::size_t, std::size_t>, int> directed;
+  for (std::size_t f = 0; f < faces; ++f) {
+    std::getline(in, line);
+    std::istringstream w(line);
+    int n;
+    std::size_t v[4];
+    w >> n >> v[0] >> v[1] >> v[2] >> v[3];
+    ASSERT_EQ(n, 4);
+    for (int k = 0; k < 4; ++k) ++directed[{v[k], v[(k + 1) % 4]}];
+    // Outward: the normal (v1 - v0) x (v3 - v0) points from the quad's occupied voxel to its free side.
+    const auto& a = xyz[v[0]];
+    const auto& b = xyz[v[1]];
+    const auto& c = xyz[v[3]];
+    const std::array<double, 3> u{b[0] - a[0], b[1] - a[1], b[2] - a[2]}, t{c[0] - a[0], c[1] - a[1], c[2] - a[2]};
+    const std::array<double, 3> nrm{u[1] * t[2] - u[2] * t[1], u[2] * t[0] - u[0] * t[2], u[0] * t[1] - u[1] * t[0]};
+    std::array<double, 3> centre{0, 0, 0};
+    for (int k = 0; k < 4; ++k)
+      for (int i = 0; i < 3; ++i) centre[i] += xyz[v[k]][i] / 4;
+    auto voxel = [&](double sign) {
+      return occ(static_cast<int>(std::floor(centre[0] + 0.5 * sign * nrm[0])),
+                 static_cast<int>(std::floor(centre[1] + 0.5 * sign * nrm[1])),
+                 static_cast<int>(std::floor(centre[2] + 0.5 * sign * nrm[2])));
+    };
+    EXPECT_TRUE(voxel(-1) && !voxel(1)) << "face " << f;
+  }
+  for (const auto& [e, n] : directed) {
+    const auto back = directed.find({e.second, e.first});
+    ASSERT_NE(back, directed.end());
+    EXPECT_EQ(back->second, n);
+  }
+  // Polylines: the three classes' paths and the skeleton's two loops (closed: as many edges as vertices).
+  EXPECT_GT(edges, 0u);
+  const auto o = run_cli("plan --map " + s + "ring_pillar_16.json --skeleton " + s +
+                         "ring_pillar_skeleton.json --start 0,8,8 --goal 15,8,8 -k 3 --scene " + (d / "s.obj"));
+  ASSERT_EQ(o.status, 0) << o.err;
+  const std::string obj = slurp(d / "s.obj");
+  for (const char* name : {"o obstacles", "o class1", "o class3", "o skeleton0", "o skeleton1"})
+    EXPECT_NE(obj.find(name), std::string::npos) << name;
+  // Not for 2-D maps.
+  const auto flat = run_cli("plan --scene " + (d / "m.ply"));
+  EXPECT_EQ(flat.status, 2);
+  EXPECT_NE(flat.err.find("--scene"), std::string::npos);
+}
+
+}  // namespace
+
+namespace {
+
+// The README's command-line synopsis and `hsig SUB --help` name the same long options, so that the two cannot
+// drift; and every option that takes a value says its default (or that it is required) in --help.
+TEST(CommandLine, ReadmeSynopsisMatchesHelp) {
+  const std::string readme = slurp(std::string(HSIG_SOURCE_DIR) + "/README.md");
+  const std::size_t section = readme.find("## Command line");
+  ASSERT_NE(section, std::string::npos);
+  const std::size_t open = readme.find("```", section), close = readme.find("```", open + 3);
+  ASSERT_NE(close, std::string::npos);
+  std::istringstream block(readme.substr(open + 3, close - open - 3));
+  // Per subcommand, every option name the synopsis uses (long and short forms).
+  std::map<std::string, std::set<std::string>> synopsis;
+  const std::regex option_name("(^|[\\s\\[|])(--?[A-Za-z][A-Za-z0-9-]*)");
+  std::string current, line;
+  while (std::getline(block, line)) {
+    if (line.rfind("hsig ", 0) == 0) {
+      std::istringstream w(line.substr(5));
+      w >> current;
+      if (current.rfind("--", 0) == 0) current = "";  // hsig --version
+    }
+    const std::string code = line.substr(0, line.find('#'));
+    for (auto it = std::sregex_iterator(code.begin(), code.end(), option_name); it != std::sregex_iterator(); ++it)
+      synopsis[current].insert((*it)[2].str());
+  }
+  for (const std::string sub : {"signature", "skeleton", "plan", "generate"}) {
+    const auto h = run_cli(sub + " --help");
+    ASSERT_EQ(h.status, 0) << sub;
+    std::set<std::string> help_long;
+    std::istringstream lines(h.out);
+    while (std::getline(lines, line)) {
+      if (line.rfind("  -", 0) != 0) continue;
+      // "  -o,--json TEXT   description": the names, then the value's type if it takes one.
+      std::istringstream w(line);
+      std::string names, type;
+      w >> names >> type;
+      if (names == "-h,--help") continue;
+      std::vector<std::string> aliases;
+      for (std::size_t at = 0; at <= names.size();) {
+        const std::size_t comma = std::min(names.find(',', at), names.size());
+        aliases.push_back(names.substr(at, comma - at));
+        at = comma + 1;
+      }
+      bool in_readme = false;
+      for (const auto& a : aliases) {
+        in_readme = in_readme || synopsis[sub].count(a);
+        if (a.rfind("--", 0) == 0) help_long.insert(a);
+      }
+      EXPECT_TRUE(in_readme) << "hsig " << sub << " " << names << " is not in the README's synopsis";
+      // A value option says its default or that it is required.
+      if (type.rfind("TEXT", 0) == 0 || type.rfind("INT", 0) == 0) {
+        const bool said = line.find("default") != std::string::npos || line.find("required") != std::string::npos ||
+                          line.find("REQUIRED") != std::string::npos || type.find('=') != std::string::npos;
+        EXPECT_TRUE(said) << sub << ": " << line;
+      }
+    }
+    for (const auto& o : synopsis[sub])
+      if (o.rfind("--", 0) == 0)
+        EXPECT_TRUE(help_long.count(o)) << "the README's hsig " << sub << " " << o << " does not exist";
+  }
+  EXPECT_TRUE(synopsis[""].count("--version"));
+  const auto v = run_cli("--version");
+  EXPECT_EQ(v.status, 0);
+  EXPECT_EQ(v.out.rfind("hsig ", 0), 0u) << v.out;
 }
 
 }  // namespace

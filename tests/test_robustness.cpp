@@ -318,6 +318,7 @@ TEST(Robustness, EveryOptionWorksOrIsRefusedOnEveryMapKind) {
       {"--svg " + (d / "p.svg"), {true, true, true, true}, ""},
       {"--inflate 0.5", {true, true, false, false}, "inflate"},
       {"--unknown free", {false, false, false, false}, ""},
+      {"--scene " + (d / "p.ply"), {false, true, true, false}, ""},
       {"--polylines " + (d / "p.ply"), {true, true, true, true}, ""},
   };
   for (std::size_t k = 0; k < kinds.size(); ++k)

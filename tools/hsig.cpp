@@ -74,8 +74,9 @@ int main(int argc, char** argv) {
                                  "with --cycle LOOPS only, the linking matrix of the loops");
   hsig::tasks::SignatureRequest sq;
   std::string s_tol, s_pieces, s_bcc, s_theta;
-  sig->add_option("--singular,-s", sq.singular, "skeleton chain S (.json, .obj, .ply)");
-  sig->add_option("--cycle,-w", sq.cycle, "cycle chain W (.json, .obj, .ply, .bcc loops)");
+  sig->add_option("--singular,-s", sq.singular,
+                  "skeleton chain S (.json, .obj, .ply; default: none, the paper's 5-D example without --cycle)");
+  sig->add_option("--cycle,-w", sq.cycle, "cycle chain W (.json, .obj, .ply, .bcc loops; default: none)");
   sig->add_option("--method,-m", sq.method,
                   "auto | exact | closed-form | quadrature; linking matrices: exact | closed-form | barnes-hut")
       ->capture_default_str();
@@ -91,10 +92,12 @@ int main(int argc, char** argv) {
       sig->add_option("--threads", s_threads, "linking matrices: threads (default 0: every core; same result)");
   auto* o_theta = sig->add_option("--theta", s_theta, "Barnes-Hut opening ratio in (0, 1) (default 0.5)");
   sig->add_option("--json,-o", sq.json_out, "write the JSON result here ('-': standard output, the default)");
-  sig->add_option("--certificate", sq.certificate_out,
-                  "linking matrices: also write the certificate (loop count, then i,j,lk per linked pair)");
-  sig->add_option("--compare-with", sq.compare_with,
-                  "linking matrices: compare with a certificate; the pairs that differ are listed, exit 3");
+  sig->add_option(
+      "--certificate", sq.certificate_out,
+      "linking matrices: also write the certificate (loop count, then i,j,lk per linked pair; default: none)");
+  sig->add_option(
+      "--compare-with", sq.compare_with,
+      "linking matrices: compare with a certificate; the pairs that differ are listed, exit 3 (default: none)");
   sig->footer(kExitStatuses);
 
   // ---- generate ----
@@ -115,10 +118,11 @@ int main(int argc, char** argv) {
   gen->add_option("--q", g_q, "torus knot: turns about the core circle")->capture_default_str();
   gen->add_option("--dimension,-D", g_D, "ambient dimension, 2 .. 16")->capture_default_str();
   gen->add_option("--center", g_center, "centre, comma separated (default: the origin)");
-  gen->add_option("--axes", g_axes, "coordinate axes of the plane / 3-space, comma separated");
+  gen->add_option("--axes", g_axes, "coordinate axes of the plane / 3-space, comma separated (default: 0,1 or 0,1,2)");
   gen->add_option("--shift", g_shift, "paper5d-sphere: x5 offset")->capture_default_str();
-  gen->add_flag("--parameter-order", gq.parameter_order, "surfaces: orient by parameter order instead of outward");
-  gen->add_flag("--reverse", gq.reverse, "reverse the orientation");
+  gen->add_flag("--parameter-order", gq.parameter_order,
+                "surfaces: orient by parameter order instead of outward (default: outward)");
+  gen->add_flag("--reverse", gq.reverse, "reverse the orientation (default: as generated)");
   gen->footer(kExitStatuses);
 
   // ---- skeleton ----
@@ -133,19 +137,21 @@ int main(int argc, char** argv) {
       ->required();
   auto* o_kws = skel->add_option("--workspace", k_workspace,
                                  "meshes: the planning box xmin,ymin,zmin,xmax,ymax,zmax (obstacles touching it close "
-                                 "through the outside)");
+                                 "through the outside; default: none, each solid alone)");
   skel->add_option("--method", kq.method,
                    "meshes: auto (exact voxel route, curve skeleton where its checks fail) | mcf | exact")
       ->capture_default_str();
   auto* o_kres = skel->add_option("--resolution", k_resolution,
                                   "meshes with --workspace: voxel side (default: longest side / 64)");
   auto* o_kN = skel->add_option("--N", k_N, "grids: the skeleton's dimension is D - N (default 2; N = D: points)");
-  auto* o_kmin = skel->add_option("--min-obstacle-cells", k_min_cells, "2-D maps: smaller obstacles carry no class");
+  auto* o_kmin = skel->add_option("--min-obstacle-cells", k_min_cells,
+                                  "2-D maps: smaller obstacles carry no class (default 0: every obstacle does)");
   auto* o_kmax =
       skel->add_option("--max-skeleton-cells", k_max_cells,
                        "bound on the cells of every cubical complex built (default 2^28; beyond it: exit 2)");
-  skel->add_option("--json", kq.json_out, "write the skeleton as a chain file (.json), for plan --skeleton");
-  skel->add_option("--ply", kq.polylines_out, "write the skeleton as .ply or .obj polylines (MeshLab)");
+  skel->add_option("--json", kq.json_out,
+                   "write the skeleton as a chain file (.json), for plan --skeleton (default: none)");
+  skel->add_option("--ply", kq.polylines_out, "write the skeleton as .ply or .obj polylines (MeshLab; default: none)");
   skel->add_option("--report,-o", kq.report_out, "write the report here ('-': standard output, the default)");
   skel->footer(kExitStatuses);
 
@@ -159,30 +165,34 @@ int main(int argc, char** argv) {
                                p_max_factor, p_max_seconds;
   plan->add_option("--map", pq.map,
                    "map: MovingAI .map, .pgm, .png, ROS .yaml, D-dimensional grid .json, moving obstacles "
-                   ".time.json, or a .graphml/.dot/.gv roadmap");
+                   ".time.json, or a .graphml/.dot/.gv roadmap (default: the embedded demo map)");
   std::string p_workspace, p_resolution;
   plan->add_option("--obstacles", pq.obstacles,
-                   "mesh files to voxelize over --workspace (instead of --map); start and goal in world coordinates");
-  auto* o_pws = plan->add_option("--workspace", p_workspace, "with --obstacles: the box xmin,ymin,zmin,xmax,ymax,zmax");
+                   "mesh files to voxelize over --workspace (instead of --map); start and goal in world coordinates "
+                   "(default: none)");
+  auto* o_pws = plan->add_option("--workspace", p_workspace,
+                                 "with --obstacles: the box xmin,ymin,zmin,xmax,ymax,zmax (required there)");
   auto* o_pres = plan->add_option("--resolution", p_resolution,
                                   "with --obstacles: the voxel side (default: the box's longest side / 64)");
   plan->add_option("--start", p_start,
                    "X,Y[,Z...]: cells (2-D images, grids; time grids: the spatial cell at step 0), metres (ROS "
-                   ".yaml), coordinates or #index (roadmaps)");
-  plan->add_option("--goal", p_goal, "as --start; on time grids a spatial cell reached at any step");
+                   ".yaml), coordinates or #index (roadmaps); required with --map (default on the demo: 10,100)");
+  plan->add_option("--goal", p_goal,
+                   "as --start; on time grids a spatial cell reached at any step (required with --map; demo: 190,100)");
   plan->add_option("--classes,-k", p_classes,
                    "number of homology classes (with --scen also a list 'K1,K2,...', each run on every scenario)")
       ->capture_default_str();
   std::string p_scen, p_scenarios, p_csv, p_plot, p_inflate, p_unknown;
   plan->add_option("--scen", p_scen,
                    "2-D maps: run the MovingAI scenarios of this .scen file instead of --start / --goal; each first "
-                   "cost is checked against the scenario's optimum (exit 3 on a mismatch)");
+                   "cost is checked against the scenario's optimum (exit 3 on a mismatch; default: none)");
   auto* o_scenarios = plan->add_option("--scenarios", p_scenarios,
                                        "with --scen: FROM:TO[:STEP], 0-based, TO exclusive and either end may be "
                                        "empty ('::10': every 10th; default: all)");
-  auto* o_csv = plan->add_option("--csv", p_csv, "with --scen: also write one CSV row per scenario and k");
-  auto* o_plot =
-      plan->add_option("--plot", p_plot, "with --scen: an SVG of search time and expansions against scenario bucket");
+  auto* o_csv =
+      plan->add_option("--csv", p_csv, "with --scen: also write one CSV row per scenario and k (default: none)");
+  auto* o_plot = plan->add_option(
+      "--plot", p_plot, "with --scen: an SVG of search time and expansions against scenario bucket (default: none)");
   auto* o_inflate = plan->add_option("--inflate", p_inflate,
                                      "2-D maps, grid JSON: grow obstacles by this radius (metres on ROS maps, cells "
                                      "elsewhere), as nav2's inflation does for a robot (default 0: none)");
@@ -197,14 +207,16 @@ int main(int argc, char** argv) {
   plan->add_option("--collapse", pq.collapse,
                    "collapse a region L of free space (paper sec. 7): a mask of the map's size (2-D maps: an image "
                    "or map, its occupied cells are L; grid JSON: a grid JSON of the same shape); roadmaps: "
-                   "'collapse', the vertex key (1 = in L). The goal must lie in L");
+                   "'collapse', the vertex key (1 = in L). The goal must lie in L (default: none)");
   auto* o_collapse_cost =
       plan->add_option("--collapse-cost", p_collapse_cost, "with --collapse: cost of an edge inside L (default 0)");
   plan->add_flag("--connected", pq.connected,
-                 "with --collapse: keep each path's part outside L connected (the paper's two-phase search)");
+                 "with --collapse: keep each path's part outside L connected (the paper's two-phase search; "
+                 "default: off)");
   std::string p_min_cells, p_max_cells;
-  auto* o_min_cells = plan->add_option("--min-obstacle-cells", p_min_cells,
-                                       "2-D maps: obstacles of fewer cells block paths but carry no class (speckle)");
+  auto* o_min_cells =
+      plan->add_option("--min-obstacle-cells", p_min_cells,
+                       "2-D maps: obstacles of fewer cells block paths but carry no class (speckle; default 0)");
   auto* o_max_cells = plan->add_option("--max-skeleton-cells", p_max_cells,
                                        "grids, time grids, meshes: bound on the cells of the skeleton's cubical "
                                        "complexes (default 2^28; beyond it: exit 2)");
@@ -218,11 +230,13 @@ int main(int argc, char** argv) {
   auto* o_threads = plan->add_option("--threads", p_threads,
                                      "grid JSON, time and roadmap maps: label all edges up front on this many "
                                      "threads (0: on first use, the default)");
-  plan->add_option("--target", p_target, "only these classes: dense 's1,s2,...' or sparse 'i:s,j:t', ';' between");
-  plan->add_option("--block", p_block, "never these classes (as --target)");
+  plan->add_option("--target", p_target,
+                   "only these classes: dense 's1,s2,...' or sparse 'i:s,j:t', ';' between (default: any class)");
+  plan->add_option("--block", p_block, "never these classes (as --target; default: none)");
   plan->add_option("--target-path", p_tpath,
-                   "only the class of this path: cells 'x,y;x,y;...' (roadmaps: vertex ids 'i;j;...')");
-  plan->add_flag("--phi", pq.phi, "also report each class path's real-valued phi (closed forms or quadrature)");
+                   "only the class of this path: cells 'x,y;x,y;...' (roadmaps: vertex ids 'i;j;...'; default: none)");
+  plan->add_flag("--phi", pq.phi,
+                 "also report each class path's real-valued phi (closed forms or quadrature; default: off)");
   plan->add_option("--weight", p_weight, "heuristic weight in [1, 100] (weighted A*; 1 is optimal)")
       ->capture_default_str();
   auto* o_time = plan->add_option("--time-cost", p_time_cost, "time grids: cost added to every step (default 0.1)");
@@ -231,16 +245,21 @@ int main(int argc, char** argv) {
   plan->add_option("--max-memory", p_max_mem,
                    "bound on the search's memory in MiB (default: half the machine's memory, at most 4096)");
   plan->add_option("--max-cost", p_max_cost, "no class costing more than this (default: none)");
-  plan->add_option("--max-cost-factor", p_max_factor, "no class costing more than this factor over the least cost");
+  plan->add_option("--max-cost-factor", p_max_factor,
+                   "no class costing more than this factor over the least cost (default: none)");
   plan->add_option("--max-seconds", p_max_seconds, "wall-clock bound on the search (default: none)");
   plan->add_option("--json", pq.json_out, "write the JSON result here ('-': standard output, the default)");
   plan->add_option("--svg", pq.svg_out,
                    "write an SVG picture of the classes with a legend (grids, time grids, meshes: the x-y "
-                   "projection; roadmaps: x-y)");
-  plan->add_flag("--crop", pq.svg_options.crop, "with --svg: draw only the region the paths use");
+                   "projection; roadmaps: x-y; default: none)");
+  plan->add_flag("--crop", pq.svg_options.crop,
+                 "with --svg: draw only the region the paths use (default: the whole map)");
   plan->add_flag("--panels", pq.svg_options.panels,
-                 "with --svg: also one small panel per class, the first class greyed beneath");
-  plan->add_option("--polylines", pq.polylines_out, "write the class paths as .obj or .ply polylines");
+                 "with --svg: also one small panel per class, the first class greyed beneath (default: off)");
+  plan->add_option("--polylines", pq.polylines_out, "write the class paths as .obj or .ply polylines (default: none)");
+  plan->add_option("--scene", pq.scene_out,
+                   "3-D grids, mesh scenes, X-Y-T grids: write the obstacle voxels' surface, the skeleton and one "
+                   "coloured path per class as .ply or .obj (MeshLab; default: none)");
   plan->footer(kExitStatuses);
 
   try {

@@ -9,10 +9,28 @@
 
 namespace hsig::io {
 
+namespace {
+double class_hue(std::size_t rank) { return std::fmod(360.0 * static_cast<double>(rank - 1) * 0.618034, 360.0); }
+}  // namespace
+
 std::string class_colour(std::size_t rank) {
   std::ostringstream s;
-  s << "hsl(" << std::fmod(360.0 * static_cast<double>(rank - 1) * 0.618034, 360.0) << ",80%,40%)";
+  s << "hsl(" << class_hue(rank) << ",80%,40%)";
   return s.str();
+}
+
+std::array<std::uint8_t, 3> class_rgb(std::size_t rank) {
+  // HSL (h, 80 %, 40 %) to RGB, as CSS defines it.
+  const double h = class_hue(rank) / 30.0, sat = 0.8, light = 0.4;
+  const double a = sat * std::min(light, 1 - light);
+  std::array<std::uint8_t, 3> out;
+  const int n[3] = {0, 8, 4};
+  for (int i = 0; i < 3; ++i) {
+    const double k = std::fmod(n[i] + h, 12.0);
+    const double v = light - a * std::max(-1.0, std::min({k - 3, 9 - k, 1.0}));
+    out[i] = static_cast<std::uint8_t>(std::lround(255 * v));
+  }
+  return out;
 }
 
 namespace {

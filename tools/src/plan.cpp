@@ -87,12 +87,16 @@ void refuse_inapplicable(const PlanRequest& r, MapKind kind) {
     batch_refuse(!r.target_path.empty(), "--target-path", "a path runs between one start and goal");
     batch_refuse(!r.svg_out.empty(), "--svg", "pictures are of one problem; --plot draws the batch");
     batch_refuse(!r.polylines_out.empty(), "--polylines", "polylines are of one problem's paths");
+    batch_refuse(!r.scene_out.empty(), "--scene", "a scene shows one problem's paths");
     batch_refuse(!r.collapse.empty(), "--collapse", "a collapsed region holds one goal");
     batch_refuse(r.phi, "--phi", "the batch reports costs and statistics, not paths");
     if (r.batch->step < 1) throw OptionError("--scenarios", "the step must be at least 1");
     for (std::size_t k : r.batch->classes)
       if (k < 1) throw OptionError("--classes", "every k must be at least 1");
   }
+  const bool three_d_cells = kind == MapKind::GridND || kind == MapKind::MeshScene || kind == MapKind::TimeGrid;
+  refuse(!r.scene_out.empty() && !three_d_cells, "--scene",
+         "scenes are of 3-D voxel grids; 2-D maps are drawn by --svg, roadmap paths written by --polylines");
   if (r.svg_out.empty()) {
     if (r.svg_options.crop) throw OptionError("--crop", "needs --svg (the picture it crops)");
     if (r.svg_options.panels) throw OptionError("--panels", "needs --svg (the picture it adds panels to)");
@@ -108,6 +112,11 @@ void check_outputs(const PlanRequest& r) {
   if (!r.json_out.empty()) probe.add(r.json_out, "");
   if (!r.svg_out.empty()) probe.add(r.svg_out, "");
   if (!r.polylines_out.empty()) probe.add(r.polylines_out, "");
+  if (!r.scene_out.empty()) {
+    if (!io::has_extension(r.scene_out, ".obj") && !io::has_extension(r.scene_out, ".ply"))
+      throw OptionError("--scene", "the file must end in .obj or .ply");
+    probe.add(r.scene_out, "");
+  }
   if (r.batch && !r.batch->csv_out.empty()) probe.add(r.batch->csv_out, "");
   if (r.batch && !r.batch->plot_out.empty()) {
     if (!io::has_extension(r.batch->plot_out, ".svg")) throw OptionError("--plot", "the file must end in .svg");
@@ -1468,6 +1477,67 @@ io::SvgScene plan_scene(const PlanResult& r) {
   return sc;
 }
 
+// The scene of a 3-D result for MeshLab: the obstacle voxels' surface, the skeleton's loops (dark red) and each
+// class's path in its picture colour; cell units, or world coordinates in mesh scenes.  X-Y-T grids put time on z.
+io::Scene3D plan_scene_3d(const PlanResult& r) {
+  const auto& g = *r.grid;
+  if (g.dims() != 3)
+    throw OptionError("--scene", "needs a 3-D grid (this one is " + std::to_string(g.dims()) +
+                                     "-dimensional); --svg draws its x-y projection");
+  io::Scene3D sc;
+  sc.shape = g.shape;
+  sc.occupied = g.occupied;
+  if (r.kind == MapKind::MeshScene) {
+    sc.origin = {r.origin[0], r.origin[1], r.origin[2]};
+    sc.voxel = r.resolution;
+  }
+  auto world = [&](double x, double y, double z) {
+    return std::array<double, 3>{sc.origin[0] + x * sc.voxel, sc.origin[1] + y * sc.voxel, sc.origin[2] + z * sc.voxel};
+  };
+  // Each skeleton component's edges chained into polylines (a cycle becomes one closed polyline).
+  for (std::size_t k = 0; k < r.skeleton->components.size(); ++k) {
+    const auto& c = r.skeleton->components[k];
+    if (c.simplex_order != 2) continue;
+    const std::size_t m = c.simplex_count();
+    std::vector<std::vector<std::size_t>> at(static_cast<std::size_t>(c.vertices.cols()));
+    for (std::size_t e = 0; e < m; ++e)
+      for (int end = 0; end < 2; ++end) at[static_cast<std::size_t>(c.simplex(e)[end])].push_back(e);
+    std::vector<bool> used(m, false);
+    for (std::size_t e0 = 0; e0 < m; ++e0) {
+      if (used[e0]) continue;
+      io::ScenePolyline line{"skeleton" + std::to_string(k), {}, {170, 20, 20}, false};
+      int v = c.simplex(e0)[0];
+      const int first = v;
+      std::size_t e = e0;
+      line.points.push_back(world(c.vertices(0, v), c.vertices(1, v), c.vertices(2, v)));
+      while (true) {
+        used[e] = true;
+        v = c.simplex(e)[0] == v ? c.simplex(e)[1] : c.simplex(e)[0];
+        if (v == first) {
+          line.closed = true;
+          break;
+        }
+        line.points.push_back(world(c.vertices(0, v), c.vertices(1, v), c.vertices(2, v)));
+        std::size_t next = m;
+        for (std::size_t f : at[static_cast<std::size_t>(v)])
+          if (!used[f]) {
+            next = f;
+            break;
+          }
+        if (next == m) break;
+        e = next;
+      }
+      sc.lines.push_back(std::move(line));
+    }
+  }
+  for (const auto& c : r.classes) {
+    io::ScenePolyline line{"class" + std::to_string(c.rank), {}, io::class_rgb(c.rank), false};
+    for (const auto& p : c.path) line.points.push_back(world(p[0] + 0.5, p[1] + 0.5, p[2] + 0.5));
+    sc.lines.push_back(std::move(line));
+  }
+  return sc;
+}
+
 }  // namespace
 
 void write_plan_outputs(const PlanRequest& request, const PlanResult& result) {
@@ -1500,6 +1570,8 @@ void write_plan_outputs(const PlanRequest& request, const PlanResult& result) {
     }
   }
   if (!request.svg_out.empty()) out.add(request.svg_out, io::scene_svg(plan_scene(result), request.svg_options));
+  if (!request.scene_out.empty())
+    out.add(request.scene_out, io::scene_text(plan_scene_3d(result), io::has_extension(request.scene_out, ".obj")));
   if (!request.polylines_out.empty()) {
     const bool obj = io::has_extension(request.polylines_out, ".obj");
     std::vector<io::Polyline> lines;

@@ -66,6 +66,8 @@ std::string scene_svg(const SvgScene& scene, const SvgOptions& options = {});
 
 /// The colour of class `rank` (1-based) in every picture: evenly spaced hues.
 std::string class_colour(std::size_t rank);
+/// The same colour as RGB bytes (for PLY and OBJ scenes).
+std::array<std::uint8_t, 3> class_rgb(std::size_t rank);
 
 /// One series of a plot: points (x, y) of one kind (say, one k), drawn as dots with their median per x joined.
 struct PlotSeries {

@@ -81,7 +81,8 @@ struct PlanRequest {
   std::string svg_out;                              ///< an SVG picture (other than 2-D maps: the x-y projection)
   io::SvgOptions svg_options;                       ///< --crop, --panels
   std::string polylines_out;                        ///< the class paths as .obj or .ply polylines
-  std::optional<ScenarioBatchRequest> batch;        ///< 2-D maps: scenarios instead of --start / --goal
+  std::string scene_out;  ///< 3-D kinds: obstacle voxels' surface, skeleton and coloured paths (.ply or .obj)
+  std::optional<ScenarioBatchRequest> batch;  ///< 2-D maps: scenarios instead of --start / --goal
   /// Optional: status lines for a terminal (classes found, search progress).
   std::function<void(const std::string&)> progress;
 };
