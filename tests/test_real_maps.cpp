@@ -272,8 +272,8 @@ TEST(Pictures, LegendMatchesTheJson) {
   }
   EXPECT_EQ(n, j["classes"].size());
   std::size_t panels = 0;
-  for (std::size_t at = svg.find("(class 1 in grey)"); at != std::string::npos;
-       at = svg.find("(class 1 in grey)", at + 1))
+  for (std::size_t at = svg.find(">class 1 in grey<"); at != std::string::npos;
+       at = svg.find(">class 1 in grey<", at + 1))
     ++panels;
   EXPECT_EQ(panels, j["classes"].size() - 1);
   // Numbered obstacle markers: one number per obstacle.

@@ -155,10 +155,13 @@ void picture(std::ostringstream& s, const SvgScene& sc, const Window& w, double 
   const double er = 5 * u;
   s << "<g font-family=\"sans-serif\" font-size=\"" << 11 * u << "\" font-weight=\"bold\" stroke=\"white\" "
     << "stroke-width=\"" << 2.5 * u << "\" paint-order=\"stroke\">\n";
-  for (const auto& [p, name, colour] : {std::tuple{sc.start, "start", "#1a1"}, std::tuple{sc.goal, "goal", "#22b"}})
+  for (const auto& [p, name, colour] : {std::tuple{sc.start, "start", "#1a1"}, std::tuple{sc.goal, "goal", "#22b"}}) {
+    // The label inside the window: to the left of a marker near the right edge.
+    const bool left = p.first > w.x0 + 0.8 * w.width();
     s << "<circle cx=\"" << p.first << "\" cy=\"" << p.second << "\" r=\"" << er << "\" fill=\"" << colour
-      << "\"/>\n<text x=\"" << p.first + 1.3 * er << "\" y=\"" << p.second + 1.6 * er << "\" fill=\"" << colour << "\">"
-      << name << "</text>\n";
+      << "\"/>\n<text x=\"" << p.first + (left ? -1.3 : 1.3) * er << "\" y=\"" << p.second + 1.6 * er << "\" fill=\""
+      << colour << "\"" << (left ? " text-anchor=\"end\"" : "") << ">" << name << "</text>\n";
+  }
   s << "</g>\n</svg>\n";
 }
 
@@ -180,7 +183,7 @@ std::string scene_svg(const SvgScene& sc, const SvgOptions& options) {
       title_lines.back() += (title_lines.back().empty() ? "" : " ") + word;
     }
   }
-  const std::size_t legend_lines = 1 + title_lines.size() + sc.paths.size() + sc.layers.size() + 3 + sc.notes.size();
+  const std::size_t legend_lines = 1 + title_lines.size() + sc.paths.size() + sc.layers.size() + 4 + sc.notes.size();
   const double legend_h = 20.0 * legend_lines + 30;
   double height = std::max(map_h, legend_h) + 20;
   // Panels: small multiples in a grid of about 300 px each.
@@ -202,7 +205,8 @@ std::string scene_svg(const SvgScene& sc, const SvgOptions& options) {
     s << "</g>\n";
   }
   if (!sc.skeleton.empty()) {
-    s << "<g stroke=\"#a11\" stroke-width=\"" << 1.3 / px << "\" stroke-linecap=\"round\">\n";
+    s << "<g stroke=\"#111\" stroke-width=\"" << 1.2 / px << "\" stroke-dasharray=\"" << 4 / px << "," << 2.5 / px
+      << "\" stroke-linecap=\"round\">\n";
     for (const auto& g : sc.skeleton)
       s << "<line x1=\"" << g[0] << "\" y1=\"" << g[1] << "\" x2=\"" << g[2] << "\" y2=\"" << g[3] << "\"/>\n";
     s << "</g>\n";
@@ -238,6 +242,12 @@ std::string scene_svg(const SvgScene& sc, const SvgOptions& options) {
   if (!sc.markers.empty()) {
     s << "<circle cx=\"" << lx + 13 << "\" cy=\"" << y - 5 << "\" r=\"4\" fill=\"#d22\"/>\n<text x=\"" << lx + 32
       << "\" y=\"" << y << "\">obstacle i (its entry in the signatures)</text>\n";
+    y += 20;
+  }
+  if (!sc.skeleton.empty()) {
+    s << "<line x1=\"" << lx << "\" x2=\"" << lx + 26 << "\" y1=\"" << y - 4 << "\" y2=\"" << y - 4
+      << "\" stroke=\"#111\" stroke-width=\"1.2\" stroke-dasharray=\"4,2.5\"/>\n<text x=\"" << lx + 32 << "\" y=\"" << y
+      << "\">the skeleton (projected)</text>\n";
     y += 20;
   }
   s << "<circle cx=\"" << lx + 7 << "\" cy=\"" << y - 5 << "\" r=\"5\" fill=\"#1a1\"/><circle cx=\"" << lx + 21

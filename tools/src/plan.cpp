@@ -1419,7 +1419,7 @@ io::SvgScene plan_scene(const PlanResult& r) {
       std::vector<std::uint32_t> count(W * H, 0);
       for (std::size_t i = 0; i < g.size(); ++i) count[i % (W * H)] += g.occupied[i];
       for (int b = 0; b < kBands; ++b)
-        bands[b] = {"obstacles over " + std::to_string(100 * b / kBands + (b > 0)) + "-" +
+        bands[b] = {"obstacles over " + (b ? std::to_string(100 * b / kBands + 1) : std::string("1")) + "-" +
                         std::to_string(100 * (b + 1) / kBands) + " % of the column",
                     "#333", (b + 1.0) / kBands, std::vector<std::uint8_t>(W * H, 0)};
       for (std::size_t c = 0; c < W * H; ++c)
