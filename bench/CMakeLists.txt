@@ -11,3 +11,6 @@ target_compile_definitions(hsig_search_bench PRIVATE HSIG_SHARED_DATA="${HSIG_DA
 add_executable(hsig_skeleton_bench bench_skeleton.cpp)
 target_link_libraries(hsig_skeleton_bench PRIVATE hsig::topology hsig::io benchmark::benchmark hsig_build_flags)
 target_compile_definitions(hsig_skeleton_bench PRIVATE HSIG_SHARED_DATA="${HSIG_DATA_DIR}/external")
+
+add_executable(hsig_grid_bench bench_grid3d.cpp)
+target_link_libraries(hsig_grid_bench PRIVATE hsig::topology hsig::search benchmark::benchmark hsig_build_flags)

@@ -6,5 +6,5 @@ find_package(Threads REQUIRED)
 hsig_library(search SOURCES
   search/src/problem.cpp search/src/parallel.cpp search/src/integer_lattice.cpp search/src/edge_increments.cpp search/src/signature_table.cpp
   search/src/grid_space_2d.cpp search/src/grid_space_nd.cpp search/src/roadmap_space.cpp
-  search/src/time_grid_space.cpp)
+  search/src/time_grid_space.cpp search/src/shadow_cells.cpp)
 target_link_libraries(hsig_search PUBLIC hsig::kernel Boost::boost PRIVATE Threads::Threads)

@@ -4,6 +4,9 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "hsig/kernel/exact.hpp"
+#include "hsig/search/detail/parallel.hpp"
+
 namespace hsig::search {
 
 GridMoves grid_moves(int S, bool chebyshev, bool with_wait, bool with_origin) {
@@ -36,8 +39,8 @@ GridMoves grid_moves(int S, bool chebyshev, bool with_wait, bool with_origin) {
 }
 
 GridSpaceND::GridSpaceND(std::shared_ptr<const kernel::GridND> grid, const kernel::Chain& skeleton, bool chebyshev,
-                         double resolution, int attempt, EdgeSignatureKind kind)
-    : grid_(std::move(grid)), edges_(skeleton, kind, attempt), resolution_(resolution) {
+                         double resolution, int attempt, EdgeSignatureKind kind, bool shadow_cells)
+    : grid_(std::move(grid)), chebyshev_(chebyshev), edges_(skeleton, kind, attempt), resolution_(resolution) {
   if (!grid_) throw kernel::InputError("GridSpaceND: no grid");
   const int D = dims();
   if (!(resolution > 0) || !std::isfinite(resolution))
@@ -50,27 +53,108 @@ GridSpaceND::GridSpaceND(std::shared_ptr<const kernel::GridND> grid, const kerne
   if (grid_->occupied.size() != grid_->size())
     throw kernel::InputError("GridSpaceND: occupancy does not match the shape");
   moves_ = grid_moves(D, chebyshev, false, false);
-  labels_.reset(grid_->size() * moves_.offsets.size());
+  if (D > kernel::kMaxGridDimensions) throw kernel::InputError("grids have at most 8 axes");
+  std::vector<std::int64_t> stride(D, 1);
+  for (int d = 1; d < D; ++d) stride[d] = stride[d - 1] * grid_->shape[d - 1];
+  auto linear = [&](const std::vector<int>& off) {
+    std::int64_t x = 0;
+    for (int d = 0; d < D; ++d) x += stride[d] * off[d];
+    return x;
+  };
+  box_begin_.push_back(0);
+  for (std::size_t o = 0; o < moves_.offsets.size(); ++o) {
+    move_offset_.push_back(linear(moves_.offsets[o]));
+    for (const auto& sub : moves_.boxes[o]) box_offsets_.push_back(linear(sub));
+    box_begin_.push_back(box_offsets_.size());
+    std::vector<int> back = moves_.offsets[o];
+    for (int& x : back) x = -x;
+    reverse_.push_back(static_cast<std::size_t>(std::find(moves_.offsets.begin(), moves_.offsets.end(), back) -
+                                                moves_.offsets.begin()));
+  }
+  if (kind == EdgeSignatureKind::Exact && shadow_cells) {
+    near_ = std::make_unique<ShadowCells>(grid_->shape, skeleton, kernel::shadow_direction(D, attempt));
+    near_labels_.assign(near_->count() * moves_.offsets.size(), detail::EdgeLabelStore::kUnknown);
+  } else {
+    labels_.reset(grid_->size() * moves_.offsets.size());
+  }
 }
 
-std::uint32_t GridSpaceND::increment(Vertex v, std::size_t o, const std::vector<int>& a,
-                                     const std::vector<int>& b) const {
+std::size_t GridSpaceND::crossing_edges() const {
+  if (!near_) return labels_.crossing();
+  return static_cast<std::size_t>(std::count_if(near_labels_.begin(), near_labels_.end(), [](std::uint32_t id) {
+    return id != 0 && id != detail::EdgeLabelStore::kUnknown;
+  }));
+}
+
+std::uint32_t GridSpaceND::increment(Vertex v, std::size_t o, Vertex u) const {
+  if (near_) {
+    // Far from the shadow: no crossing, by construction (ShadowCells).
+    if (!near_->contains(v)) return 0;
+    const std::size_t M = moves_.offsets.size();
+    std::uint32_t& id = near_labels_[near_->rank(v) * M + o];
+    if (id == detail::EdgeLabelStore::kUnknown) {
+      // The edge and its reverse (u is near too: both ends of a crossing edge are), from one exact count.
+      const SparseSignature inc = cell_segment_increment(edges_, cell(v), cell(u));
+      id = table_.add_increment(inc);
+      if (near_->contains(u)) near_labels_[near_->rank(u) * M + reverse_[o]] = table_.add_increment(negated(inc));
+    }
+    return id;
+  }
   const std::uint64_t key = static_cast<std::uint64_t>(v) * moves_.offsets.size() + o;
   const std::uint32_t known = labels_.find(key);
   if (known != detail::EdgeLabelStore::kUnknown) return known;
-  const std::uint32_t id = table_.add_increment(cell_segment_increment(edges_, a, b));
+  const std::uint32_t id = table_.add_increment(cell_segment_increment(edges_, cell(v), cell(u)));
   labels_.set(key, id);
   return id;
 }
 
 void GridSpaceND::precompute_increments(int threads) {
+  if (near_) {
+    // Only the cells near the shadow: their moves in parallel, the ids registered serially in cell order.
+    std::vector<std::uint32_t> cells;
+    cells.reserve(near_->count());
+    near_->for_each([&](std::uint32_t c) { cells.push_back(c); });
+    const std::size_t M = moves_.offsets.size();
+    // Chunks in cell order; each keeps its crossing moves (most moves cross nothing: those are set to 0 at once).
+    const std::size_t chunks = std::max<std::size_t>(1, std::min<std::size_t>(cells.size(), 64 * std::max(1, threads)));
+    std::vector<std::vector<std::pair<std::size_t, SparseSignature>>> found(chunks);
+    detail::parallel_for_chunks(chunks, threads, [&](std::size_t k0, std::size_t k1) {
+      for (std::size_t k = k0; k < k1; ++k)
+        for (std::size_t i = cells.size() * k / chunks; i < cells.size() * (k + 1) / chunks; ++i) {
+          const std::vector<int> a = cell(cells[i]);
+          moves(cells[i], [&](Vertex u, double, std::size_t o) {
+            // Each edge once, from its lower end; the reverse gets the negated increment below.
+            if (u < cells[i] && near_->contains(u)) return;
+            SparseSignature inc = cell_segment_increment(edges_, a, cell(u));
+            if (inc.empty()) {
+              near_labels_[i * M + o] = 0;
+              if (near_->contains(u)) near_labels_[near_->rank(u) * M + reverse_[o]] = 0;
+            } else {
+              found[k].emplace_back(i * M + o, std::move(inc));
+            }
+          });
+        }
+    });
+    for (std::size_t k = 0; k < chunks; ++k)
+      for (const auto& [j, inc] : found[k]) {
+        near_labels_[j] = table_.add_increment(inc);
+        const std::size_t i = j / M, o = j % M;
+        const Vertex u = static_cast<Vertex>(static_cast<std::int64_t>(cells[i]) + move_offset_[o]);
+        if (near_->contains(u)) near_labels_[near_->rank(u) * M + reverse_[o]] = table_.add_increment(negated(inc));
+      }
+    return;
+  }
   detail::precompute_edge_labels(
       grid_->size(), moves_.offsets.size(), threads, table_, labels_, [&](std::size_t i, auto&& emit) {
+        const std::vector<int> a = cell(static_cast<Vertex>(i));
         moves(static_cast<Vertex>(i),
-              [&](Vertex, double, std::size_t o, const std::vector<int>& a, const std::vector<int>& b) {
-                emit(o, cell_segment_increment(edges_, a, b));
-              });
+              [&](Vertex u, double, std::size_t o) { emit(o, cell_segment_increment(edges_, a, cell(u))); });
       });
+}
+
+SparseSignature negated(SparseSignature s) {
+  for (auto& e : s) e.second = -e.second;
+  return s;
 }
 
 SparseSignature cell_segment_increment(const EdgeIncrements& edges, const std::vector<int>& a,

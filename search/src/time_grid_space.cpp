@@ -3,10 +3,13 @@
 #include <algorithm>
 #include <cmath>
 
+#include "hsig/kernel/exact.hpp"
+#include "hsig/search/detail/parallel.hpp"
+
 namespace hsig::search {
 
 TimeGridSpace::TimeGridSpace(std::shared_ptr<const kernel::GridND> grid, const kernel::Chain& skeleton,
-                             double time_cost, int attempt, EdgeSignatureKind kind)
+                             double time_cost, int attempt, EdgeSignatureKind kind, bool shadow_cells)
     : grid_(std::move(grid)), edges_(skeleton, kind, attempt), time_cost_(time_cost) {
   if (!grid_) throw kernel::InputError("TimeGridSpace: no grid");
   if (!(time_cost >= 0) || !std::isfinite(time_cost))
@@ -18,7 +21,12 @@ TimeGridSpace::TimeGridSpace(std::shared_ptr<const kernel::GridND> grid, const k
     throw kernel::InputError("the skeleton is in R^" + std::to_string(skeleton.dimension) +
                              " but the space-time grid is " + std::to_string(D) + "-dimensional");
   moves_ = grid_moves(S, true, true, true);
-  labels_.reset(grid_->size() * moves_.offsets.size());
+  if (kind == EdgeSignatureKind::Exact && shadow_cells) {
+    near_ = std::make_unique<ShadowCells>(grid_->shape, skeleton, kernel::shadow_direction(D, attempt));
+    near_labels_.assign(near_->count() * moves_.offsets.size(), detail::EdgeLabelStore::kUnknown);
+  } else {
+    labels_.reset(grid_->size() * moves_.offsets.size());
+  }
 }
 
 std::uint32_t TimeGridSpace::segment_increment(const std::vector<int>& a, const std::vector<int>& b) const {
@@ -26,6 +34,33 @@ std::uint32_t TimeGridSpace::segment_increment(const std::vector<int>& a, const 
 }
 
 void TimeGridSpace::precompute_increments(int threads) {
+  if (near_) {
+    // Only the cells near the shadow (a step v -> u crossing it has both ends there): their steps in parallel, the
+    // ids registered serially in cell order.
+    std::vector<std::uint32_t> cells;
+    cells.reserve(near_->count());
+    near_->for_each([&](std::uint32_t c) { cells.push_back(c); });
+    const std::size_t M = moves_.offsets.size();
+    const std::size_t chunks = std::max<std::size_t>(1, std::min<std::size_t>(cells.size(), 64 * std::max(1, threads)));
+    std::vector<std::vector<std::pair<std::size_t, SparseSignature>>> found(chunks);
+    detail::parallel_for_chunks(chunks, threads, [&](std::size_t k0, std::size_t k1) {
+      for (std::size_t k = k0; k < k1; ++k)
+        for (std::size_t i = cells.size() * k / chunks; i < cells.size() * (k + 1) / chunks; ++i) {
+          if (grid_->occupied[cells[i]]) continue;
+          const std::vector<int> a = cell(cells[i]);
+          moves(cells[i], [&](Vertex, double, std::size_t o, const std::vector<int>& b) {
+            SparseSignature inc = cell_segment_increment(edges_, a, b);
+            if (inc.empty())
+              near_labels_[i * M + o] = 0;
+            else
+              found[k].emplace_back(i * M + o, std::move(inc));
+          });
+        }
+    });
+    for (const auto& part : found)
+      for (const auto& [j, inc] : part) near_labels_[j] = table_.add_increment(inc);
+    return;
+  }
   detail::precompute_edge_labels(grid_->size(), moves_.offsets.size(), threads, table_, labels_,
                                  [&](std::size_t i, auto&& emit) {
                                    const auto v = static_cast<Vertex>(i);
@@ -38,6 +73,12 @@ void TimeGridSpace::precompute_increments(int threads) {
 }
 
 std::uint32_t TimeGridSpace::increment(Vertex v, std::size_t o, const std::vector<int>& b) const {
+  if (near_) {
+    if (!near_->contains(v)) return 0;  // far from the shadow: no crossing, by construction (ShadowCells)
+    std::uint32_t& id = near_labels_[near_->rank(v) * moves_.offsets.size() + o];
+    if (id == detail::EdgeLabelStore::kUnknown) id = segment_increment(cell(v), b);
+    return id;
+  }
   const std::uint64_t key = static_cast<std::uint64_t>(v) * moves_.offsets.size() + o;
   const std::uint32_t known = labels_.find(key);
   if (known != detail::EdgeLabelStore::kUnknown) return known;
@@ -68,7 +109,8 @@ SpaceSearch<TimeGridSpace> lifted_astar_time(std::shared_ptr<const kernel::GridN
   if (!grid->inside(goal)) throw kernel::InputError("the goal is outside the space");
   return lifted_astar_attempts<TimeGridSpace>(
       [&](int attempt) {
-        return std::make_unique<TimeGridSpace>(grid, skeleton, time_cost, attempt, options.signatures);
+        return std::make_unique<TimeGridSpace>(grid, skeleton, time_cost, attempt, options.signatures,
+                                               options.shadow_cells);
       },
       grid->index(start), grid->index(goal), query, bounds, options, "space-time grid", visitor);
 }

@@ -20,6 +20,9 @@ struct BaseGraphOptions {
   bool exact_heuristic = false;  ///< the base graph's exact cost-to-go instead of the geometric bound
   int precompute_threads = 0;    ///< 0: edge labels on first use; n > 0: all edges up front on n threads
   int max_attempts = 8;          ///< shadow directions (exact) or base points (phi) tried before giving up
+  /// Grids and time grids, exact labels: decide only the edges near the shadow (ShadowCells), the others 0 by
+  /// construction; false: every edge by the shadow index (the per-edge route, for comparison).
+  bool shadow_cells = true;
 };
 
 /// A visitor made of functions, for searches behind a non-template interface; empty functions are skipped.

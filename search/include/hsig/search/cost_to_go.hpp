@@ -1,7 +1,7 @@
-// The exact cost-to-go of a base graph: one backward Dijkstra (BGL) from the goal — or from every goal vertex of a
-// space whose goal is a set, such as a position at any time.  Spaces whose moves are symmetric (a move and its
-// reverse, same cost) are searched in place through MoveGraph, a BGL incidence graph over their moves; the others
-// through a compressed-sparse-row copy of the reversed graph.
+// The exact cost-to-go of a base graph: one backward Dijkstra from the goal — or from every goal vertex of a space
+// whose goal is a set, such as a position at any time.  Spaces whose moves are symmetric (a move and its reverse,
+// same cost) are searched in place over their moves (a radix-queue Dijkstra); the others by BGL's Dijkstra on a
+// compressed-sparse-row copy of the reversed graph.
 // As the lifted search's heuristic it is admissible and consistent, and it keeps the search near the least-cost
 // paths of each class.  Unreachable vertices get +inf (the lifted search never pushes them).
 #pragma once
@@ -20,6 +20,7 @@
 #include <utility>
 #include <vector>
 
+#include "hsig/search/detail/open_list.hpp"
 #include "hsig/search/space.hpp"
 
 namespace hsig::search {
@@ -117,17 +118,28 @@ CostToGo exact_cost_to_go(const Space& space, typename Space::Vertex goal) {
   const std::size_t n = space.vertex_count();
   if (n >= 0xFFFFFFFEull) throw std::length_error("base graph too large for the exact heuristic");
   if (detail::symmetric_moves(space) && !has_goal_set<Space>::value) {
-    // The reversed graph is the graph itself: Dijkstra from the goal on the moves, in place.
-    const detail::MoveGraph<Space> g(space);
-    using Edge = typename detail::MoveGraph<Space>::Edge;
+    // The reversed graph is the graph itself: Dijkstra from the goal on the moves, in place — by hand on the radix
+    // queue rather than BGL's Dijkstra over MoveGraph: the moves then inline into the loop (no edge buffer, no
+    // property-map calls), 65 -> ~10 ns per relaxed edge on a 26-connected grid (hsig_grid_bench).
     auto dist = std::make_shared<std::vector<double>>(n, std::numeric_limits<double>::infinity());
-    boost::dijkstra_shortest_paths_no_color_map(
-        g, static_cast<std::uint32_t>(goal),
-        boost::distance_map(
-            boost::make_iterator_property_map(dist->begin(), boost::typed_identity_property_map<std::uint32_t>()))
-            .weight_map(boost::make_function_property_map<Edge>([](const Edge& e) { return e.cost; }))
-            .vertex_index_map(boost::typed_identity_property_map<std::uint32_t>())
-            .distance_inf(std::numeric_limits<double>::infinity()));
+    std::vector<double>& d = *dist;
+    detail::RadixOpenList open;
+    d[goal] = 0;
+    open.push({0.0, 0.0f, static_cast<std::uint32_t>(goal)});
+    while (!open.empty()) {
+      const detail::OpenEntry e = open.top();
+      open.pop();
+      const std::uint32_t v = e.node;
+      if (e.f > d[v]) continue;  // an outdated entry
+      const double dv = d[v];
+      detail::for_each_move(space, static_cast<Vertex>(v), [&](Vertex u, double cost) {
+        const double du = dv + cost;
+        if (du < d[u]) {
+          d[u] = du;
+          open.push({du, 0.0f, static_cast<std::uint32_t>(u)});
+        }
+      });
+    }
     return dist;
   }
   const auto source = static_cast<std::uint32_t>(n);  // a virtual vertex joined to every goal vertex at cost 0

@@ -1,9 +1,10 @@
 // D-dimensional occupancy grids (any D >= 2) as base graphs for the lifted search: the 2D axis neighbours or all
-// 3^D - 1 Chebyshev neighbours under the box rule (DESIGN.md §4), cost = Euclidean length x resolution, Euclidean
+// 3^D - 1 Chebyshev neighbours under the box rule (DESIGN.md §4), cost = Euclidean length x resolution, octile
 // heuristic, and exact integer edge signatures against a (D-2)-cycle skeleton from the kernel's ShadowIndex.
 // Coordinates: cell i spans [i, i + 1) on each axis; edges join cell centres, the skeleton is in the same units.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <memory>
@@ -17,6 +18,7 @@
 #include "hsig/search/cost_to_go.hpp"
 #include "hsig/search/detail/edge_label_store.hpp"
 #include "hsig/search/lifted_astar.hpp"
+#include "hsig/search/shadow_cells.hpp"
 #include "hsig/search/signature_table.hpp"
 
 namespace hsig::search {
@@ -31,6 +33,9 @@ struct GridMoves {
 /// the origin cell into every box (time grids check it at the next step).
 GridMoves grid_moves(int S, bool chebyshev, bool with_wait, bool with_origin);
 
+/// -s (each entry negated): the increment of the reversed edge.
+SparseSignature negated(SparseSignature s);
+
 /// The signature increment of the segment between the centres of cells a and b (cell i's centre is i + 0.5).
 SparseSignature cell_segment_increment(const EdgeIncrements& edges, const std::vector<int>& a,
                                        const std::vector<int>& b);
@@ -44,8 +49,12 @@ class GridSpaceND {
   /// Edge signatures by `kind` with attempt `attempt` (shadow direction or base point); a search that meets an
   /// edge in special position for it throws kernel::DegenerateDirection, and the caller retries with the next
   /// attempt (lifted_astar_grid does).  The grid is shared, the skeleton copied.
+  /// `shadow_cells` (exact labels only): decide by the predicates only the edges at the cells near the shadow
+  /// (ShadowCells), the others being 0 by construction; false queries the shadow index for every edge (the
+  /// per-edge route, kept for comparison).
   GridSpaceND(std::shared_ptr<const kernel::GridND> grid, const kernel::Chain& skeleton, bool chebyshev,
-              double resolution, int attempt = 0, EdgeSignatureKind kind = EdgeSignatureKind::Exact);
+              double resolution, int attempt = 0, EdgeSignatureKind kind = EdgeSignatureKind::Exact,
+              bool shadow_cells = true);
 
   /// Space concept: the table the increment ids belong to.
   SignatureTable& table() const { return table_; }
@@ -69,69 +78,113 @@ class GridSpaceND {
   /// deterministic); only edges that cross something are stored.
   void precompute_increments(int threads);
   /// The number of labelled edges that cross the skeleton's shadow.
-  std::size_t crossing_edges() const { return labels_.crossing(); }
+  std::size_t crossing_edges() const;
+  /// Exact labels: the cells near the shadow, the only ones whose edges are decided by the predicates (every other
+  /// edge is 0 by construction); null for phi labels.
+  const ShadowCells* shadow_cells() const { return near_.get(); }
 
   /// Space concept: the allowed moves from v, f(u, cost), without signatures.
   template <class F>
   void for_each_move(Vertex v, F&& f) const {
-    moves(v, [&](Vertex u, double cost, std::size_t, const std::vector<int>&, const std::vector<int>&) { f(u, cost); });
+    moves(v, [&](Vertex u, double cost, std::size_t) { f(u, cost); });
   }
   /// Space concept: f(u, cost, increment) for every move v -> u allowed by the box rule.
   template <class F>
   void for_each_neighbor(Vertex v, F&& f) const {
-    moves(v, [&](Vertex u, double cost, std::size_t o, const std::vector<int>& c, const std::vector<int>& cu) {
-      f(u, cost, increment(v, o, c, cu));
-    });
+    moves(v, [&](Vertex u, double cost, std::size_t o) { f(u, cost, increment(v, o, u)); });
   }
   /// Space concept: the exact cost-to-go (exact_cost_to_go) as heuristic; nullptr: Euclidean.
   void set_cost_to_go(CostToGo h) { cost_to_go_ = std::move(h); }
 
-  /// Space concept: the exact cost-to-go when installed, else the Euclidean distance times the resolution.
+  /// Space concept: the exact cost-to-go when installed, else the cost on the grid without obstacles (octile or
+  /// Manhattan) times the resolution.
   double heuristic(Vertex v, Vertex goal) const {
     if (cost_to_go_) return (*cost_to_go_)[v];
-    const auto a = cell(v), b = cell(goal);
-    double s = 0;
-    for (int d = 0; d < dims(); ++d) s += double(a[d] - b[d]) * double(a[d] - b[d]);
-    return std::sqrt(s) * resolution_;
+    // The cost on the grid without obstacles: with all moves, the D-dimensional octile distance — the differences
+    // sorted d_1 >= ... >= d_D cost sum_k d_k (sqrt(k) - sqrt(k - 1)) — and with axis moves the Manhattan one.
+    // Both are shortest-path metrics, so admissible and consistent, and tighter than the Euclidean distance.
+    int diff[kernel::kMaxGridDimensions];
+    std::uint64_t a = v, b = goal;
+    const int D = dims();
+    for (int d = 0; d < D; ++d) {
+      const auto n = static_cast<std::uint64_t>(grid_->shape[d]);
+      diff[d] = std::abs(static_cast<int>(a % n) - static_cast<int>(b % n));
+      a /= n;
+      b /= n;
+    }
+    double h = 0;
+    if (!chebyshev_) {
+      for (int d = 0; d < D; ++d) h += diff[d];
+      return h * resolution_;
+    }
+    std::sort(diff, diff + D, [](int x, int y) { return x > y; });
+    for (int k = 0; k < D; ++k) h += diff[k] * kOctileStep[k];
+    return h * resolution_;
   }
 
  private:
-  // f(u, cost, move index, cell of v, cell of u) for every move allowed by the box rule, from a free cell.
+  // f(u, cost, move index) for every move allowed by the box rule, from a free cell.  Cells away from the grid's
+  // faces (the usual case) test the box by index offsets alone; the others check each box cell's coordinates.
   template <class F>
   void moves(Vertex v, F&& f) const {
     if (grid_->occupied[v]) return;  // no moves out of an obstacle: the moves are symmetric between free cells
-    const std::vector<int> c = cell(v);
-    std::vector<int> u(c.size());
-    for (std::size_t o = 0; o < moves_.offsets.size(); ++o) {
+    const int D = dims();
+    int c[kernel::kMaxGridDimensions];
+    bool interior = true;
+    {
+      std::uint64_t r = v;
+      for (int d = 0; d < D; ++d) {
+        c[d] = static_cast<int>(r % static_cast<std::uint64_t>(grid_->shape[d]));
+        r /= static_cast<std::uint64_t>(grid_->shape[d]);
+        interior = interior && c[d] > 0 && c[d] + 1 < grid_->shape[d];
+      }
+    }
+    const std::uint8_t* occ = grid_->occupied.data();
+    const std::size_t M = moves_.offsets.size();
+    for (std::size_t o = 0; o < M; ++o) {
+      const std::int64_t* box = box_offsets_.data() + box_begin_[o];
+      const std::size_t box_size = box_begin_[o + 1] - box_begin_[o];
       bool ok = true;
-      // Box rule: every cell of the box spanned by c and c + offset is free (sub-offsets include the target).
-      for (const auto& sub : moves_.boxes[o]) {
-        std::int64_t idx = 0, stride = 1;
-        for (int d = 0; d < dims() && ok; ++d) {
-          const int x = c[d] + sub[d];
-          if (x < 0 || x >= grid_->shape[d]) ok = false;
-          idx += stride * x;
-          stride *= grid_->shape[d];
+      if (interior) {
+        for (std::size_t b = 0; b < box_size && ok; ++b) ok = occ[static_cast<std::int64_t>(v) + box[b]] == 0;
+      } else {
+        // Box rule with bounds: every cell of the box spanned by c and c + offset is inside and free.
+        for (const auto& sub : moves_.boxes[o]) {
+          for (int d = 0; d < D && ok; ++d) ok = c[d] + sub[d] >= 0 && c[d] + sub[d] < grid_->shape[d];
+          if (!ok) break;
         }
-        if (!ok || grid_->occupied[static_cast<std::size_t>(idx)]) {
-          ok = false;
-          break;
-        }
+        for (std::size_t b = 0; b < box_size && ok; ++b) ok = occ[static_cast<std::int64_t>(v) + box[b]] == 0;
       }
       if (!ok) continue;
-      for (int d = 0; d < dims(); ++d) u[d] = c[d] + moves_.offsets[o][d];
-      f(vertex(u), moves_.lengths[o] * resolution_, o, c, u);
+      f(static_cast<Vertex>(static_cast<std::int64_t>(v) + move_offset_[o]), moves_.lengths[o] * resolution_, o);
     }
   }
 
-  std::uint32_t increment(Vertex v, std::size_t o, const std::vector<int>& a, const std::vector<int>& b) const;
+  std::uint32_t increment(Vertex v, std::size_t o, Vertex u) const;
 
+  // sqrt(k + 1) - sqrt(k): the octile distance's weights.
+  static constexpr double kOctileStep[kernel::kMaxGridDimensions] = {1.0,
+                                                                     0.41421356237309515,
+                                                                     0.31783724519578205,
+                                                                     0.2679491924311228,
+                                                                     0.2360679774997898,
+                                                                     0.21342176528338808,
+                                                                     0.19626156828141283,
+                                                                     0.18267581368159957};
   std::shared_ptr<const kernel::GridND> grid_;
+  bool chebyshev_ = true;
   mutable SignatureTable table_;
   EdgeIncrements edges_;
   double resolution_;
   GridMoves moves_;
-  mutable detail::EdgeLabelStore labels_;  // edge vertex * moves + offset
+  std::vector<std::int64_t> move_offset_;  // per move: the index difference u - v
+  std::vector<std::int64_t> box_offsets_;  // the box cells' index differences, move after move
+  std::vector<std::size_t> box_begin_;     // move o's box cells: box_offsets_[box_begin_[o] .. box_begin_[o + 1])
+  std::vector<std::size_t> reverse_;       // per move: the index of the opposite move
+  mutable detail::EdgeLabelStore labels_;  // phi labels: edge vertex * moves + offset
+  // Exact labels: the cells near the shadow, and their edges' ids by rank * moves + offset (kUnknown: not yet).
+  std::unique_ptr<ShadowCells> near_;
+  mutable std::vector<std::uint32_t> near_labels_;
   CostToGo cost_to_go_;
 };
 
@@ -149,7 +202,8 @@ SpaceSearch<GridSpaceND> lifted_astar_grid(std::shared_ptr<const kernel::GridND>
   if (!grid->free(goal)) throw kernel::InputError("the goal is outside the grid or inside an obstacle");
   return lifted_astar_attempts<GridSpaceND>(
       [&](int attempt) {
-        return std::make_unique<GridSpaceND>(grid, skeleton, chebyshev, resolution, attempt, options.signatures);
+        return std::make_unique<GridSpaceND>(grid, skeleton, chebyshev, resolution, attempt, options.signatures,
+                                             options.shadow_cells);
       },
       grid->index(start), grid->index(goal), query, bounds, options, "grid", visitor, prepare);
 }

@@ -16,6 +16,7 @@
 #include "hsig/search/cost_to_go.hpp"
 #include "hsig/search/detail/edge_label_store.hpp"
 #include "hsig/search/grid_space_nd.hpp"
+#include "hsig/search/shadow_cells.hpp"
 #include "hsig/search/signature_table.hpp"
 
 namespace hsig::search {
@@ -29,8 +30,9 @@ class TimeGridSpace {
   /// grid.shape = spatial shape + {T}; time_cost >= 0 (finite) is added to every step (waiting included).
   /// `attempt`: shadow direction (exact signatures) or base point (phi), as for GridSpaceND.  The grid is shared,
   /// the skeleton copied.
+  /// `shadow_cells`: as for GridSpaceND.
   TimeGridSpace(std::shared_ptr<const kernel::GridND> grid, const kernel::Chain& skeleton, double time_cost,
-                int attempt, EdgeSignatureKind kind = EdgeSignatureKind::Exact);
+                int attempt, EdgeSignatureKind kind = EdgeSignatureKind::Exact, bool shadow_cells = true);
 
   /// Space concept: the table the increment ids belong to.
   SignatureTable& table() const { return table_; }
@@ -48,6 +50,9 @@ class TimeGridSpace {
   bool free(const std::vector<int>& c) const { return grid_->free(c); }
   /// Labels every step now, on `threads` threads; only steps that cross something are stored.
   void precompute_increments(int threads);
+  /// Exact labels: the space-time cells near the shadow (every other cell's steps are 0 by construction); null for
+  /// phi labels.
+  const ShadowCells* shadow_cells() const { return near_.get(); }
 
   /// Space concept: the allowed steps from v, f(u, cost), without signatures.
   template <class F>
@@ -121,7 +126,10 @@ class TimeGridSpace {
   EdgeIncrements edges_;
   double time_cost_;
   GridMoves moves_;  // spatial moves, waiting (all zero) included; boxes include the origin (checked at t + 1)
-  mutable detail::EdgeLabelStore labels_;  // step vertex * moves + move
+  mutable detail::EdgeLabelStore labels_;  // phi labels: step vertex * moves + move
+  // Exact labels: the space-time cells near the shadow, and their steps' ids by rank * moves + move.
+  std::unique_ptr<ShadowCells> near_;
+  mutable std::vector<std::uint32_t> near_labels_;
   CostToGo cost_to_go_;
 };
 

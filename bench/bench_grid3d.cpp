@@ -1,0 +1,246 @@
+// 3-D search at the scale of voxel maps: the lifted A* for 10 classes on 64^3, 128^3 and 256^3 scenes (two rings, a
+// floor-to-ceiling pillar, an arch on the floor, a trefoil-knotted tube; 26-connected, the box rule) against plain
+// A* on the same grid, with the same exact cost-to-go heuristic, move rule and radix open list, without
+// whole-graph initialisation; measured in the same run.  Edge labels by the shadow's cells (ShadowCells, the
+// default) and, on 64^3 and 128^3, by the per-edge shadow index (the earlier route): the costs of every class are
+// compared between the two.  Also: the exact cost-to-go (one backward Dijkstra) on each grid, and the skeleton.
+// Run: build/bench/hsig_grid_bench
+#include <benchmark/benchmark.h>
+
+#include <chrono>
+#include <cmath>
+#include <map>
+#include <memory>
+
+#include "hsig/kernel/exact.hpp"
+#include "hsig/search/cost_to_go.hpp"
+#include "hsig/search/detail/open_list.hpp"
+#include "hsig/search/grid_space_nd.hpp"
+#include "hsig/search/lifted_astar.hpp"
+#include "hsig/topology/grid_skeleton.hpp"
+#include "peak_memory.hpp"
+
+using namespace hsig;
+using namespace hsig::kernel;
+using namespace hsig::search;
+
+namespace {
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+// The scene of side n, its skeleton and its exact heuristic, built once per size.
+struct Scene {
+  std::shared_ptr<const GridND> grid;
+  Chain skeleton;
+  std::vector<int> start, goal;
+  CostToGo cost_to_go;
+  double skeleton_seconds = 0, cost_to_go_seconds = 0;
+};
+
+GridND make_grid(int n) {
+  GridND g;
+  g.shape = {n, n, n};
+  g.occupied.assign(g.size(), 0);
+  const double s = n / 64.0;  // the scene's features scale with the grid
+  auto set = [&](int x, int y, int z) {
+    if (x >= 0 && y >= 0 && z >= 0 && x < n && y < n && z < n) g.occupied[g.index({x, y, z})] = 1;
+  };
+  for (int z = 0; z < n; ++z)
+    for (int y = 0; y < n; ++y)
+      for (int x = 0; x < n; ++x) {
+        const double px = x + 0.5, py = y + 0.5, pz = z + 0.5;
+        // A horizontal ring about (16, 32, 32) s, R = 8 s, r = 2.2 s; a vertical one about (32, 14, 40) s.
+        const double a = std::hypot(px - 16 * s, py - 32 * s) - 8 * s;
+        const double b = std::hypot(px - 32 * s, pz - 40 * s) - 7 * s;
+        const bool ring1 = a * a + (pz - 32 * s) * (pz - 32 * s) <= 4.84 * s * s;
+        const bool ring2 = b * b + (py - 14 * s) * (py - 14 * s) <= 4.84 * s * s;
+        // A pillar from floor to ceiling at (48, 32) s; an arch (half ring in the x-z plane) standing on the floor.
+        const bool pillar = std::abs(px - 48 * s) <= 2.5 * s && std::abs(py - 32 * s) <= 2.5 * s;
+        const double c = std::hypot(px - 32 * s, pz) - 10 * s;
+        const bool arch = c * c + (py - 50 * s) * (py - 50 * s) <= 4.84 * s * s;
+        if (ring1 || ring2 || pillar || arch) set(x, y, z);
+      }
+  // A trefoil tube about (44, 48, 24) s: the knot's curve sampled finely, every voxel within 2.2 s of it.
+  const double r = 2.2 * s;
+  for (int i = 0; i < 4000; ++i) {
+    const double t = 2 * M_PI * i / 4000;
+    const double kx = 44 * s + 3 * s * (std::sin(t) + 2 * std::sin(2 * t));
+    const double ky = 48 * s + 3 * s * (std::cos(t) - 2 * std::cos(2 * t));
+    const double kz = 24 * s + 3 * s * (-std::sin(3 * t));
+    for (int z = static_cast<int>(kz - r) - 1; z <= kz + r + 1; ++z)
+      for (int y = static_cast<int>(ky - r) - 1; y <= ky + r + 1; ++y)
+        for (int x = static_cast<int>(kx - r) - 1; x <= kx + r + 1; ++x)
+          if (std::pow(x + 0.5 - kx, 2) + std::pow(y + 0.5 - ky, 2) + std::pow(z + 0.5 - kz, 2) <= r * r) set(x, y, z);
+  }
+  return g;
+}
+
+const Scene& scene(int n) {
+  static std::map<int, std::unique_ptr<Scene>> cache;
+  auto& slot = cache[n];
+  if (slot) return *slot;
+  slot = std::make_unique<Scene>();
+  Scene& sc = *slot;
+  sc.grid = std::make_shared<const GridND>(make_grid(n));
+  auto t0 = std::chrono::steady_clock::now();
+  topology::GridSkeletonOptions o;
+  o.check = false;  // the checks are measured by hsig_skeleton_bench
+  sc.skeleton = topology::grid_skeleton(*sc.grid, o).skeleton;
+  sc.skeleton_seconds = seconds_since(t0);
+  sc.start = {1, 1, 1};
+  sc.goal = {n - 2, n - 2, n - 2};
+  const GridSpaceND space(sc.grid, sc.skeleton, true, 1.0, 1);
+  t0 = std::chrono::steady_clock::now();
+  sc.cost_to_go = exact_cost_to_go(space, space.vertex(sc.goal));
+  sc.cost_to_go_seconds = seconds_since(t0);
+  return sc;
+}
+
+const int kSides[] = {64, 128, 256};
+
+// Plain A* on the grid's moves (no signatures), the same heuristic and open list as the lifted search; per-vertex
+// g and closed flags allocated once, and after each run only the vertices it touched are reset.
+void BM_PlainAstar3D(benchmark::State& state) {
+  const Scene& sc = scene(kSides[state.range(0)]);
+  GridSpaceND space(sc.grid, sc.skeleton, true, 1.0, 1);
+  space.set_cost_to_go(sc.cost_to_go);
+  const std::uint32_t s = space.vertex(sc.start), t = space.vertex(sc.goal);
+  const std::size_t n = space.vertex_count();
+  std::vector<double> g(n, std::numeric_limits<double>::infinity());
+  std::vector<std::uint8_t> closed(n, 0);
+  std::vector<std::uint32_t> touched;
+  std::size_t expanded = 0;
+  double cost = 0;
+  for (auto _ : state) {
+    expanded = 0;
+    detail::RadixOpenList open;
+    g[s] = 0;
+    touched.push_back(s);
+    open.push({space.heuristic(s, t), 0.0f, s});
+    while (!open.empty()) {
+      const detail::OpenEntry e = open.top();
+      open.pop();
+      const std::uint32_t v = e.node;
+      if (closed[v]) continue;
+      closed[v] = 1;
+      ++expanded;
+      if (v == t) break;
+      space.for_each_move(v, [&](std::uint32_t u, double c) {
+        const double gu = g[v] + c;
+        if (gu < g[u]) {
+          if (g[u] == std::numeric_limits<double>::infinity()) touched.push_back(u);
+          g[u] = gu;
+          open.push({gu + space.heuristic(u, t), static_cast<float>(gu), u});
+        }
+      });
+    }
+    cost = g[t];
+    for (auto v : touched) g[v] = std::numeric_limits<double>::infinity(), closed[v] = 0;
+    touched.clear();
+  }
+  state.SetLabel(std::to_string(kSides[state.range(0)]) + "^3 plain A*");
+  state.counters["expanded"] = static_cast<double>(expanded);
+  state.counters["cost"] = cost;
+  state.counters["ns_per_expansion"] = benchmark::Counter(
+      static_cast<double>(expanded), benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
+
+// The lifted search for 10 classes; range(1): 1 edge labels by the shadow's cells, 0 by the per-edge index, both on
+// first use; 2 by the shadow's cells, all up front on one thread (timed apart: `label_ms`, and the search alone in
+// `search_ns_per_expansion`).  The space (and its labels) is built afresh in each iteration: labelling is part of
+// the search's cost.
+std::map<int, std::vector<double>> costs_by_route[2];
+
+void BM_Lifted3D(benchmark::State& state) {
+  const int n = kSides[state.range(0)];
+  const bool cells = state.range(1) != 0, up_front = state.range(1) == 2;
+  const Scene& sc = scene(n);
+  ClassQuery q;
+  q.k = 10;
+  SearchResult<std::uint32_t> r;
+  std::size_t near = 0, crossing = 0;
+  double build = 0, label = 0;
+  int attempt = 0;
+  for (auto _ : state) {
+    // Shadow directions in turn from 1 (e_3, attempt 0, is in special position for every vertical grid edge that
+    // meets a skeleton vertex) until one is generic for every edge the search meets, as lifted_astar_grid does.
+    for (attempt = 1; attempt < 8; ++attempt) {
+      try {
+        const auto t0 = std::chrono::steady_clock::now();
+        GridSpaceND space(sc.grid, sc.skeleton, true, 1.0, attempt, EdgeSignatureKind::Exact, cells);
+        build = seconds_since(t0);
+        if (up_front) {
+          const auto t1 = std::chrono::steady_clock::now();
+          space.precompute_increments(1);
+          label = seconds_since(t1);
+        }
+        space.set_cost_to_go(sc.cost_to_go);
+        r = lifted_astar(space, space.vertex(sc.start), space.vertex(sc.goal), q, SearchBounds{});
+        near = space.shadow_cells() ? space.shadow_cells()->count() : 0;
+        crossing = space.crossing_edges();
+        break;
+      } catch (const DegenerateDirection&) {
+      }
+    }
+  }
+  state.counters["direction"] = attempt;
+  std::vector<double> costs;
+  for (const auto& c : r.classes) costs.push_back(c.cost);
+  if (!up_front) {
+    costs_by_route[cells][n] = costs;
+    if (!costs_by_route[!cells][n].empty())
+      state.counters["costs_equal_other_route"] = costs_by_route[!cells][n] == costs;
+  }
+  state.SetLabel(std::to_string(n) + "^3 lifted, " +
+                 (up_front ? "shadow cells, labelled up front"
+                  : cells  ? "shadow cells"
+                           : "per-edge index"));
+  state.counters["label_ms"] = 1e3 * label;
+  state.counters["search_ns_per_expansion"] = 1e9 * r.seconds / std::max<std::size_t>(1, r.expanded);
+  state.counters["classes"] = static_cast<double>(r.classes.size());
+  state.counters["obstacles"] = static_cast<double>(sc.skeleton.components.size());
+  state.counters["expanded"] = static_cast<double>(r.expanded);
+  state.counters["cost1"] = r.classes.empty() ? 0 : r.classes.front().cost;
+  state.counters["cost10"] = r.classes.empty() ? 0 : r.classes.back().cost;
+  state.counters["ns_per_expansion"] = benchmark::Counter(
+      static_cast<double>(r.expanded), benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+  state.counters["space_build_ms"] = 1e3 * build;
+  state.counters["shadow_cells"] = static_cast<double>(near);
+  state.counters["crossing_edges"] = static_cast<double>(crossing);
+  state.counters["bytes_per_state"] = static_cast<double>(r.memory_bytes) / std::max<std::size_t>(1, r.states);
+  state.counters["search_MB"] = static_cast<double>(r.memory_bytes) / 1e6;
+}
+
+// The scene's preparation: the skeleton (cubical generators, unchecked) and the exact cost-to-go, and the peak
+// memory of a whole 10-class search (space, labels, search) in a forked child.
+void BM_Prepare3D(benchmark::State& state) {
+  const int n = kSides[state.range(0)];
+  for (auto _ : state) benchmark::DoNotOptimize(&scene(n));
+  const Scene& sc = scene(n);
+  state.SetLabel(std::to_string(n) + "^3 skeleton + cost-to-go");
+  state.counters["skeleton_s"] = sc.skeleton_seconds;
+  state.counters["cost_to_go_s"] = sc.cost_to_go_seconds;
+  state.counters["cells"] = static_cast<double>(sc.grid->size());
+  state.counters["search_peak_MB"] = bench::peak_extra_mb([&] {
+    for (int attempt = 1; attempt < 8; ++attempt) try {
+        GridSpaceND space(sc.grid, sc.skeleton, true, 1.0, attempt);
+        space.set_cost_to_go(sc.cost_to_go);
+        ClassQuery q;
+        q.k = 10;
+        benchmark::DoNotOptimize(lifted_astar(space, space.vertex(sc.start), space.vertex(sc.goal), q, SearchBounds{}));
+        return;
+      } catch (const DegenerateDirection&) {
+      }
+  });
+}
+
+}  // namespace
+
+BENCHMARK(BM_Prepare3D)->DenseRange(0, 2)->Iterations(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_PlainAstar3D)->DenseRange(0, 2)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Lifted3D)->ArgsProduct({{0, 1, 2}, {1, 2}})->Iterations(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Lifted3D)->ArgsProduct({{0, 1}, {0}})->Iterations(1)->Unit(benchmark::kMillisecond);
+
+BENCHMARK_MAIN();
