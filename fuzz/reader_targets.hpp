@@ -21,6 +21,7 @@
 #include "hsig/io/linking_certificate.hpp"
 #include "hsig/io/map2d.hpp"
 #include "hsig/io/mesh.hpp"
+#include "hsig/io/octomap.hpp"
 #include "hsig/io/roadmap_graph.hpp"
 #include "hsig/io/scenarios.hpp"
 #include "hsig/tasks/parse.hpp"
@@ -45,6 +46,13 @@ inline io::MeshReadOptions fuzz_mesh_options() {
   io::MeshReadOptions o;
   o.time_limit_seconds = 5;
   o.memory_limit_bytes = std::size_t{1} << 30;
+  return o;
+}
+
+/// OctoMap grids bounded for fuzzing: a hostile tree may span 2^16 voxels a side.
+inline io::OctoMapOptions fuzz_octomap_options() {
+  io::OctoMapOptions o;
+  o.max_cells = std::size_t{1} << 22;
   return o;
 }
 
@@ -97,6 +105,9 @@ inline const std::map<std::string, ReaderTarget>& reader_targets() {
       {"ros_yaml", {".yaml", [](const std::string& p) { io::read_map_any(p); }, {{"img.pgm", fixture_pgm()}}}},
       {"movingai", {".map", [](const std::string& p) { io::read_map_any(p); }}},
       {"scen", {".scen", [](const std::string& p) { io::read_movingai_scenarios(p); }}},
+      // OctoMap's own readers behind hsig's header checks, with a grid bound small enough for a fuzzer.
+      {"octomap", {".bt", [](const std::string& p) { io::read_octomap(p, fuzz_octomap_options()); }}},
+      {"octomap_ot", {".ot", [](const std::string& p) { io::read_octomap(p, fuzz_octomap_options()); }}},
       {"grid_json", {".json", [](const std::string& p) { io::read_grid_json(p); }}},
       {"time_json", {".time.json", [](const std::string& p) { io::read_moving_obstacles_json(p); }}},
       {"graphml", {".graphml", [](const std::string& p) { io::read_roadmap(p); }}},

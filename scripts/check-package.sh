@@ -26,8 +26,8 @@ alone() {
   rm -rf "$work/alone"
   echo "configures alone: $libs (without $*)"
 }
-alone "kernel" PNG yaml-cpp nlohmann_json CLI11 GTest benchmark assimp
-alone "kernel;search" PNG yaml-cpp nlohmann_json CLI11 GTest benchmark assimp
+alone "kernel" PNG yaml-cpp nlohmann_json CLI11 GTest benchmark assimp octomap
+alone "kernel;search" PNG yaml-cpp nlohmann_json CLI11 GTest benchmark assimp octomap
 alone "kernel;io" CLI11 GTest benchmark
 alone "kernel;io;topology" CLI11 GTest benchmark
 

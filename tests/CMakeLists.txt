@@ -22,14 +22,21 @@ add_executable(hsig_tests
   test_quotient.cpp
   test_skeleton_cli.cpp
   test_real_maps.cpp
-  test_formats.cpp)
+  test_formats.cpp
+  test_shadow_cells.cpp)
 find_package(assimp REQUIRED)
 target_link_libraries(hsig_tests PRIVATE hsig::tasks GTest::gtest_main assimp::assimp hsig_build_flags)
 target_compile_definitions(hsig_tests PRIVATE
   HSIG_BINARY="$<TARGET_FILE:hsig>"
   HSIG_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   HSIG_SHARED_DATA="${HSIG_DATA_DIR}/external")
-add_dependencies(hsig_tests hsig)
+add_dependencies(hsig_tests hsig make_octomap_example)
+
+# Writes data/formats/rings.bt with OctoMap's API (the test Formats.OctoMapExampleIsReproducible compares).
+find_package(octomap REQUIRED)
+add_executable(make_octomap_example tools/make_octomap_example.cpp)
+target_link_libraries(make_octomap_example PRIVATE octomap octomath)
+target_compile_definitions(hsig_tests PRIVATE HSIG_MAKE_OCTOMAP="$<TARGET_FILE:make_octomap_example>")
 gtest_discover_tests(hsig_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 
 # The Space concept's compile-time check: a Space without table() must fail to compile with a message that says

@@ -11,6 +11,7 @@
 #include <set>
 
 #include "cli_support.hpp"
+#include "hsig/io/octomap.hpp"
 
 namespace {
 
@@ -36,9 +37,9 @@ std::vector<std::pair<double, json>> classes_of(const json& j) {
 
 // The data/formats files the tests below read (each test runs in its own process under CTest, so the list is
 // written out rather than collected).
-const std::set<std::string> kExamples = {"torus.obj",   "torus.stl", "torus.ply", "torus.off",
-                                         "torus.gltf",  "torus.glb", "hopf.obj",  "hopf.ply",
-                                         "roadmap.dot", "rooms.map", "rooms.pgm", "rooms.png"};
+const std::set<std::string> kExamples = {"torus.obj", "torus.stl", "torus.ply", "torus.off",   "torus.gltf",
+                                         "torus.glb", "hopf.obj",  "hopf.ply",  "roadmap.dot", "rooms.map",
+                                         "rooms.pgm", "rooms.png", "rings.bt"};
 
 std::string use(const std::string& name) {
   EXPECT_TRUE(kExamples.count(name)) << name;
@@ -93,6 +94,100 @@ TEST(Formats, MapFormatsAgree) {
     const json j = run_json("plan --map " + use(other) + rest);
     EXPECT_EQ(classes_of(j), classes_of(m)) << other;
   }
+}
+
+// The OctoMap example is what tests/tools/make_octomap_example.cpp writes with OctoMap's API, byte for byte.
+TEST(Formats, OctoMapExampleIsReproducible) {
+  hsig::test::TempDir d("hsig_octomap_make");
+  ASSERT_EQ(std::system((std::string(HSIG_MAKE_OCTOMAP) + " " + (d / "r.bt")).c_str()), 0);
+  std::ifstream a(d / "r.bt", std::ios::binary), b(use("rings.bt"), std::ios::binary);
+  const std::string x((std::istreambuf_iterator<char>(a)), {}), y((std::istreambuf_iterator<char>(b)), {});
+  EXPECT_FALSE(x.empty());
+  EXPECT_EQ(x, y);
+}
+
+// The OctoMap's grid against the scene's definition (as make_octomap_example builds it): every cell, at the tree's
+// resolution and at twice it; the full .ot format gives the same grid as the binary .bt.
+TEST(Formats, OctoMapGridEqualsTheScene) {
+  auto inside = [](int i, int j, int k) {  // the fine voxel's content: 1 occupied, 0 free, -1 unknown
+    const double x = (i + 0.5) * 0.1, y = (j + 0.5) * 0.1, z = (k + 0.5) * 0.1;
+    if (i < 4 && j < 4 && k >= 12) return -1;
+    const double a = std::hypot(x - 1.0, y - 1.6) - 0.6;
+    return (a * a + (z - 0.8) * (z - 0.8) <= 0.15 * 0.15) || (std::abs(x - 2.3) <= 0.15 && std::abs(y - 1.6) <= 0.15)
+               ? 1
+               : 0;
+  };
+  const auto m = hsig::io::read_octomap(use("rings.bt"));
+  ASSERT_EQ(m.grid.shape, (std::vector<int>{32, 32, 16}));
+  EXPECT_NEAR(m.resolution, 0.1, 1e-9);
+  for (double o : m.origin) EXPECT_NEAR(o, 0.0, 1e-9);
+  std::size_t unknown = 0;
+  for (int k = 0; k < 16; ++k)
+    for (int j = 0; j < 32; ++j)
+      for (int i = 0; i < 32; ++i) {
+        const auto c = m.grid.index({i, j, k});
+        const int want = inside(i, j, k);
+        EXPECT_EQ(m.unknown[c] != 0, want < 0) << i << "," << j << "," << k;
+        EXPECT_EQ(m.grid.occupied[c] != 0, want != 0) << i << "," << j << "," << k;  // unknown blocks by default
+        unknown += want < 0;
+      }
+  EXPECT_EQ(unknown, 64u);
+  hsig::io::OctoMapOptions coarse;
+  coarse.resolution = 0.2;
+  coarse.unknown_free = true;
+  const auto c = hsig::io::read_octomap(use("rings.bt"), coarse);
+  ASSERT_EQ(c.grid.shape, (std::vector<int>{16, 16, 8}));
+  for (int k = 0; k < 8; ++k)
+    for (int j = 0; j < 16; ++j)
+      for (int i = 0; i < 16; ++i) {
+        bool occ = false, unk = false;
+        for (int dz = 0; dz < 2; ++dz)
+          for (int dy = 0; dy < 2; ++dy)
+            for (int dx = 0; dx < 2; ++dx) {
+              const int w = inside(2 * i + dx, 2 * j + dy, 2 * k + dz);
+              occ = occ || w > 0;
+              unk = unk || w < 0;
+            }
+        const auto idx = c.grid.index({i, j, k});
+        EXPECT_EQ(c.grid.occupied[idx] != 0, occ) << "coarse " << i << "," << j << "," << k;
+        EXPECT_EQ(c.unknown[idx] != 0, !occ && unk) << "coarse " << i << "," << j << "," << k;
+      }
+  hsig::io::OctoMapOptions odd;
+  odd.resolution = 0.15;
+  EXPECT_THROW(hsig::io::read_octomap(use("rings.bt"), odd), hsig::kernel::InputError);
+  hsig::test::TempDir d("hsig_octomap_ot");
+  ASSERT_EQ(std::system((std::string(HSIG_MAKE_OCTOMAP) + " " + (d / "r.ot")).c_str()), 0);
+  const auto full = hsig::io::read_octomap(d / "r.ot");
+  EXPECT_EQ(full.grid.shape, m.grid.shape);
+  EXPECT_EQ(full.grid.occupied, m.grid.occupied);
+  EXPECT_EQ(full.unknown, m.unknown);
+}
+
+// Planning on the OctoMap end to end: start and goal in metres, the skeleton extracted and checked (the ring and the
+// pillar), paths in world coordinates through free cells; the unseen block blocks unless --unknown free.
+TEST(Formats, OctoMapPlansEndToEnd) {
+  const std::string base = "plan --map " + use("rings.bt") + " --start 0.25,1.6,0.25 --goal 3.0,1.6,0.8 -k 4";
+  const json j = run_json(base);
+  EXPECT_EQ(j["kind"], "octomap");
+  EXPECT_EQ(j["obstacles"], 2);
+  for (const auto& c : j["skeleton"]["checks"]) EXPECT_TRUE(c["passed"].get<bool>() || c["skipped"].get<bool>()) << c;
+  ASSERT_EQ(j["classes"].size(), 4u);
+  EXPECT_EQ(j["unknown"]["cells"], 64);
+  const auto m = hsig::io::read_octomap(kFormats + "rings.bt");
+  for (const auto& c : j["classes"]) {
+    ASSERT_EQ(c["path_world"].size(), c["path"].size());
+    for (const auto& cell : c["path"])
+      EXPECT_FALSE(m.grid.occupied[m.grid.index({cell[0].get<int>(), cell[1].get<int>(), cell[2].get<int>()})]);
+    const auto& w = c["path_world"].back();
+    EXPECT_NEAR(w[0].get<double>(), 3.05, 1e-9);  // the goal cell's centre
+  }
+  const auto blocked = run_cli("plan --map " + kFormats + "rings.bt --start 0.15,0.15,1.45 --goal 3.0,1.6,0.8");
+  EXPECT_EQ(blocked.status, 2);
+  EXPECT_NE(blocked.err.find("unknown"), std::string::npos) << blocked.err;
+  const json freed =
+      run_json("plan --map " + kFormats + "rings.bt --start 0.15,0.15,1.45 --goal 3.0,1.6,0.8 --unknown free");
+  EXPECT_EQ(freed["unknown"]["treated_as"], "free");
+  EXPECT_EQ(freed["classes"].size(), 1u);
 }
 
 // Every file of data/formats/ is read by a test above and listed in its README.

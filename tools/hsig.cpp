@@ -165,7 +165,7 @@ int main(int argc, char** argv) {
                                p_max_factor, p_max_seconds;
   plan->add_option("--map", pq.map,
                    "map: MovingAI .map, .pgm, .png, ROS .yaml, D-dimensional grid .json, moving obstacles "
-                   ".time.json, or a .graphml/.dot/.gv roadmap (default: the embedded demo map)");
+                   ".time.json, a .graphml/.dot/.gv roadmap, or an OctoMap .bt/.ot (default: the embedded demo map)");
   std::string p_workspace, p_resolution;
   plan->add_option("--obstacles", pq.obstacles,
                    "mesh files to voxelize over --workspace (instead of --map); start and goal in world coordinates "
@@ -173,7 +173,8 @@ int main(int argc, char** argv) {
   auto* o_pws = plan->add_option("--workspace", p_workspace,
                                  "with --obstacles: the box xmin,ymin,zmin,xmax,ymax,zmax (required there)");
   auto* o_pres = plan->add_option("--resolution", p_resolution,
-                                  "with --obstacles: the voxel side (default: the box's longest side / 64)");
+                                  "with --obstacles: the voxel side (default: the box's longest side / 64); OctoMaps: "
+                                  "the cell side, a multiple of the tree's (default: the tree's)");
   plan->add_option("--start", p_start,
                    "X,Y[,Z...]: cells (2-D images, grids; time grids: the spatial cell at step 0), metres (ROS "
                    ".yaml), coordinates or #index (roadmaps); required with --map (default on the demo: 10,100)");
@@ -194,10 +195,11 @@ int main(int argc, char** argv) {
   auto* o_plot = plan->add_option(
       "--plot", p_plot, "with --scen: an SVG of search time and expansions against scenario bucket (default: none)");
   auto* o_inflate = plan->add_option("--inflate", p_inflate,
-                                     "2-D maps, grid JSON: grow obstacles by this radius (metres on ROS maps, cells "
-                                     "elsewhere), as nav2's inflation does for a robot (default 0: none)");
-  auto* o_unknown =
-      plan->add_option("--unknown", p_unknown, "ROS maps: the unknown cells are 'occupied' (the default) or 'free'");
+                                     "2-D maps, grid JSON, OctoMaps: grow obstacles by this radius (metres on ROS maps "
+                                     "and OctoMaps, cells elsewhere), as nav2's inflation does for a robot (default 0: "
+                                     "none)");
+  auto* o_unknown = plan->add_option("--unknown", p_unknown,
+                                     "ROS maps, OctoMaps: the unknown cells are 'occupied' (the default) or 'free'");
   auto* o_conn = plan->add_option("--connectivity", p_conn,
                                   "2-D maps: 4 or 8 (default 8); D-dimensional grids: 2D or 3^D - 1 (default)");
   plan->add_option("--skeleton", pq.skeleton,

@@ -23,6 +23,7 @@ std::string to_string(MapKind k) {
     case MapKind::TimeGrid: return "space-time grid";
     case MapKind::Roadmap: return "roadmap";
     case MapKind::MeshScene: return "mesh scene";
+    case MapKind::OctoMap: return "octomap";
   }
   return "?";
 }
@@ -31,12 +32,13 @@ MapKind map_kind_of(const std::string& path) {
   if (has_extension(path, ".graphml") || has_extension(path, ".dot") || has_extension(path, ".gv"))
     return MapKind::Roadmap;
   if (has_extension(path, ".time.json")) return MapKind::TimeGrid;
+  if (has_extension(path, ".bt") || has_extension(path, ".ot")) return MapKind::OctoMap;
   if (has_extension(path, ".json")) return MapKind::GridND;
   for (const char* e : {".map", ".pgm", ".png", ".yaml", ".yml"})
     if (has_extension(path, e)) return MapKind::Map2D;
   throw kernel::InputError(path +
                            ": unknown map format (expected .map, .pgm, .png, .yaml/.yml, .json, .time.json, "
-                           ".graphml, .dot or .gv)");
+                           ".graphml, .dot, .gv, .bt or .ot)");
 }
 
 }  // namespace hsig::io

@@ -10,6 +10,7 @@
 #include "hsig/io/chain_files.hpp"
 #include "hsig/io/grid_json.hpp"
 #include "hsig/io/map2d.hpp"
+#include "hsig/io/octomap.hpp"
 #include "hsig/io/output_set.hpp"
 #include "hsig/io/polylines.hpp"
 #include "hsig/io/roadmap_graph.hpp"
@@ -42,8 +43,8 @@ void refuse_inapplicable(const PlanRequest& r, MapKind kind) {
   auto refuse = [&](bool given, const std::string& option, const std::string& why) {
     if (given) throw OptionError(option, "does not apply to a " + what + " (" + why + ")");
   };
-  refuse(r.connectivity && !(kind == MapKind::Map2D || kind == MapKind::GridND || kind == MapKind::MeshScene),
-         "--connectivity",
+  const bool world_grid = kind == MapKind::MeshScene || kind == MapKind::OctoMap;
+  refuse(r.connectivity && !(kind == MapKind::Map2D || kind == MapKind::GridND || world_grid), "--connectivity",
          kind == MapKind::TimeGrid ? "time grids move to every Chebyshev neighbour and may wait"
                                    : "a roadmap's edges are its moves");
   refuse(r.signatures && kind == MapKind::Map2D && *r.signatures != search::EdgeSignatureKind::Exact, "--signatures",
@@ -51,23 +52,25 @@ void refuse_inapplicable(const PlanRequest& r, MapKind kind) {
   refuse(r.threads && kind == MapKind::Map2D, "--threads", "2-D maps label their moves in constant time, unthreaded");
   refuse(r.min_obstacle_cells.has_value() && kind != MapKind::Map2D, "--min-obstacle-cells",
          "it sorts the speckle of 2-D maps out of the skeleton");
-  refuse(r.inflate.has_value() && !(kind == MapKind::Map2D || kind == MapKind::GridND), "--inflate",
+  refuse(r.inflate.has_value() && !(kind == MapKind::Map2D || kind == MapKind::GridND || kind == MapKind::OctoMap),
+         "--inflate",
          kind == MapKind::TimeGrid  ? "growing moving obstacles in space-time is not a robot radius"
          : kind == MapKind::Roadmap ? "a roadmap has no cells to grow"
                                     : "grow the meshes instead; the voxels already cover every cell an obstacle meets");
-  refuse(r.unknown.has_value() && kind != MapKind::Map2D, "--unknown", "only ROS map_server maps have unknown cells");
+  refuse(r.unknown.has_value() && kind != MapKind::Map2D && kind != MapKind::OctoMap, "--unknown",
+         "only ROS map_server maps and OctoMaps have unknown cells");
   refuse(r.time_cost.has_value() && kind != MapKind::TimeGrid, "--time-cost", "only time grids have time steps");
   refuse(r.max_skeleton_cells.has_value() && (kind == MapKind::Map2D || kind == MapKind::Roadmap),
          "--max-skeleton-cells", "2-D maps and roadmaps build no cubical complex");
   refuse(!r.target_path.empty() && kind == MapKind::TimeGrid, "--target-path",
          "a time-grid path's class depends on its arrival time; give the class by --target");
   refuse(r.workspace.has_value() && kind != MapKind::MeshScene, "--workspace", "it is the box of --obstacles");
-  refuse(r.resolution.has_value() && kind != MapKind::MeshScene, "--resolution",
-         "it is the voxel size of --obstacles (maps have their own cells)");
-  refuse(!r.target_path.empty() && kind == MapKind::MeshScene, "--target-path",
+  refuse(r.resolution.has_value() && !world_grid, "--resolution",
+         "it is the voxel size of --obstacles or an OctoMap's grid (maps have their own cells)");
+  refuse(!r.target_path.empty() && world_grid, "--target-path",
          "paths in world coordinates are not cells; give the class by --target");
-  refuse(!r.skeleton.empty() && kind == MapKind::MeshScene, "--skeleton", "the skeleton is extracted from the meshes");
-  refuse(!r.collapse.empty() && (kind == MapKind::TimeGrid || kind == MapKind::MeshScene), "--collapse",
+  refuse(!r.skeleton.empty() && world_grid, "--skeleton", "the skeleton is extracted from the map");
+  refuse(!r.collapse.empty() && (kind == MapKind::TimeGrid || world_grid), "--collapse",
          "collapsed regions are searched on 2-D maps, grid JSON and roadmaps");
   if (r.collapse.empty()) {
     if (r.collapse_cost) throw OptionError("--collapse-cost", "needs --collapse (the region whose edges it prices)");
@@ -94,7 +97,7 @@ void refuse_inapplicable(const PlanRequest& r, MapKind kind) {
     for (std::size_t k : r.batch->classes)
       if (k < 1) throw OptionError("--classes", "every k must be at least 1");
   }
-  const bool three_d_cells = kind == MapKind::GridND || kind == MapKind::MeshScene || kind == MapKind::TimeGrid;
+  const bool three_d_cells = kind == MapKind::GridND || world_grid || kind == MapKind::TimeGrid;
   refuse(!r.scene_out.empty() && !three_d_cells, "--scene",
          "scenes are of 3-D voxel grids; 2-D maps are drawn by --svg, roadmap paths written by --polylines");
   if (r.svg_out.empty()) {
@@ -1012,64 +1015,111 @@ PlanResult plan_roadmap(const PlanRequest& r) {
   return out;
 }
 
-// Mesh obstacles voxelized over a workspace box: a 3-D grid search in world coordinates.
-PlanResult plan_meshes(const PlanRequest& r) {
-  if (!r.workspace) throw OptionError("--workspace", "is required with --obstacles (xmin,ymin,zmin,xmax,ymax,zmax)");
-  const double res = r.resolution.value_or(r.workspace->sizes().maxCoeff() / 64);
-  const MeshScene scene = mesh_scene(r.obstacles, *r.workspace, res, "auto", r.progress,
-                                     r.max_skeleton_cells.value_or(kDefaultMaxSkeletonCells));
-  auto grid = std::make_shared<const kernel::GridND>(scene.grid);
-  PlanResult out;
-  out.skeleton_source = scene.source == "meshes" ? "extracted from the meshes" : "extracted from the voxels";
-  out.skeleton_checks = scene.checks;
-  const std::string what = "the workspace";
+// A 3-D grid in world coordinates (mesh scenes, OctoMaps): start and goal in world units, 6- or 26-connected, each
+// class also as `path_world`.  `why_blocked(cell)` explains a start or goal cell that is not free.
+PlanResult world_grid_search(const PlanRequest& r, std::shared_ptr<const kernel::GridND> grid,
+                             const kernel::Chain& skeleton, const std::array<double, 3>& origin, double resolution,
+                             MapKind kind, PlanResult out, const std::function<std::string(std::size_t)>& why_blocked) {
+  const std::string what = kind == MapKind::MeshScene ? "the workspace" : "the map " + r.map;
   auto cell_of = [&](const std::optional<PointSpec>& p, const std::string& option) {
-    if (!p) throw OptionError(option, "is required with --obstacles");
+    if (!p) throw OptionError(option, "is required (x,y,z in world coordinates)");
     if (p->vertex || p->coords.size() != 3) throw OptionError(option, "needs x,y,z in world coordinates");
     std::vector<int> c(3);
     for (int d = 0; d < 3; ++d) {
-      const double x = (p->coords[d] - scene.origin(d)) / scene.resolution;
+      const double x = (p->coords[d] - origin[d]) / resolution;
       if (!(x >= 0) || x >= grid->shape[d]) throw OptionError(option, "lies outside " + what);
       c[d] = static_cast<int>(std::floor(x));
     }
-    if (!grid->free(c)) throw OptionError(option, "lies in a voxel that meets an obstacle");
+    if (!grid->free(c)) throw OptionError(option, "lies in a voxel that " + why_blocked(grid->index(c)));
     return c;
   };
   const auto start = cell_of(r.start, "--start"), goal = cell_of(r.goal, "--goal");
   const int full = 26;
   if (r.connectivity && *r.connectivity != 6 && *r.connectivity != full)
-    throw OptionError("--connectivity", "must be 6 or 26 in a mesh scene");
+    throw OptionError("--connectivity", "must be 6 or 26 in a " + io::to_string(kind));
   const bool chebyshev = !r.connectivity || *r.connectivity == full;
-  const auto ss = search::lifted_astar_grid(grid, scene.skeleton, chebyshev, scene.resolution, start, goal,
-                                            make_query(r, scene.skeleton.components.size()), r.bounds, base_options(r),
+  const auto ss = search::lifted_astar_grid(grid, skeleton, chebyshev, resolution, start, goal,
+                                            make_query(r, skeleton.components.size()), r.bounds, base_options(r),
                                             progress_visitor(r));
-  out.kind = MapKind::MeshScene;
-  out.map = "";
-  for (const auto& f : r.obstacles) out.map += (out.map.empty() ? "" : " ") + f;
+  out.kind = kind;
   out.shape = grid->shape;
   out.dimension = 3;
-  out.resolution = scene.resolution;
-  out.origin = {scene.origin.x(), scene.origin.y(), scene.origin.z()};
+  out.resolution = resolution;
+  out.origin = {origin[0], origin[1], origin[2]};
   out.connectivity = chebyshev ? full : 6;
   out.start.assign(start.begin(), start.end());
   out.goal.assign(goal.begin(), goal.end());
-  out.obstacles = scene.skeleton.components.size();
+  out.obstacles = skeleton.components.size();
   out.grid = grid;
-  out.skeleton = std::make_shared<const kernel::Chain>(scene.skeleton);
-  grid_classes(out, ss.result, *ss.space, scene.skeleton, r.phi);
+  out.skeleton = std::make_shared<const kernel::Chain>(skeleton);
+  grid_classes(out, ss.result, *ss.space, skeleton, r.phi);
   for (auto& c : out.classes)
     for (const auto& cell : c.path) {
       std::vector<double> w(3);
-      for (int d = 0; d < 3; ++d) w[d] = scene.origin(d) + (cell[d] + 0.5) * scene.resolution;
+      for (int d = 0; d < 3; ++d) w[d] = origin[d] + (cell[d] + 0.5) * resolution;
       c.path_world.push_back(w);
     }
   copy_stats(out, ss.result);
   return out;
 }
 
+// Mesh obstacles voxelized over a workspace box.
+PlanResult plan_meshes(const PlanRequest& r) {
+  if (!r.workspace) throw OptionError("--workspace", "is required with --obstacles (xmin,ymin,zmin,xmax,ymax,zmax)");
+  const double res = r.resolution.value_or(r.workspace->sizes().maxCoeff() / 64);
+  const MeshScene scene = mesh_scene(r.obstacles, *r.workspace, res, "auto", r.progress,
+                                     r.max_skeleton_cells.value_or(kDefaultMaxSkeletonCells));
+  PlanResult out;
+  out.skeleton_source = scene.source == "meshes" ? "extracted from the meshes" : "extracted from the voxels";
+  out.skeleton_checks = scene.checks;
+  for (const auto& f : r.obstacles) out.map += (out.map.empty() ? "" : " ") + f;
+  return world_grid_search(r, std::make_shared<const kernel::GridND>(scene.grid), scene.skeleton,
+                           {scene.origin.x(), scene.origin.y(), scene.origin.z()}, scene.resolution, MapKind::MeshScene,
+                           std::move(out), [](std::size_t) { return "meets an obstacle"; });
+}
+
+// An OctoMap: its grid at the tree's resolution (or --resolution), unknown cells by --unknown, --inflate in metres,
+// the skeleton extracted and checked as on grid JSON.
+PlanResult plan_octomap(const PlanRequest& r) {
+  io::OctoMapOptions o;
+  o.resolution = r.resolution;
+  o.unknown_free = r.unknown.value_or(UnknownCells::Occupied) == UnknownCells::Free;
+  o.max_cells = r.max_skeleton_cells.value_or(kDefaultMaxSkeletonCells);
+  if (r.progress) r.progress("reading " + r.map);
+  io::OctoMapGrid m = io::read_octomap(r.map, o);
+  PlanResult out;
+  out.map = r.map;
+  out.unknown = o.unknown_free ? "free" : "occupied";
+  for (auto u : m.unknown) out.unknown_count += u;
+  std::vector<std::uint8_t> inflated;
+  if (r.inflate) {
+    const double cells = *r.inflate / m.resolution;
+    out.inflate_cells = cells;
+    std::vector<std::uint8_t> sources(m.grid.occupied.size());
+    for (std::size_t i = 0; i < sources.size(); ++i) sources[i] = m.grid.occupied[i] && !m.unknown[i];
+    const auto grown = kernel::inflate_cells(sources, m.grid.shape, cells);
+    inflated.assign(grown.size(), 0);
+    for (std::size_t i = 0; i < grown.size(); ++i)
+      if (grown[i] && !m.grid.occupied[i]) {
+        m.grid.occupied[i] = inflated[i] = 1;
+        ++out.inflated;
+      }
+  }
+  auto grid = std::make_shared<const kernel::GridND>(std::move(m.grid));
+  const kernel::Chain skeleton = grid_skeleton_for(r, *grid, "octomap", out);
+  const auto unknown = std::move(m.unknown);
+  return world_grid_search(r, grid, skeleton, m.origin, m.resolution, MapKind::OctoMap, std::move(out),
+                           [&](std::size_t i) -> std::string {
+                             if (!inflated.empty() && inflated[i]) return "lies within the --inflate radius";
+                             return unknown[i] ? "is unknown (--unknown free makes it free)" : "is occupied";
+                           });
+}
+
 std::string heuristic_name(Heuristic h, MapKind kind) {
   if (h == Heuristic::Exact) return "exact";
-  return kind == MapKind::Map2D ? "octile" : "euclidean";
+  // Grids of every dimension use the octile distance (the cost without obstacles); time grids and roadmaps the
+  // Euclidean one.
+  return kind == MapKind::TimeGrid || kind == MapKind::Roadmap ? "euclidean" : "octile";
 }
 
 json sparse_json(const search::SparseSignature& s) {
@@ -1095,6 +1145,7 @@ PlanResult plan(const PlanRequest& r) {
     case MapKind::TimeGrid: out = plan_time(r); break;
     case MapKind::Roadmap: out = plan_roadmap(r); break;
     case MapKind::MeshScene: out = plan_meshes(r); break;
+    case MapKind::OctoMap: out = plan_octomap(r); break;
   }
   out.heuristic = heuristic_name(r.heuristic, kind);
   out.signatures = search::to_string(r.signatures.value_or(search::EdgeSignatureKind::Exact));
@@ -1234,6 +1285,7 @@ json plan_json(const PlanResult& r) {
     case MapKind::GridND:
     case MapKind::TimeGrid: j["shape"] = r.shape; break;
     case MapKind::MeshScene:
+    case MapKind::OctoMap:
       j["shape"] = r.shape;
       j["resolution"] = r.resolution;
       j["origin"] = r.origin;
@@ -1487,7 +1539,7 @@ io::Scene3D plan_scene_3d(const PlanResult& r) {
   io::Scene3D sc;
   sc.shape = g.shape;
   sc.occupied = g.occupied;
-  if (r.kind == MapKind::MeshScene) {
+  if (r.kind == MapKind::MeshScene || r.kind == MapKind::OctoMap) {
     sc.origin = {r.origin[0], r.origin[1], r.origin[2]};
     sc.voxel = r.resolution;
   }

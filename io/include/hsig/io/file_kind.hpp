@@ -14,7 +14,8 @@ enum class MapKind {
   GridND,    ///< .json: a D-dimensional occupancy grid
   TimeGrid,  ///< .time.json: moving obstacles, expanded into a space-time grid
   Roadmap,   ///< .graphml, .dot, .gv: a geometric graph
-  MeshScene  ///< mesh files voxelized over a workspace box (not chosen by extension: plan --obstacles)
+  MeshScene,  ///< mesh files voxelized over a workspace box (not chosen by extension: plan --obstacles)
+  OctoMap     ///< .bt, .ot: an OctoMap occupancy tree, as a 3-D grid in world coordinates
 };
 std::string to_string(MapKind k);
 
