@@ -190,6 +190,25 @@ TEST(Formats, OctoMapPlansEndToEnd) {
   EXPECT_EQ(freed["classes"].size(), 1u);
 }
 
+// Options an OctoMap has no use for are refused naming the option and the kind; the ones it takes change the result.
+TEST(Formats, OctoMapOptionsWorkOrAreRefused) {
+  const std::string base = "plan --map " + kFormats + "rings.bt --start 0.25,1.6,0.25 --goal 3.0,1.6,0.8";
+  for (const std::string option :
+       {"--min-obstacle-cells 3", "--time-cost 1", "--target-path '0,0,0;1,1,1'", "--skeleton x.json",
+        "--workspace 0,0,0,1,1,1", "--collapse x.json", "--connectivity 4"}) {
+    const auto r = run_cli(base + " " + option);
+    EXPECT_EQ(r.status, 2) << option;
+    EXPECT_NE(r.err.find(option.substr(0, option.find(' '))), std::string::npos) << option << ": " << r.err;
+    EXPECT_NE(r.err.find("octomap"), std::string::npos) << option << ": " << r.err;
+  }
+  const json coarse = run_json(base + " --resolution 0.2 --connectivity 6");
+  EXPECT_EQ(coarse["shape"], json::parse("[16, 16, 8]"));
+  EXPECT_EQ(coarse["connectivity"], 6);
+  const json grown = run_json(base + " --inflate 0.1");
+  EXPECT_GT(grown["inflate"]["cells_closed"].get<int>(), 0);
+  EXPECT_DOUBLE_EQ(grown["inflate"]["radius_cells"].get<double>(), 1.0);
+}
+
 // Every file of data/formats/ is read by a test above and listed in its README.
 TEST(Formats, EveryExampleIsUsedAndListed) {
   std::ifstream in(kFormats + "README.md");
