@@ -149,13 +149,14 @@ void BM_PlainAstar3D(benchmark::State& state) {
 
 // The lifted search for 10 classes; range(1): 1 edge labels by the shadow's cells, 0 by the per-edge index, both on
 // first use; 2 by the shadow's cells, all up front on one thread (timed apart: `label_ms`, and the search alone in
-// `search_ns_per_expansion`).  The space (and its labels) is built afresh in each iteration: labelling is part of
-// the search's cost.
+// `search_ns_per_expansion`); 3 by the shadow's cells on first use with the octile heuristic instead of the exact
+// cost-to-go (the cheaper admissible heuristic, for grids where the cost-to-go is too slow).  The space (and its
+// labels) is built afresh in each iteration: labelling is part of the search's cost.
 std::map<int, std::vector<double>> costs_by_route[2];
 
 void BM_Lifted3D(benchmark::State& state) {
   const int n = kSides[state.range(0)];
-  const bool cells = state.range(1) != 0, up_front = state.range(1) == 2;
+  const bool cells = state.range(1) != 0, up_front = state.range(1) == 2, octile = state.range(1) == 3;
   const Scene& sc = scene(n);
   ClassQuery q;
   q.k = 10;
@@ -176,7 +177,7 @@ void BM_Lifted3D(benchmark::State& state) {
           space.precompute_increments(1);
           label = seconds_since(t1);
         }
-        space.set_cost_to_go(sc.cost_to_go);
+        if (!octile) space.set_cost_to_go(sc.cost_to_go);
         r = lifted_astar(space, space.vertex(sc.start), space.vertex(sc.goal), q, SearchBounds{});
         near = space.shadow_cells() ? space.shadow_cells()->count() : 0;
         crossing = space.crossing_edges();
@@ -188,7 +189,7 @@ void BM_Lifted3D(benchmark::State& state) {
   state.counters["direction"] = attempt;
   std::vector<double> costs;
   for (const auto& c : r.classes) costs.push_back(c.cost);
-  if (!up_front) {
+  if (!up_front && !octile) {
     costs_by_route[cells][n] = costs;
     if (!costs_by_route[!cells][n].empty())
       state.counters["costs_equal_other_route"] = costs_by_route[!cells][n] == costs;
@@ -242,5 +243,6 @@ BENCHMARK(BM_Prepare3D)->DenseRange(0, 2)->Iterations(1)->Unit(benchmark::kMilli
 BENCHMARK(BM_PlainAstar3D)->DenseRange(0, 2)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Lifted3D)->ArgsProduct({{0, 1, 2}, {1, 2}})->Iterations(1)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Lifted3D)->ArgsProduct({{0, 1}, {0}})->Iterations(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Lifted3D)->ArgsProduct({{0, 1, 2}, {3}})->Iterations(1)->Unit(benchmark::kMillisecond);
 
 BENCHMARK_MAIN();

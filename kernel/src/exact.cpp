@@ -20,12 +20,15 @@ std::vector<double> shadow_direction(int D, int index) {
   std::vector<double> v(D, 0.0);
   v[D - 1] = 1.0;
   if (index == 0) return v;
-  // Deterministic dyadic rationals in (-1, 1): exact doubles, so the predicates stay exact.
+  // Deterministic dyadic rationals in (-1, 1): exact doubles, so the predicates stay exact.  Denominator 2^20: grid
+  // edges join half-integer points, and with q = odd / 2^k a shadow edge rising t cells passes a half-integer point
+  // exactly when t is a multiple of 2^(k-1) — with k = 9 (the earlier choice) that happened on 256^3 grids for
+  // every direction; with k = 20 only on grids of 2^19 cells a side.
   std::uint64_t state = 0x9E3779B97F4A7C15ull * static_cast<std::uint64_t>(index) + 12345;
   for (int i = 0; i < D - 1; ++i) {
     state = state * 6364136223846793005ull + 1442695040888963407ull;
-    const int odd = static_cast<int>((state >> 33) % 255) * 2 - 253;  // odd integer in [-253, 255]
-    v[i] = odd / 512.0;
+    const long long odd = static_cast<long long>((state >> 33) % 1048575) * 2 - 1048573;  // odd in (-2^20, 2^20)
+    v[i] = static_cast<double>(odd) / 1048576.0;
   }
   return v;
 }

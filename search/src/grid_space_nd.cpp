@@ -71,6 +71,25 @@ GridSpaceND::GridSpaceND(std::shared_ptr<const kernel::GridND> grid, const kerne
     reverse_.push_back(static_cast<std::size_t>(std::find(moves_.offsets.begin(), moves_.offsets.end(), back) -
                                                 moves_.offsets.begin()));
   }
+  // Box masks over the move targets, when every box cell is a move target and there are at most 64 moves (D <= 3
+  // with all moves; any D with axis moves only, whose boxes are the targets).
+  if (moves_.offsets.size() <= 64) {
+    bool all_targets = true;
+    std::vector<std::uint64_t> masks;
+    for (std::size_t o = 0; o < moves_.offsets.size() && all_targets; ++o) {
+      std::uint64_t m = 0;
+      for (const auto& sub : moves_.boxes[o]) {
+        const auto at = std::find(moves_.offsets.begin(), moves_.offsets.end(), sub);
+        if (at == moves_.offsets.end()) {
+          all_targets = false;
+          break;
+        }
+        m |= std::uint64_t{1} << (at - moves_.offsets.begin());
+      }
+      masks.push_back(m);
+    }
+    if (all_targets) box_mask_ = std::move(masks);
+  }
   if (kind == EdgeSignatureKind::Exact && shadow_cells) {
     near_ = std::make_unique<ShadowCells>(grid_->shape, skeleton, kernel::shadow_direction(D, attempt));
     near_labels_.assign(near_->count() * moves_.offsets.size(), detail::EdgeLabelStore::kUnknown);

@@ -141,6 +141,17 @@ class GridSpaceND {
     }
     const std::uint8_t* occ = grid_->occupied.data();
     const std::size_t M = moves_.offsets.size();
+    if (interior && !box_mask_.empty()) {
+      // The move targets' occupancy as one mask (every box cell is a move target): move o is allowed when its box
+      // mask meets no occupied target — one load per neighbour instead of one per box cell.
+      std::uint64_t blocked = 0;
+      for (std::size_t o = 0; o < M; ++o)
+        blocked |= static_cast<std::uint64_t>(occ[static_cast<std::int64_t>(v) + move_offset_[o]] != 0) << o;
+      for (std::size_t o = 0; o < M; ++o)
+        if ((blocked & box_mask_[o]) == 0)
+          f(static_cast<Vertex>(static_cast<std::int64_t>(v) + move_offset_[o]), moves_.lengths[o] * resolution_, o);
+      return;
+    }
     for (std::size_t o = 0; o < M; ++o) {
       const std::int64_t* box = box_offsets_.data() + box_begin_[o];
       const std::size_t box_size = box_begin_[o + 1] - box_begin_[o];
@@ -181,6 +192,7 @@ class GridSpaceND {
   std::vector<std::int64_t> box_offsets_;  // the box cells' index differences, move after move
   std::vector<std::size_t> box_begin_;     // move o's box cells: box_offsets_[box_begin_[o] .. box_begin_[o + 1])
   std::vector<std::size_t> reverse_;       // per move: the index of the opposite move
+  std::vector<std::uint64_t> box_mask_;    // per move: its box cells as a mask over the move targets (<= 64 moves)
   mutable detail::EdgeLabelStore labels_;  // phi labels: edge vertex * moves + offset
   // Exact labels: the cells near the shadow, and their edges' ids by rank * moves + offset (kUnknown: not yet).
   std::unique_ptr<ShadowCells> near_;
