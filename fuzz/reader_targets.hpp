@@ -53,6 +53,8 @@ inline io::MeshReadOptions fuzz_mesh_options() {
 inline io::OctoMapOptions fuzz_octomap_options() {
   io::OctoMapOptions o;
   o.max_cells = std::size_t{1} << 22;
+  o.time_limit_seconds = 5;
+  o.memory_limit_bytes = std::size_t{1} << 30;
   return o;
 }
 
@@ -105,7 +107,8 @@ inline const std::map<std::string, ReaderTarget>& reader_targets() {
       {"ros_yaml", {".yaml", [](const std::string& p) { io::read_map_any(p); }, {{"img.pgm", fixture_pgm()}}}},
       {"movingai", {".map", [](const std::string& p) { io::read_map_any(p); }}},
       {"scen", {".scen", [](const std::string& p) { io::read_movingai_scenarios(p); }}},
-      // OctoMap's own readers behind hsig's header checks, with a grid bound small enough for a fuzzer.
+      // OctoMap maps: hsig's header checks in process, OctoMap's reader in its sandboxed child (whose coverage
+      // libFuzzer does not see; the .ot reader overflowed its stack on a fuzzed input in process).
       {"octomap", {".bt", [](const std::string& p) { io::read_octomap(p, fuzz_octomap_options()); }}},
       {"octomap_ot", {".ot", [](const std::string& p) { io::read_octomap(p, fuzz_octomap_options()); }}},
       {"grid_json", {".json", [](const std::string& p) { io::read_grid_json(p); }}},

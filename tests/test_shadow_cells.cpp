@@ -111,8 +111,9 @@ void compare(const Space& space, const GridND& g, const Chain& sk, int attempt, 
     space.for_each_move(v, [&](std::uint32_t u, double) {
       Reference r = reference(ref_edges, a, g.cell(u));
       const bool in_set = near.contains(v) && near.contains(u);
-      if (!r.inc.empty())
+      if (!r.inc.empty()) {
         EXPECT_TRUE(in_set) << "edge " << v << " -> " << u << " crosses but has an end outside the set";
+      }
       if (r.special && !in_set) {
         // Outside the set the space labels it 0: right only when the edge is far from the closed shadow.
         EXPECT_TRUE(far_from_shadow(ref_edges, a, g.cell(u), rng))

@@ -2,8 +2,6 @@
 #include <assimp/cimport.h>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
-#include <sys/resource.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -15,53 +13,21 @@
 #include <sstream>
 #include <vector>
 
+#include "hsig/io/detail/child_process.hpp"
 #include "hsig/io/detail/input_file.hpp"
 #include "hsig/io/file_kind.hpp"
 #include "hsig/io/mesh.hpp"
 
-// AddressSanitizer reserves terabytes of address space: an address-space limit on the child would break it.
-#if defined(__SANITIZE_ADDRESS__)
-#define HSIG_ASAN 1
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer)
-#define HSIG_ASAN 1
-#endif
-#endif
-
 namespace hsig::io {
 
+using detail::read_all;
+using detail::write_all;
 using kernel::InputError;
 
 namespace {
 
 constexpr std::uint64_t kMaxMeshVertices = std::uint64_t{1} << 28;
 constexpr std::uint64_t kMaxMeshFaces = std::uint64_t{1} << 28;
-
-bool write_all(int fd, const void* data, std::size_t n) {
-  const char* p = static_cast<const char*>(data);
-  while (n) {
-    const ssize_t w = ::write(fd, p, n);
-    if (w < 0) {
-      if (errno == EINTR) continue;
-      return false;
-    }
-    p += w;
-    n -= static_cast<std::size_t>(w);
-  }
-  return true;
-}
-
-bool read_all(int fd, void* data, std::size_t n) {
-  char* p = static_cast<char*>(data);
-  while (n) {
-    const ssize_t r = ::read(fd, p, n);
-    if (r < 0 && errno == EINTR) continue;
-    if (r <= 0) return false;
-    p += r;
-    n -= static_cast<std::size_t>(r);
-  }
-  return true;
-}
 
 // assimp repairs some corruption with no more than a log line (an OBJ or OFF face index past the vertices is
 // clamped to the last vertex): the child listens to the log and refuses a file whose import logged an error.
@@ -75,13 +41,8 @@ void on_assimp_log(const char* message, char*) {
   }
 }
 
-// The child: import, then send status, counts, coordinates and indices down the pipe.
-[[noreturn]] void load_in_child(const std::string& path, int fd, const MeshReadOptions& opt) {
-#ifndef HSIG_ASAN
-  rlimit mem{static_cast<rlim_t>(opt.memory_limit_bytes), static_cast<rlim_t>(opt.memory_limit_bytes)};
-  ::setrlimit(RLIMIT_AS, &mem);
-#endif
-  ::alarm(static_cast<unsigned>(std::max(1.0, std::ceil(opt.time_limit_seconds))));
+// The child (detail::run_in_child): import, then send status, counts, coordinates and indices down the pipe.
+void load_in_child(const std::string& path, int fd, const MeshReadOptions& opt) {
   const unsigned flags = aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_PreTransformVertices |
                          aiProcess_SortByPType | aiProcess_ValidateDataStructure;
   aiLogStream log{on_assimp_log, nullptr};
@@ -93,7 +54,7 @@ void on_assimp_log(const char* message, char*) {
     write_all(fd, &status, 1);
     write_all(fd, &n, 8);
     write_all(fd, why.data(), why.size());
-    ::_exit(0);
+    ::_exit(0);  // the child ends here (the parent reads the reason)
   };
   if (!scene) {
     const std::string why = aiGetErrorString();
@@ -135,7 +96,6 @@ void on_assimp_log(const char* message, char*) {
     base += mesh->mNumVertices;
   }
   aiReleaseImport(scene);
-  ::_exit(0);
 }
 
 }  // namespace
@@ -149,75 +109,49 @@ kernel::TriangleMesh read_triangle_soup(const std::string& path, std::size_t* ot
   const auto dot = path.rfind('.');
   if (dot == std::string::npos || !aiIsExtensionSupported(path.substr(dot).c_str()))
     throw InputError(path + ": not a mesh format assimp reads (by its extension)");
-  int fds[2];
-  if (::pipe(fds) != 0) throw InputError(path + ": cannot start the mesh reader: " + std::strerror(errno));
-  const pid_t pid = ::fork();
-  if (pid < 0) {
-    ::close(fds[0]);
-    ::close(fds[1]);
-    throw InputError(path + ": cannot start the mesh reader: " + std::strerror(errno));
-  }
-  if (pid == 0) {
-    ::close(fds[0]);
-    load_in_child(path, fds[1], opt);
-  }
-  ::close(fds[1]);
   kernel::TriangleMesh mesh;
   std::string error;
-  bool complete = false;
   std::uint8_t status = 2;
-  if (read_all(fds[0], &status, 1)) {
+  const auto receive = [&](int fd) {
+    if (!read_all(fd, &status, 1)) return false;
     if (status == 1) {
       std::uint64_t n = 0;
-      if (read_all(fds[0], &n, 8) && n < 4096) {
-        error.resize(static_cast<std::size_t>(n));
-        if (read_all(fds[0], error.data(), error.size())) complete = true;
-      }
-    } else if (status == 0) {
-      std::uint64_t nv = 0, nf = 0, other = 0;
-      if (read_all(fds[0], &nv, 8) && read_all(fds[0], &nf, 8) && read_all(fds[0], &other, 8) &&
-          nv <= kMaxMeshVertices && nf <= kMaxMeshFaces) {
-        // Memory follows the data that arrives (chunks of 2^16 vertices), not the counts announced: a child that
-        // dies after announcing 2^28 vertices costs nothing.
-        std::vector<double> xyz;
-        bool good = true;
-        constexpr std::uint64_t kChunk = std::uint64_t{1} << 16;
-        for (std::uint64_t done = 0; good && done < nv;) {
-          const std::uint64_t n = std::min(kChunk, nv - done);
-          xyz.resize(static_cast<std::size_t>((done + n) * 3));
-          good = read_all(fds[0], xyz.data() + done * 3, static_cast<std::size_t>(n) * 3 * sizeof(double));
-          done += n;
-        }
-        if (good) mesh.vertices = Eigen::Map<const Eigen::Matrix3Xd>(xyz.data(), 3, static_cast<Eigen::Index>(nv));
-        xyz = {};
-        mesh.faces.reserve(static_cast<std::size_t>(std::min(nf, kChunk)));
-        for (std::uint64_t f = 0; good && f < nf; ++f) {
-          std::uint64_t idx[3];
-          good = read_all(fds[0], idx, sizeof idx);
-          if (good) {
-            for (auto i : idx)
-              if (i >= nv) good = false;
-            mesh.faces.push_back({static_cast<std::uint32_t>(idx[0]), static_cast<std::uint32_t>(idx[1]),
-                                  static_cast<std::uint32_t>(idx[2])});
-          }
-        }
-        complete = good;
-        if (other_primitives) *other_primitives = static_cast<std::size_t>(other);
-      }
+      if (!read_all(fd, &n, 8) || n >= 4096) return false;
+      error.resize(static_cast<std::size_t>(n));
+      return read_all(fd, error.data(), error.size());
     }
-  }
-  ::close(fds[0]);
-  int st = 0;
-  while (::waitpid(pid, &st, 0) < 0 && errno == EINTR) {
-  }
-  if (WIFSIGNALED(st)) {
-    const int sig = WTERMSIG(st);
-    if (sig == SIGALRM)
-      throw InputError(path + ": the mesh reader took longer than " + std::to_string(opt.time_limit_seconds) + " s");
-    throw InputError(path + ": the mesh reader (assimp) failed on this file (signal " + std::to_string(sig) +
-                     (sig == SIGSEGV || sig == SIGABRT ? ", a malformed file" : "") + ")");
-  }
-  if (!complete) throw InputError(path + ": the mesh reader stopped early (out of memory?)");
+    if (status != 0) return false;
+    std::uint64_t nv = 0, nf = 0, other = 0;
+    if (!read_all(fd, &nv, 8) || !read_all(fd, &nf, 8) || !read_all(fd, &other, 8) || nv > kMaxMeshVertices ||
+        nf > kMaxMeshFaces)
+      return false;
+    // Memory follows the data that arrives (chunks of 2^16 vertices), not the counts announced: a child that dies
+    // after announcing 2^28 vertices costs nothing.
+    std::vector<double> xyz;
+    constexpr std::uint64_t kChunk = std::uint64_t{1} << 16;
+    for (std::uint64_t done = 0; done < nv;) {
+      const std::uint64_t n = std::min(kChunk, nv - done);
+      xyz.resize(static_cast<std::size_t>((done + n) * 3));
+      if (!read_all(fd, xyz.data() + done * 3, static_cast<std::size_t>(n) * 3 * sizeof(double))) return false;
+      done += n;
+    }
+    mesh.vertices = Eigen::Map<const Eigen::Matrix3Xd>(xyz.data(), 3, static_cast<Eigen::Index>(nv));
+    xyz = {};
+    mesh.faces.reserve(static_cast<std::size_t>(std::min(nf, kChunk)));
+    for (std::uint64_t f = 0; f < nf; ++f) {
+      std::uint64_t idx[3];
+      if (!read_all(fd, idx, sizeof idx)) return false;
+      for (auto i : idx)
+        if (i >= nv) return false;
+      mesh.faces.push_back(
+          {static_cast<std::uint32_t>(idx[0]), static_cast<std::uint32_t>(idx[1]), static_cast<std::uint32_t>(idx[2])});
+    }
+    if (other_primitives) *other_primitives = static_cast<std::size_t>(other);
+    return true;
+  };
+  const std::string why = detail::run_in_child([&](int fd) { load_in_child(path, fd, opt); }, receive,
+                                               {opt.memory_limit_bytes, opt.time_limit_seconds});
+  if (!why.empty()) throw InputError(path + ": the mesh reader (assimp) " + why);
   if (status == 1) throw InputError(path + ": " + error);
   for (Eigen::Index v = 0; v < mesh.vertices.cols(); ++v)
     for (int d = 0; d < 3; ++d)

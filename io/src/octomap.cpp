@@ -11,6 +11,7 @@
 #include <memory>
 #include <sstream>
 
+#include "hsig/io/detail/child_process.hpp"
 #include "hsig/io/detail/input_file.hpp"
 #include "hsig/io/file_kind.hpp"
 #include "hsig/kernel/errors.hpp"
@@ -149,8 +150,6 @@ OctoMapGrid grid_of(const Tree& tree, const std::string& path, const OctoMapOpti
   return out;
 }
 
-}  // namespace
-
 // OctoMap reports progress and warnings on std::cout / std::cerr: they are kept off the user's terminal (and off
 // standard output, where the JSON goes) while it reads.
 struct QuietStreams {
@@ -163,30 +162,99 @@ struct QuietStreams {
   }
 };
 
-OctoMapGrid read_octomap(const std::string& path, const OctoMapOptions& opt) {
-  const bool binary = has_extension(path, ".bt");
-  if (!binary && !has_extension(path, ".ot")) throw InputError(path + ": not an OctoMap file (.bt or .ot)");
-  detail::InputFile f(path, true);
-  const std::string bytes = f.read_all(kMaxOctoMapBytes);
-  const Header h = parse_header(bytes, path, binary);
+// In the child: OctoMap reads the tree and hsig grids it.
+OctoMapGrid read_tree(const std::string& path, const std::string& bytes, const Header& h, bool binary,
+                      const OctoMapOptions& opt) {
   std::istringstream data(bytes.substr(binary ? h.data_offset : 0));
   QuietStreams quiet;
   if (binary) {
-    if (h.id != "OcTree") throw InputError(path + ": a .bt file holds an OcTree, not '" + h.id.substr(0, 40) + "'");
     octomap::OcTree tree(h.res);
     if (!tree.readBinaryData(data) || (data.fail() && !data.eof()))
       throw InputError(path + ": the tree's data is truncated or malformed");
     return grid_of(tree, path, opt);
   }
-  if (h.id != "OcTree" && h.id != "ColorOcTree" && h.id != "OcTreeStamped")
-    throw InputError(path + ": the tree type '" + h.id.substr(0, 40) +
-                     "' is not an occupancy map hsig reads (OcTree, ColorOcTree, OcTreeStamped)");
   std::unique_ptr<octomap::AbstractOcTree> tree(octomap::AbstractOcTree::read(data));
   if (!tree) throw InputError(path + ": OctoMap could not read the tree (malformed data)");
   if (const auto* t = dynamic_cast<const octomap::OcTree*>(tree.get())) return grid_of(*t, path, opt);
   if (const auto* t = dynamic_cast<const octomap::ColorOcTree*>(tree.get())) return grid_of(*t, path, opt);
   if (const auto* t = dynamic_cast<const octomap::OcTreeStamped*>(tree.get())) return grid_of(*t, path, opt);
   throw InputError(path + ": the tree is not an occupancy map");
+}
+
+}  // namespace
+
+OctoMapGrid read_octomap(const std::string& path, const OctoMapOptions& opt) {
+  const bool binary = has_extension(path, ".bt");
+  if (!binary && !has_extension(path, ".ot")) throw InputError(path + ": not an OctoMap file (.bt or .ot)");
+  detail::InputFile f(path, true);
+  const std::string bytes = f.read_all(kMaxOctoMapBytes);
+  const Header h = parse_header(bytes, path, binary);
+  if (binary && h.id != "OcTree")
+    throw InputError(path + ": a .bt file holds an OcTree, not '" + h.id.substr(0, 40) + "'");
+  if (!binary && h.id != "OcTree" && h.id != "ColorOcTree" && h.id != "OcTreeStamped")
+    throw InputError(path + ": the tree type '" + h.id.substr(0, 40) +
+                     "' is not an occupancy map hsig reads (OcTree, ColorOcTree, OcTreeStamped)");
+  // The child sends a status byte, then a message (status 1) or the grid: shape, origin, resolutions, leaf counts,
+  // then a byte per cell (bit 0 occupied, bit 1 unknown).
+  auto work = [&](int fd) {
+    try {
+      const OctoMapGrid g = read_tree(path, bytes, h, binary, opt);
+      const std::uint8_t ok = 0;
+      std::int64_t shape[3];
+      for (int d = 0; d < 3; ++d) shape[d] = g.grid.shape[d];
+      const double numbers[5] = {g.origin[0], g.origin[1], g.origin[2], g.resolution, g.tree_resolution};
+      const std::uint64_t leaves[2] = {g.occupied_leaves, g.free_leaves};
+      std::vector<std::uint8_t> cells(g.grid.occupied.size());
+      for (std::size_t i = 0; i < cells.size(); ++i)
+        cells[i] = static_cast<std::uint8_t>((g.grid.occupied[i] ? 1 : 0) | (g.unknown[i] ? 2 : 0));
+      detail::write_all(fd, &ok, 1) && detail::write_all(fd, shape, sizeof shape) &&
+          detail::write_all(fd, numbers, sizeof numbers) && detail::write_all(fd, leaves, sizeof leaves) &&
+          detail::write_all(fd, cells.data(), cells.size());
+    } catch (const std::exception& e) {
+      const std::string why = std::string(e.what()).substr(0, 1024);
+      const std::uint8_t failed = 1;
+      const std::uint64_t n = why.size();
+      detail::write_all(fd, &failed, 1) && detail::write_all(fd, &n, 8) && detail::write_all(fd, why.data(), n);
+    }
+  };
+  OctoMapGrid out;
+  std::uint8_t status = 2;
+  std::string error;
+  auto receive = [&](int fd) {
+    if (!detail::read_all(fd, &status, 1)) return false;
+    if (status == 1) {
+      std::uint64_t n = 0;
+      if (!detail::read_all(fd, &n, 8) || n > 1024) return false;
+      error.resize(static_cast<std::size_t>(n));
+      return detail::read_all(fd, error.data(), error.size());
+    }
+    std::int64_t shape[3];
+    double numbers[5];
+    std::uint64_t leaves[2];
+    if (status != 0 || !detail::read_all(fd, shape, sizeof shape) || !detail::read_all(fd, numbers, sizeof numbers) ||
+        !detail::read_all(fd, leaves, sizeof leaves))
+      return false;
+    const std::size_t cells = kernel::checked_cell_count({shape[0], shape[1], shape[2]}, path, opt.max_cells);
+    out.grid.shape = {static_cast<int>(shape[0]), static_cast<int>(shape[1]), static_cast<int>(shape[2])};
+    out.origin = {numbers[0], numbers[1], numbers[2]};
+    out.resolution = numbers[3];
+    out.tree_resolution = numbers[4];
+    out.occupied_leaves = leaves[0];
+    out.free_leaves = leaves[1];
+    std::vector<std::uint8_t> bytes_in(cells);
+    if (!detail::read_all(fd, bytes_in.data(), cells)) return false;
+    out.grid.occupied.resize(cells);
+    out.unknown.resize(cells);
+    for (std::size_t i = 0; i < cells; ++i) {
+      out.grid.occupied[i] = bytes_in[i] & 1;
+      out.unknown[i] = (bytes_in[i] >> 1) & 1;
+    }
+    return true;
+  };
+  const std::string why = detail::run_in_child(work, receive, {opt.memory_limit_bytes, opt.time_limit_seconds});
+  if (!why.empty()) throw InputError(path + ": the OctoMap reader " + why);
+  if (status == 1) throw InputError(error);
+  return out;
 }
 
 }  // namespace hsig::io

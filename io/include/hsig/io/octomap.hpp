@@ -29,9 +29,13 @@ struct OctoMapOptions {
   std::optional<double> resolution;  ///< the cell side: an integer multiple of the tree's (default: the tree's)
   bool unknown_free = false;         ///< cells no leaf knows are free (default: occupied, as for ROS maps)
   std::size_t max_cells = std::size_t{1} << 28;  ///< bound on the grid's cells, checked before allocating
+  double time_limit_seconds = 60;                 ///< for OctoMap's reader (a child process, killed beyond it)
+  std::size_t memory_limit_bytes = std::size_t{4} << 30;  ///< for OctoMap's reader
 };
 
-/// Reads a `.bt` or `.ot` file.  A coarse cell is occupied when any occupied leaf meets it, free when free leaves
+/// Reads a `.bt` or `.ot` file: hsig checks the header, OctoMap reads the tree in a sandboxed child process (its
+/// readers are not safe on hostile files: a fuzzer found a stack overflow in the `.ot` reader at once), and the grid
+/// comes back through a pipe.  A coarse cell is occupied when any occupied leaf meets it, free when free leaves
 /// cover all of it, unknown otherwise.  Throws kernel::InputError naming the file and the reason (header, data,
 /// tree type, a resolution that is not a multiple), kernel::LimitExceeded past `max_cells`.
 OctoMapGrid read_octomap(const std::string& path, const OctoMapOptions& options = {});

@@ -117,7 +117,8 @@ class GridSpaceND {
       for (int d = 0; d < D; ++d) h += diff[d];
       return h * resolution_;
     }
-    std::sort(diff, diff + D, [](int x, int y) { return x > y; });
+    for (int i = 1; i < D; ++i)  // insertion sort, largest first: D <= 8
+      for (int j = i; j > 0 && diff[j] > diff[j - 1]; --j) std::swap(diff[j], diff[j - 1]);
     for (int k = 0; k < D; ++k) h += diff[k] * kOctileStep[k];
     return h * resolution_;
   }
