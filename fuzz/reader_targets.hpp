@@ -107,8 +107,9 @@ inline const std::map<std::string, ReaderTarget>& reader_targets() {
       {"ros_yaml", {".yaml", [](const std::string& p) { io::read_map_any(p); }, {{"img.pgm", fixture_pgm()}}}},
       {"movingai", {".map", [](const std::string& p) { io::read_map_any(p); }}},
       {"scen", {".scen", [](const std::string& p) { io::read_movingai_scenarios(p); }}},
-      // OctoMap maps: hsig's header checks in process, OctoMap's reader in its sandboxed child (whose coverage
-      // libFuzzer does not see; the .ot reader overflowed its stack on a fuzzed input in process).
+      // OctoMap maps: hsig's header checks in process, OctoMap's reader in its sandboxed child.  Replayed by the
+      // tests only, as the mesh files: libFuzzer reports the child's own end (its alarm, a crash the sandbox
+      // contains) as a finding.  The inputs kept here crashed OctoMap's readers when they still ran in process.
       {"octomap", {".bt", [](const std::string& p) { io::read_octomap(p, fuzz_octomap_options()); }}},
       {"octomap_ot", {".ot", [](const std::string& p) { io::read_octomap(p, fuzz_octomap_options()); }}},
       {"grid_json", {".json", [](const std::string& p) { io::read_grid_json(p); }}},

@@ -9,7 +9,7 @@ cd "$(dirname "$0")/.."
 seconds=${1:-60}
 shift || true
 targets=("$@")
-[ ${#targets[@]} -gt 0 ] || targets=(chain_json obj ply bcc certificate pgm png ros_yaml movingai scen octomap octomap_ot grid_json time_json graphml graphviz mesh_soup options)
+[ ${#targets[@]} -gt 0 ] || targets=(chain_json obj ply bcc certificate pgm png ros_yaml movingai scen grid_json time_json graphml graphviz mesh_soup options)
 command -v clang++ > /dev/null || { echo "fuzz.sh: needs clang++ (Debian: apt-get install clang libclang-rt-14-dev)"; exit 2; }
 cmake -S . -B build-fuzz -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo -DHSIG_BUILD_FUZZERS=ON \
   -DHSIG_BUILD_TESTS=OFF -DHSIG_BUILD_BENCH=OFF -DHSIG_BUILD_TOOLS=OFF > /dev/null

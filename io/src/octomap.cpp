@@ -9,6 +9,7 @@
 #include <iostream>
 #include <limits>
 #include <memory>
+#include <new>
 #include <sstream>
 
 #include "hsig/io/detail/child_process.hpp"
@@ -211,7 +212,11 @@ OctoMapGrid read_octomap(const std::string& path, const OctoMapOptions& opt) {
           detail::write_all(fd, numbers, sizeof numbers) && detail::write_all(fd, leaves, sizeof leaves) &&
           detail::write_all(fd, cells.data(), cells.size());
     } catch (const std::exception& e) {
-      const std::string why = std::string(e.what()).substr(0, 1024);
+      const std::string why = dynamic_cast<const std::bad_alloc*>(&e)
+                                  ? path + ": OctoMap's reader ran out of its memory limit (" +
+                                        std::to_string(opt.memory_limit_bytes >> 20) +
+                                        " MiB): the file declares more than it holds"
+                                  : std::string(e.what()).substr(0, 1024);
       const std::uint8_t failed = 1;
       const std::uint64_t n = why.size();
       detail::write_all(fd, &failed, 1) && detail::write_all(fd, &n, 8) && detail::write_all(fd, why.data(), n);

@@ -334,11 +334,28 @@ std::pair<int, int> map_cell(const PointSpec& p, const kernel::GridMap2D& m, con
   return {x, y};
 }
 
+// Grids above this many cells get the octile heuristic instead of the exact cost-to-go when the exact one is asked
+// for: its backward Dijkstra costs ~0.6 us a cell on 3-D grids (10 s on 256^3), and on the scenes of
+// hsig_grid_bench the octile distance leads the search through as few states (9.36 M against 9.35 M on 256^3).
+constexpr std::size_t kMaxExactHeuristicCells = std::size_t{1} << 23;
+
+// The options of a grid search, the heuristic chosen by the grid's size (the reason recorded in `out`).
+search::BaseGraphOptions grid_options(const PlanRequest& r, std::size_t cells, PlanResult& out);
+
 search::BaseGraphOptions base_options(const PlanRequest& r) {
   search::BaseGraphOptions o;
   o.exact_heuristic = r.heuristic == Heuristic::Exact;
   o.signatures = r.signatures.value_or(search::EdgeSignatureKind::Exact);
   o.precompute_threads = r.threads.value_or(0);
+  return o;
+}
+
+search::BaseGraphOptions grid_options(const PlanRequest& r, std::size_t cells, PlanResult& out) {
+  search::BaseGraphOptions o = base_options(r);
+  if (o.exact_heuristic && cells > kMaxExactHeuristicCells) {
+    o.exact_heuristic = false;
+    out.heuristic_note = "octile instead of exact: the grid has " + std::to_string(cells) + " cells, more than 2^23";
+  }
   return o;
 }
 
@@ -873,7 +890,7 @@ PlanResult plan_nd(const PlanRequest& r) {
     };
   const auto ss =
       search::lifted_astar_grid(grid, skeleton, chebyshev, 1.0, start, goal, make_query(r, skeleton.components.size()),
-                                r.bounds, base_options(r), progress_visitor(r), prepare);
+                                r.bounds, grid_options(r, grid->size(), out), progress_visitor(r), prepare);
   grid_classes(out, ss.result, *ss.space, skeleton, r.phi);
   copy_stats(out, ss.result);
   return out;
@@ -1039,8 +1056,8 @@ PlanResult world_grid_search(const PlanRequest& r, std::shared_ptr<const kernel:
     throw OptionError("--connectivity", "must be 6 or 26 in a " + io::to_string(kind));
   const bool chebyshev = !r.connectivity || *r.connectivity == full;
   const auto ss = search::lifted_astar_grid(grid, skeleton, chebyshev, resolution, start, goal,
-                                            make_query(r, skeleton.components.size()), r.bounds, base_options(r),
-                                            progress_visitor(r));
+                                            make_query(r, skeleton.components.size()), r.bounds,
+                                            grid_options(r, grid->size(), out), progress_visitor(r));
   out.kind = kind;
   out.shape = grid->shape;
   out.dimension = 3;
@@ -1147,7 +1164,7 @@ PlanResult plan(const PlanRequest& r) {
     case MapKind::MeshScene: out = plan_meshes(r); break;
     case MapKind::OctoMap: out = plan_octomap(r); break;
   }
-  out.heuristic = heuristic_name(r.heuristic, kind);
+  out.heuristic = out.heuristic_note.empty() ? heuristic_name(r.heuristic, kind) : "octile";
   out.signatures = search::to_string(r.signatures.value_or(search::EdgeSignatureKind::Exact));
   return out;
 }
@@ -1275,6 +1292,7 @@ json plan_json(const PlanResult& r) {
   j["kind"] = io::to_string(r.kind);
   j["dimension"] = r.dimension;
   j["heuristic"] = r.heuristic;
+  if (!r.heuristic_note.empty()) j["heuristic_note"] = r.heuristic_note;
   j["signatures"] = r.signatures;
   switch (r.kind) {
     case MapKind::Map2D:

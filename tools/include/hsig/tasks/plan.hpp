@@ -169,25 +169,26 @@ struct ScenarioBatchResult {
 
 /// What plan() found, with everything its outputs need.
 struct PlanResult {
-  io::MapKind kind = io::MapKind::Map2D;             ///< the map's kind
-  std::string map;                                   ///< the file, or the demo's description
-  std::vector<int> shape;                            ///< 2-D: {width, height}; grids: the shape (time last)
-  int dimension = 2;                                 ///< D of the skeleton and the paths' points
-  double resolution = 1.0;                           ///< metres (or units) per cell
-  std::vector<double> origin;                        ///< mesh scenes: world position of cell (0, 0, 0)'s lower corner
-  std::optional<int> connectivity;                   ///< grids: the moves per cell
-  std::string heuristic;                             ///< "exact", "octile" or "euclidean"
-  std::string signatures;                            ///< "exact" or "phi"
-  std::optional<double> time_cost;                   ///< time grids
-  std::vector<double> start;                         ///< as cells / coordinates
-  std::vector<double> goal;                          ///< as cells / coordinates
-  std::optional<std::uint32_t> start_vertex;         ///< roadmaps
-  std::optional<std::uint32_t> goal_vertex;          ///< roadmaps
-  std::size_t roadmap_vertices = 0;                  ///< roadmaps
-  std::size_t roadmap_edges = 0;                     ///< roadmaps
-  std::size_t obstacles = 0;                         ///< skeleton components: the length of every signature
-  std::vector<std::vector<double>> obstacle_points;  ///< 2-D maps: representative cells (x, y)
-  std::string skeleton_source;                       ///< "extracted", or the skeleton file
+  io::MapKind kind = io::MapKind::Map2D;  ///< the map's kind
+  std::string map;                        ///< the file, or the demo's description
+  std::vector<int> shape;                 ///< 2-D: {width, height}; grids: the shape (time last)
+  int dimension = 2;                      ///< D of the skeleton and the paths' points
+  double resolution = 1.0;                ///< metres (or units) per cell
+  std::vector<double> origin;             ///< mesh scenes: world position of cell (0, 0, 0)'s lower corner
+  std::optional<int> connectivity;        ///< grids: the moves per cell
+  std::string heuristic;                  ///< "exact", "octile" or "euclidean"
+  std::string heuristic_note;             ///< why the heuristic differs from the one asked for (large grids), or empty
+  std::string signatures;                 ///< "exact" or "phi"
+  std::optional<double> time_cost;        ///< time grids
+  std::vector<double> start;              ///< as cells / coordinates
+  std::vector<double> goal;               ///< as cells / coordinates
+  std::optional<std::uint32_t> start_vertex;                ///< roadmaps
+  std::optional<std::uint32_t> goal_vertex;                 ///< roadmaps
+  std::size_t roadmap_vertices = 0;                         ///< roadmaps
+  std::size_t roadmap_edges = 0;                            ///< roadmaps
+  std::size_t obstacles = 0;                                ///< skeleton components: the length of every signature
+  std::vector<std::vector<double>> obstacle_points;         ///< 2-D maps: representative cells (x, y)
+  std::string skeleton_source;                              ///< "extracted", or the skeleton file
   std::vector<topology::SkeletonCheck> skeleton_checks;     ///< the checks the skeleton passed (or skipped)
   std::size_t speckle = 0;                                  ///< 2-D maps: interior obstacles below --min-obstacle-cells
   std::optional<double> inflate_cells;                      ///< with --inflate: the radius in cells
