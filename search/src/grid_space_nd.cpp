@@ -5,7 +5,6 @@
 #include <stdexcept>
 
 #include "hsig/kernel/exact.hpp"
-#include "hsig/search/detail/parallel.hpp"
 
 namespace hsig::search {
 
@@ -91,31 +90,24 @@ GridSpaceND::GridSpaceND(std::shared_ptr<const kernel::GridND> grid, const kerne
     if (all_targets) box_mask_ = std::move(masks);
   }
   if (kind == EdgeSignatureKind::Exact && shadow_cells) {
-    near_ = std::make_unique<ShadowCells>(grid_->shape, skeleton, kernel::shadow_direction(D, attempt));
-    near_labels_.assign(near_->count() * moves_.offsets.size(), detail::EdgeLabelStore::kUnknown);
+    near_.emplace(ShadowCells(grid_->shape, skeleton, kernel::shadow_direction(D, attempt)), moves_.offsets.size());
   } else {
     labels_.reset(grid_->size() * moves_.offsets.size());
   }
 }
 
-std::size_t GridSpaceND::crossing_edges() const {
-  if (!near_) return labels_.crossing();
-  return static_cast<std::size_t>(std::count_if(near_labels_.begin(), near_labels_.end(), [](std::uint32_t id) {
-    return id != 0 && id != detail::EdgeLabelStore::kUnknown;
-  }));
-}
+std::size_t GridSpaceND::crossing_edges() const { return near_ ? near_->crossing() : labels_.crossing(); }
 
 std::uint32_t GridSpaceND::increment(Vertex v, std::size_t o, Vertex u) const {
   if (near_) {
     // Far from the shadow: no crossing, by construction (ShadowCells).
-    if (!near_->contains(v)) return 0;
-    const std::size_t M = moves_.offsets.size();
-    std::uint32_t& id = near_labels_[near_->rank(v) * M + o];
+    if (!near_->near(v)) return 0;
+    std::uint32_t& id = near_->slot(v, o);
     if (id == detail::EdgeLabelStore::kUnknown) {
       // The edge and its reverse (u is near too: both ends of a crossing edge are), from one exact count.
       const SparseSignature inc = cell_segment_increment(edges_, cell(v), cell(u));
       id = table_.add_increment(inc);
-      if (near_->contains(u)) near_labels_[near_->rank(u) * M + reverse_[o]] = table_.add_increment(negated(inc));
+      if (near_->near(u)) near_->slot(u, reverse_[o]) = table_.add_increment(negated(inc));
     }
     return id;
   }
@@ -129,38 +121,17 @@ std::uint32_t GridSpaceND::increment(Vertex v, std::size_t o, Vertex u) const {
 
 void GridSpaceND::precompute_increments(int threads) {
   if (near_) {
-    // Only the cells near the shadow: their moves in parallel, the ids registered serially in cell order.
-    std::vector<std::uint32_t> cells;
-    cells.reserve(near_->count());
-    near_->for_each([&](std::uint32_t c) { cells.push_back(c); });
-    const std::size_t M = moves_.offsets.size();
-    // Chunks in cell order; each keeps its crossing moves (most moves cross nothing: those are set to 0 at once).
-    const std::size_t chunks = std::max<std::size_t>(1, std::min<std::size_t>(cells.size(), 64 * std::max(1, threads)));
-    std::vector<std::vector<std::pair<std::size_t, SparseSignature>>> found(chunks);
-    detail::parallel_for_chunks(chunks, threads, [&](std::size_t k0, std::size_t k1) {
-      for (std::size_t k = k0; k < k1; ++k)
-        for (std::size_t i = cells.size() * k / chunks; i < cells.size() * (k + 1) / chunks; ++i) {
-          const std::vector<int> a = cell(cells[i]);
-          moves(cells[i], [&](Vertex u, double, std::size_t o) {
-            // Each edge once, from its lower end; the reverse gets the negated increment below.
-            if (u < cells[i] && near_->contains(u)) return;
-            SparseSignature inc = cell_segment_increment(edges_, a, cell(u));
-            if (inc.empty()) {
-              near_labels_[i * M + o] = 0;
-              if (near_->contains(u)) near_labels_[near_->rank(u) * M + reverse_[o]] = 0;
-            } else {
-              found[k].emplace_back(i * M + o, std::move(inc));
-            }
-          });
-        }
+    // Each edge once, from its lower end when both are near; the reverse gets the negated increment.
+    near_->precompute(threads, table_, [&](Vertex v, auto&& emit) {
+      const std::vector<int> a = cell(v);
+      moves(v, [&](Vertex u, double, std::size_t o) {
+        if (u < v && near_->near(u)) return;
+        SparseSignature inc = cell_segment_increment(edges_, a, cell(u));
+        SparseSignature back = negated(inc);
+        emit(v, o, std::move(inc));
+        if (near_->near(u)) emit(u, reverse_[o], std::move(back));
+      });
     });
-    for (std::size_t k = 0; k < chunks; ++k)
-      for (const auto& [j, inc] : found[k]) {
-        near_labels_[j] = table_.add_increment(inc);
-        const std::size_t i = j / M, o = j % M;
-        const Vertex u = static_cast<Vertex>(static_cast<std::int64_t>(cells[i]) + move_offset_[o]);
-        if (near_->contains(u)) near_labels_[near_->rank(u) * M + reverse_[o]] = table_.add_increment(negated(inc));
-      }
     return;
   }
   detail::precompute_edge_labels(

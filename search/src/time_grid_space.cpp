@@ -4,7 +4,6 @@
 #include <cmath>
 
 #include "hsig/kernel/exact.hpp"
-#include "hsig/search/detail/parallel.hpp"
 
 namespace hsig::search {
 
@@ -22,8 +21,7 @@ TimeGridSpace::TimeGridSpace(std::shared_ptr<const kernel::GridND> grid, const k
                              " but the space-time grid is " + std::to_string(D) + "-dimensional");
   moves_ = grid_moves(S, true, true, true);
   if (kind == EdgeSignatureKind::Exact && shadow_cells) {
-    near_ = std::make_unique<ShadowCells>(grid_->shape, skeleton, kernel::shadow_direction(D, attempt));
-    near_labels_.assign(near_->count() * moves_.offsets.size(), detail::EdgeLabelStore::kUnknown);
+    near_.emplace(ShadowCells(grid_->shape, skeleton, kernel::shadow_direction(D, attempt)), moves_.offsets.size());
   } else {
     labels_.reset(grid_->size() * moves_.offsets.size());
   }
@@ -35,30 +33,14 @@ std::uint32_t TimeGridSpace::segment_increment(const std::vector<int>& a, const 
 
 void TimeGridSpace::precompute_increments(int threads) {
   if (near_) {
-    // Only the cells near the shadow (a step v -> u crossing it has both ends there): their steps in parallel, the
-    // ids registered serially in cell order.
-    std::vector<std::uint32_t> cells;
-    cells.reserve(near_->count());
-    near_->for_each([&](std::uint32_t c) { cells.push_back(c); });
-    const std::size_t M = moves_.offsets.size();
-    const std::size_t chunks = std::max<std::size_t>(1, std::min<std::size_t>(cells.size(), 64 * std::max(1, threads)));
-    std::vector<std::vector<std::pair<std::size_t, SparseSignature>>> found(chunks);
-    detail::parallel_for_chunks(chunks, threads, [&](std::size_t k0, std::size_t k1) {
-      for (std::size_t k = k0; k < k1; ++k)
-        for (std::size_t i = cells.size() * k / chunks; i < cells.size() * (k + 1) / chunks; ++i) {
-          if (grid_->occupied[cells[i]]) continue;
-          const std::vector<int> a = cell(cells[i]);
-          moves(cells[i], [&](Vertex, double, std::size_t o, const std::vector<int>& b) {
-            SparseSignature inc = cell_segment_increment(edges_, a, b);
-            if (inc.empty())
-              near_labels_[i * M + o] = 0;
-            else
-              found[k].emplace_back(i * M + o, std::move(inc));
-          });
-        }
+    // A step v -> u crossing the shadow has both ends near it.
+    near_->precompute(threads, table_, [&](Vertex v, auto&& emit) {
+      if (grid_->occupied[v]) return;
+      const std::vector<int> a = cell(v);
+      moves(v, [&](Vertex, double, std::size_t o, const std::vector<int>& b) {
+        emit(v, o, cell_segment_increment(edges_, a, b));
+      });
     });
-    for (const auto& part : found)
-      for (const auto& [j, inc] : part) near_labels_[j] = table_.add_increment(inc);
     return;
   }
   detail::precompute_edge_labels(grid_->size(), moves_.offsets.size(), threads, table_, labels_,
@@ -74,8 +56,8 @@ void TimeGridSpace::precompute_increments(int threads) {
 
 std::uint32_t TimeGridSpace::increment(Vertex v, std::size_t o, const std::vector<int>& b) const {
   if (near_) {
-    if (!near_->contains(v)) return 0;  // far from the shadow: no crossing, by construction (ShadowCells)
-    std::uint32_t& id = near_labels_[near_->rank(v) * moves_.offsets.size() + o];
+    if (!near_->near(v)) return 0;  // far from the shadow: no crossing, by construction (ShadowCells)
+    std::uint32_t& id = near_->slot(v, o);
     if (id == detail::EdgeLabelStore::kUnknown) id = segment_increment(cell(v), b);
     return id;
   }

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <unordered_map>
 #include <vector>
@@ -81,7 +82,7 @@ class GridSpaceND {
   std::size_t crossing_edges() const;
   /// Exact labels: the cells near the shadow, the only ones whose edges are decided by the predicates (every other
   /// edge is 0 by construction); null for phi labels.
-  const ShadowCells* shadow_cells() const { return near_.get(); }
+  const ShadowCells* shadow_cells() const { return near_ ? &near_->cells() : nullptr; }
 
   /// Space concept: the allowed moves from v, f(u, cost), without signatures.
   template <class F>
@@ -195,9 +196,7 @@ class GridSpaceND {
   std::vector<std::size_t> reverse_;       // per move: the index of the opposite move
   std::vector<std::uint64_t> box_mask_;    // per move: its box cells as a mask over the move targets (<= 64 moves)
   mutable detail::EdgeLabelStore labels_;  // phi labels: edge vertex * moves + offset
-  // Exact labels: the cells near the shadow, and their edges' ids by rank * moves + offset (kUnknown: not yet).
-  std::unique_ptr<ShadowCells> near_;
-  mutable std::vector<std::uint32_t> near_labels_;
+  mutable std::optional<detail::NearShadowLabels> near_;  // exact labels: the moves of the cells near the shadow
   CostToGo cost_to_go_;
 };
 

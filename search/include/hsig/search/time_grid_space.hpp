@@ -7,6 +7,7 @@
 #pragma once
 
 #include <cmath>
+#include <optional>
 #include <unordered_map>
 #include <vector>
 
@@ -52,7 +53,7 @@ class TimeGridSpace {
   void precompute_increments(int threads);
   /// Exact labels: the space-time cells near the shadow (every other cell's steps are 0 by construction); null for
   /// phi labels.
-  const ShadowCells* shadow_cells() const { return near_.get(); }
+  const ShadowCells* shadow_cells() const { return near_ ? &near_->cells() : nullptr; }
 
   /// Space concept: the allowed steps from v, f(u, cost), without signatures.
   template <class F>
@@ -126,10 +127,8 @@ class TimeGridSpace {
   EdgeIncrements edges_;
   double time_cost_;
   GridMoves moves_;  // spatial moves, waiting (all zero) included; boxes include the origin (checked at t + 1)
-  mutable detail::EdgeLabelStore labels_;  // phi labels: step vertex * moves + move
-  // Exact labels: the space-time cells near the shadow, and their steps' ids by rank * moves + move.
-  std::unique_ptr<ShadowCells> near_;
-  mutable std::vector<std::uint32_t> near_labels_;
+  mutable detail::EdgeLabelStore labels_;                 // phi labels: step vertex * moves + move
+  mutable std::optional<detail::NearShadowLabels> near_;  // exact labels: the steps of the cells near the shadow
   CostToGo cost_to_go_;
 };
 

@@ -1,5 +1,5 @@
 // Edge labels of grid-like spaces (internal): two bits per edge plus a hash entry per crossing edge, and their
-// parallel precomputation.
+// parallel precomputation; or, for exact labels, an id per move of the cells near the skeleton's shadow only.
 #pragma once
 
 #include <algorithm>
@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "hsig/search/detail/parallel.hpp"
+#include "hsig/search/shadow_cells.hpp"
 #include "hsig/search/signature_table.hpp"
 
 namespace hsig::search::detail {
@@ -69,5 +70,54 @@ void precompute_edge_labels(std::size_t vertices, std::size_t moves, int threads
     for (const auto& [edge, inc] : part) store.set(edge, table.add_increment(inc));
   store.mark_all_labelled();
 }
+
+// Exact labels of a grid-like space whose crossing edges all have both ends among the cells near the skeleton's
+// shadow (ShadowCells): an id per (near cell, move), kUnknown until decided; every move from another cell crosses
+// nothing (0) by construction.
+class NearShadowLabels {
+ public:
+  NearShadowLabels(ShadowCells cells, std::size_t moves)
+      : cells_(std::move(cells)), moves_(moves), ids_(cells_.count() * moves, EdgeLabelStore::kUnknown) {}
+  const ShadowCells& cells() const { return cells_; }
+  bool near(std::uint32_t v) const { return cells_.contains(v); }
+  // The id of move o from near cell v (kUnknown: not decided yet).
+  std::uint32_t& slot(std::uint32_t v, std::size_t o) { return ids_[cells_.rank(v) * moves_ + o]; }
+  // Decided moves that cross something.
+  std::size_t crossing() const {
+    return static_cast<std::size_t>(std::count_if(
+        ids_.begin(), ids_.end(), [](std::uint32_t id) { return id != 0 && id != EdgeLabelStore::kUnknown; }));
+  }
+  // Decides every move of the near cells up front: label_cell(v, emit) calls emit(w, o, increment) for the moves it
+  // decides (w a near cell; each (w, o) from one call only).  Cells run in parallel on `threads` threads; the
+  // crossing increments are registered in `table` serially in cell order, so ids do not depend on the thread count.
+  template <class LabelCell>
+  void precompute(int threads, SignatureTable& table, LabelCell&& label_cell) {
+    std::vector<std::uint32_t> cells;
+    cells.reserve(cells_.count());
+    cells_.for_each([&](std::uint32_t c) { cells.push_back(c); });
+    // Chunks in cell order; each keeps its crossing moves (most cross nothing: those are set to 0 at once).
+    const std::size_t chunks = std::max<std::size_t>(
+        1, std::min<std::size_t>(cells.size(), 64 * static_cast<std::size_t>(std::max(1, threads))));
+    std::vector<std::vector<std::pair<std::size_t, SparseSignature>>> found(chunks);
+    parallel_for_chunks(chunks, threads, [&](std::size_t k0, std::size_t k1) {
+      for (std::size_t k = k0; k < k1; ++k)
+        for (std::size_t i = cells.size() * k / chunks; i < cells.size() * (k + 1) / chunks; ++i)
+          label_cell(cells[i], [&](std::uint32_t w, std::size_t o, SparseSignature&& inc) {
+            const std::size_t j = cells_.rank(w) * moves_ + o;
+            if (inc.empty())
+              ids_[j] = 0;
+            else
+              found[k].emplace_back(j, std::move(inc));
+          });
+    });
+    for (const auto& part : found)
+      for (const auto& [j, inc] : part) ids_[j] = table.add_increment(inc);
+  }
+
+ private:
+  ShadowCells cells_;
+  std::size_t moves_;
+  std::vector<std::uint32_t> ids_;
+};
 
 }  // namespace hsig::search::detail
