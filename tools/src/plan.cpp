@@ -458,6 +458,23 @@ void add_collapse(PlanResult& out, const PlanRequest& r, const search::Collapsed
   out.collapse = std::move(c);
 }
 
+// --inflate on a grid's cells: the occupied cells that are not unknown (`unknown` may be empty) grow by `radius`
+// cells; the free cells that closes become occupied, and are returned (a flag per cell) and counted in `out`.
+std::vector<std::uint8_t> inflate_grid(std::vector<std::uint8_t>& occupied, const std::vector<int>& shape,
+                                       const std::vector<std::uint8_t>& unknown, double radius, PlanResult& out) {
+  out.inflate_cells = radius;
+  std::vector<std::uint8_t> sources = occupied;
+  for (std::size_t i = 0; i < unknown.size(); ++i) sources[i] = sources[i] && !unknown[i];
+  const auto grown = kernel::inflate_cells(sources, shape, radius);
+  std::vector<std::uint8_t> closed(occupied.size(), 0);
+  for (std::size_t i = 0; i < occupied.size(); ++i)
+    if (grown[i] && !occupied[i]) {
+      occupied[i] = closed[i] = 1;
+      ++out.inflated;
+    }
+  return closed;
+}
+
 // --unknown and --inflate on a 2-D map, before anything else sees its cells: the unknown cells block or not, and the
 // occupied ones (not the unknown ones) grow by the radius.
 void apply_map_options(const PlanRequest& r, kernel::GridMap2D& map, PlanResult& out) {
@@ -474,19 +491,8 @@ void apply_map_options(const PlanRequest& r, kernel::GridMap2D& map, PlanResult&
                                        ": it has no unknown cells (ROS map_server maps, .yaml, have them)");
   }
   if (!r.inflate) return;
-  const double cells = map.world_coordinates ? *r.inflate / map.resolution : *r.inflate;
-  out.inflate_cells = cells;
-  std::vector<std::uint8_t> sources = occ;
-  if (!map.unknown.empty())
-    for (std::size_t i = 0; i < occ.size(); ++i) sources[i] = sources[i] && !map.unknown[i];
-  const auto grown = kernel::inflate_cells(sources, {map.grid.width, map.grid.height}, cells);
-  out.inflated_cells.assign(occ.size(), 0);
-  for (std::size_t i = 0; i < occ.size(); ++i)
-    if (grown[i] && !occ[i]) {
-      occ[i] = 1;
-      out.inflated_cells[i] = 1;
-      ++out.inflated;
-    }
+  out.inflated_cells = inflate_grid(occ, {map.grid.width, map.grid.height}, map.unknown,
+                                    map.world_coordinates ? *r.inflate / map.resolution : *r.inflate, out);
 }
 
 // A 2-D map made ready for searches: read, --unknown and --inflate applied, its skeleton points (extracted or the
@@ -805,16 +811,7 @@ PlanResult plan_nd(const PlanRequest& r) {
   kernel::GridND read = io::read_grid_json(r.map);
   PlanResult out;
   std::vector<std::uint8_t> inflated;  // the cells --inflate closed, for the start and goal messages
-  if (r.inflate) {
-    out.inflate_cells = *r.inflate;
-    const auto grown = kernel::inflate_cells(read.occupied, read.shape, *r.inflate);
-    inflated.assign(grown.size(), 0);
-    for (std::size_t i = 0; i < grown.size(); ++i)
-      if (grown[i] && !read.occupied[i]) {
-        read.occupied[i] = inflated[i] = 1;
-        ++out.inflated;
-      }
-  }
+  if (r.inflate) inflated = inflate_grid(read.occupied, read.shape, {}, *r.inflate, out);
   auto grid = std::make_shared<const kernel::GridND>(std::move(read));
   const int D = grid->dims();
   const kernel::Chain skeleton = grid_skeleton_for(r, *grid, "grid", out);
@@ -1109,19 +1106,7 @@ PlanResult plan_octomap(const PlanRequest& r) {
   out.unknown = o.unknown_free ? "free" : "occupied";
   for (auto u : m.unknown) out.unknown_count += u;
   std::vector<std::uint8_t> inflated;
-  if (r.inflate) {
-    const double cells = *r.inflate / m.resolution;
-    out.inflate_cells = cells;
-    std::vector<std::uint8_t> sources(m.grid.occupied.size());
-    for (std::size_t i = 0; i < sources.size(); ++i) sources[i] = m.grid.occupied[i] && !m.unknown[i];
-    const auto grown = kernel::inflate_cells(sources, m.grid.shape, cells);
-    inflated.assign(grown.size(), 0);
-    for (std::size_t i = 0; i < grown.size(); ++i)
-      if (grown[i] && !m.grid.occupied[i]) {
-        m.grid.occupied[i] = inflated[i] = 1;
-        ++out.inflated;
-      }
-  }
+  if (r.inflate) inflated = inflate_grid(m.grid.occupied, m.grid.shape, m.unknown, *r.inflate / m.resolution, out);
   auto grid = std::make_shared<const kernel::GridND>(std::move(m.grid));
   const kernel::Chain skeleton = grid_skeleton_for(r, *grid, "octomap", out);
   const auto unknown = std::move(m.unknown);
@@ -1171,6 +1156,11 @@ PlanResult plan(const PlanRequest& r) {
 
 namespace {
 
+// The `inflate` object of both results, with --inflate.
+void add_inflate_json(json& j, const PlanResult& r) {
+  if (r.inflate_cells) j["inflate"] = json{{"radius_cells", *r.inflate_cells}, {"cells_closed", r.inflated}};
+}
+
 json batch_json(const PlanResult& r) {
   const ScenarioBatchResult& b = *r.batch;
   json j;
@@ -1181,7 +1171,7 @@ json batch_json(const PlanResult& r) {
   j["connectivity"] = *r.connectivity;
   j["heuristic"] = r.heuristic;
   j["obstacles"] = r.obstacles;
-  if (r.inflate_cells) j["inflate"] = json{{"radius_cells", *r.inflate_cells}, {"cells_closed", r.inflated}};
+  add_inflate_json(j, r);
   j["comparable"] = b.comparable;
   if (!b.comparable) j["rule_difference"] = b.rule_difference;
   json rows = json::array();
@@ -1316,7 +1306,7 @@ json plan_json(const PlanResult& r) {
       break;
   }
   if (r.connectivity) j["connectivity"] = *r.connectivity;
-  if (r.inflate_cells) j["inflate"] = json{{"radius_cells", *r.inflate_cells}, {"cells_closed", r.inflated}};
+  add_inflate_json(j, r);
   if (r.unknown) j["unknown"] = json{{"treated_as", *r.unknown}, {"cells", r.unknown_count}};
   if (r.time_cost) j["time_cost"] = *r.time_cost;
   auto numbers = [&](const std::vector<double>& v) {
