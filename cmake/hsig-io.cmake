@@ -11,7 +11,7 @@ find_package(octomap REQUIRED)
 hsig_library(io SOURCES
   io/src/file_kind.cpp io/src/input_file.cpp io/src/json_read.cpp io/src/chain_json.cpp io/src/chain_files.cpp
   io/src/bcc.cpp io/src/output_set.cpp io/src/map2d.cpp io/src/svg.cpp io/src/grid_json.cpp io/src/roadmap_graph.cpp
-  io/src/polylines.cpp io/src/scenarios.cpp io/src/mesh_assimp.cpp io/src/mesh_repair.cpp io/src/linking_certificate.cpp io/src/child_process.cpp
+  io/src/polylines.cpp io/src/scenarios.cpp io/src/mesh_assimp.cpp io/src/mesh_repair.cpp io/src/linking_certificate.cpp io/src/child_process.cpp io/src/fd_io.cpp
   io/src/octomap.cpp)
 target_link_libraries(hsig_io PUBLIC hsig::kernel nlohmann_json::nlohmann_json
   PRIVATE PNG::PNG yaml-cpp Boost::graph assimp::assimp CGAL::CGAL octomap octomath)

@@ -11,6 +11,7 @@
 #include <iostream>
 #include <mutex>
 
+#include "hsig/io/detail/fd_io.hpp"
 #include "hsig/kernel/errors.hpp"
 
 namespace fs = std::filesystem;
@@ -44,22 +45,6 @@ struct PendingGuard {
   std::pair<int, void (*)(int)> old_[3];
   int n_ = 0;
 };
-
-// Writes all of `content` to an open descriptor; false on any error.
-bool write_all(int fd, const std::string& content) {
-  const char* p = content.data();
-  std::size_t left = content.size();
-  while (left > 0) {
-    const ssize_t n = ::write(fd, p, left);
-    if (n < 0) {
-      if (errno == EINTR) continue;
-      return false;
-    }
-    p += n;
-    left -= static_cast<std::size_t>(n);
-  }
-  return true;
-}
 
 // The file a path finally names: symlinks followed (relative ones against their own folder).
 std::string resolve_links(const std::string& path) {
@@ -135,7 +120,7 @@ void OutputSet::commit() {
     // The permissions the file would get from a plain open, or those of the file it replaces.
     struct stat old {};
     ::fchmod(fd, ::stat(j.target.c_str(), &old) == 0 ? (old.st_mode & 07777) : (0666 & ~mask));
-    const bool ok = write_all(fd, *j.content) && ::fsync(fd) == 0;
+    const bool ok = detail::write_all(fd, j.content->data(), j.content->size()) && ::fsync(fd) == 0;
     const std::string why = ok ? "" : std::strerror(errno);
     if (::close(fd) != 0 || !ok) {
       cleanup();
@@ -160,7 +145,7 @@ void OutputSet::commit() {
     }
     const int fd = ::open(j.target.c_str(), O_WRONLY | O_NOCTTY);
     if (fd < 0) throw InputError(j.shown + ": cannot open for writing: " + std::strerror(errno));
-    const bool ok = write_all(fd, *j.content);
+    const bool ok = detail::write_all(fd, j.content->data(), j.content->size());
     ::close(fd);
     if (!ok) throw InputError(j.shown + ": write failed");
   }

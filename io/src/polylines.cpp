@@ -8,14 +8,48 @@
 
 namespace hsig::io {
 
+namespace {
+
+// What the polyline writers share, for Polyline and ScenePolyline alike (`points`, `closed`).
+template <class Line>
+std::size_t edge_count(const std::vector<Line>& lines) {
+  std::size_t edges = 0;
+  for (const auto& l : lines) edges += l.points.size() < 2 ? 0 : l.points.size() - (l.closed ? 0 : 1);
+  return edges;
+}
+
+// The PLY edges of the lines, whose vertices are numbered from `base` in order.
+template <class Line>
+void ply_edges(std::ostream& s, const std::vector<Line>& lines, std::size_t base) {
+  for (const auto& l : lines) {
+    const std::size_t n = l.points.size();
+    if (n >= 2) {
+      for (std::size_t i = 0; i + 1 < n; ++i) s << base + i << " " << base + i + 1 << "\n";
+      if (l.closed) s << base + n - 1 << " " << base << "\n";
+    }
+    base += n;
+  }
+}
+
+// The OBJ `l` line of a polyline of n vertices numbered from `base` (nothing below two vertices).
+void obj_line(std::ostream& s, std::size_t n, bool closed, std::size_t base) {
+  if (n < 2) return;
+  s << "l";
+  for (std::size_t i = 0; i < n; ++i) s << " " << base + i;
+  if (closed) s << " " << base;
+  s << "\n";
+}
+
+}  // namespace
+
 std::string polylines_text(const std::vector<Polyline>& lines, bool obj) {
   std::ostringstream s;
   s << std::setprecision(17);
-  std::size_t vertices = 0, edges = 0;
+  std::size_t vertices = 0;
+  const std::size_t edges = edge_count(lines);
   bool has_t = false;
   for (const auto& l : lines) {
     vertices += l.points.size();
-    edges += l.points.size() < 2 ? 0 : l.points.size() - (l.closed ? 0 : 1);
     for (const auto& p : l.points) has_t = has_t || p.size() >= 4;
   }
   auto coord = [](const std::vector<double>& v, std::size_t i) { return i < v.size() ? v[i] : 0.0; };
@@ -30,15 +64,7 @@ std::string polylines_text(const std::vector<Polyline>& lines, bool obj) {
         if (has_t) s << " " << coord(v, 3);
         s << " " << k << "\n";
       }
-    std::size_t base = 0;
-    for (const auto& l : lines) {
-      const std::size_t n = l.points.size();
-      if (n >= 2) {
-        for (std::size_t i = 0; i + 1 < n; ++i) s << base + i << " " << base + i + 1 << "\n";
-        if (l.closed) s << base + n - 1 << " " << base << "\n";
-      }
-      base += n;
-    }
+    ply_edges(s, lines, 0);
     return s.str();
   }
   s << "# hsig polylines: one object per polyline" << (has_t ? "; t of each vertex in a comment" : "") << "\n";
@@ -50,12 +76,7 @@ std::string polylines_text(const std::vector<Polyline>& lines, bool obj) {
       if (has_t) s << " # t " << coord(v, 3);
       s << "\n";
     }
-    if (l.points.size() >= 2) {
-      s << "l";
-      for (std::size_t i = 0; i < l.points.size(); ++i) s << " " << base + i;
-      if (l.closed) s << " " << base;
-      s << "\n";
-    }
+    obj_line(s, l.points.size(), l.closed, base);
     base += l.points.size();
   }
   return s.str();
@@ -118,11 +139,9 @@ std::string scene_text(const Scene3D& sc, bool obj) {
     }
     faces.push_back(f);
   }
-  std::size_t line_vertices = 0, line_edges = 0;
-  for (const auto& l : sc.lines) {
-    line_vertices += l.points.size();
-    line_edges += l.points.size() < 2 ? 0 : l.points.size() - (l.closed ? 0 : 1);
-  }
+  std::size_t line_vertices = 0;
+  for (const auto& l : sc.lines) line_vertices += l.points.size();
+  const std::size_t line_edges = edge_count(sc.lines);
   std::ostringstream s;
   s << std::setprecision(10);
   auto world = [&](const std::array<int, 3>& c, int d) { return sc.origin[d] + c[d] * sc.voxel; };
@@ -143,15 +162,7 @@ std::string scene_text(const Scene3D& sc, bool obj) {
     for (const auto& l : sc.lines)
       for (const auto& p : l.points) s << p[0] << " " << p[1] << " " << p[2] << " " << rgb(l.colour, 1) << "\n";
     for (const auto& f : faces) s << "4 " << f[0] << " " << f[1] << " " << f[2] << " " << f[3] << "\n";
-    std::size_t base = corners.size();
-    for (const auto& l : sc.lines) {
-      const std::size_t n = l.points.size();
-      if (n >= 2) {
-        for (std::size_t i = 0; i + 1 < n; ++i) s << base + i << " " << base + i + 1 << "\n";
-        if (l.closed) s << base + n - 1 << " " << base << "\n";
-      }
-      base += n;
-    }
+    ply_edges(s, sc.lines, corners.size());
     return s.str();
   }
   s << "# hsig scene: vertex colours (r g b in [0, 1]) after the coordinates, as MeshLab reads them\no obstacles\n";
@@ -164,12 +175,7 @@ std::string scene_text(const Scene3D& sc, bool obj) {
     s << "o " << (l.name.empty() ? "polyline" : l.name) << "\n";
     for (const auto& p : l.points)
       s << "v " << p[0] << " " << p[1] << " " << p[2] << " " << rgb(l.colour, 1 / 255.0) << "\n";
-    if (l.points.size() >= 2) {
-      s << "l";
-      for (std::size_t i = 0; i < l.points.size(); ++i) s << " " << base + i;
-      if (l.closed) s << " " << base;
-      s << "\n";
-    }
+    obj_line(s, l.points.size(), l.closed, base);
     base += l.points.size();
   }
   return s.str();

@@ -7,11 +7,9 @@
 #include <functional>
 #include <string>
 
-namespace hsig::io::detail {
+#include "hsig/io/detail/fd_io.hpp"
 
-/// Writes or reads exactly n bytes (retrying after EINTR); false on an error or an early end of the pipe.
-bool write_all(int fd, const void* data, std::size_t n);
-bool read_all(int fd, void* data, std::size_t n);
+namespace hsig::io::detail {
 
 /// Limits of the child.
 struct ChildLimits {
