@@ -6,9 +6,11 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <initializer_list>
 #include <iostream>
 #include <optional>
 #include <string>
+#include <utility>
 
 #include "hsig/io/output_set.hpp"
 #include "hsig/tasks/errors.hpp"
@@ -49,6 +51,19 @@ struct TerminalProgress {
   }
   ~TerminalProgress() { finish(); }
 };
+
+// The value a named choice stands for; anything else is an OptionError listing the names ("must be a, b or c").
+template <class T>
+T choice(const std::string& text, const std::string& option, std::initializer_list<std::pair<const char*, T>> values) {
+  std::string names;
+  std::size_t i = 0;
+  for (const auto& [name, value] : values) {
+    if (text == name) return value;
+    names += std::string(i == 0 ? "" : i + 1 == values.size() ? " or " : ", ") + name;
+    ++i;
+  }
+  throw OptionError(option, "must be " + names + ", not '" + text + "'");
+}
 
 std::size_t default_max_memory() {
   const long pages = ::sysconf(_SC_PHYS_PAGES), page = ::sysconf(_SC_PAGESIZE);
@@ -383,29 +398,19 @@ int main(int argc, char** argv) {
       pq.classes = static_cast<std::size_t>(integer(p_classes, "--classes", 1, 1000000));
     }
     if (o_inflate->count()) pq.inflate = num(p_inflate, "--inflate");
-    if (o_unknown->count()) {
-      if (p_unknown == "occupied")
-        pq.unknown = hsig::tasks::UnknownCells::Occupied;
-      else if (p_unknown == "free")
-        pq.unknown = hsig::tasks::UnknownCells::Free;
-      else
-        throw OptionError("--unknown", "must be occupied or free, not '" + p_unknown + "'");
-    }
+    using hsig::tasks::UnknownCells;
+    if (o_unknown->count())
+      pq.unknown = choice<UnknownCells>(p_unknown, "--unknown",
+                                        {{"occupied", UnknownCells::Occupied}, {"free", UnknownCells::Free}});
     if (o_conn->count()) pq.connectivity = static_cast<int>(integer(p_conn, "--connectivity", 1, 6560));
-    if (p_heur == "exact")
-      pq.heuristic = hsig::tasks::Heuristic::Exact;
-    else if (p_heur == "octile" || p_heur == "euclidean")
-      pq.heuristic = hsig::tasks::Heuristic::Geometric;
-    else
-      throw OptionError("--heuristic", "must be exact, octile or euclidean, not '" + p_heur + "'");
-    if (o_sigs->count()) {
-      if (p_sigs == "exact")
-        pq.signatures = hsig::search::EdgeSignatureKind::Exact;
-      else if (p_sigs == "phi")
-        pq.signatures = hsig::search::EdgeSignatureKind::Phi;
-      else
-        throw OptionError("--signatures", "must be exact or phi, not '" + p_sigs + "'");
-    }
+    using hsig::tasks::Heuristic;
+    pq.heuristic = choice<Heuristic>(
+        p_heur, "--heuristic",
+        {{"exact", Heuristic::Exact}, {"octile", Heuristic::Geometric}, {"euclidean", Heuristic::Geometric}});
+    using hsig::search::EdgeSignatureKind;
+    if (o_sigs->count())
+      pq.signatures = choice<EdgeSignatureKind>(p_sigs, "--signatures",
+                                                {{"exact", EdgeSignatureKind::Exact}, {"phi", EdgeSignatureKind::Phi}});
     if (o_min_cells->count())
       pq.min_obstacle_cells = static_cast<std::size_t>(integer(p_min_cells, "--min-obstacle-cells", 0, 1LL << 31));
     if (o_collapse_cost->count()) pq.collapse_cost = num(p_collapse_cost, "--collapse-cost");
