@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <string>
 #include <vector>
 
@@ -37,6 +38,12 @@ inline CliRun run_cli(const std::string& args) {
   r.err.assign(std::istreambuf_iterator<char>(e), {});
   std::filesystem::remove(err_file);
   return r;
+}
+
+// A file's bytes ("" when it cannot be read).
+inline std::string slurp(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
 }
 
 // A fresh, empty directory for one test's files, removed with the object.

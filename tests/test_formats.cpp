@@ -100,8 +100,7 @@ TEST(Formats, MapFormatsAgree) {
 TEST(Formats, OctoMapExampleIsReproducible) {
   hsig::test::TempDir d("hsig_octomap_make");
   ASSERT_EQ(std::system((std::string(HSIG_MAKE_OCTOMAP) + " " + (d / "r.bt")).c_str()), 0);
-  std::ifstream a(d / "r.bt", std::ios::binary), b(use("rings.bt"), std::ios::binary);
-  const std::string x((std::istreambuf_iterator<char>(a)), {}), y((std::istreambuf_iterator<char>(b)), {});
+  const std::string x = hsig::test::slurp(d / "r.bt"), y = hsig::test::slurp(use("rings.bt"));
   EXPECT_FALSE(x.empty());
   EXPECT_EQ(x, y);
 }
@@ -211,8 +210,7 @@ TEST(Formats, OctoMapOptionsWorkOrAreRefused) {
 
 // Every file of data/formats/ is read by a test above and listed in its README.
 TEST(Formats, EveryExampleIsUsedAndListed) {
-  std::ifstream in(kFormats + "README.md");
-  const std::string readme((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string readme = hsig::test::slurp(kFormats + "README.md");
   std::size_t files = 0;
   for (const auto& e : fs::directory_iterator(kFormats)) {
     const std::string name = e.path().filename().string();

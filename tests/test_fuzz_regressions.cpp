@@ -6,9 +6,9 @@
 
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 
 #include "../fuzz/reader_targets.hpp"
+#include "cli_support.hpp"
 
 namespace fs = std::filesystem;
 
@@ -16,12 +16,7 @@ namespace {
 
 const fs::path kFuzzData = fs::path(HSIG_SOURCE_DIR) / "data" / "fuzz";
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using hsig::test::slurp;
 
 class FuzzRegressions : public ::testing::TestWithParam<std::string> {};
 
@@ -54,7 +49,7 @@ TEST_P(FuzzRegressions, EveryInputIsReadOrRefused) {
 
 INSTANTIATE_TEST_SUITE_P(Readers, FuzzRegressions,
                          ::testing::Values("chain_json", "obj", "ply", "bcc", "certificate", "pgm", "png", "ros_yaml",
-                                           "movingai", "scen", "octomap", "octomap_ot", "grid_json", "time_json", "graphml", "graphviz",
-                                           "mesh_off", "mesh_stl", "mesh_soup", "options"));
+                                           "movingai", "scen", "octomap", "octomap_ot", "grid_json", "time_json",
+                                           "graphml", "graphviz", "mesh_off", "mesh_stl", "mesh_soup", "options"));
 
 }  // namespace

@@ -22,16 +22,12 @@
 namespace {
 
 using hsig::test::run_cli;
+using hsig::test::slurp;
 using hsig::test::TempDir;
 using nlohmann::json;
 
 const std::string kData = std::string(HSIG_SOURCE_DIR) + "/data/";
 const std::string kMovingAi = kData + "external/movingai/";
-
-std::string slurp(const std::string& path) {
-  std::ifstream in(path);
-  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-}
 
 // ---- inflation ------------------------------------------------------------------------------------------------
 
@@ -514,9 +510,11 @@ TEST(CommandLine, ReadmeSynopsisMatchesHelp) {
         EXPECT_TRUE(said) << sub << ": " << line;
       }
     }
-    for (const auto& o : synopsis[sub])
-      if (o.rfind("--", 0) == 0)
+    for (const auto& o : synopsis[sub]) {
+      if (o.rfind("--", 0) == 0) {
         EXPECT_TRUE(help_long.count(o)) << "the README's hsig " << sub << " " << o << " does not exist";
+      }
+    }
   }
   EXPECT_TRUE(synopsis[""].count("--version"));
   const auto v = run_cli("--version");
