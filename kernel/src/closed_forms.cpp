@@ -1,6 +1,7 @@
 #include "hsig/kernel/closed_forms.hpp"
 
 #include <cmath>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -127,13 +128,14 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kMoreBits = 6.123233995736765886130E-17;  // pi/2 - double(pi/2)
 
-inline double atan_core(double x) {
-  const double ax = std::abs(x);
-  const bool big = ax > 2.41421356237309504880;  // tan(3 pi / 8)
-  const bool mid = !big & (ax > 0.66);
-  // Numerator and denominator are selected, then divided once: no branch, so the loops calling this vectorize.
-  const double num = big ? -1.0 : mid ? ax - 1.0 : ax;
-  const double den = big ? ax : mid ? ax + 1.0 : 1.0;
+// atan2(y, x) in [-pi, pi] with Cephes' atan on a reduced argument chosen from |x| and |y| directly: two divisions
+// (the reduction's and the rational function's) and no branch, so the loops calling it vectorize.
+inline double atan2_vec(double y, double x) {
+  const double ay = std::abs(y), ax = std::abs(x);
+  const bool big = ay > 2.41421356237309504880 * ax;  // |y/x| > tan(3 pi / 8)
+  const bool mid = !big & (ay > 0.66 * ax);
+  const double num = big ? -ax : mid ? ay - ax : ay;
+  const double den = big ? ay : mid ? ay + ax : ax;
   const double xr = num / den;
   const double y0 = big ? 0.5 * kPi : mid ? 0.25 * kPi : 0.0;
   const double corr = big ? kMoreBits : mid ? 0.5 * kMoreBits : 0.0;
@@ -148,41 +150,86 @@ inline double atan_core(double x) {
        4.853903996359136964868E2) *
           z +
       1.945506571482613964425E2;
-  const double r = y0 + ((xr * z * p / q + xr) + corr);
-  return std::copysign(r, x);
+  const double r = y0 + ((xr * z * p / q + xr) + corr);  // atan(|y| / |x|) in [0, pi/2]
+  return std::copysign(x < 0 ? kPi - r : r, y);
 }
 
-// Vector part of segment_row_sum: per pair value and a flag for pairs that need the careful scalar path.
+// The pair term of segment p1 -> p2 against q1 -> q2 from the corner vectors a = q1 - p1, b = q1 - p2, c = q2 - p2,
+// d = q2 - p1 and their lengths: the two half solid angles of the triangles (a, b, c) and (a, c, d), added as one
+// atan2 of the angle-addition pair (both lie in (-pi/2, pi/2) when den > 0).  NaN where the half-angle formula
+// would lose more than three digits to rounding (den small against its terms), for the caller's careful path.
+inline double pair_term(double a0, double a1, double a2, double b0, double b1, double b2, double c0, double c1,
+                        double c2, double d0, double d1, double d2, double la, double lb, double lc, double ld) {
+  const double det = a0 * (b1 * c2 - b2 * c1) - a1 * (b0 * c2 - b2 * c0) + a2 * (b0 * c1 - b1 * c0);
+  const double ab = a0 * b0 + a1 * b1 + a2 * b2, bc = b0 * c0 + b1 * c1 + b2 * c2, ca = c0 * a0 + c1 * a1 + c2 * a2;
+  const double ad = a0 * d0 + a1 * d1 + a2 * d2, dc = d0 * c0 + d1 * c1 + d2 * c2;
+  const double t1 = la * lb * lc, t2 = ab * lc, t3 = bc * la, t4 = ca * lb;
+  const double u1 = la * ld * lc, u2 = ad * lc, u3 = dc * la, u4 = ca * ld;
+  const double den1 = t1 + t2 + t3 + t4, den2 = u1 + u2 + u3 + u4;
+  const double s1 = std::abs(t1) + std::abs(t2) + std::abs(t3) + std::abs(t4);
+  const double s2 = std::abs(u1) + std::abs(u2) + std::abs(u3) + std::abs(u4);
+  const double Y = det * (den1 + den2), X = den1 * den2 - det * det;
+  const bool ok = (den1 > 1e-3 * s1) & (den2 > 1e-3 * s2) & (X != 0);
+  return ok ? atan2_vec(Y, X) * (0.5 / kPi) : std::numeric_limits<double>::quiet_NaN();
+}
+
+// Vector part of segment_row_sum: the pair term of p1 -> p2 against each segment (NaN: take the careful path).
 HSIG_AVX2_CLONES void segment_row_kernel(double p1x, double p1y, double p1z, double p2x, double p2y, double p2z,
                                          const double* __restrict ax, const double* __restrict ay,
                                          const double* __restrict az, const double* __restrict bx,
                                          const double* __restrict by, const double* __restrict bz, std::size_t n,
-                                         double* __restrict out, unsigned char* __restrict bad) {
+                                         double* __restrict out) {
 #pragma omp simd
   for (std::size_t j = 0; j < n; ++j) {
-    // a = q1 - p1, b = q1 - p2, c = q2 - p2, d = q2 - p1
     const double a0 = ax[j] - p1x, a1 = ay[j] - p1y, a2 = az[j] - p1z;
     const double b0 = ax[j] - p2x, b1 = ay[j] - p2y, b2 = az[j] - p2z;
     const double c0 = bx[j] - p2x, c1 = by[j] - p2y, c2 = bz[j] - p2z;
     const double d0 = bx[j] - p1x, d1 = by[j] - p1y, d2 = bz[j] - p1z;
-    const double la = std::sqrt(a0 * a0 + a1 * a1 + a2 * a2), lb = std::sqrt(b0 * b0 + b1 * b1 + b2 * b2);
-    const double lc = std::sqrt(c0 * c0 + c1 * c1 + c2 * c2), ld = std::sqrt(d0 * d0 + d1 * d1 + d2 * d2);
-    const double det = a0 * (b1 * c2 - b2 * c1) - a1 * (b0 * c2 - b2 * c0) + a2 * (b0 * c1 - b1 * c0);
-    const double ab = a0 * b0 + a1 * b1 + a2 * b2, bc = b0 * c0 + b1 * c1 + b2 * c2, ca = c0 * a0 + c1 * a1 + c2 * a2;
-    const double ad = a0 * d0 + a1 * d1 + a2 * d2, dc = d0 * c0 + d1 * c1 + d2 * c2;
-    const double t1 = la * lb * lc, t2 = ab * lc, t3 = bc * la, t4 = ca * lb;
-    const double u1 = la * ld * lc, u2 = ad * lc, u3 = dc * la, u4 = ca * ld;
-    const double den1 = t1 + t2 + t3 + t4, den2 = u1 + u2 + u3 + u4;
-    const double s1 = std::abs(t1) + std::abs(t2) + std::abs(t3) + std::abs(t4);
-    const double s2 = std::abs(u1) + std::abs(u2) + std::abs(u3) + std::abs(u4);
-    // Both half-angles in (-pi/2, pi/2) (den > 0): their sum is one atan2 of the angle-addition pair.
-    const double Y = det * (den1 + den2), X = den1 * den2 - det * det;
-    const double base = atan_core(Y / X);
-    const double angle = base + (X < 0 ? std::copysign(kPi, Y) : 0.0);
-    out[j] = angle * (0.5 / kPi);
-    const bool ok = (den1 > 1e-3 * s1) & (den2 > 1e-3 * s2) & (X != 0);
-    bad[j] = ok ? 0 : 1;
+    out[j] = pair_term(a0, a1, a2, b0, b1, b2, c0, c1, c2, d0, d1, d2, std::sqrt(a0 * a0 + a1 * a1 + a2 * a2),
+                       std::sqrt(b0 * b0 + b1 * b1 + b2 * b2), std::sqrt(c0 * c0 + c1 * c1 + c2 * c2),
+                       std::sqrt(d0 * d0 + d1 * d1 + d2 * d2));
   }
+}
+
+// Distances from p to every vertex of a polyline set.
+HSIG_AVX2_CLONES void distance_row(double px, double py, double pz, const double* __restrict x,
+                                   const double* __restrict y, const double* __restrict z, std::size_t n,
+                                   double* __restrict out) {
+#pragma omp simd
+  for (std::size_t k = 0; k < n; ++k) {
+    const double dx = x[k] - px, dy = y[k] - py, dz = z[k] - pz;
+    out[k] = std::sqrt(dx * dx + dy * dy + dz * dz);
+  }
+}
+
+// Vector part of polyline_pair_sum: the pair term of p1 -> p2 against the segment from vertex j to vertex j + 1 of
+// the polyline set, for j < n, given the vertices' distances r1 from p1 and r2 from p2 (no square root here).
+HSIG_AVX2_CLONES void polyline_row_kernel(double p1x, double p1y, double p1z, double p2x, double p2y, double p2z,
+                                          const double* __restrict x, const double* __restrict y,
+                                          const double* __restrict z, const double* __restrict r1,
+                                          const double* __restrict r2, std::size_t n, double* __restrict out) {
+#pragma omp simd
+  for (std::size_t j = 0; j < n; ++j) {
+    const double a0 = x[j] - p1x, a1 = y[j] - p1y, a2 = z[j] - p1z;
+    const double b0 = x[j] - p2x, b1 = y[j] - p2y, b2 = z[j] - p2z;
+    const double c0 = x[j + 1] - p2x, c1 = y[j + 1] - p2y, c2 = z[j + 1] - p2z;
+    const double d0 = x[j + 1] - p1x, d1 = y[j + 1] - p1y, d2 = z[j + 1] - p1z;
+    out[j] = pair_term(a0, a1, a2, b0, b1, b2, c0, c1, c2, d0, d1, d2, r1[j], r2[j], r2[j + 1], r1[j + 1]);
+  }
+}
+
+// sum_j coef_j * term_j in a fixed order (four interleaved partial sums: the same result on every CPU and clone),
+// with the careful scalar path for the terms the vector kernel flagged (NaN) and zero coefficients skipped.
+template <class Careful>
+double weighted_sum(const double* term, const double* coef, std::size_t n, Careful careful) {
+  double acc[4] = {0, 0, 0, 0};
+  for (std::size_t j = 0; j < n; ++j) {
+    if (coef[j] == 0) continue;
+    double v = term[j];
+    if (std::isnan(v)) v = careful(j);
+    acc[j & 3] += coef[j] * v;
+  }
+  return (acc[0] + acc[1]) + (acc[2] + acc[3]);
 }
 
 }  // namespace
@@ -190,21 +237,58 @@ HSIG_AVX2_CLONES void segment_row_kernel(double p1x, double p1y, double p1z, dou
 double segment_row_sum(const double* p1, const double* p2, const SegmentSoA& s) {
   const std::size_t n = s.size();
   thread_local std::vector<double> vals;
-  thread_local std::vector<unsigned char> bad;
-  if (vals.size() < n) {
-    vals.resize(n);
-    bad.resize(n);
-  }
+  if (vals.size() < n) vals.resize(n);
   segment_row_kernel(p1[0], p1[1], p1[2], p2[0], p2[1], p2[2], s.ax.data(), s.ay.data(), s.az.data(), s.bx.data(),
-                     s.by.data(), s.bz.data(), n, vals.data(), bad.data());
+                     s.by.data(), s.bz.data(), n, vals.data());
+  return weighted_sum(vals.data(), s.coef.data(), n, [&](std::size_t j) {
+    const double q1[3] = {s.ax[j], s.ay[j], s.az[j]}, q2[3] = {s.bx[j], s.by[j], s.bz[j]};
+    return segment_pair_3d(p1, p2, q1, q2);
+  });
+}
+
+void PolylineSoA::push(const double* v, double c) {
+  x.push_back(v[0]);
+  y.push_back(v[1]);
+  z.push_back(v[2]);
+  coef.push_back(c);
+}
+
+PolylineSoA polylines_of(const Component& s) {
+  PolylineSoA out;
+  int last_end = -1;
+  for (std::size_t j = 0; j < s.simplex_count(); ++j) {
+    const int a = s.simplex(j)[0], b = s.simplex(j)[1];
+    if (out.size() == 0 || a != last_end) out.push(s.vertices.data() + 3 * a, 0.0);  // a new run
+    out.coef.back() = static_cast<double>(s.coefficients[j]);
+    out.push(s.vertices.data() + 3 * b, 0.0);
+    last_end = b;
+  }
+  return out;
+}
+
+double polyline_pair_sum(const PolylineSoA& w, const PolylineSoA& s) {
+  const std::size_t n = s.size();
+  if (n < 2 || w.size() < 2) return 0.0;
+  thread_local std::vector<double> prev, cur, vals;
+  if (vals.size() < n) {
+    prev.resize(n);
+    cur.resize(n);
+    vals.resize(n);
+  }
   double total = 0;
-  for (std::size_t j = 0; j < n; ++j) {
-    double v = vals[j];
-    if (bad[j]) {
-      const double q1[3] = {s.ax[j], s.ay[j], s.az[j]}, q2[3] = {s.bx[j], s.by[j], s.bz[j]};
-      v = segment_pair_3d(p1, p2, q1, q2);
+  distance_row(w.x[0], w.y[0], w.z[0], s.x.data(), s.y.data(), s.z.data(), n, prev.data());
+  for (std::size_t k = 1; k < w.size(); ++k) {
+    distance_row(w.x[k], w.y[k], w.z[k], s.x.data(), s.y.data(), s.z.data(), n, cur.data());
+    if (w.coef[k - 1] != 0) {
+      const double p1[3] = {w.x[k - 1], w.y[k - 1], w.z[k - 1]}, p2[3] = {w.x[k], w.y[k], w.z[k]};
+      polyline_row_kernel(p1[0], p1[1], p1[2], p2[0], p2[1], p2[2], s.x.data(), s.y.data(), s.z.data(), prev.data(),
+                          cur.data(), n - 1, vals.data());
+      total += w.coef[k - 1] * weighted_sum(vals.data(), s.coef.data(), n - 1, [&](std::size_t j) {
+                 const double q1[3] = {s.x[j], s.y[j], s.z[j]}, q2[3] = {s.x[j + 1], s.y[j + 1], s.z[j + 1]};
+                 return segment_pair_3d(p1, p2, q1, q2);
+               });
     }
-    total += s.coef[j] * v;
+    std::swap(prev, cur);
   }
   return total;
 }
@@ -219,14 +303,9 @@ double closed_form_phi(const Component& w, const Component& s) {
   double total = 0.0;
   bool singular = false;
   if (D == 3 && N == 2) {
-    const SegmentSoA soa = segments_of(s);
-    for (std::size_t i = 0; i < w.simplex_count(); ++i) {
-      const double row = segment_row_sum(X + 3 * w.simplex(i)[0], X + 3 * w.simplex(i)[1], soa);
-      if (!std::isfinite(row)) singular = true;
-      total += static_cast<double>(w.coefficients[i]) * row;
-    }
-    if (singular) throw DegenerateGeometry("W meets S: the closed form is singular");
-    return total;
+    const double v = polyline_pair_sum(polylines_of(w), polylines_of(s));
+    if (!std::isfinite(v)) throw DegenerateGeometry("W meets S: the closed form is singular");
+    return v;
   }
   for (std::size_t i = 0; i < w.simplex_count(); ++i) {
     const int* a = w.simplex(i);

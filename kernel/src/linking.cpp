@@ -126,31 +126,27 @@ LinkingResult linking_matrix_exact(const std::vector<Component>& loops, int thre
 }
 
 LinkingResult linking_matrix_direct(const std::vector<Component>& loops, int threads) {
-  const auto segs = segments_of(loops);
+  const int T = detail::resolve_threads(threads);
+  const auto segs = segments_of(loops, T);
   const std::size_t L = loops.size();
   LinkingResult r;
   r.matrix = Eigen::MatrixXd::Zero(L, L);
-  // One structure-of-arrays per loop feeds the vectorized closed-form row sum.
-  std::vector<SegmentSoA> soa(L);
-  std::vector<std::vector<const Segment*>> of(L);
-  for (const auto& s : segs) {
-    soa[s.loop].push(s.a.data(), s.b.data(), 1.0);
-    of[s.loop].push_back(&s);
-  }
-  // Row a (the upper triangle, mirrored below) is summed by one thread, segment by segment in loop order: the same
-  // additions in the same order whatever the thread count.
+  // Each loop as a polyline (structure of arrays) for the vectorized closed-form sum, one square root per pair.
+  std::vector<PolylineSoA> line(L);
+  detail::for_each_chunk(L, 1, T, [&](std::size_t l, std::size_t, std::size_t) { line[l] = polylines_of(loops[l]); });
+  // Row a (the upper triangle, mirrored below) is summed by one thread in a fixed order: the same additions
+  // whatever the thread count.
   std::vector<std::size_t> pairs(L, 0);
   const auto boxes = loop_boxes(segs, L);
-  detail::for_each_chunk(L, 1, detail::resolve_threads(threads), [&](std::size_t a, std::size_t, std::size_t) {
-    std::vector<std::size_t> near;
-    for (std::size_t b = a + 1; b < L; ++b)
-      if (boxes[a].intersects(boxes[b])) near.push_back(b);
-    for (const Segment* s : of[a])
-      for (const std::size_t b : near) {
-        r.matrix(static_cast<Eigen::Index>(a), static_cast<Eigen::Index>(b)) +=
-            segment_row_sum(s->a.data(), s->b.data(), soa[b]);
-        pairs[a] += soa[b].size();
-      }
+  detail::for_each_chunk(L, 1, T, [&](std::size_t a, std::size_t, std::size_t) {
+    for (std::size_t b = a + 1; b < L; ++b) {
+      if (!boxes[a].intersects(boxes[b])) continue;  // apart: not linked, the entry is exactly 0
+      const double v = polyline_pair_sum(line[a], line[b]);
+      if (!std::isfinite(v))
+        throw DegenerateGeometry("loops " + std::to_string(a) + " and " + std::to_string(b) + " meet");
+      r.matrix(static_cast<Eigen::Index>(a), static_cast<Eigen::Index>(b)) = v;
+      pairs[a] += loops[a].simplex_count() * loops[b].simplex_count();
+    }
   });
   for (std::size_t a = 0; a < L; ++a) {
     r.near_pairs += pairs[a];

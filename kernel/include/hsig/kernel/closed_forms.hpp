@@ -40,6 +40,27 @@ SegmentSoA segments_of(const Component& s);
 /// formula would lose digits fall back to the subdividing scalar path.
 double segment_row_sum(const double* p1, const double* p2, const SegmentSoA& s);
 
+/// A 1-chain in R^3 as polylines (structure of arrays): maximal runs of segments each starting where the previous
+/// ended, every vertex stored once per run, so a point's distances to the vertices serve two segments each.
+struct PolylineSoA {
+  std::vector<double> x;     ///< vertex x, the runs one after another
+  std::vector<double> y;     ///< vertex y
+  std::vector<double> z;     ///< vertex z
+  std::vector<double> coef;  ///< coefficient of the segment from this vertex to the next; 0 at a run's last vertex
+  /// Number of vertices (runs included: a run of m segments has m + 1).
+  std::size_t size() const { return x.size(); }
+  /// Appends vertex v; c is the coefficient of the segment from v to the vertex appended next (0: none).
+  void push(const double* v, double c);
+};
+/// The polylines of a 1-chain component in R^3 (its simplices in their order; a new run where one does not start
+/// at the previous end).
+PolylineSoA polylines_of(const Component& s);
+
+/// sum_i sum_j cw_i cs_j segment_pair_3d(w_i, s_j) over all segment pairs: the D = 3, N = 2 closed form of
+/// phi_s(w).  Per w vertex one vectorized row of distances to s's vertices, so one square root per pair (four in
+/// segment_row_sum); flagged pairs take the subdividing scalar path.  Non-finite when w meets s.
+double polyline_pair_sum(const PolylineSoA& w, const PolylineSoA& s);
+
 /// Sum over all simplex pairs with coefficients: phi_s(w) in closed form.  Throws DegenerateGeometry when a pair
 /// meets (the closed form is singular there), InputError when no closed form exists for (D, N).
 double closed_form_phi(const Component& w, const Component& s);
