@@ -2,6 +2,9 @@
 // DESIGN.md sign conventions.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <numeric>
+
 #include "hsig/kernel/generators.hpp"
 #include "test_support.hpp"
 
@@ -79,4 +82,54 @@ TEST(SignConventions, OutwardSurfaceAroundPointIsPlusOne) {
   }
   ASSERT_GT(vol, 0);
   EXPECT_NEAR(closed_form_phi(sphere, point_cycle(Eigen::Vector3d(0.1, 0.2, -0.3))), 1.0, 1e-12);
+}
+
+// The polyline route (one distance row per w vertex, runs of segments) against the pair-by-pair closed form on
+// chains whose simplices are shuffled (many runs), carry coefficients -2..2 (zeros included), and include pairs
+// meeting at a right angle a hair apart, which the vector kernel flags for the careful path.
+TEST(PolylinePairSum, EqualsThePairByPairSum) {
+  std::mt19937 rng(77);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  std::uniform_int_distribution<int> coef(-2, 2);
+  for (int trial = 0; trial < 30; ++trial) {
+    Component w = make_component(3, 1), s = make_component(3, 1);
+    for (int i = 0; i < 24; ++i) w.add_vertex(Eigen::Vector3d(u(rng), u(rng), u(rng)));
+    for (int i = 0; i < 31; ++i) s.add_vertex(Eigen::Vector3d(u(rng) + 0.3, u(rng), u(rng)));
+    std::vector<int> order(23);
+    std::iota(order.begin(), order.end(), 0);
+    if (trial % 2) std::shuffle(order.begin(), order.end(), rng);  // even trials: one run; odd: many
+    for (int i : order) w.add_simplex({i, i + 1}, coef(rng));
+    for (int i = 0; i < 30; ++i) s.add_simplex({i, i + 1}, coef(rng));
+    // A near-touching perpendicular pair: w's first segment and a new s segment 1e-9 above its midpoint.
+    const Eigen::Vector3d m = 0.5 * (w.vertices.col(0) + w.vertices.col(1));
+    const Eigen::Vector3d e = (w.vertices.col(1) - w.vertices.col(0)).normalized();
+    const Eigen::Vector3d n = e.unitOrthogonal(), t = e.cross(n);
+    const int a = s.add_vertex(m + 1e-9 * n - 0.1 * t), b = s.add_vertex(m + 1e-9 * n + 0.1 * t);
+    s.add_simplex({a, b}, 1);
+    double expected = 0, scale = 0;
+    for (std::size_t i = 0; i < w.simplex_count(); ++i)
+      for (std::size_t j = 0; j < s.simplex_count(); ++j) {
+        const double v =
+            segment_pair_3d(w.vertices.col(w.simplex(i)[0]).data(), w.vertices.col(w.simplex(i)[1]).data(),
+                            s.vertices.col(s.simplex(j)[0]).data(), s.vertices.col(s.simplex(j)[1]).data());
+        expected += static_cast<double>(w.coefficients[i] * s.coefficients[j]) * v;
+        scale += std::abs(v);
+      }
+    const PolylineSoA pw = polylines_of(w), ps = polylines_of(s);
+    if (trial % 2 == 0) EXPECT_EQ(pw.size(), 24u);  // one run: every vertex once
+    EXPECT_NEAR(polyline_pair_sum(pw, ps), expected, 1e-14 * scale) << "trial " << trial;
+    EXPECT_NEAR(closed_form_phi(w, s), expected, 1e-14 * scale) << "trial " << trial;
+  }
+}
+
+TEST(PolylinePairSum, MeetingChainsAreSingular) {
+  Component w = make_component(3, 1), s = make_component(3, 1);
+  w.add_vertex(Eigen::Vector3d(-1, 0, 0));
+  w.add_vertex(Eigen::Vector3d(1, 0, 0));
+  w.add_simplex({0, 1});
+  s.add_vertex(Eigen::Vector3d(0, -1, 0));
+  s.add_vertex(Eigen::Vector3d(0, 1, 0));
+  s.add_simplex({0, 1});
+  EXPECT_FALSE(std::isfinite(polyline_pair_sum(polylines_of(w), polylines_of(s))));
+  EXPECT_THROW(closed_form_phi(w, s), DegenerateGeometry);
 }

@@ -62,7 +62,10 @@ double segment_pair_rec(const double* p1, const double* p2, const double* q1, co
   sub3(q2, p1, d);
   double k1, k2;
   const double v = half_solid_angle(a, b, c, &k1) + half_solid_angle(a, c, d, &k2);
-  if ((k1 >= kWellConditioned && k2 >= kWellConditioned) || depth >= 64) return v * kInvTwoPi;
+  if (k1 >= kWellConditioned && k2 >= kWellConditioned) return v * kInvTwoPi;
+  // Still ill-conditioned on pieces 2^-64 of the original: the segments meet to within rounding, where the solid
+  // angle jumps by a whole turn.  NaN says so (callers report DegenerateGeometry) rather than a value of either side.
+  if (depth >= 64) return std::numeric_limits<double>::quiet_NaN();
   // The solid angle of the parallelogram q_j - p_i is additive when either segment is cut: cut the longer one.
   double e[3], f[3];
   sub3(p2, p1, e);
