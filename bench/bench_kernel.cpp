@@ -188,7 +188,9 @@ void BM_GloveBarnesHut(benchmark::State& state) {
   const double theta = state.range(0) / 10.0;
   for (auto _ : state) benchmark::DoNotOptimize(r = linking_matrix_barnes_hut(loops, theta));
   state.counters["max_error"] = r.matrix.cwiseAbs().maxCoeff();
-  state.counters["stated_bound"] = r.error_bound;
+  state.counters["max_estimate"] = r.max_error_estimate;
+  state.counters["far_pairs"] = static_cast<double>(r.far_pairs);
+  state.counters["near_pairs"] = static_cast<double>(r.near_pairs);
 }
 
 void BM_GloveDirect(benchmark::State& state) {

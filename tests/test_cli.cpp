@@ -129,6 +129,27 @@ TEST(Cli, LinkingMatrixOfYarnLoops) {
   EXPECT_EQ(j["nonzero"], json::parse("[[5, 6, -2]]"));  // the certificate knittubebroken.linking.txt
 }
 
+// Barnes–Hut with a tolerance from the command line: every entry's estimate within it, the integers the
+// certificate's; --tolerance refused (exit 2, named) for the methods it does not apply to.
+TEST(Cli, BarnesHutLinkingToATolerance) {
+  const std::string bcc = std::string(HSIG_SHARED_DATA) + "/curves/knittubebroken.bcc";
+  if (!fs::exists(bcc)) GTEST_SKIP() << "shared data not present";
+  const CliRun r = run("signature -w " + bcc + " -m barnes-hut --tolerance 1e-3");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const json j = json::parse(r.out);
+  EXPECT_LE(j["max_error_estimate"].get<double>(), 1e-3);
+  EXPECT_EQ(j["tolerance"].get<double>(), 1e-3);
+  EXPECT_GT(j["refined_pairs"].get<int>(), 0);
+  EXPECT_TRUE(j["rounding_within_estimate"].get<bool>());
+  EXPECT_EQ(j["nonzero"], json::parse("[[5, 6, -2]]"));
+  EXPECT_LT(std::abs(j["phi"][5][6].get<double>() + 2), 5e-3);
+  for (const std::string m : {"exact", "closed-form"}) {
+    const CliRun bad = run("signature -w " + bcc + " -m " + m + " --tolerance 1e-3");
+    EXPECT_EQ(bad.status, 2) << m;
+    EXPECT_NE(bad.err.find("--tolerance"), std::string::npos) << bad.err;
+  }
+}
+
 TEST(Cli, LinkingCertificatesOutAndCompared) {
   const std::string curves = std::string(HSIG_SHARED_DATA) + "/curves/";
   if (!fs::exists(curves + "knittubebroken.bcc")) GTEST_SKIP() << "shared data not present";

@@ -116,7 +116,9 @@ TEST(PolylinePairSum, EqualsThePairByPairSum) {
         scale += std::abs(v);
       }
     const PolylineSoA pw = polylines_of(w), ps = polylines_of(s);
-    if (trial % 2 == 0) EXPECT_EQ(pw.size(), 24u);  // one run: every vertex once
+    if (trial % 2 == 0) {
+      EXPECT_EQ(pw.size(), 24u);  // one run: every vertex once
+    }
     EXPECT_NEAR(polyline_pair_sum(pw, ps), expected, 1e-14 * scale) << "trial " << trial;
     EXPECT_NEAR(closed_form_phi(w, s), expected, 1e-14 * scale) << "trial " << trial;
   }

@@ -72,6 +72,46 @@ TEST_P(YarnCertificates, CertifiedLinkingMatchesCertificate) {
 
 INSTANTIATE_TEST_SUITE_P(SharedData, YarnCertificates, ::testing::Values("glove", "knittubeinit", "knittubebroken"));
 
+// Barnes–Hut on the certified polygons against the certificates (the exact integers): the per-entry error estimate
+// tracks the actual error — over the entries where either exceeds 1e-4, never below 0.4 of it, and within 10x for
+// at least 85% of them — and with a tolerance every entry's estimate comes within it.
+TEST_P(YarnCertificates, BarnesHutEstimatesTrackTheActualError) {
+  const std::string name = GetParam();
+  if (!std::filesystem::exists(kCurves + name + ".bcc")) GTEST_SKIP() << "shared data not present";
+  const CurveSet file = io::read_bcc(kCurves + name + ".bcc");
+  const Eigen::MatrixXd cert = certificate(kCurves + name + ".linking.txt");
+  CertifyOptions co;
+  co.count = false;
+  co.threads = 0;
+  const CertifiedLinking c = certified_linking(file, name, co);
+  EXPECT_EQ(c.linking.matrix.size(), 0);  // not counted
+  const LinkingResult bh = linking_matrix_barnes_hut(c.loops, 0.5, 0);
+  int considered = 0, within = 0;
+  double lowest = INFINITY, max_error = 0;
+  for (Eigen::Index a = 0; a < cert.rows(); ++a)
+    for (Eigen::Index b = a + 1; b < cert.cols(); ++b) {
+      const double err = std::abs(bh.matrix(a, b) - cert(a, b)), est = bh.error_estimate(a, b);
+      max_error = std::max(max_error, err);
+      if (std::max(err, est) <= 1e-4) continue;
+      ++considered;
+      lowest = std::min(lowest, est / err);
+      if (est <= 10 * err && err <= 10 * est) ++within;
+    }
+  EXPECT_GT(considered, 100) << name;  // the comparison is not between zeros
+  EXPECT_GE(lowest, 0.4) << name;
+  EXPECT_GE(within, 0.85 * considered) << name;
+  EXPECT_LT(max_error, 0.05) << name;
+  EXPECT_GE(bh.max_error_estimate, 0.5 * max_error) << name;
+  EXPECT_GT(bh.far_pairs, 0u);
+  EXPECT_EQ(bh.refined_pairs, 0u);
+  const LinkingResult tight = linking_matrix_barnes_hut(c.loops, 0.5, 0, 2e-3);
+  EXPECT_GT(tight.refined_pairs, 0u) << name;
+  EXPECT_LE(tight.max_error_estimate, 2e-3) << name;
+  // An estimate, not a bound: the actual error may exceed the tolerance, by as much as the estimate may fall
+  // short (the 0.4 above).
+  EXPECT_LE((tight.matrix - cert).cwiseAbs().maxCoeff(), 2e-3 / 0.4) << name;
+}
+
 namespace {
 
 // A closed cubic Bézier curve from straight segments through the given corners (control points at thirds).
@@ -196,7 +236,7 @@ TEST(Linking, BarnesHutWithinItsBoundAndDirectAgrees) {
   for (double theta : {0.3, 0.5}) {
     const LinkingResult bh = linking_matrix_barnes_hut(loops, theta);
     const double err = (bh.matrix - exact.matrix).cwiseAbs().maxCoeff();
-    EXPECT_LE(err, bh.error_bound) << theta;
+    EXPECT_LE(err, 10 * bh.max_error_estimate + 1e-9) << theta;
     EXPECT_LT(err, 0.5) << theta;  // still rounds to the exact integers
     EXPECT_GT(bh.far_pairs, 0u);
   }
@@ -220,7 +260,7 @@ TEST(Linking, ResultsDoNotDependOnTheThreadCount) {
       EXPECT_EQ(r.near_pairs, one.near_pairs) << to_string(m);
       EXPECT_EQ(r.far_pairs, one.far_pairs) << to_string(m);
       EXPECT_EQ(r.candidates, one.candidates) << to_string(m);
-      EXPECT_EQ(r.error_bound, one.error_bound) << to_string(m);
+      EXPECT_TRUE(r.error_estimate == one.error_estimate) << to_string(m);
     }
   }
 }

@@ -95,8 +95,10 @@ int main(int argc, char** argv) {
   sig->add_option("--method,-m", sq.method,
                   "auto | exact | closed-form | quadrature; linking matrices: exact | closed-form | barnes-hut")
       ->capture_default_str();
-  auto* o_tol =
-      sig->add_option("--tolerance,-t", s_tol, "quadrature target for each entry's error estimate (default 1e-9)");
+  auto* o_tol = sig->add_option(
+      "--tolerance,-t", s_tol,
+      "quadrature target for each entry's error estimate (default 1e-9); linking matrices by barnes-hut: the largest "
+      "error estimate per entry, entries above it recomputed with theta halved (default: none, one pass)");
   auto* o_pieces =
       sig->add_option("--max-pieces", s_pieces, "quadrature budget of simplex-pair pieces per entry (default 4000000)");
   auto* o_bcc = sig->add_option("--bcc-samples", s_bcc,

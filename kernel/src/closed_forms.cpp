@@ -237,16 +237,23 @@ double weighted_sum(const double* term, const double* coef, std::size_t n, Caref
 
 }  // namespace
 
-double segment_row_sum(const double* p1, const double* p2, const SegmentSoA& s) {
-  const std::size_t n = s.size();
+double segment_row_sum(const double* p1, const double* p2, const SegmentSoA& s, std::size_t begin,
+                       std::size_t end) {
+  const std::size_t n = end - begin;
   thread_local std::vector<double> vals;
   if (vals.size() < n) vals.resize(n);
-  segment_row_kernel(p1[0], p1[1], p1[2], p2[0], p2[1], p2[2], s.ax.data(), s.ay.data(), s.az.data(), s.bx.data(),
-                     s.by.data(), s.bz.data(), n, vals.data());
-  return weighted_sum(vals.data(), s.coef.data(), n, [&](std::size_t j) {
+  segment_row_kernel(p1[0], p1[1], p1[2], p2[0], p2[1], p2[2], s.ax.data() + begin, s.ay.data() + begin,
+                     s.az.data() + begin, s.bx.data() + begin, s.by.data() + begin, s.bz.data() + begin, n,
+                     vals.data());
+  return weighted_sum(vals.data(), s.coef.data() + begin, n, [&](std::size_t k) {
+    const std::size_t j = begin + k;
     const double q1[3] = {s.ax[j], s.ay[j], s.az[j]}, q2[3] = {s.bx[j], s.by[j], s.bz[j]};
     return segment_pair_3d(p1, p2, q1, q2);
   });
+}
+
+double segment_row_sum(const double* p1, const double* p2, const SegmentSoA& s) {
+  return segment_row_sum(p1, p2, s, 0, s.size());
 }
 
 void PolylineSoA::push(const double* v, double c) {

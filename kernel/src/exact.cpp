@@ -138,7 +138,55 @@ int exact_rank(const Column* cols, int n, int D) {
   return rank;
 }
 
+// Sign of det[cols] for D <= 4 in plain doubles (round to nearest) when it clears a static error bound; 2 when it
+// does not (or D > 4).  Each entry is the rounded difference of two doubles (relative error <= u = 2^-53); the
+// determinant is a Laplace expansion whose every term passes through at most 4 entry roundings and 9 operation
+// roundings, so |computed - exact| <= gamma_13 * per(|A|) < 4e-15 * per(|A|), the permanent of the entries'
+// moduli evaluated the same way (its own rounding is inside the margin).  Tiny or non-finite permanents (underflow,
+// overflow) are left to the interval filter.
+int float_sign(const Column* cols, int D) {
+  if (D < 2 || D > 4) return 2;
+  double a[4][4], m[4][4];
+  for (int c = 0; c < D; ++c)
+    for (int r = 0; r < D; ++r) {
+      const double x = cols[c].q ? cols[c].p[r] - cols[c].q[r] : cols[c].p[r];
+      a[r][c] = cols[c].negate ? -x : x;
+      m[r][c] = std::abs(a[r][c]);
+    }
+  double det, per;
+  if (D == 2) {
+    det = a[0][0] * a[1][1] - a[0][1] * a[1][0];
+    per = m[0][0] * m[1][1] + m[0][1] * m[1][0];
+  } else if (D == 3) {
+    det = a[0][0] * (a[1][1] * a[2][2] - a[1][2] * a[2][1]) - a[0][1] * (a[1][0] * a[2][2] - a[1][2] * a[2][0]) +
+          a[0][2] * (a[1][0] * a[2][1] - a[1][1] * a[2][0]);
+    per = m[0][0] * (m[1][1] * m[2][2] + m[1][2] * m[2][1]) + m[0][1] * (m[1][0] * m[2][2] + m[1][2] * m[2][0]) +
+          m[0][2] * (m[1][0] * m[2][1] + m[1][1] * m[2][0]);
+  } else {
+    // Laplace along rows 0 and 1: the 2 x 2 minors of those rows times the complementary minors of rows 2 and 3.
+    auto minors = [](const double(*x)[4], bool plus, int r0, int r1, double* out) {
+      const int pairs[6][2] = {{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}};
+      for (int k = 0; k < 6; ++k) {
+        const int i = pairs[k][0], j = pairs[k][1];
+        out[k] = plus ? x[r0][i] * x[r1][j] + x[r0][j] * x[r1][i] : x[r0][i] * x[r1][j] - x[r0][j] * x[r1][i];
+      }
+    };
+    double s[6], t[6], ps[6], pt[6];
+    minors(a, false, 0, 1, s);
+    minors(a, false, 2, 3, t);
+    minors(m, true, 0, 1, ps);
+    minors(m, true, 2, 3, pt);
+    det = s[0] * t[5] - s[1] * t[4] + s[2] * t[3] + s[3] * t[2] - s[4] * t[1] + s[5] * t[0];
+    per = ps[0] * pt[5] + ps[1] * pt[4] + ps[2] * pt[3] + ps[3] * pt[2] + ps[4] * pt[1] + ps[5] * pt[0];
+  }
+  if (!(per > 1e-200 && per < 1e200)) return 2;
+  const double bound = 4e-15 * per;
+  return det > bound ? 1 : det < -bound ? -1 : 2;
+}
+
 int det_sign(const Column* cols, int D) {
+  const int f = float_sign(cols, D);
+  if (f != 2) return f;
   int s;
   {
     CGAL::Protect_FPU_rounding<true> guard;

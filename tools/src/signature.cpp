@@ -43,7 +43,6 @@ json matrix_json(const Eigen::MatrixXd& m) {
 }
 
 SignatureResult linking(const SignatureRequest& q) {
-  if (q.tolerance) throw OptionError("--tolerance", "does not apply to linking matrices (no quadrature)");
   if (q.max_pieces) throw OptionError("--max-pieces", "does not apply to linking matrices (no quadrature)");
   // The certificate is read first: a bad one must not cost a whole computation.
   std::optional<io::LinkingCertificate> certificate;
@@ -65,6 +64,10 @@ SignatureResult linking(const SignatureRequest& q) {
   if (q.threads && (*q.threads < 0 || *q.threads > 1024)) throw OptionError("--threads", "must be in 0 .. 1024");
   opt.threads = q.threads.value_or(0);
   if (!(opt.theta > 0 && opt.theta < 1)) throw OptionError("--theta", "must lie in (0, 1)");
+  if (q.tolerance && opt.method != kernel::LinkingMethod::BarnesHut)
+    throw OptionError("--tolerance", "applies to linking matrices with --method barnes-hut only (and to quadrature)");
+  opt.tolerance = q.tolerance.value_or(0.0);
+  if (!(opt.tolerance >= 0) || !std::isfinite(opt.tolerance)) throw OptionError("--tolerance", "must be a number >= 0");
   const bool bcc = io::has_extension(q.cycle, ".bcc");
   if (q.bcc_samples && !bcc) throw OptionError("--bcc-samples", "applies to BCC curve files only");
   SignatureResult r;
@@ -81,6 +84,7 @@ SignatureResult linking(const SignatureRequest& q) {
     if (curves.curves.empty()) throw kernel::InputError(q.cycle + ": the file holds no curves");
     kernel::CertifyOptions co;
     co.threads = opt.threads;
+    co.count = opt.method == kernel::LinkingMethod::Exact;  // another method counts the polygons itself
     auto cert = kernel::certified_linking(curves, q.cycle, co);
     loops = std::move(cert.loops);
     r.bcc_sampling = "certified";
@@ -117,7 +121,14 @@ SignatureResult linking(const SignatureRequest& q) {
   r.phi = lr.matrix;
   r.error_estimate = Eigen::MatrixXd::Zero(lr.matrix.rows(), lr.matrix.cols());
   r.closed.assign(loops.size(), true);
-  if (opt.method == kernel::LinkingMethod::BarnesHut) r.error_bound = lr.error_bound;
+  if (opt.method == kernel::LinkingMethod::BarnesHut) {
+    r.error_estimate = lr.error_estimate;
+    r.max_error_estimate = lr.max_error_estimate;
+    if (q.tolerance) r.bh_tolerance = opt.tolerance;
+    r.refined_pairs = lr.refined_pairs;
+    r.near_pairs = lr.near_pairs;
+    r.far_pairs = lr.far_pairs;
+  }
   if (certificate) {
     r.compared_with = q.compare_with;
     r.differences = io::compare_with_certificate(lr.matrix, *certificate, q.compare_with);
@@ -236,7 +247,21 @@ json signature_json(const SignatureResult& r) {
     if (r.bcc_samples) j["bcc_samples"] = *r.bcc_samples;
     if (r.bcc_spans) j["bcc_spans"] = *r.bcc_spans;
     if (r.bcc_rounds) j["bcc_refinement_rounds"] = *r.bcc_rounds;
-    if (r.error_bound) j["error_bound"] = *r.error_bound;
+    if (r.max_error_estimate) {
+      // Barnes–Hut: each entry's estimated error, and whether every entry's estimate keeps it nearer its integer
+      // than any other (deviation + estimate < 1/2): an estimate, not a proof (the exact method is).
+      j["error_estimate"] = matrix_json(r.error_estimate);
+      j["max_error_estimate"] = *r.max_error_estimate;
+      if (r.bh_tolerance) j["tolerance"] = *r.bh_tolerance;
+      bool safe = true;
+      for (Eigen::Index a = 0; a < r.phi.rows(); ++a)
+        for (Eigen::Index b = 0; b < r.phi.cols(); ++b)
+          safe = safe && std::abs(r.phi(a, b) - std::round(r.phi(a, b))) + r.error_estimate(a, b) < 0.5;
+      j["rounding_within_estimate"] = safe;
+      j["refined_pairs"] = r.refined_pairs;
+      j["near_pairs"] = r.near_pairs;
+      j["far_pairs"] = r.far_pairs;
+    }
     json nz = json::array();
     for (Eigen::Index a = 0; a < r.phi.rows(); ++a)
       for (Eigen::Index b = a + 1; b < r.phi.cols(); ++b) {

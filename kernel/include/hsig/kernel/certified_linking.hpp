@@ -23,13 +23,14 @@ struct CertifyOptions {
   /// Each box is widened by this fraction of the scene's extent before the disjointness test, so that rounding
   /// in the subdivision (about 1e-16 relative per level) cannot make two boxes look apart that are not.
   double margin = 1e-12;
-  int threads = 1;  ///< for the overlap queries and the exact count (0: every core); the result does not depend on it
+  int threads = 1;    ///< for the overlap queries and the exact count (0: every core); the result does not depend on it
+  bool count = true;  ///< count the polygons' exact linking matrix (false: only refine, for another method)
 };
 
 /// What certified_linking found.
 struct CertifiedLinking {
   std::vector<Component> loops;  ///< the certified polygons (chords of the sub-spans), one per curve, "curve<i>"
-  LinkingResult linking;         ///< their exact linking matrix: the splines' own
+  LinkingResult linking;         ///< their exact linking matrix, the splines' own (empty without options.count)
   std::size_t spans = 0;         ///< spans of the input curves
   std::size_t segments = 0;      ///< sub-spans (polygon edges) after the refinement
   int rounds = 0;                ///< refinement rounds (each splits every sub-span whose box meets another curve's)

@@ -40,6 +40,8 @@ SegmentSoA segments_of(const Component& s);
 /// sum_j coef_j * segment_pair_3d(p1, p2, q1_j, q2_j), vectorized (AVX2 where available); pairs whose half-angle
 /// formula would lose digits fall back to the subdividing scalar path.
 double segment_row_sum(const double* p1, const double* p2, const SegmentSoA& s);
+/// segment_row_sum over the segments [begin, end) of s only.
+double segment_row_sum(const double* p1, const double* p2, const SegmentSoA& s, std::size_t begin, std::size_t end);
 
 /// A 1-chain in R^3 as polylines (structure of arrays): maximal runs of segments each starting where the previous
 /// ended, every vertex stored once per run, so a point's distances to the vertices serve two segments each.

@@ -1,5 +1,6 @@
 // Linking matrices of many closed loops in R^3 (yarn models, knots): exact integers by shadow crossings with
-// box-tree culling, the direct closed-form double sum, and a Barnes–Hut far-field path with a stated error bound.
+// box-tree culling, the direct closed-form double sum, and a Barnes–Hut far-field path with an error estimate per
+// entry and refinement to a tolerance.
 #pragma once
 
 #include <Eigen/Core>
@@ -12,12 +13,14 @@ namespace hsig::kernel {
 
 /// A linking matrix and the work that produced it.
 struct LinkingResult {
-  Eigen::MatrixXd matrix;      ///< L x L, symmetric, zero diagonal: entry (a, b) is Lk(loop a, loop b)
-  double error_bound = 0.0;    ///< Barnes–Hut: bound on |entry - exact| (the largest over entries)
-  std::size_t near_pairs = 0;  ///< segment pairs evaluated in closed form
-  std::size_t far_pairs = 0;   ///< segment-node interactions taken from the expansion
-  std::size_t candidates = 0;  ///< exact: segment pairs that passed the box cull
-  int direction = 0;           ///< exact: the shadow direction used
+  Eigen::MatrixXd matrix;           ///< L x L, symmetric, zero diagonal: entry (a, b) is Lk(loop a, loop b)
+  Eigen::MatrixXd error_estimate;   ///< Barnes–Hut: per entry, the estimated |entry - exact| (empty otherwise)
+  double max_error_estimate = 0.0;  ///< Barnes–Hut: the largest entry of error_estimate
+  std::size_t near_pairs = 0;       ///< segment pairs evaluated in closed form
+  std::size_t far_pairs = 0;        ///< Barnes–Hut: cluster pairs taken from the expansion
+  std::size_t refined_pairs = 0;    ///< Barnes–Hut with a tolerance: loop-pair walks repeated with theta halved
+  std::size_t candidates = 0;       ///< exact: segment pairs that passed the box cull
+  int direction = 0;                ///< exact: the shadow direction used
 };
 
 /// Exact integer linking numbers of every pair of loops (1-cycles in R^3, unit coefficients; the paper's
@@ -27,11 +30,17 @@ LinkingResult linking_matrix_exact(const std::vector<Component>& loops, int thre
 /// The double sum of the closed-form segment-pair term over all pairs of segments (the O(n^2) baseline), rows on
 /// `threads` threads (each entry summed in a fixed order: the result does not depend on the thread count).
 LinkingResult linking_matrix_direct(const std::vector<Component>& loops, int threads = 1);
-/// Barnes–Hut: per loop a tree of segments with monopole + dipole moments; a node is used whole when
-/// (node radius + half segment length) < theta * distance.  error_bound bounds the truncation and 2-point
-/// Gauss–Legendre error of the far-field terms (Taylor remainder with |d^2 K| <= 6/r^4, |d^4 K| <= 120/r^6).
-/// Entries on `threads` threads, each summed in a fixed order (the result does not depend on the thread count).
-LinkingResult linking_matrix_barnes_hut(const std::vector<Component>& loops, double theta = 0.5, int threads = 1);
+/// Barnes–Hut: per loop a tree of segment clusters with multipole moments to third order; each loop pair is a
+/// dual-tree walk in which cluster pairs with (radius_A + radius_B) < theta * distance interact through the
+/// second-order Taylor expansion of the Gauss kernel and the rest in closed form.  The entry's error estimate is
+/// |sum of the third-order terms| + theta * (sum of their squares)^(1/2): the next term of the expansion and an
+/// allowance for the ones after it where it cancels (an estimate, not a bound).  With
+/// tolerance > 0, every entry whose estimate exceeds it is walked again with theta halved until it does not; below
+/// theta = 1/64 the entry is the closed form over all its segment pairs.  Loops in disjoint balls are not walked
+/// (their entry is exactly 0).  Entries on `threads` threads, each summed in a fixed order (the result does not
+/// depend on the thread count).  Throws InputError for theta outside (0, 1) or a negative tolerance.
+LinkingResult linking_matrix_barnes_hut(const std::vector<Component>& loops, double theta = 0.5, int threads = 1,
+                                        double tolerance = 0.0);
 
 /// The three ways to compute a linking matrix.
 enum class LinkingMethod {
@@ -46,6 +55,7 @@ std::string to_string(LinkingMethod m);
 struct LinkingOptions {
   LinkingMethod method = LinkingMethod::Exact;  ///< the algorithm
   double theta = 0.5;                           ///< Barnes–Hut opening ratio, in (0, 1)
+  double tolerance = 0.0;                       ///< Barnes–Hut: largest error estimate per entry (0: one pass)
   int threads = 1;                              ///< threads (0: every core); the result does not depend on it
 };
 /// The linking matrix by the chosen method.  Throws InputError when there are no loops, a loop is not a closed

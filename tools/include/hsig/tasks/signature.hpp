@@ -20,7 +20,8 @@ struct SignatureRequest {
   std::string cycle;     ///< W: a chain file, OBJ/PLY polylines or BCC curves; both empty: the paper's example
   /// auto | exact | closed-form | quadrature; for linking matrices exact | closed-form | barnes-hut (auto = exact).
   std::string method = "auto";
-  std::optional<double> tolerance;        ///< quadrature: target for each entry's error estimate (default 1e-9)
+  std::optional<double> tolerance;        ///< quadrature: target for each entry's error estimate (default 1e-9);
+                                          ///< Barnes–Hut linking: largest error estimate per entry (default 0: none)
   std::optional<std::size_t> max_pieces;  ///< quadrature: simplex-pair pieces per entry (default 4,000,000)
   std::optional<int> bcc_samples;         ///< BCC input: points per span (0 or none: certified refinement)
   std::optional<double> theta;            ///< Barnes–Hut opening ratio (default 0.5)
@@ -56,8 +57,12 @@ struct SignatureResult {
   std::optional<int> bcc_samples;        ///< BCC input with --bcc-samples: the samples per span used
   std::optional<std::size_t> bcc_spans;  ///< BCC input, certified: the spans of the splines (`segments`: after)
   std::optional<int> bcc_rounds;         ///< BCC input, certified: refinement rounds
-  std::optional<double> error_bound;     ///< Barnes–Hut
-  std::string compared_with;             ///< with compare_with: the certificate file
+  std::optional<double> max_error_estimate;            ///< Barnes–Hut: the largest entry of error_estimate
+  std::optional<double> bh_tolerance;                  ///< Barnes–Hut: the tolerance asked for (--tolerance)
+  std::size_t refined_pairs = 0;                       ///< Barnes–Hut: loop-pair walks repeated with theta halved
+  std::size_t near_pairs = 0;                          ///< Barnes–Hut: segment pairs in closed form
+  std::size_t far_pairs = 0;                           ///< Barnes–Hut: cluster pairs by the expansion
+  std::string compared_with;                           ///< with compare_with: the certificate file
   std::vector<io::CertificateDifference> differences;  ///< with compare_with: the pairs that differ
   int status = 0;                                      ///< exit status: 0, or 3 when the certificate differs
   std::string example;                                 ///< the paper example's description
