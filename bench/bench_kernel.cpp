@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <random>
 
 #include "hsig/io/bcc.hpp"
 #include "hsig/kernel/closed_forms.hpp"
@@ -202,6 +203,61 @@ void BM_GloveDirect(benchmark::State& state) {
   state.counters["ns_per_pair"] = per_pair(static_cast<double>(r.near_pairs));
 }
 
+// Edge labels by the exact shadow index (what a roadmap or grid search asks per edge): a skeleton of random
+// obstacles — 400 points in a 1000 x 1000 square (D = 2), or 40 rings of 16 segments in a 100^3 cube (D = 3) —
+// against 4096 random edges, short (length ~1.4, a grid move) or long (both ends anywhere in the domain).  The
+// figure is ns per edge-simplex pair (time per edge over the skeleton's simplices), and `crossings` the signed
+// crossings found per edge; range(0) is D, range(1) 0 short / 1 long.
+void BM_EdgeLabels(benchmark::State& state) {
+  const int D = static_cast<int>(state.range(0));
+  const bool long_edges = state.range(1) != 0;
+  state.SetLabel(std::string(long_edges ? "long" : "short") + " edges, D = " + std::to_string(D));
+  std::mt19937_64 rng(11);
+  const double side = D == 2 ? 1000.0 : 100.0;
+  std::uniform_real_distribution<double> u(0.0, side), unit(-1.0, 1.0);
+  Chain skeleton;
+  skeleton.dimension = D;
+  std::size_t simplices = 0;
+  if (D == 2) {
+    for (int k = 0; k < 400; ++k) {
+      Component c = point_cycle(Eigen::Vector2d(u(rng), u(rng)));
+      simplices += c.simplex_count();
+      skeleton.components.push_back(c);
+    }
+  } else {
+    for (int k = 0; k < 40; ++k) {
+      const Eigen::Vector3d centre(u(rng), u(rng), u(rng));
+      Component ring = polygon_circle(3, 16, 3.0, centre);
+      simplices += ring.simplex_count();
+      skeleton.components.push_back(ring);
+    }
+  }
+  const ShadowIndex index(skeleton, 0);
+  std::vector<std::vector<double>> ends;
+  for (int e = 0; e < 4096; ++e) {
+    std::vector<double> a(D), b(D);
+    for (int d = 0; d < D; ++d) {
+      a[d] = u(rng);
+      b[d] = long_edges ? u(rng) : a[d] + unit(rng);
+    }
+    ends.push_back(a);
+    ends.push_back(b);
+  }
+  std::vector<std::int64_t> counts(skeleton.components.size());
+  std::size_t crossings = 0;
+  for (auto _ : state) {
+    crossings = 0;
+    for (std::size_t e = 0; e < ends.size(); e += 2) {
+      std::fill(counts.begin(), counts.end(), 0);
+      const double* p[2] = {ends[e].data(), ends[e + 1].data()};
+      index.crossings(p, 1, counts.data());
+      for (const auto c : counts) crossings += static_cast<std::size_t>(std::abs(c));
+    }
+  }
+  state.counters["ns_per_pair"] = per_pair(static_cast<double>(ends.size() / 2 * simplices));
+  state.counters["crossings_per_edge"] = static_cast<double>(crossings) / (ends.size() / 2);
+}
+
 }  // namespace
 
 BENCHMARK(BM_ClosedForm<Knot>)->Name("closed_form/D3N2")->Unit(benchmark::kMillisecond);
@@ -232,6 +288,7 @@ BENCHMARK(BM_GloveBarnesHut)
     ->Arg(3)
     ->Unit(benchmark::kMillisecond)
     ->Iterations(1);
+BENCHMARK(BM_EdgeLabels)->Name("edge_labels")->ArgsProduct({{2, 3}, {0, 1}})->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_GloveDirect)->Name("glove/direct_baseline")->Unit(benchmark::kMillisecond)->Iterations(1);
 
 BENCHMARK_MAIN();

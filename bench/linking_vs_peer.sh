@@ -6,7 +6,8 @@
 #   git clone https://github.com/antequ/fastlinkingnumbers /tmp/peer/src && cmake -S /tmp/peer/src -B /tmp/peer/build
 #   -DCMAKE_BUILD_TYPE=Release && make -C /tmp/peer/build verifycurves     (needs libgflags-dev; it builds with
 #   -O3 -march=native, hsig's Release with -O3 for generic x86-64)
-# Usage: bench/linking_vs_peer.sh HSIG_BINARY [VERIFYCURVES] [REPS]   (from the repository root)
+# Usage: bench/linking_vs_peer.sh HSIG_BINARY [VERIFYCURVES] [REPS]   (from the repository root); two tables:
+# the exact certified count against the peer's Barnes-Hut, then Barnes-Hut against Barnes-Hut
 set -euo pipefail
 hsig=${1:?usage: bench/linking_vs_peer.sh HSIG_BINARY [VERIFYCURVES] [REPS]}
 peer=${2:-}
@@ -60,4 +61,45 @@ for m in glove knittubeinit knittubebroken; do
     ratio2=$(awk -v a="$h2" -v b="$p2" 'BEGIN {printf "%.2f", a / b}')
   fi
   echo "| $m | $spans | $h / $h2 s | $p1 / $p2 s | $ratio / $ratio2 | $hm / $pm | $ok |"
+done
+
+# Barnes-Hut against Barnes-Hut: hsig at theta 0.5 (its default) and the peer at its defaults, 1 and 2 threads; the
+# error is the largest deviation of any entry from the certificate (hsig: from its JSON; the peer: its logged
+# "Max Off-Integer Error", the same quantity while it rounds right), and hsig's largest error estimate.
+bh_error() {
+  python3 - "$1" "$2" <<'PY'
+import json, sys
+j = json.load(open(sys.argv[1]))
+L = j["loops"]
+cert = [[0] * L for _ in range(L)]
+for line in open(sys.argv[2]).read().split("\n")[1:]:
+    if line.strip():
+        i, k, v = map(int, line.split(","))
+        cert[i][k] = cert[k][i] = v
+err = max(abs(j["phi"][a][b] - cert[a][b]) for a in range(L) for b in range(L))
+print("%.3g %.3g" % (err, j["max_error_estimate"]))
+PY
+}
+echo
+echo "| model | hsig Barnes-Hut theta 0.5, 1 / 2 threads | its max error / max estimate | peer Barnes-Hut, 1 / 2 threads | peer max error | time ratio hsig / peer, 1 / 2 threads |"
+echo "|---|---|---|---|---|---|"
+for m in glove knittubeinit knittubebroken; do
+  "$hsig" signature --cycle "$data/$m.bcc" --method barnes-hut -o "$work/$m.bh.json"
+  read -r herr hest < <(bh_error "$work/$m.bh.json" "$data/$m.linking.txt")
+  measure "$hsig" signature --cycle "$data/$m.bcc" --method barnes-hut --threads 1 -o "$work/$m.bh.json"
+  h=$med
+  measure "$hsig" signature --cycle "$data/$m.bcc" --method barnes-hut --threads 2 -o "$work/$m.bh.json"
+  h2=$med
+  p1=- p2=- perr=- ratio=- ratio2=-
+  if [ -n "$peer" ]; then
+    perr=$(OMP_NUM_THREADS=1 "$peer" -input "$data/$m.bcc" -output "$work/$m.peer.txt" 2>&1 |
+           sed -n 's/.*Max  *Off-Integer Error: *//p')
+    OMP_NUM_THREADS=1 measure "$peer" -input "$data/$m.bcc" -output "$work/$m.peer.txt"
+    p1=$med
+    OMP_NUM_THREADS=2 measure "$peer" -input "$data/$m.bcc" -output "$work/$m.peer.txt"
+    p2=$med
+    ratio=$(awk -v a="$h" -v b="$p1" 'BEGIN {printf "%.2f", a / b}')
+    ratio2=$(awk -v a="$h2" -v b="$p2" 'BEGIN {printf "%.2f", a / b}')
+  fi
+  echo "| $m | $h / $h2 s | $herr / $hest | $p1 / $p2 s | $perr | $ratio / $ratio2 |"
 done
