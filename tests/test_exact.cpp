@@ -101,3 +101,95 @@ TEST(Exact, EdgeSignaturesSumToPhiOnEveryLoop) {
     }
   }
 }
+
+namespace {
+
+// The signed per-component counts of an edge against every skeleton simplex by the bare predicate (no index), or
+// the kind of failure the predicate reports (Meets / Degenerate), for the index to agree with.
+struct BruteCounts {
+  std::vector<std::int64_t> counts;
+  bool meets = false, degenerate = false;
+};
+BruteCounts brute_counts(const Chain& skeleton, const double* a, const double* b, int direction) {
+  const int D = skeleton.dimension;
+  const std::vector<double> v = shadow_direction(D, direction);
+  BruteCounts r;
+  r.counts.assign(skeleton.components.size(), 0);
+  const double* e[2] = {a, b};
+  for (std::size_t k = 0; k < skeleton.components.size(); ++k) {
+    const Component& c = skeleton.components[k];
+    for (std::size_t j = 0; j < c.simplex_count(); ++j) {
+      const double* s[17];
+      for (int l = 0; l < c.simplex_order; ++l) s[l] = c.vertices.data() + c.simplex(j)[l] * D;
+      switch (shadow_crossing(e, 1, s, c.simplex_order - 1, D, v.data())) {
+        case CrossingKind::Positive: r.counts[k] += c.coefficients[j]; break;
+        case CrossingKind::Negative: r.counts[k] -= c.coefficients[j]; break;
+        case CrossingKind::Meets: r.meets = true; break;
+        case CrossingKind::Degenerate: r.degenerate = true; break;
+        case CrossingKind::None: break;
+      }
+    }
+  }
+  return r;
+}
+
+}  // namespace
+
+// The shadow index's edge queries — the sorted 2-D path, the slab test for long edges in 3-D, the box query for
+// short ones — against the bare predicate over every simplex: equal counts on random short and long edges, and on
+// edges built to be hard: ends directly below or above a point along v (lambda at 0 or 1), edges through a point.
+TEST(ShadowIndexEdges, EqualTheBarePredicateOnShortLongAndSpecialEdges) {
+  std::mt19937 rng(2024);
+  for (const int D : {2, 3}) {
+    std::uniform_real_distribution<double> u(0.0, D == 2 ? 100.0 : 20.0), unit(-1.0, 1.0);
+    Chain skeleton;
+    skeleton.dimension = D;
+    for (int k = 0; k < (D == 2 ? 60 : 12); ++k) {
+      if (D == 2) {
+        Component c = point_cycle(Eigen::Vector2d(std::round(u(rng)), std::round(u(rng))));  // integer points
+        c.coefficients[0] = 1 + k % 3;
+        skeleton.components.push_back(c);
+      } else {
+        skeleton.components.push_back(polygon_circle(3, 8, 1.5, Eigen::Vector3d(u(rng), u(rng), u(rng))));
+      }
+    }
+    for (const int direction : {0, 1}) {
+      const ShadowIndex index(skeleton, direction);
+      const std::vector<double> v = shadow_direction(D, direction);
+      int checked = 0, nonzero = 0, special = 0;
+      for (int trial = 0; trial < 3000; ++trial) {
+        std::vector<double> a(D), b(D);
+        const int kind = trial % 5;  // 0 short, 1-2 long, 3 an end right below a skeleton vertex, 4 through one
+        for (int d = 0; d < D; ++d) {
+          a[d] = u(rng);
+          b[d] = kind == 0 ? a[d] + unit(rng) : u(rng);
+        }
+        if (kind >= 3) {
+          const Component& c = skeleton.components[trial % skeleton.components.size()];
+          const double* p = c.vertices.data() + c.simplex(0)[0] * D;
+          if (kind == 3)  // a = p - 2 v: the ray from p... and p's vertical line through a, lambda = 0 exactly
+            for (int d = 0; d < D; ++d) a[d] = p[d] - 2 * v[d];
+          else  // the edge passes through p: a and b symmetric about it
+            for (int d = 0; d < D; ++d) b[d] = 2 * p[d] - a[d];
+        }
+        const BruteCounts want = brute_counts(skeleton, a.data(), b.data(), direction);
+        std::vector<std::int64_t> got(skeleton.components.size(), 0);
+        const double* e[2] = {a.data(), b.data()};
+        if (want.meets || want.degenerate) {
+          ++special;
+          EXPECT_ANY_THROW(index.crossings(e, 1, got.data())) << "D " << D << " trial " << trial;
+          continue;
+        }
+        ASSERT_NO_THROW(index.crossings(e, 1, got.data())) << "D " << D << " trial " << trial;
+        EXPECT_EQ(got, want.counts) << "D " << D << " direction " << direction << " trial " << trial;
+        ++checked;
+        for (const auto x : want.counts) nonzero += x != 0;
+      }
+      EXPECT_GT(checked, 1500);
+      EXPECT_GT(nonzero, D == 2 ? 1000 : 300) << "D " << D;  // the comparison is not between zeros
+      if (D == 2) {
+        EXPECT_GT(special, 100);  // the edges through points are refused, as the predicate refuses them
+      }
+    }
+  }
+}

@@ -11,6 +11,8 @@ namespace hsig::kernel::detail {
 BoxTree::BoxTree(int m, std::vector<double> boxes, int threads) : m_(m), boxes_(std::move(boxes)) {
   if (m < 1 || m > 16) throw std::invalid_argument("BoxTree supports 1..16 dimensions");
   count_ = boxes_.size() / (2 * m_);
+  for (const double x : boxes_)
+    if (std::isfinite(x)) finite_extent_ = std::max(finite_extent_, std::abs(x));
   order_.resize(count_);
   std::iota(order_.begin(), order_.end(), 0);
   if (!count_) return;

@@ -361,6 +361,8 @@ struct ShadowIndex::Impl {
   std::vector<std::int64_t> coefficient;
   std::unique_ptr<BoxTree> tree;
   Chain skeleton;  // owns the coordinates the pointers refer to
+  // D = 2 (point skeleta): the points by their projection P(p) = p_0 - v_0 p_1 along v, for edge queries.
+  std::vector<std::pair<double, std::size_t>> by_projection;
 };
 
 ShadowIndex::ShadowIndex(const Chain& skeleton, int direction_index)
@@ -384,17 +386,57 @@ ShadowIndex::ShadowIndex(const Chain& skeleton, int direction_index)
     }
   }
   m.tree = std::make_unique<BoxTree>(m.D, std::move(boxes));
+  if (m.D == 2 && m.k2 == 0) {
+    for (std::size_t j = 0; j < m.component.size(); ++j)
+      m.by_projection.emplace_back(m.verts[j][0] - m.v[0] * m.verts[j][1], j);
+    std::sort(m.by_projection.begin(), m.by_projection.end());
+  }
 }
 
 ShadowIndex::~ShadowIndex() { delete impl_; }
+
+// D = 2, an edge a0 -> a1 against the skeleton's points: with E = a1 - a0 and P(x) = x_0 - v_0 x_1, the ray from p
+// along v meets the edge at lambda = (P(p) - P(a0)) / (P(a1) - P(a0)) and t = -det[E, p - a0] / det[E, v], and
+// det[E, v] = P(a1) - P(a0).  Only the points with P(p) in the edge's range (a binary search) can cross.  A point
+// more than `pad` inside the range has 0 < lambda < 1 for certain (P is rounded by ~1e-16 of the scale, pad is 1e-9
+// of it); its t sign comes from det[E, p - a0] in doubles, decided when it clears the static bound 4e-15 times the
+// sum of its terms' moduli (gamma_5: two entry roundings, two products, one difference).  Every other point in the
+// range takes the general predicates (`test`), which also report contact and special position.
+template <class Test>
+void ShadowIndex::edge_crossings_2d(const double* const* a, std::int64_t* counts, Test& test) const {
+  const Impl& m = *impl_;
+  const double q = m.v[0];
+  const double pa = a[0][0] - q * a[0][1], pb = a[1][0] - q * a[1][1];
+  const double scale = std::max(
+      {std::abs(a[0][0]) + std::abs(q * a[0][1]), std::abs(a[1][0]) + std::abs(q * a[1][1]), m.tree->finite_extent()});
+  const double pad = 1e-9 * (scale + 1.0);
+  const double lo = std::min(pa, pb), hi = std::max(pa, pb);
+  const int s = pb > pa ? 1 : -1;  // sign det[E, v], certain when the range is wider than 2 pad
+  const double e0 = a[1][0] - a[0][0], e1 = a[1][1] - a[0][1];
+  auto first =
+      std::lower_bound(m.by_projection.begin(), m.by_projection.end(), std::make_pair(lo - pad, std::size_t{0}));
+  for (auto it = first; it != m.by_projection.end() && it->first <= hi + pad; ++it) {
+    const std::size_t j = it->second;
+    if (hi - lo > 2 * pad && it->first > lo + pad && it->first < hi - pad) {
+      const double* p = m.verts[j];
+      const double x0 = p[0] - a[0][0], x1 = p[1] - a[0][1];
+      const double det = e0 * x1 - e1 * x0;
+      const double bound = 4e-15 * (std::abs(e0 * x1) + std::abs(e1 * x0));
+      if (det > bound || det < -bound) {
+        // t > 0: a crossing, of the sign of det M = det[E, -v] (N = 2), that is -s.
+        if ((det > 0 ? 1 : -1) == -s) counts[m.component[j]] -= s * m.coefficient[j];
+        continue;
+      }
+    }
+    test(j);
+  }
+}
 
 void ShadowIndex::crossings(const double* const* a, int k1, std::int64_t* counts) const {
   const Impl& m = *impl_;
   const int D = m.D;
   if (k1 + m.k2 != D - 1) throw InputError("simplex dimensions do not add up to D - 1");
-  double box[32];
-  shadow_box(a, k1 + 1, D, m.v.data(), false, box);
-  m.tree->query_fast(box, [&](std::size_t j) {
+  auto test = [&](std::size_t j) {
     const double* const* b = m.verts.data() + j * (m.k2 + 1);
     switch (shadow_crossing(a, k1, b, m.k2, D, m.v.data())) {
       case CrossingKind::None: break;
@@ -409,7 +451,31 @@ void ShadowIndex::crossings(const double* const* a, int k1, std::int64_t* counts
         throw DegenerateDirection(msg);
       }
     }
-  });
+  };
+  if (k1 == 1 && D == 2 && m.k2 == 0) return edge_crossings_2d(a, counts, test);
+  double box[32];
+  shadow_box(a, k1 + 1, D, m.v.data(), false, box);
+  double length = 0;
+  for (int d = 0; d < D; ++d) length = std::max(length, box[2 * d + 1] - box[2 * d]);
+  if (k1 == 1 && length > m.tree->finite_extent() / 64) {
+    // A long edge: in the boxes' coordinates (the projection along v, then the height) it is the segment between
+    // its ends' images, and it can meet a shadow only where that segment meets the shadow's box — the slab test
+    // drops the boxes it passes by, most of those its own box overlaps.  (A short edge's own box is tight already.)
+    // The pad is 1e-9 of the scale, far above the rounding of the images (about 1e-16 of it).
+    double pa[16], pb[16], scale = m.tree->finite_extent();
+    for (int d = 0; d < D - 1; ++d) {
+      pa[d] = a[0][d] - m.v[d] * a[0][D - 1];
+      pb[d] = a[1][d] - m.v[d] * a[1][D - 1];
+      scale = std::max({scale, std::abs(a[0][d]) + std::abs(m.v[d] * a[0][D - 1]),
+                        std::abs(a[1][d]) + std::abs(m.v[d] * a[1][D - 1])});
+    }
+    pa[D - 1] = a[0][D - 1];
+    pb[D - 1] = a[1][D - 1];
+    scale = std::max({scale, std::abs(pa[D - 1]), std::abs(pb[D - 1])});
+    m.tree->query_segment(pa, pb, 1e-9 * (scale + 1.0), test);
+    return;
+  }
+  m.tree->query_fast(box, test);
 }
 
 ExactResult exact_phi(const Component& w, const Component& s, const ExactOptions& opt) {

@@ -76,6 +76,8 @@ class ShadowIndex {
 
  private:
   struct Impl;
+  template <class Test>
+  void edge_crossings_2d(const double* const* a, std::int64_t* counts, Test& test) const;
   Impl* impl_;
   int direction_;
   std::size_t components_;

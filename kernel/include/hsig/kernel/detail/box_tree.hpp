@@ -2,6 +2,7 @@
 // the near/far split of the Barnes–Hut linking path.  Plain arrays in, overlapping index pairs out.
 #pragma once
 
+#include <algorithm>
 #include <cstddef>
 #include <functional>
 #include <vector>
@@ -37,6 +38,57 @@ class BoxTree {
     }
   }
 
+  // Calls f(i) for every stored box i that the closed segment from point a to point b (m coordinates each) may
+  // meet: the boxes query_fast(box of a and b) would report, less those the segment passes by (a slab test, what
+  // matters for long segments, whose own box is large).  Every box is widened by `pad` on each side first, so a
+  // box the segment meets is never dropped as long as pad exceeds the rounding of a, b and the slab arithmetic.
+  // Box bounds may be infinite (open shadows).
+  template <class F>
+  void query_segment(const double* a, const double* b, double pad, F&& f) const {
+    if (nodes_.empty()) return;
+    double box[32];
+    for (int d = 0; d < m_; ++d) {
+      box[2 * d] = std::min(a[d], b[d]) - pad;
+      box[2 * d + 1] = std::max(a[d], b[d]) + pad;
+    }
+    auto meets = [&](const double* x) {
+      double t0 = 0, t1 = 1;
+      for (int d = 0; d < m_; ++d) {
+        const double delta = b[d] - a[d], lo = x[2 * d] - pad, hi = x[2 * d + 1] + pad;
+        if (delta == 0) {
+          if (a[d] < lo || a[d] > hi) return false;
+          continue;
+        }
+        double u0 = (lo - a[d]) / delta, u1 = (hi - a[d]) / delta;
+        if (u0 > u1) std::swap(u0, u1);
+        t0 = std::max(t0, u0);
+        t1 = std::min(t1, u1);
+        if (t0 > t1) return false;
+      }
+      return true;
+    };
+    std::size_t stack[128];
+    int top = 0;
+    stack[top++] = 0;
+    while (top) {
+      const std::size_t id = stack[--top];
+      const Node& n = nodes_[id];
+      const double* nb = &node_boxes_[id * 2 * m_];
+      if (!overlaps(nb, box) || !meets(nb)) continue;
+      if (n.count) {
+        for (std::size_t k = n.first; k < n.first + n.count; ++k) {
+          const double* x = &boxes_[order_[k] * 2 * m_];
+          if (overlaps(x, box) && meets(x)) f(order_[k]);
+        }
+      } else {
+        stack[top++] = n.left;
+        stack[top++] = n.right;
+      }
+    }
+  }
+  // The largest modulus of any finite box bound (the scale for query_segment's pad).
+  double finite_extent() const { return finite_extent_; }
+
  private:
   // A node's box is kept apart, in node_boxes_ (2 m doubles per node), so that a node is 32 bytes whatever m is.
   struct Node {
@@ -56,6 +108,7 @@ class BoxTree {
   std::vector<std::size_t> order_;
   std::vector<Node> nodes_;
   std::vector<double> node_boxes_;
+  double finite_extent_ = 0;
 };
 
 }  // namespace hsig::kernel::detail
