@@ -237,8 +237,8 @@ PairResult walk(const ClusterTree& A, const ClusterTree& B, double theta) {
   PairResult out;
   // The third-order terms: their signed sum estimates the entry's truncation error where it dominates; where those
   // terms cancel, the fourth-order ones (each about theta times a third-order one, of varied sign) are left, for
-  // which theta times the root of the sum of squares is the allowance.  On the yarn models this never fell below
-  // half the actual error of an entry (tests/test_linking.cpp, bench/README figures).
+  // which theta times the root of the sum of squares is the allowance.  On the yarn models at theta = 0.5 this
+  // never fell below 0.53 of an entry's actual error (test BarnesHutEstimatesTrackTheActualError, README figures).
   double next = 0, next_squares = 0;
   std::vector<std::pair<std::size_t, std::size_t>> stack{{0, 0}};
   while (!stack.empty()) {
