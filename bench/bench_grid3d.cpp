@@ -7,6 +7,7 @@
 // Run: build/bench/hsig_grid_bench
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <map>
@@ -17,6 +18,7 @@
 #include "hsig/search/detail/open_list.hpp"
 #include "hsig/search/grid_space_nd.hpp"
 #include "hsig/search/lifted_astar.hpp"
+#include "hsig/search/time_grid_space.hpp"
 #include "hsig/topology/grid_skeleton.hpp"
 #include "peak_memory.hpp"
 
@@ -237,6 +239,182 @@ void BM_Prepare3D(benchmark::State& state) {
   });
 }
 
+// X-Y-Z-T at scale: 64^3 space x 64 time steps, two floor-to-ceiling pillars, one moving along x at half a cell
+// per step and one standing; 26 spatial moves and waiting per step (time cost 0.1), 10 classes from (8, 56, 32) to
+// (56, 8, 32) at any step.  The skeleton is given, not extracted (the cubical complex of 129^4 cells would exceed the
+// 2^28 bound): per pillar the boundary of the 3-D parallelepiped {(x_c(t), y, z, t): -1 <= y <= y_axis, -1 <= z, t
+// <= 65}, whose only face meeting the grid runs along the pillar's axis inside its cells (the other five lie
+// outside the grid in y, z or t).  Checked before timing: a loop around each pillar links its own component once
+// and the other not at all (exact_phi).  The plain A* baseline runs on the same space-time moves with the same
+// geometric heuristic (distance plus the time cost of the fewest steps) and the same radix open list.
+struct SpaceTimeScene {
+  std::shared_ptr<const GridND> grid;
+  Chain skeleton;
+  std::vector<int> start{8, 56, 32}, goal{56, 8, 32};
+  std::int64_t lk_own[2] = {0, 0}, lk_other[2] = {0, 0};
+};
+
+double moving_axis_x(double t) { return 16.5 + 0.5 * t; }
+
+// The boundary of the parallelepiped O + i a + j b + k c (i, j, k in [0, 1]) in R^4: six tetrahedra of the cube,
+// each signed by its permutation so that all have one orientation, and kernel::boundary cancels the inner faces.
+Component parallelepiped_boundary(const Eigen::Vector4d& O, const Eigen::Vector4d& a, const Eigen::Vector4d& b,
+                                  const Eigen::Vector4d& c, const std::string& name) {
+  Component solid = make_component(4, 3, name);
+  const Eigen::Vector4d e[3] = {a, b, c};
+  for (int m = 0; m < 8; ++m)
+    solid.add_vertex(O + ((m & 1) ? a : Eigen::Vector4d::Zero()) + ((m & 2) ? b : Eigen::Vector4d::Zero()) +
+                     ((m & 4) ? c : Eigen::Vector4d::Zero()));
+  (void)e;
+  int perm[3] = {0, 1, 2};
+  do {
+    const int sign = (perm[0] < perm[1]) + (perm[1] < perm[2]) + (perm[0] < perm[2]) == 3 ||
+                             (perm[0] < perm[1]) + (perm[1] < perm[2]) + (perm[0] < perm[2]) == 1
+                         ? 1
+                         : -1;
+    const int v1 = 1 << perm[0], v2 = v1 | (1 << perm[1]);
+    solid.add_simplex({0, v1, v2, 7}, sign);
+  } while (std::next_permutation(perm, perm + 3));
+  Component surface = boundary(solid);
+  surface.name = name;
+  return surface;
+}
+
+const SpaceTimeScene& space_time_scene() {
+  static SpaceTimeScene sc = [] {
+    SpaceTimeScene s;
+    GridND g;
+    g.shape = {64, 64, 64, 64};
+    g.occupied.assign(g.size(), 0);
+    for (int t = 0; t < 64; ++t)
+      for (int z = 0; z < 64; ++z) {
+        const int xm = static_cast<int>(std::floor(moving_axis_x(t)));
+        for (int y = 30; y < 34; ++y)
+          for (int x = xm - 2; x <= xm + 2; ++x) g.occupied[g.index({x, y, z, t})] = 1;
+        for (int y = 14; y < 18; ++y)
+          for (int x = 42; x < 46; ++x) g.occupied[g.index({x, y, z, t})] = 1;
+      }
+    s.grid = std::make_shared<const GridND>(std::move(g));
+    s.skeleton.dimension = 4;
+    // The moving pillar's axis (x_c(t), 32), x_c(t) = 16.5 + t / 2; the standing one's (44, 16).
+    s.skeleton.components.push_back(parallelepiped_boundary(Eigen::Vector4d(moving_axis_x(-1), -1, -1, -1),
+                                                            Eigen::Vector4d(0, 33, 0, 0), Eigen::Vector4d(0, 0, 66, 0),
+                                                            Eigen::Vector4d(0.5 * 66, 0, 0, 66), "moving pillar"));
+    s.skeleton.components.push_back(parallelepiped_boundary(Eigen::Vector4d(44, -1, -1, -1),
+                                                            Eigen::Vector4d(0, 17, 0, 0), Eigen::Vector4d(0, 0, 66, 0),
+                                                            Eigen::Vector4d(0, 0, 0, 66), "standing pillar"));
+    // Loops of radius 4 about each axis at t = 10.25, z = 32.25 (the moving axis is then at x = 21.625).
+    const double centres[2][2] = {{moving_axis_x(10.25), 32}, {44, 16}};
+    for (int k = 0; k < 2; ++k) {
+      Component loop = make_component(4, 1, "loop");
+      const int n = 64;
+      for (int i = 0; i < n; ++i)
+        loop.add_vertex(Eigen::Vector4d(centres[k][0] + 4 * std::cos(2 * M_PI * (i + 0.3) / n),
+                                        centres[k][1] + 4 * std::sin(2 * M_PI * (i + 0.3) / n), 32.25, 10.25));
+      for (int i = 0; i < n; ++i) loop.add_simplex({i, (i + 1) % n});
+      s.lk_own[k] = exact_phi(loop, s.skeleton.components[k]).value;
+      s.lk_other[k] = exact_phi(loop, s.skeleton.components[1 - k]).value;
+    }
+    return s;
+  }();
+  return sc;
+}
+
+// range(0): 0 plain A*, 1 lifted (labels on first use).
+void BM_SpaceTime4D(benchmark::State& state) {
+  const SpaceTimeScene& sc = space_time_scene();
+  for (int k = 0; k < 2; ++k)
+    if (std::abs(sc.lk_own[k]) != 1 || sc.lk_other[k] != 0)
+      return state.SkipWithError("the given skeleton does not link its pillars as it should");
+  const double time_cost = 0.1;
+  std::size_t expanded = 0, states = 0, classes = 0, memory = 0;
+  double cost1 = 0, cost_last = 0;
+  if (state.range(0) == 0) {
+    TimeGridSpace space(sc.grid, sc.skeleton, time_cost, 1);
+    std::vector<int> s0 = sc.start, g0 = sc.goal;
+    s0.push_back(0);
+    g0.push_back(0);
+    const std::uint32_t s = space.vertex(s0), t = space.vertex(g0);
+    const std::size_t n = space.vertex_count();
+    std::vector<double> g(n, std::numeric_limits<double>::infinity());
+    std::vector<std::uint8_t> closed(n, 0);
+    std::vector<std::uint32_t> touched;
+    for (auto _ : state) {
+      expanded = 0;
+      detail::RadixOpenList open;
+      g[s] = 0;
+      touched.push_back(s);
+      open.push({space.heuristic(s, t), 0.0f, s});
+      while (!open.empty()) {
+        const detail::OpenEntry e = open.top();
+        open.pop();
+        const std::uint32_t v = e.node;
+        if (closed[v]) continue;
+        closed[v] = 1;
+        ++expanded;
+        if (space.is_goal(v, t)) {
+          cost1 = g[v];
+          break;
+        }
+        space.for_each_move(v, [&](std::uint32_t u, double c) {
+          const double gu = g[v] + c;
+          if (gu < g[u]) {
+            if (g[u] == std::numeric_limits<double>::infinity()) touched.push_back(u);
+            g[u] = gu;
+            open.push({gu + space.heuristic(u, t), static_cast<float>(gu), u});
+          }
+        });
+      }
+      for (auto v : touched) g[v] = std::numeric_limits<double>::infinity(), closed[v] = 0;
+      touched.clear();
+    }
+    state.SetLabel("64^3 x 64 plain A*");
+  } else {
+    ClassQuery q;
+    q.k = 10;
+    std::vector<int> s0 = sc.start, g0 = sc.goal;
+    s0.push_back(0);
+    g0.push_back(0);
+    double build = 0, search = 0;
+    std::size_t near = 0, pieces = 0;
+    for (auto _ : state) {
+      // Shadow directions from 1 on until one is generic for every step the search meets, as lifted_astar_time does.
+      for (int attempt = 1; attempt < 8; ++attempt) {
+        try {
+          const auto t0 = std::chrono::steady_clock::now();
+          TimeGridSpace space(sc.grid, sc.skeleton, time_cost, attempt);
+          build = seconds_since(t0);
+          const auto r = lifted_astar(space, space.vertex(s0), space.vertex(g0), q, SearchBounds{});
+          search = r.seconds;
+          expanded = r.expanded;
+          states = r.states;
+          classes = r.classes.size();
+          memory = r.memory_bytes;
+          cost1 = classes ? r.classes.front().cost : 0;
+          cost_last = classes ? r.classes.back().cost : 0;
+          near = space.shadow_cells()->count();
+          pieces = space.shadow_cells()->pieces();
+          break;
+        } catch (const DegenerateDirection&) {
+        }
+      }
+    }
+    state.SetLabel("64^3 x 64 lifted, shadow cells");
+    state.counters["space_build_s"] = build;
+    state.counters["search_ns_per_expansion"] = 1e9 * search / std::max<std::size_t>(1, expanded);
+    state.counters["shadow_cells"] = static_cast<double>(near);
+    state.counters["pieces"] = static_cast<double>(pieces);
+    state.counters["classes"] = static_cast<double>(classes);
+    state.counters["cost_last"] = cost_last;
+    state.counters["bytes_per_state"] = static_cast<double>(memory) / std::max<std::size_t>(1, states);
+    state.counters["search_MB"] = static_cast<double>(memory) / 1e6;
+  }
+  state.counters["expanded"] = static_cast<double>(expanded);
+  state.counters["cost1"] = cost1;
+  state.counters["ns_per_expansion"] = benchmark::Counter(
+      static_cast<double>(expanded), benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
+
 }  // namespace
 
 BENCHMARK(BM_Prepare3D)->DenseRange(0, 2)->Iterations(1)->Unit(benchmark::kMillisecond);
@@ -244,5 +422,7 @@ BENCHMARK(BM_PlainAstar3D)->DenseRange(0, 2)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Lifted3D)->ArgsProduct({{0, 1, 2}, {1, 2}})->Iterations(1)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Lifted3D)->ArgsProduct({{0, 1}, {0}})->Iterations(1)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Lifted3D)->ArgsProduct({{0, 1, 2}, {3}})->Iterations(1)->Unit(benchmark::kMillisecond);
+
+BENCHMARK(BM_SpaceTime4D)->DenseRange(0, 1)->Iterations(1)->Unit(benchmark::kMillisecond);
 
 BENCHMARK_MAIN();

@@ -20,6 +20,40 @@ TimeGridSpace::TimeGridSpace(std::shared_ptr<const kernel::GridND> grid, const k
     throw kernel::InputError("the skeleton is in R^" + std::to_string(skeleton.dimension) +
                              " but the space-time grid is " + std::to_string(D) + "-dimensional");
   moves_ = grid_moves(S, true, true, true);
+  layer_ = 1;
+  for (int d = 0; d < S; ++d) layer_ *= static_cast<std::size_t>(grid_->shape[d]);
+  auto linear = [&](const std::vector<int>& offset) {
+    std::int64_t k = 0, stride = 1;
+    for (int d = 0; d < S; ++d) {
+      k += offset[d] * stride;
+      stride *= grid_->shape[d];
+    }
+    return k;
+  };
+  box_begin_.push_back(0);
+  for (std::size_t o = 0; o < moves_.offsets.size(); ++o) {
+    move_offset_.push_back(linear(moves_.offsets[o]) + static_cast<std::int64_t>(layer_));
+    for (const auto& sub : moves_.boxes[o]) box_offsets_.push_back(linear(sub));
+    box_begin_.push_back(box_offsets_.size());
+  }
+  // Box masks over the move targets (waiting included, so the origin is one), as GridSpaceND keeps them.
+  if (moves_.offsets.size() <= 64) {
+    bool all_targets = true;
+    std::vector<std::uint64_t> masks;
+    for (std::size_t o = 0; o < moves_.offsets.size() && all_targets; ++o) {
+      std::uint64_t m = 0;
+      for (const auto& sub : moves_.boxes[o]) {
+        const auto at = std::find(moves_.offsets.begin(), moves_.offsets.end(), sub);
+        if (at == moves_.offsets.end()) {
+          all_targets = false;
+          break;
+        }
+        m |= std::uint64_t{1} << (at - moves_.offsets.begin());
+      }
+      masks.push_back(m);
+    }
+    if (all_targets) box_mask_ = std::move(masks);
+  }
   if (kind == EdgeSignatureKind::Exact && shadow_cells) {
     near_.emplace(ShadowCells(grid_->shape, skeleton, kernel::shadow_direction(D, attempt)), moves_.offsets.size());
   } else {
@@ -37,34 +71,30 @@ void TimeGridSpace::precompute_increments(int threads) {
     near_->precompute(threads, table_, [&](Vertex v, auto&& emit) {
       if (grid_->occupied[v]) return;
       const std::vector<int> a = cell(v);
-      moves(v, [&](Vertex, double, std::size_t o, const std::vector<int>& b) {
-        emit(v, o, cell_segment_increment(edges_, a, b));
-      });
+      moves(v, [&](Vertex u, double, std::size_t o) { emit(v, o, cell_segment_increment(edges_, a, cell(u))); });
     });
     return;
   }
-  detail::precompute_edge_labels(grid_->size(), moves_.offsets.size(), threads, table_, labels_,
-                                 [&](std::size_t i, auto&& emit) {
-                                   const auto v = static_cast<Vertex>(i);
-                                   if (grid_->occupied[i]) return;
-                                   const std::vector<int> a = cell(v);
-                                   moves(v, [&](Vertex, double, std::size_t o, const std::vector<int>& b) {
-                                     emit(o, cell_segment_increment(edges_, a, b));
-                                   });
-                                 });
+  detail::precompute_edge_labels(
+      grid_->size(), moves_.offsets.size(), threads, table_, labels_, [&](std::size_t i, auto&& emit) {
+        const auto v = static_cast<Vertex>(i);
+        if (grid_->occupied[i]) return;
+        const std::vector<int> a = cell(v);
+        moves(v, [&](Vertex u, double, std::size_t o) { emit(o, cell_segment_increment(edges_, a, cell(u))); });
+      });
 }
 
-std::uint32_t TimeGridSpace::increment(Vertex v, std::size_t o, const std::vector<int>& b) const {
+std::uint32_t TimeGridSpace::increment(Vertex v, std::size_t o, Vertex u) const {
   if (near_) {
     if (!near_->near(v)) return 0;  // far from the shadow: no crossing, by construction (ShadowCells)
     std::uint32_t& id = near_->slot(v, o);
-    if (id == detail::EdgeLabelStore::kUnknown) id = segment_increment(cell(v), b);
+    if (id == detail::EdgeLabelStore::kUnknown) id = segment_increment(cell(v), cell(u));
     return id;
   }
   const std::uint64_t key = static_cast<std::uint64_t>(v) * moves_.offsets.size() + o;
   const std::uint32_t known = labels_.find(key);
   if (known != detail::EdgeLabelStore::kUnknown) return known;
-  const std::uint32_t id = segment_increment(cell(v), b);
+  const std::uint32_t id = segment_increment(cell(v), cell(u));
   labels_.set(key, id);
   return id;
 }

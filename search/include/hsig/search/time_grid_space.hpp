@@ -6,6 +6,7 @@
 // in the same units and closes outside the time range (DESIGN.md §3).
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <optional>
 #include <unordered_map>
@@ -58,13 +59,12 @@ class TimeGridSpace {
   /// Space concept: the allowed steps from v, f(u, cost), without signatures.
   template <class F>
   void for_each_move(Vertex v, F&& f) const {
-    moves(v, [&](Vertex u, double cost, std::size_t, const std::vector<int>&) { f(u, cost); });
+    moves(v, [&](Vertex u, double cost, std::size_t) { f(u, cost); });
   }
   /// Space concept: f(u, cost, increment) for every allowed step v -> u (waiting included).
   template <class F>
   void for_each_neighbor(Vertex v, F&& f) const {
-    moves(v,
-          [&](Vertex u, double cost, std::size_t o, const std::vector<int>& cu) { f(u, cost, increment(v, o, cu)); });
+    moves(v, [&](Vertex u, double cost, std::size_t o) { f(u, cost, increment(v, o, u)); });
   }
   /// Space concept: the exact cost-to-go to the goal position at any time (exact_cost_to_go; it sees the moving
   /// obstacles) as heuristic; nullptr: the lower bound of heuristic().
@@ -74,60 +74,87 @@ class TimeGridSpace {
   /// fewest steps.
   double heuristic(Vertex v, Vertex goal) const {
     if (cost_to_go_) return (*cost_to_go_)[v];
-    const auto a = cell(v), b = cell(goal);
     double s = 0;
     int cheb = 0;
+    std::uint64_t a = v, b = goal;
     for (int d = 0; d + 1 < dims(); ++d) {
-      s += double(a[d] - b[d]) * double(a[d] - b[d]);
-      cheb = std::max(cheb, std::abs(a[d] - b[d]));
+      const auto n = static_cast<std::uint64_t>(grid_->shape[d]);
+      const int diff = static_cast<int>(a % n) - static_cast<int>(b % n);
+      a /= n;
+      b /= n;
+      s += double(diff) * double(diff);
+      cheb = std::max(cheb, std::abs(diff));
     }
     return std::sqrt(s) + time_cost_ * cheb;
   }
   /// Space concept (goal set): v is at the goal's spatial cell, at any time.
-  bool is_goal(Vertex v, Vertex goal) const {
-    const auto a = cell(v), b = cell(goal);
-    for (int d = 0; d + 1 < dims(); ++d)
-      if (a[d] != b[d]) return false;
-    return true;
-  }
+  bool is_goal(Vertex v, Vertex goal) const { return v % layer_ == goal % layer_; }
   /// Space concept: the increment of the closing segment from a goal state's time to the last time step at the
   /// same position, so that paths arriving at different times compare as homology classes.
   std::uint32_t goal_increment(Vertex v) const;
 
  private:
-  // f(u, cost, move index, cell of u) for every allowed step (waiting included).
+  // f(u, cost, move index) for every allowed step (waiting included): the spatial box the move spans must be free
+  // at t and at t + 1.  By index offsets (a step in time is one spatial layer on); cells on the space's faces also
+  // check each box cell's coordinates.
   template <class F>
   void moves(Vertex v, F&& f) const {
-    const std::vector<int> c = cell(v);
-    const int S = dims() - 1;
+    const int D = dims(), S = D - 1;
+    int c[kernel::kMaxGridDimensions + 1] = {};
+    bool interior = true;
+    std::uint64_t r = v;
+    for (int d = 0; d < D; ++d) {
+      const auto n = static_cast<std::uint64_t>(grid_->shape[d]);
+      c[d] = static_cast<int>(r % n);
+      r /= n;
+      if (d < S) interior = interior && c[d] > 0 && c[d] + 1 < grid_->shape[d];
+    }
     if (c[S] + 1 >= grid_->shape[S]) return;
-    std::vector<int> p(c.size()), u(c.size());
-    for (std::size_t o = 0; o < moves_.offsets.size(); ++o) {
+    const std::uint8_t* occ = grid_->occupied.data();
+    const auto layer = static_cast<std::int64_t>(layer_);
+    const std::size_t M = moves_.offsets.size();
+    if (interior && !box_mask_.empty()) {
+      // The targets' occupancy at t or t + 1 as one mask (every box cell is a target): move o is allowed when its
+      // box mask meets no blocked target — two loads per neighbour instead of two per box cell.
+      std::uint64_t blocked = 0;
+      for (std::size_t o = 0; o < M; ++o) {
+        const std::int64_t w = static_cast<std::int64_t>(v) + move_offset_[o] - layer;
+        blocked |= static_cast<std::uint64_t>((occ[w] | occ[w + layer]) != 0) << o;
+      }
+      for (std::size_t o = 0; o < M; ++o)
+        if ((blocked & box_mask_[o]) == 0)
+          f(static_cast<Vertex>(static_cast<std::int64_t>(v) + move_offset_[o]), moves_.lengths[o] + time_cost_, o);
+      return;
+    }
+    for (std::size_t o = 0; o < M; ++o) {
       bool ok = true;
-      for (const auto& sub : moves_.boxes[o]) {
-        p = c;
-        for (int d = 0; d < S; ++d) p[d] += sub[d];
-        if (!free(p)) ok = false;  // at time t
-        p[S] += 1;
-        if (!free(p)) ok = false;  // at time t + 1
-        if (!ok) break;
+      if (!interior)
+        for (const auto& sub : moves_.boxes[o]) {
+          for (int d = 0; d < S && ok; ++d) ok = c[d] + sub[d] >= 0 && c[d] + sub[d] < grid_->shape[d];
+          if (!ok) break;
+        }
+      for (std::size_t b = box_begin_[o]; b < box_begin_[o + 1] && ok; ++b) {
+        const std::int64_t w = static_cast<std::int64_t>(v) + box_offsets_[b];
+        ok = occ[w] == 0 && occ[w + layer] == 0;
       }
       if (!ok) continue;
-      u = c;
-      for (int d = 0; d < S; ++d) u[d] += moves_.offsets[o][d];
-      u[S] += 1;
-      f(vertex(u), moves_.lengths[o] + time_cost_, o, u);
+      f(static_cast<Vertex>(static_cast<std::int64_t>(v) + move_offset_[o]), moves_.lengths[o] + time_cost_, o);
     }
   }
   std::uint32_t segment_increment(const std::vector<int>& a, const std::vector<int>& b) const;
-  std::uint32_t increment(Vertex v, std::size_t o, const std::vector<int>& b) const;
+  std::uint32_t increment(Vertex v, std::size_t o, Vertex u) const;
 
   std::shared_ptr<const kernel::GridND> grid_;
   mutable SignatureTable table_;
   EdgeIncrements edges_;
   double time_cost_;
-  GridMoves moves_;  // spatial moves, waiting (all zero) included; boxes include the origin (checked at t + 1)
-  mutable detail::EdgeLabelStore labels_;                 // phi labels: step vertex * moves + move
+  GridMoves moves_;        // spatial moves, waiting (all zero) included; boxes include the origin (checked at t + 1)
+  std::size_t layer_ = 1;  // cells per time step (the spatial grid's size)
+  std::vector<std::int64_t> move_offset_;  // index offset of move o: its spatial offset plus one layer
+  std::vector<std::int64_t> box_offsets_;  // index offsets of the box cells of every move, at time t
+  std::vector<std::size_t> box_begin_;     // move o's box cells: box_offsets_[box_begin_[o] .. box_begin_[o + 1])
+  std::vector<std::uint64_t> box_mask_;    // move o's box cells as a mask over the moves' targets (<= 64 moves)
+  mutable detail::EdgeLabelStore labels_;  // phi labels: step vertex * moves + move
   mutable std::optional<detail::NearShadowLabels> near_;  // exact labels: the steps of the cells near the shadow
   CostToGo cost_to_go_;
 };
