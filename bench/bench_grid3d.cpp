@@ -14,6 +14,7 @@
 #include <memory>
 
 #include "hsig/kernel/exact.hpp"
+#include "hsig/kernel/generators.hpp"
 #include "hsig/search/cost_to_go.hpp"
 #include "hsig/search/detail/open_list.hpp"
 #include "hsig/search/grid_space_nd.hpp"
@@ -255,30 +256,6 @@ struct SpaceTimeScene {
 };
 
 double moving_axis_x(double t) { return 16.5 + 0.5 * t; }
-
-// The boundary of the parallelepiped O + i a + j b + k c (i, j, k in [0, 1]) in R^4: six tetrahedra of the cube,
-// each signed by its permutation so that all have one orientation, and kernel::boundary cancels the inner faces.
-Component parallelepiped_boundary(const Eigen::Vector4d& O, const Eigen::Vector4d& a, const Eigen::Vector4d& b,
-                                  const Eigen::Vector4d& c, const std::string& name) {
-  Component solid = make_component(4, 3, name);
-  const Eigen::Vector4d e[3] = {a, b, c};
-  for (int m = 0; m < 8; ++m)
-    solid.add_vertex(O + ((m & 1) ? a : Eigen::Vector4d::Zero()) + ((m & 2) ? b : Eigen::Vector4d::Zero()) +
-                     ((m & 4) ? c : Eigen::Vector4d::Zero()));
-  (void)e;
-  int perm[3] = {0, 1, 2};
-  do {
-    const int sign = (perm[0] < perm[1]) + (perm[1] < perm[2]) + (perm[0] < perm[2]) == 3 ||
-                             (perm[0] < perm[1]) + (perm[1] < perm[2]) + (perm[0] < perm[2]) == 1
-                         ? 1
-                         : -1;
-    const int v1 = 1 << perm[0], v2 = v1 | (1 << perm[1]);
-    solid.add_simplex({0, v1, v2, 7}, sign);
-  } while (std::next_permutation(perm, perm + 3));
-  Component surface = boundary(solid);
-  surface.name = name;
-  return surface;
-}
 
 const SpaceTimeScene& space_time_scene() {
   static SpaceTimeScene sc = [] {

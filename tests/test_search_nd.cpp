@@ -453,3 +453,53 @@ TEST(EdgeIncrements, PhiAndExactLabelsSumToTheSameLinkingNumberInR4) {
   EXPECT_NE(exact_sum, 0);
   EXPECT_EQ(phi_sum, exact_sum);
 }
+
+// X-Y-Z-T with a given skeleton: a floor-to-ceiling pillar standing through all steps, its skeleton the boundary of
+// the parallelepiped from the wall y = -1 to the pillar's axis, reaching past the floor, the ceiling and both ends
+// of time (kernel::parallelepiped_boundary).  The 2-cycle is closed and links a loop around the pillar once and a
+// loop beside it not at all; the two cheapest classes from one side of the pillar to the other pass it on opposite
+// sides — their winding numbers about the axis, summed from the paths' own cells, differ by one turn.
+TEST(TimeGrid, GivenPillarSkeletonInSpaceTimeSeparatesTheTwoSides) {
+  const Component pillar = parallelepiped_boundary(Eigen::Vector4d(5, -1, -1, -1), Eigen::Vector4d(0, 6, 0, 0),
+                                                   Eigen::Vector4d(0, 0, 6, 0), Eigen::Vector4d(0, 0, 0, 14), "pillar");
+  EXPECT_TRUE(is_closed(pillar));
+  EXPECT_EQ(pillar.simplex_count(), 12u);
+  auto loop_at = [](double cx, double cy) {
+    Component loop = make_component(4, 1, "loop");
+    for (int i = 0; i < 32; ++i)
+      loop.add_vertex(Eigen::Vector4d(cx + 1.5 * std::cos(2 * M_PI * (i + 0.3) / 32),
+                                      cy + 1.5 * std::sin(2 * M_PI * (i + 0.3) / 32), 2.25, 6.25));
+    for (int i = 0; i < 32; ++i) loop.add_simplex({i, (i + 1) % 32});
+    return loop;
+  };
+  EXPECT_EQ(std::abs(exact_phi(loop_at(5, 5), pillar).value), 1);
+  EXPECT_EQ(exact_phi(loop_at(8.5, 8.5), pillar).value, 0);
+  GridND g;
+  g.shape = {10, 10, 4, 12};
+  g.occupied.assign(g.size(), 0);
+  for (int t = 0; t < 12; ++t)
+    for (int z = 0; z < 4; ++z)
+      for (int y = 4; y < 6; ++y)
+        for (int x = 4; x < 6; ++x) g.occupied[g.index({x, y, z, t})] = 1;
+  Chain skeleton;
+  skeleton.dimension = 4;
+  skeleton.components.push_back(pillar);
+  ClassQuery q;
+  q.k = 2;
+  const auto run =
+      lifted_astar_time(std::make_shared<const GridND>(g), skeleton, 0.1, {1, 8, 2}, {8, 1, 2}, q, SearchBounds{});
+  ASSERT_EQ(run.result.classes.size(), 2u);
+  double winding[2];
+  for (int k = 0; k < 2; ++k) {
+    double turn = 0;
+    const auto& path = run.result.classes[k].path;
+    for (std::size_t i = 0; i + 1 < path.size(); ++i) {
+      const auto a = run.space->cell(path[i]), b = run.space->cell(path[i + 1]);
+      const double ax = a[0] + 0.5 - 5, ay = a[1] + 0.5 - 5, bx = b[0] + 0.5 - 5, by = b[1] + 0.5 - 5;
+      turn += std::atan2(ax * by - ay * bx, ax * bx + ay * by);
+    }
+    winding[k] = turn / (2 * M_PI);
+  }
+  EXPECT_NEAR(std::abs(winding[0] - winding[1]), 1.0, 1e-9);
+  EXPECT_NE(run.result.classes[0].signature, run.result.classes[1].signature);
+}

@@ -1,5 +1,6 @@
 #include "hsig/kernel/generators.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -194,6 +195,32 @@ Component point_cycle(const Eigen::VectorXd& p, std::string name) {
   c.add_vertex(p);
   c.add_simplex({0});
   return c;
+}
+
+Component parallelepiped_boundary(const Eigen::VectorXd& o, const Eigen::VectorXd& a, const Eigen::VectorXd& b,
+                                  const Eigen::VectorXd& c, std::string name) {
+  const auto D = static_cast<int>(o.size());
+  if (D < 3 || a.size() != D || b.size() != D || c.size() != D)
+    throw InputError("parallelepiped_boundary: four vectors of one dimension >= 3");
+  Component solid = make_component(D, 3, name);
+  for (int m = 0; m < 8; ++m) {
+    Eigen::VectorXd x = o;
+    if (m & 1) x += a;
+    if (m & 2) x += b;
+    if (m & 4) x += c;
+    solid.add_vertex(x);
+  }
+  // The cube [0, 1]^3 as the six tetrahedra 0 -> e_p -> e_p + e_q -> (1, 1, 1), one per order (p, q, r) of the
+  // axes, each signed by the order's parity so that all six are oriented alike.
+  int order[3] = {0, 1, 2};
+  do {
+    const int inversions = (order[0] > order[1]) + (order[0] > order[2]) + (order[1] > order[2]);
+    const int v1 = 1 << order[0], v2 = v1 | (1 << order[1]);
+    solid.add_simplex({0, v1, v2, 7}, inversions % 2 ? -1 : 1);
+  } while (std::next_permutation(order, order + 3));
+  Component surface = boundary(solid);
+  surface.name = std::move(name);
+  return surface;
 }
 
 }  // namespace hsig::kernel

@@ -43,5 +43,12 @@ Component paper5d_torus(double r = 0.8, double R_T = 1.6, int n_theta = 32, int 
 
 // A 0-chain of points (one vertex each, coefficient 1): the skeleton of punctures in R^D, D = N.
 Component point_cycle(const Eigen::VectorXd& p, std::string name = "point");
+/// The boundary of the 3-dimensional parallelepiped {o + i a + j b + k c : i, j, k in [0, 1]} in R^D (D >= 3): a
+/// closed 2-cycle of 12 triangles (six tetrahedra of the cube, their inner faces cancelled), oriented as the
+/// boundary of (a, b, c).  In space-time (D = 4) it is the skeleton of a floor-to-ceiling pillar that exists
+/// throughout: a = from a wall to the pillar's axis, b = floor to ceiling, c = the axis's motion over the time span,
+/// each reaching past the grid, so that only the face along the axis meets it (see hsig_grid_bench SpaceTime4D).
+Component parallelepiped_boundary(const Eigen::VectorXd& o, const Eigen::VectorXd& a, const Eigen::VectorXd& b,
+                                  const Eigen::VectorXd& c, std::string name = "parallelepiped");
 
 }  // namespace hsig::kernel
