@@ -16,10 +16,10 @@ constexpr std::size_t kMaxPieces = std::size_t{1} << 26;
 // beyond the grid, since a point just outside it is near cells inside it.
 constexpr int kPad = 3;
 
-// Cuts a simplex (columns of `p`) by longest-edge bisection into pieces whose vertices lie within 1/2 of the
+// Cuts a simplex (columns of `p`) by longest-edge bisection into pieces whose vertices lie within `rho` of the
 // centroid, and calls f(centroid) for each.
 template <class F>
-void pieces_of(const Eigen::MatrixXd& p, std::size_t* count, F&& f) {
+void pieces_of(const Eigen::MatrixXd& p, double rho, std::size_t* count, F&& f) {
   std::vector<Eigen::MatrixXd> stack{p};
   while (!stack.empty()) {
     Eigen::MatrixXd s = std::move(stack.back());
@@ -27,10 +27,10 @@ void pieces_of(const Eigen::MatrixXd& p, std::size_t* count, F&& f) {
     const Eigen::VectorXd c = s.rowwise().mean();
     double radius = 0;
     for (Eigen::Index i = 0; i < s.cols(); ++i) radius = std::max(radius, (s.col(i) - c).norm());
-    if (radius <= 0.5) {
+    if (radius <= rho) {
       if (++*count > kMaxPieces)
         throw kernel::LimitExceeded("the skeleton's shadow: more than " + std::to_string(kMaxPieces) +
-                                    " pieces of half a cell (the skeleton's simplices are too large for the grid)");
+                                    " pieces (the skeleton's simplices are too large for the grid)");
       f(c);
       continue;
     }
@@ -59,14 +59,17 @@ ShadowCells::ShadowCells(const std::vector<int>& shape, const kernel::Chain& ske
                              " but the grid is " + std::to_string(D) + "-dimensional");
   std::size_t cells = 1;
   for (int n : shape) cells *= static_cast<std::size_t>(n);
-  // A shadow point z = x + t v (x in a piece, t >= 0) lies within rho <= 1/2 of y = m + t v on the piece's central
-  // ray, and an edge through z has both ends within its length, at most sqrt(D), of z: so both ends are cells
-  // whose centres lie within R = sqrt(D) + 1/2 of the ray.  Each cube the ray walks through holds such a y, and
-  // the cells within R of a point of cube k are among k - floor(R) .. k + 1 + floor(R) per axis: those are tested
-  // against the ray (a small margin covers rounding).  The work is proportional to the rays' lengths in cubes: the
-  // shadow's surface in cells.
+  // A shadow point z = x + t v (x in a piece, t >= 0) lies within rho of y = m + t v on the piece's central ray,
+  // and an edge through z has both ends within its length, at most sqrt(D), of z: so both ends are cells whose
+  // centres lie within R = sqrt(D) + rho of the ray.  rho = 1/2 up to D = 3; in D >= 4 the (D-2)-dimensional
+  // pieces are many (their count grows like rho^-(D-2)) and neighbouring pieces mark nearly the same cells, so
+  // pieces of radius 3/2 walk a ninth as many rays with a somewhat wider reach.  Each cube the ray walks through holds
+  // such a y, and the cells within R of a point of cube k are among k - floor(R) .. k + 1 + floor(R) per axis: those
+  // are tested against the ray (a small margin covers rounding).  The work is proportional to the rays' lengths in
+  // cubes: the shadow's surface in cells.
   bits_.assign((cells + 63) / 64, 0);
-  const double reach = std::sqrt(static_cast<double>(D)) + 0.5;
+  const double rho = D >= 4 ? 1.5 : 0.5;
+  const double reach = std::sqrt(static_cast<double>(D)) + rho;
   const double reach2 = (reach + 1e-6) * (reach + 1e-6);
   const int span = static_cast<int>(std::floor(reach));
   const int side = 2 * span + 2;  // cells per axis around a cube
@@ -165,7 +168,7 @@ ShadowCells::ShadowCells(const std::vector<int>& shape, const kernel::Chain& ske
     for (std::size_t s = 0; s < c.simplex_count(); ++s) {
       for (int i = 0; i < D - 1; ++i) p.col(i) = c.vertices.col(c.simplex(s)[i]);
       if (!p.allFinite()) throw kernel::InputError("ShadowCells: skeleton component '" + c.name + "' is not finite");
-      pieces_of(p, &pieces_, walk);
+      pieces_of(p, rho, &pieces_, walk);
     }
   }
   prefix_.resize(bits_.size());

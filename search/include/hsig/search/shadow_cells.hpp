@@ -30,7 +30,7 @@ class ShadowCells {
   }
   /// The number of cells in the set.
   std::size_t count() const { return count_; }
-  /// The number of pieces the skeleton was cut into (each of radius <= 1/2 about its centroid).
+  /// The number of pieces the skeleton was cut into (each of radius <= 1/2 about its centroid, 3/2 in D >= 4).
   std::size_t pieces() const { return pieces_; }
   /// The cells in index order, by f(cell).
   template <class F>
