@@ -37,6 +37,40 @@ GridMoves grid_moves(int S, bool chebyshev, bool with_wait, bool with_origin) {
   return m;
 }
 
+MoveOffsets move_offsets(const GridMoves& moves, const std::vector<int>& shape) {
+  MoveOffsets out;
+  auto linear = [&](const std::vector<int>& offset) {
+    std::int64_t k = 0, stride = 1;
+    for (std::size_t d = 0; d < offset.size(); ++d) {
+      k += offset[d] * stride;
+      stride *= shape[d];
+    }
+    return k;
+  };
+  out.box_begin.push_back(0);
+  for (std::size_t o = 0; o < moves.offsets.size(); ++o) {
+    out.target.push_back(linear(moves.offsets[o]));
+    for (const auto& sub : moves.boxes[o]) out.box.push_back(linear(sub));
+    out.box_begin.push_back(out.box.size());
+  }
+  // Box masks over the move targets, when every box cell is a move target and there are at most 64 moves (D <= 3
+  // with all moves; any D with axis moves only, whose boxes are the targets; time grids, whose waiting move makes
+  // the origin a target).
+  if (moves.offsets.size() > 64) return out;
+  std::vector<std::uint64_t> masks;
+  for (std::size_t o = 0; o < moves.offsets.size(); ++o) {
+    std::uint64_t m = 0;
+    for (const auto& sub : moves.boxes[o]) {
+      const auto at = std::find(moves.offsets.begin(), moves.offsets.end(), sub);
+      if (at == moves.offsets.end()) return out;
+      m |= std::uint64_t{1} << (at - moves.offsets.begin());
+    }
+    masks.push_back(m);
+  }
+  out.box_mask = std::move(masks);
+  return out;
+}
+
 GridSpaceND::GridSpaceND(std::shared_ptr<const kernel::GridND> grid, const kernel::Chain& skeleton, bool chebyshev,
                          double resolution, int attempt, EdgeSignatureKind kind, bool shadow_cells)
     : grid_(std::move(grid)), chebyshev_(chebyshev), edges_(skeleton, kind, attempt), resolution_(resolution) {
@@ -53,41 +87,16 @@ GridSpaceND::GridSpaceND(std::shared_ptr<const kernel::GridND> grid, const kerne
     throw kernel::InputError("GridSpaceND: occupancy does not match the shape");
   moves_ = grid_moves(D, chebyshev, false, false);
   if (D > kernel::kMaxGridDimensions) throw kernel::InputError("grids have at most 8 axes");
-  std::vector<std::int64_t> stride(D, 1);
-  for (int d = 1; d < D; ++d) stride[d] = stride[d - 1] * grid_->shape[d - 1];
-  auto linear = [&](const std::vector<int>& off) {
-    std::int64_t x = 0;
-    for (int d = 0; d < D; ++d) x += stride[d] * off[d];
-    return x;
-  };
-  box_begin_.push_back(0);
+  MoveOffsets offsets = move_offsets(moves_, grid_->shape);
+  move_offset_ = std::move(offsets.target);
+  box_offsets_ = std::move(offsets.box);
+  box_begin_ = std::move(offsets.box_begin);
+  box_mask_ = std::move(offsets.box_mask);
   for (std::size_t o = 0; o < moves_.offsets.size(); ++o) {
-    move_offset_.push_back(linear(moves_.offsets[o]));
-    for (const auto& sub : moves_.boxes[o]) box_offsets_.push_back(linear(sub));
-    box_begin_.push_back(box_offsets_.size());
     std::vector<int> back = moves_.offsets[o];
     for (int& x : back) x = -x;
     reverse_.push_back(static_cast<std::size_t>(std::find(moves_.offsets.begin(), moves_.offsets.end(), back) -
                                                 moves_.offsets.begin()));
-  }
-  // Box masks over the move targets, when every box cell is a move target and there are at most 64 moves (D <= 3
-  // with all moves; any D with axis moves only, whose boxes are the targets).
-  if (moves_.offsets.size() <= 64) {
-    bool all_targets = true;
-    std::vector<std::uint64_t> masks;
-    for (std::size_t o = 0; o < moves_.offsets.size() && all_targets; ++o) {
-      std::uint64_t m = 0;
-      for (const auto& sub : moves_.boxes[o]) {
-        const auto at = std::find(moves_.offsets.begin(), moves_.offsets.end(), sub);
-        if (at == moves_.offsets.end()) {
-          all_targets = false;
-          break;
-        }
-        m |= std::uint64_t{1} << (at - moves_.offsets.begin());
-      }
-      masks.push_back(m);
-    }
-    if (all_targets) box_mask_ = std::move(masks);
   }
   if (kind == EdgeSignatureKind::Exact && shadow_cells) {
     near_.emplace(ShadowCells(grid_->shape, skeleton, kernel::shadow_direction(D, attempt)), moves_.offsets.size());

@@ -22,38 +22,12 @@ TimeGridSpace::TimeGridSpace(std::shared_ptr<const kernel::GridND> grid, const k
   moves_ = grid_moves(S, true, true, true);
   layer_ = 1;
   for (int d = 0; d < S; ++d) layer_ *= static_cast<std::size_t>(grid_->shape[d]);
-  auto linear = [&](const std::vector<int>& offset) {
-    std::int64_t k = 0, stride = 1;
-    for (int d = 0; d < S; ++d) {
-      k += offset[d] * stride;
-      stride *= grid_->shape[d];
-    }
-    return k;
-  };
-  box_begin_.push_back(0);
-  for (std::size_t o = 0; o < moves_.offsets.size(); ++o) {
-    move_offset_.push_back(linear(moves_.offsets[o]) + static_cast<std::int64_t>(layer_));
-    for (const auto& sub : moves_.boxes[o]) box_offsets_.push_back(linear(sub));
-    box_begin_.push_back(box_offsets_.size());
-  }
-  // Box masks over the move targets (waiting included, so the origin is one), as GridSpaceND keeps them.
-  if (moves_.offsets.size() <= 64) {
-    bool all_targets = true;
-    std::vector<std::uint64_t> masks;
-    for (std::size_t o = 0; o < moves_.offsets.size() && all_targets; ++o) {
-      std::uint64_t m = 0;
-      for (const auto& sub : moves_.boxes[o]) {
-        const auto at = std::find(moves_.offsets.begin(), moves_.offsets.end(), sub);
-        if (at == moves_.offsets.end()) {
-          all_targets = false;
-          break;
-        }
-        m |= std::uint64_t{1} << (at - moves_.offsets.begin());
-      }
-      masks.push_back(m);
-    }
-    if (all_targets) box_mask_ = std::move(masks);
-  }
+  MoveOffsets offsets = move_offsets(moves_, grid_->shape);  // spatial offsets: the moves have S axes
+  move_offset_ = std::move(offsets.target);
+  for (auto& x : move_offset_) x += static_cast<std::int64_t>(layer_);  // every move advances one time step
+  box_offsets_ = std::move(offsets.box);
+  box_begin_ = std::move(offsets.box_begin);
+  box_mask_ = std::move(offsets.box_mask);
   if (kind == EdgeSignatureKind::Exact && shadow_cells) {
     near_.emplace(ShadowCells(grid_->shape, skeleton, kernel::shadow_direction(D, attempt)), moves_.offsets.size());
   } else {

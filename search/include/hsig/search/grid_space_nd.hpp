@@ -34,6 +34,18 @@ struct GridMoves {
 /// the origin cell into every box (time grids check it at the next step).
 GridMoves grid_moves(int S, bool chebyshev, bool with_wait, bool with_origin);
 
+/// Moves as index offsets on a grid of `shape` (first axis fastest; its first S axes, S the moves' dimension).
+struct MoveOffsets {
+  std::vector<std::int64_t> target;    ///< target[o]: the index offset of move o's target
+  std::vector<std::int64_t> box;       ///< the index offsets of the box cells of every move, one move after another
+  std::vector<std::size_t> box_begin;  ///< move o's box cells: box[box_begin[o] .. box_begin[o + 1])
+  /// Move o's box as a mask over the moves' targets (bit k: move k's target), for the one-load-per-neighbour test;
+  /// empty unless every box cell is a target and there are at most 64 moves.
+  std::vector<std::uint64_t> box_mask;
+};
+/// The index offsets of `moves` on a grid of `shape`.
+MoveOffsets move_offsets(const GridMoves& moves, const std::vector<int>& shape);
+
 /// -s (each entry negated): the increment of the reversed edge.
 SparseSignature negated(SparseSignature s);
 
