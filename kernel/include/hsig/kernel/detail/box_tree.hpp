@@ -20,24 +20,8 @@ class BoxTree {
   void query(const double* box, const std::function<void(std::size_t)>& f) const;
   template <class F>
   void query_fast(const double* box, F&& f) const {
-    if (nodes_.empty()) return;
-    std::size_t stack[128];
-    int top = 0;
-    stack[top++] = 0;
-    while (top) {
-      const std::size_t id = stack[--top];
-      const Node& n = nodes_[id];
-      if (!overlaps(&node_boxes_[id * 2 * m_], box)) continue;
-      if (n.count) {
-        for (std::size_t k = n.first; k < n.first + n.count; ++k)
-          if (overlaps(&boxes_[order_[k] * 2 * m_], box)) f(order_[k]);
-      } else {
-        stack[top++] = n.left;
-        stack[top++] = n.right;
-      }
-    }
+    visit([&](const double* x) { return overlaps(x, box); }, f);
   }
-
   // Calls f(i) for every stored box i that the closed segment from point a to point b (m coordinates each) may
   // meet: the boxes query_fast(box of a and b) would report, less those the segment passes by (a slab test, what
   // matters for long segments, whose own box is large).  Every box is widened by `pad` on each side first, so a
@@ -45,7 +29,6 @@ class BoxTree {
   // Box bounds may be infinite (open shadows).
   template <class F>
   void query_segment(const double* a, const double* b, double pad, F&& f) const {
-    if (nodes_.empty()) return;
     double box[32];
     for (int d = 0; d < m_; ++d) {
       box[2 * d] = std::min(a[d], b[d]) - pad;
@@ -67,24 +50,7 @@ class BoxTree {
       }
       return true;
     };
-    std::size_t stack[128];
-    int top = 0;
-    stack[top++] = 0;
-    while (top) {
-      const std::size_t id = stack[--top];
-      const Node& n = nodes_[id];
-      const double* nb = &node_boxes_[id * 2 * m_];
-      if (!overlaps(nb, box) || !meets(nb)) continue;
-      if (n.count) {
-        for (std::size_t k = n.first; k < n.first + n.count; ++k) {
-          const double* x = &boxes_[order_[k] * 2 * m_];
-          if (overlaps(x, box) && meets(x)) f(order_[k]);
-        }
-      } else {
-        stack[top++] = n.left;
-        stack[top++] = n.right;
-      }
-    }
+    visit([&](const double* x) { return overlaps(x, box) && meets(x); }, f);
   }
   // The largest modulus of any finite box bound (the scale for query_segment's pad).
   double finite_extent() const { return finite_extent_; }
@@ -94,6 +60,27 @@ class BoxTree {
   struct Node {
     std::size_t first = 0, count = 0, left = 0, right = 0;
   };
+  // Calls f(i) for every stored box i that `accept` takes, descending only into the nodes whose boxes it takes:
+  // accept must reject every box inside a node box it rejects (as box-overlap and slab tests do).
+  template <class Accept, class F>
+  void visit(Accept&& accept, F&& f) const {
+    if (nodes_.empty()) return;
+    std::size_t stack[128];
+    int top = 0;
+    stack[top++] = 0;
+    while (top) {
+      const std::size_t id = stack[--top];
+      const Node& n = nodes_[id];
+      if (!accept(&node_boxes_[id * 2 * m_])) continue;
+      if (n.count) {
+        for (std::size_t k = n.first; k < n.first + n.count; ++k)
+          if (accept(&boxes_[order_[k] * 2 * m_])) f(order_[k]);
+      } else {
+        stack[top++] = n.left;
+        stack[top++] = n.right;
+      }
+    }
+  }
   bool overlaps(const double* a, const double* b) const {
     for (int d = 0; d < m_; ++d)
       if (a[2 * d] > b[2 * d + 1] || b[2 * d] > a[2 * d + 1]) return false;
