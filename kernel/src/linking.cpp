@@ -10,6 +10,7 @@
 
 #include "hsig/kernel/closed_forms.hpp"
 #include "hsig/kernel/detail/box_tree.hpp"
+#include "hsig/kernel/detail/loops.hpp"
 #include "hsig/kernel/detail/threads.hpp"
 #include "hsig/kernel/exact.hpp"
 
@@ -23,25 +24,18 @@ struct Segment {
   int loop;
 };
 
-// The loops' segments, loop by loop (each loop checked and filled on one of `threads` threads, at its offset).
+// The loops' segments, loop by loop (each loop filled on one of `threads` threads, at its offset), after
+// detail::check_loops.
 std::vector<Segment> segments_of(const std::vector<Component>& loops, int threads = 1) {
+  detail::check_loops(loops, threads);
   std::vector<std::size_t> offset(loops.size() + 1, 0);
-  for (std::size_t l = 0; l < loops.size(); ++l) {
-    const Component& c = loops[l];
-    if (c.dimension() != 3 || c.simplex_order != 2)
-      throw InputError("loop " + std::to_string(l) + " ('" + c.name + "') is not a 1-chain in R^3");
-    offset[l + 1] = offset[l] + c.simplex_count();
-  }
+  for (std::size_t l = 0; l < loops.size(); ++l) offset[l + 1] = offset[l] + loops[l].simplex_count();
   std::vector<Segment> out(offset.back());
   detail::for_each_chunk(
       loops.size(), 1, detail::resolve_threads(threads), [&](std::size_t l, std::size_t, std::size_t) {
         const Component& c = loops[l];
-        if (!is_closed(c)) throw InputError("loop " + std::to_string(l) + " ('" + c.name + "') is not closed");
-        for (std::size_t s = 0; s < c.simplex_count(); ++s) {
-          if (c.coefficients[s] != 1)
-            throw InputError("loop " + std::to_string(l) + ": linking matrices take unit coefficients");
+        for (std::size_t s = 0; s < c.simplex_count(); ++s)
           out[offset[l] + s] = {c.vertices.col(c.simplex(s)[0]), c.vertices.col(c.simplex(s)[1]), static_cast<int>(l)};
-        }
       });
   return out;
 }
@@ -58,6 +52,22 @@ std::vector<Eigen::AlignedBox3d> loop_boxes(const std::vector<Segment>& segs, st
 }
 
 }  // namespace
+
+void detail::check_loops(const std::vector<Component>& loops, int threads) {
+  for (std::size_t l = 0; l < loops.size(); ++l) {
+    const Component& c = loops[l];
+    if (c.dimension() != 3 || c.simplex_order != 2)
+      throw InputError("loop " + std::to_string(l) + " ('" + c.name + "') is not a 1-chain in R^3");
+  }
+  detail::for_each_chunk(
+      loops.size(), 1, detail::resolve_threads(threads), [&](std::size_t l, std::size_t, std::size_t) {
+        const Component& c = loops[l];
+        if (!is_closed(c)) throw InputError("loop " + std::to_string(l) + " ('" + c.name + "') is not closed");
+        for (const auto coefficient : c.coefficients)
+          if (coefficient != 1)
+            throw InputError("loop " + std::to_string(l) + ": linking matrices take unit coefficients");
+      });
+}
 
 LinkingResult linking_matrix_exact(const std::vector<Component>& loops, int threads) {
   const int T = detail::resolve_threads(threads);

@@ -8,6 +8,7 @@
 #include <numeric>
 
 #include "hsig/kernel/closed_forms.hpp"
+#include "hsig/kernel/detail/loops.hpp"
 #include "hsig/kernel/detail/threads.hpp"
 #include "hsig/kernel/linking.hpp"
 
@@ -278,19 +279,9 @@ LinkingResult linking_matrix_barnes_hut(const std::vector<Component>& loops, dou
     throw InputError("the Barnes-Hut tolerance must be a finite number >= 0");
   const int T = detail::resolve_threads(threads);
   const std::size_t L = loops.size();
-  for (std::size_t l = 0; l < L; ++l) {
-    const Component& c = loops[l];
-    if (c.dimension() != 3 || c.simplex_order != 2)
-      throw InputError("loop " + std::to_string(l) + " ('" + c.name + "') is not a 1-chain in R^3");
-    for (const auto coefficient : c.coefficients)
-      if (coefficient != 1) throw InputError("loop " + std::to_string(l) + ": linking matrices take unit coefficients");
-  }
+  detail::check_loops(loops, T);
   std::vector<ClusterTree> trees(L);
-  detail::for_each_chunk(L, 1, T, [&](std::size_t l, std::size_t, std::size_t) {
-    if (!is_closed(loops[l]))
-      throw InputError("loop " + std::to_string(l) + " ('" + loops[l].name + "') is not closed");
-    trees[l] = ClusterTree(loops[l]);
-  });
+  detail::for_each_chunk(L, 1, T, [&](std::size_t l, std::size_t, std::size_t) { trees[l] = ClusterTree(loops[l]); });
   LinkingResult r;
   r.matrix = Eigen::MatrixXd::Zero(L, L);
   r.error_estimate = Eigen::MatrixXd::Zero(L, L);
