@@ -103,21 +103,16 @@ const Scene& scene(int n) {
 
 const int kSides[] = {64, 128, 256};
 
-// Plain A* on the grid's moves (no signatures), the same heuristic and open list as the lifted search; per-vertex
-// g and closed flags allocated once, and after each run only the vertices it touched are reset.
-void BM_PlainAstar3D(benchmark::State& state) {
-  const Scene& sc = scene(kSides[state.range(0)]);
-  GridSpaceND space(sc.grid, sc.skeleton, true, 1.0, 1);
-  space.set_cost_to_go(sc.cost_to_go);
-  const std::uint32_t s = space.vertex(sc.start), t = space.vertex(sc.goal);
-  const std::size_t n = space.vertex_count();
-  std::vector<double> g(n, std::numeric_limits<double>::infinity());
-  std::vector<std::uint8_t> closed(n, 0);
-  std::vector<std::uint32_t> touched;
-  std::size_t expanded = 0;
-  double cost = 0;
-  for (auto _ : state) {
+// Plain A* on a space's moves (no signatures) to the first state at_goal(v) accepts, with the space's heuristic and
+// the radix open list, as the lifted search has them; g and the closed flags are allocated once, and after each run
+// only the vertices it touched are reset.
+struct PlainAstar {
+  explicit PlainAstar(std::size_t n) : g(n, std::numeric_limits<double>::infinity()), closed(n, 0) {}
+  // The cost of the goal state reached (infinity if none); `expanded` counts this run's expansions.
+  template <class Space, class AtGoal>
+  double run(const Space& space, std::uint32_t s, std::uint32_t t, AtGoal at_goal) {
     expanded = 0;
+    double cost = std::numeric_limits<double>::infinity();
     detail::RadixOpenList open;
     g[s] = 0;
     touched.push_back(s);
@@ -129,7 +124,10 @@ void BM_PlainAstar3D(benchmark::State& state) {
       if (closed[v]) continue;
       closed[v] = 1;
       ++expanded;
-      if (v == t) break;
+      if (at_goal(v)) {
+        cost = g[v];
+        break;
+      }
       space.for_each_move(v, [&](std::uint32_t u, double c) {
         const double gu = g[v] + c;
         if (gu < g[u]) {
@@ -139,10 +137,26 @@ void BM_PlainAstar3D(benchmark::State& state) {
         }
       });
     }
-    cost = g[t];
     for (auto v : touched) g[v] = std::numeric_limits<double>::infinity(), closed[v] = 0;
     touched.clear();
+    return cost;
   }
+  std::vector<double> g;
+  std::vector<std::uint8_t> closed;
+  std::vector<std::uint32_t> touched;
+  std::size_t expanded = 0;
+};
+
+// Plain A* on the grid's moves, the same heuristic and open list as the lifted search.
+void BM_PlainAstar3D(benchmark::State& state) {
+  const Scene& sc = scene(kSides[state.range(0)]);
+  GridSpaceND space(sc.grid, sc.skeleton, true, 1.0, 1);
+  space.set_cost_to_go(sc.cost_to_go);
+  const std::uint32_t s = space.vertex(sc.start), t = space.vertex(sc.goal);
+  PlainAstar plain(space.vertex_count());
+  double cost = 0;
+  for (auto _ : state) cost = plain.run(space, s, t, [&](std::uint32_t v) { return v == t; });
+  const std::size_t expanded = plain.expanded;
   state.SetLabel(std::to_string(kSides[state.range(0)]) + "^3 plain A*");
   state.counters["expanded"] = static_cast<double>(expanded);
   state.counters["cost"] = cost;
@@ -312,39 +326,9 @@ void BM_SpaceTime4D(benchmark::State& state) {
     s0.push_back(0);
     g0.push_back(0);
     const std::uint32_t s = space.vertex(s0), t = space.vertex(g0);
-    const std::size_t n = space.vertex_count();
-    std::vector<double> g(n, std::numeric_limits<double>::infinity());
-    std::vector<std::uint8_t> closed(n, 0);
-    std::vector<std::uint32_t> touched;
-    for (auto _ : state) {
-      expanded = 0;
-      detail::RadixOpenList open;
-      g[s] = 0;
-      touched.push_back(s);
-      open.push({space.heuristic(s, t), 0.0f, s});
-      while (!open.empty()) {
-        const detail::OpenEntry e = open.top();
-        open.pop();
-        const std::uint32_t v = e.node;
-        if (closed[v]) continue;
-        closed[v] = 1;
-        ++expanded;
-        if (space.is_goal(v, t)) {
-          cost1 = g[v];
-          break;
-        }
-        space.for_each_move(v, [&](std::uint32_t u, double c) {
-          const double gu = g[v] + c;
-          if (gu < g[u]) {
-            if (g[u] == std::numeric_limits<double>::infinity()) touched.push_back(u);
-            g[u] = gu;
-            open.push({gu + space.heuristic(u, t), static_cast<float>(gu), u});
-          }
-        });
-      }
-      for (auto v : touched) g[v] = std::numeric_limits<double>::infinity(), closed[v] = 0;
-      touched.clear();
-    }
+    PlainAstar plain(space.vertex_count());
+    for (auto _ : state) cost1 = plain.run(space, s, t, [&](std::uint32_t v) { return space.is_goal(v, t); });
+    expanded = plain.expanded;
     state.SetLabel("64^3 x 64 plain A*");
   } else {
     ClassQuery q;
