@@ -40,17 +40,6 @@ std::vector<Segment> segments_of(const std::vector<Component>& loops, int thread
   return out;
 }
 
-// Per loop, the box of its vertices.  Two loops in disjoint boxes are separated by a plane, so they do not link:
-// their entry is exactly 0, and the direct and Barnes–Hut sums skip them (the loop-pair cull).
-std::vector<Eigen::AlignedBox3d> loop_boxes(const std::vector<Segment>& segs, std::size_t L) {
-  std::vector<Eigen::AlignedBox3d> boxes(L);
-  for (const auto& s : segs) {
-    boxes[s.loop].extend(s.a);
-    boxes[s.loop].extend(s.b);
-  }
-  return boxes;
-}
-
 }  // namespace
 
 void detail::check_loops(const std::vector<Component>& loops, int threads) {
@@ -137,17 +126,23 @@ LinkingResult linking_matrix_exact(const std::vector<Component>& loops, int thre
 
 LinkingResult linking_matrix_direct(const std::vector<Component>& loops, int threads) {
   const int T = detail::resolve_threads(threads);
-  const auto segs = segments_of(loops, T);
+  detail::check_loops(loops, T);
   const std::size_t L = loops.size();
   LinkingResult r;
   r.matrix = Eigen::MatrixXd::Zero(L, L);
-  // Each loop as a polyline (structure of arrays) for the vectorized closed-form sum, one square root per pair.
+  // Each loop as a polyline (structure of arrays) for the vectorized closed-form sum, one square root per pair, and
+  // the box of its vertices: two loops in disjoint boxes are separated by a plane, so they do not link — their
+  // entry is exactly 0 and is not summed (the loop-pair cull).
   std::vector<PolylineSoA> line(L);
-  detail::for_each_chunk(L, 1, T, [&](std::size_t l, std::size_t, std::size_t) { line[l] = polylines_of(loops[l]); });
+  std::vector<Eigen::AlignedBox3d> boxes(L);
+  detail::for_each_chunk(L, 1, T, [&](std::size_t l, std::size_t, std::size_t) {
+    line[l] = polylines_of(loops[l]);
+    for (std::size_t k = 0; k < line[l].size(); ++k)
+      boxes[l].extend(Eigen::Vector3d(line[l].x[k], line[l].y[k], line[l].z[k]));
+  });
   // Row a (the upper triangle, mirrored below) is summed by one thread in a fixed order: the same additions
   // whatever the thread count.
   std::vector<std::size_t> pairs(L, 0);
-  const auto boxes = loop_boxes(segs, L);
   detail::for_each_chunk(L, 1, T, [&](std::size_t a, std::size_t, std::size_t) {
     for (std::size_t b = a + 1; b < L; ++b) {
       if (!boxes[a].intersects(boxes[b])) continue;  // apart: not linked, the entry is exactly 0
