@@ -39,5 +39,12 @@ cmake --build "$work/kernel-only" -j"$(nproc)" > /dev/null
 ctest --test-dir "$work/kernel-only" --output-on-failure
 cmake -S examples -B "$work/examples" -DCMAKE_PREFIX_PATH="$work/prefix" > /dev/null
 cmake --build "$work/examples" -j"$(nproc)" > /dev/null
-ctest --test-dir "$work/examples" --output-on-failure
+# io's format modules from the install (HSIG_MODULE_DIR alone is searched when set), not from the build tree.
+for m in assimp octomap graph; do
+  if [[ ! -f "$work/prefix/lib/hsig/libhsig_io_$m.so" ]]; then
+    echo "check-package: the install has no lib/hsig/libhsig_io_$m.so"
+    exit 1
+  fi
+done
+HSIG_MODULE_DIR="$work/prefix/lib/hsig" ctest --test-dir "$work/examples" --output-on-failure
 echo "check-package: installed package and examples OK"

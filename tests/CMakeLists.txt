@@ -37,6 +37,13 @@ find_package(octomap REQUIRED)
 add_executable(make_octomap_example tools/make_octomap_example.cpp)
 target_link_libraries(make_octomap_example PRIVATE octomap octomath)
 target_compile_definitions(hsig_tests PRIVATE HSIG_MAKE_OCTOMAP="$<TARGET_FILE:make_octomap_example>")
+# A Graphviz module of "another build" (a wrong ABI number), for the module-loading test in test_formats.cpp.
+add_library(fake_format_module MODULE tools/fake_format_module.cpp)
+set_target_properties(fake_format_module PROPERTIES OUTPUT_NAME hsig_io_graph PREFIX "lib" SUFFIX ".so"
+                      LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/fake-modules)
+add_dependencies(hsig_tests fake_format_module)
+target_compile_definitions(hsig_tests PRIVATE HSIG_FAKE_MODULE_DIR="${CMAKE_CURRENT_BINARY_DIR}/fake-modules"
+                                              HSIG_MODULE_BUILD_DIR="${HSIG_MODULE_BUILD_DIR}")
 gtest_discover_tests(hsig_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 
 # The Space concept's compile-time check: a Space without table() must fail to compile with a message that says

@@ -3,6 +3,7 @@
 // checked against what the file is known to hold: a torus has genus 1, the Hopf link links once, and different
 // formats of one map or roadmap give the same classes.
 #include <gtest/gtest.h>
+#include <stdlib.h>
 
 #include <cmath>
 #include <filesystem>
@@ -15,6 +16,7 @@
 
 namespace {
 
+using hsig::test::CliRun;
 using hsig::test::run_cli;
 using nlohmann::json;
 namespace fs = std::filesystem;
@@ -93,6 +95,53 @@ TEST(Formats, MapFormatsAgree) {
   for (const std::string other : {"rooms.pgm", "rooms.png"}) {
     const json j = run_json("plan --map " + use(other) + rest);
     EXPECT_EQ(classes_of(j), classes_of(m)) << other;
+  }
+}
+
+// The readers that need assimp, OctoMap or Boost.Graph are modules opened on the first file of their kind: the
+// command links none of those libraries, reads each kind through its module, and refuses (exit 2, naming the
+// module and the folder it looked in) a missing module or one of another build.
+TEST(Formats, ModulesLoadOnDemandAndRefuseOtherBuilds) {
+  std::string needed;
+  if (FILE* p = ::popen((std::string("readelf -d ") + HSIG_BINARY).c_str(), "r")) {
+    char buf[4096];
+    for (std::size_t n; (n = std::fread(buf, 1, sizeof buf, p)) > 0;) needed.append(buf, n);
+    ::pclose(p);
+  }
+  ASSERT_NE(needed.find("libstdc++"), std::string::npos) << "readelf -d gave no dependencies:\n" << needed;
+  for (const char* lib : {"assimp", "octomap", "boost_graph"}) EXPECT_EQ(needed.find(lib), std::string::npos) << lib;
+
+  struct ModuleDir {  // HSIG_MODULE_DIR for the commands run while it lives (each test is its own process)
+    explicit ModuleDir(const std::string& dir) { ::setenv("HSIG_MODULE_DIR", dir.c_str(), 1); }
+    ~ModuleDir() { ::unsetenv("HSIG_MODULE_DIR"); }
+  };
+  const std::string roadmap = "plan --map " + use("roadmap.dot") + " --skeleton " + kData +
+                              "search/roadmap_points.json --start 0,6 --goal 12,6 -k 1";
+  const std::string mesh = "skeleton " + use("torus.obj");
+  const std::string octomap = "plan --map " + use("rings.bt") + " --start 0,0,0 --goal 1,1,1";
+  {
+    const ModuleDir only(HSIG_MODULE_BUILD_DIR);  // this build's modules, and no other folder
+    EXPECT_EQ(run_cli(roadmap).status, 0);
+    EXPECT_EQ(run_cli(mesh).status, 0);
+  }
+  const fs::path empty = fs::temp_directory_path() / ("hsig_no_modules_" + std::to_string(::getpid()));
+  fs::create_directories(empty);
+  {
+    const ModuleDir none(empty.string());
+    for (const auto& [command, module] : std::vector<std::pair<std::string, std::string>>{
+             {roadmap, "hsig_io_graph"}, {mesh, "hsig_io_assimp"}, {octomap, "hsig_io_octomap"}}) {
+      const CliRun r = run_cli(command);
+      EXPECT_EQ(r.status, 2) << command;
+      EXPECT_NE(r.err.find("the " + module + " module"), std::string::npos) << r.err;
+      EXPECT_NE(r.err.find((empty / ("lib" + module + ".so")).string() + " (absent)"), std::string::npos) << r.err;
+    }
+  }
+  fs::remove_all(empty);
+  {
+    const ModuleDir other(HSIG_FAKE_MODULE_DIR);  // a libhsig_io_graph.so whose table says ABI 0
+    const CliRun r = run_cli(roadmap);
+    EXPECT_EQ(r.status, 2);
+    EXPECT_NE(r.err.find("from another hsig build: ABI 0"), std::string::npos) << r.err;
   }
 }
 

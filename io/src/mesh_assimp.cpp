@@ -1,9 +1,5 @@
-// Reading mesh files with assimp in a child process, and writing OFF / OBJ / PLY / STL.
-#include <assimp/cimport.h>
-#include <assimp/postprocess.h>
-#include <assimp/scene.h>
-#include <unistd.h>
-
+// Reading mesh files with assimp (its module, modules/assimp_module.cpp) in a child process, and writing OFF / OBJ /
+// PLY / STL.
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
@@ -13,6 +9,7 @@
 #include <sstream>
 #include <vector>
 
+#include "format_modules.hpp"
 #include "hsig/io/detail/child_process.hpp"
 #include "hsig/io/detail/input_file.hpp"
 #include "hsig/io/file_kind.hpp"
@@ -21,84 +18,7 @@
 namespace hsig::io {
 
 using detail::read_all;
-using detail::write_all;
 using kernel::InputError;
-
-namespace {
-
-constexpr std::uint64_t kMaxMeshVertices = std::uint64_t{1} << 28;
-constexpr std::uint64_t kMaxMeshFaces = std::uint64_t{1} << 28;
-
-// assimp repairs some corruption with no more than a log line (an OBJ or OFF face index past the vertices is
-// clamped to the last vertex): the child listens to the log and refuses a file whose import logged an error.
-std::string first_import_error;
-void on_assimp_log(const char* message, char*) {
-  if (first_import_error.empty() && std::strncmp(message, "Error", 5) == 0) {
-    std::string m = message;
-    if (const auto colon = m.find(": "); colon != std::string::npos) m = m.substr(colon + 2);
-    while (!m.empty() && (m.back() == '\n' || m.back() == '\r')) m.pop_back();
-    first_import_error = m.substr(0, 512);
-  }
-}
-
-// The child (detail::run_in_child): import, then send status, counts, coordinates and indices down the pipe.
-void load_in_child(const std::string& path, int fd, const MeshReadOptions& opt) {
-  const unsigned flags = aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_PreTransformVertices |
-                         aiProcess_SortByPType | aiProcess_ValidateDataStructure;
-  aiLogStream log{on_assimp_log, nullptr};
-  aiAttachLogStream(&log);
-  const aiScene* scene = aiImportFile(path.c_str(), flags);
-  auto fail = [&](const std::string& why) {
-    const std::uint8_t status = 1;
-    const std::uint64_t n = why.size();
-    write_all(fd, &status, 1);
-    write_all(fd, &n, 8);
-    write_all(fd, why.data(), why.size());
-    ::_exit(0);  // the child ends here (the parent reads the reason)
-  };
-  if (!scene) {
-    const std::string why = aiGetErrorString();
-    if (why.find("bad_alloc") != std::string::npos)
-      fail("the importer ran out of its memory limit (" + std::to_string(opt.memory_limit_bytes >> 20) +
-           " MiB): the file declares more than it holds, or is too large");
-    fail("not a readable mesh (" + why + ")");
-  }
-  if (!first_import_error.empty()) fail("the importer found an error in the file: " + first_import_error);
-  std::uint64_t nv = 0, nf = 0, other = 0;
-  for (unsigned m = 0; m < scene->mNumMeshes; ++m) {
-    const aiMesh* mesh = scene->mMeshes[m];
-    nv += mesh->mNumVertices;
-    for (unsigned f = 0; f < mesh->mNumFaces; ++f) (mesh->mFaces[f].mNumIndices == 3 ? nf : other) += 1;
-  }
-  if (nv > kMaxMeshVertices || nf > kMaxMeshFaces) fail("more than 2^28 vertices or faces");
-  const std::uint8_t ok = 0;
-  write_all(fd, &ok, 1);
-  write_all(fd, &nv, 8);
-  write_all(fd, &nf, 8);
-  write_all(fd, &other, 8);
-  for (unsigned m = 0; m < scene->mNumMeshes; ++m) {
-    const aiMesh* mesh = scene->mMeshes[m];
-    for (unsigned v = 0; v < mesh->mNumVertices; ++v) {
-      const double xyz[3] = {mesh->mVertices[v].x, mesh->mVertices[v].y, mesh->mVertices[v].z};
-      write_all(fd, xyz, sizeof xyz);
-    }
-  }
-  std::uint64_t base = 0;
-  for (unsigned m = 0; m < scene->mNumMeshes; ++m) {
-    const aiMesh* mesh = scene->mMeshes[m];
-    for (unsigned f = 0; f < mesh->mNumFaces; ++f) {
-      const aiFace& face = mesh->mFaces[f];
-      if (face.mNumIndices != 3) continue;
-      std::uint64_t idx[3];
-      for (int i = 0; i < 3; ++i) idx[i] = base + face.mIndices[i];
-      write_all(fd, idx, sizeof idx);
-    }
-    base += mesh->mNumVertices;
-  }
-  aiReleaseImport(scene);
-}
-
-}  // namespace
 
 kernel::TriangleMesh read_triangle_soup(const std::string& path, std::size_t* other_primitives,
                                         const MeshReadOptions& opt) {
@@ -107,7 +27,8 @@ kernel::TriangleMesh read_triangle_soup(const std::string& path, std::size_t* ot
     if (check.regular() && check.size() == 0) throw InputError(path + ": the file is empty");
   }
   const auto dot = path.rfind('.');
-  if (dot == std::string::npos || !aiIsExtensionSupported(path.substr(dot).c_str()))
+  const detail::MeshModule& assimp = detail::mesh_module();
+  if (dot == std::string::npos || !assimp.extension_supported(path.substr(dot).c_str()))
     throw InputError(path + ": not a mesh format assimp reads (by its extension)");
   kernel::TriangleMesh mesh;
   std::string error;
@@ -122,8 +43,8 @@ kernel::TriangleMesh read_triangle_soup(const std::string& path, std::size_t* ot
     }
     if (status != 0) return false;
     std::uint64_t nv = 0, nf = 0, other = 0;
-    if (!read_all(fd, &nv, 8) || !read_all(fd, &nf, 8) || !read_all(fd, &other, 8) || nv > kMaxMeshVertices ||
-        nf > kMaxMeshFaces)
+    if (!read_all(fd, &nv, 8) || !read_all(fd, &nf, 8) || !read_all(fd, &other, 8) || nv > detail::kMaxMeshVertices ||
+        nf > detail::kMaxMeshFaces)
       return false;
     // Memory follows the data that arrives (chunks of 2^16 vertices), not the counts announced: a child that dies
     // after announcing 2^28 vertices costs nothing.
@@ -149,8 +70,9 @@ kernel::TriangleMesh read_triangle_soup(const std::string& path, std::size_t* ot
     if (other_primitives) *other_primitives = static_cast<std::size_t>(other);
     return true;
   };
-  const std::string why = detail::run_in_child([&](int fd) { load_in_child(path, fd, opt); }, receive,
-                                               {opt.memory_limit_bytes, opt.time_limit_seconds});
+  const std::string why =
+      detail::run_in_child([&](int fd) { assimp.import_in_child(path.c_str(), fd, opt.memory_limit_bytes); }, receive,
+                           {opt.memory_limit_bytes, opt.time_limit_seconds});
   if (!why.empty()) throw InputError(path + ": the mesh reader (assimp) " + why);
   if (status == 1) throw InputError(path + ": " + error);
   for (Eigen::Index v = 0; v < mesh.vertices.cols(); ++v)

@@ -1,15 +1,12 @@
 #include "hsig/io/roadmap_graph.hpp"
 
-#include <boost/graph/adjacency_list.hpp>
-#include <boost/graph/graphml.hpp>
-#include <boost/graph/graphviz.hpp>
-#include <boost/property_map/dynamic_property_map.hpp>
 #include <cmath>
 #include <limits>
 #include <map>
 #include <regex>
 #include <sstream>
 
+#include "format_modules.hpp"
 #include "hsig/io/detail/input_file.hpp"
 #include "hsig/io/file_kind.hpp"
 #include "hsig/kernel/errors.hpp"
@@ -84,9 +81,9 @@ std::size_t nesting_depth(const std::string& t, bool xml) {
   return deepest;
 }
 
-// The value of a property the file does not give (Boost's readers leave defaults alone): no real coordinate or
-// weight is the most negative double.
-constexpr double kAbsent = -std::numeric_limits<double>::max();
+// The value of a property the file does not give: no real coordinate or weight is the most negative double.
+constexpr double kAbsent = detail::kRoadmapAbsent;
+static_assert(kAbsent == -std::numeric_limits<double>::max());
 
 // Boost's messages in the project's words: the kind of error and, when Boost gives one, the line.
 std::string reader_error(const std::string& path, const char* format, const std::string& boost_text) {
@@ -107,13 +104,6 @@ std::string reader_error(const std::string& path, const char* format, const std:
 }  // namespace
 
 Roadmap read_roadmap(const std::string& path) {
-  struct V {
-    double x = kAbsent, y = kAbsent, z = kAbsent, t = kAbsent, collapse = kAbsent;
-  };
-  struct E {
-    double weight = kAbsent;
-  };
-  using G = boost::adjacency_list<boost::vecS, boost::vecS, boost::undirectedS, V, E>;
   const bool dot = has_extension(path, ".dot") || has_extension(path, ".gv");
   const char* format = dot ? "Graphviz" : "GraphML";
   detail::InputFile file(path, false);
@@ -121,38 +111,19 @@ Roadmap read_roadmap(const std::string& path) {
   if (nesting_depth(text, !dot) > kMaxNesting)
     throw InputError(path + ": " + format + " nested deeper than " + std::to_string(kMaxNesting) +
                      " levels (not a roadmap file)");
-  G g;
-  boost::dynamic_properties dp(boost::ignore_other_properties);
-  dp.property("x", boost::get(&V::x, g));
-  dp.property("y", boost::get(&V::y, g));
-  dp.property("z", boost::get(&V::z, g));
-  dp.property("t", boost::get(&V::t, g));
-  dp.property("collapse", boost::get(&V::collapse, g));
-  dp.property("weight", boost::get(&E::weight, g));
-  try {
-    std::istringstream in(text);
-    if (dot) {
-      // Graphviz needs a node-id property; the ids are the file's names, the order is the file's order.
-      std::map<G::vertex_descriptor, std::string> names;
-      boost::associative_property_map<std::map<G::vertex_descriptor, std::string>> name_map(names);
-      dp.property("node_id", name_map);
-      boost::read_graphviz(in, g, dp, "node_id");
-    } else {
-      boost::read_graphml(in, g, dp);
-    }
-  } catch (const std::exception& e) {
-    throw InputError(reader_error(path, format, e.what()));
-  }
+  detail::ParsedRoadmap g;
+  std::string boost_error;
+  if (!detail::graph_module().parse(text, dot, g, boost_error))
+    throw InputError(reader_error(path, format, boost_error));
   Roadmap m;
-  const std::size_t n = boost::num_vertices(g);
+  const std::size_t n = g.vertices.size();
   if (n == 0) throw InputError(path + ": the roadmap has no vertices");
   if (n >= 0xFFFFFFFFull) throw kernel::LimitExceeded(path + ": too many vertices");
   // The dimension: 2 with x and y, 3 with z too, 4 with t; every vertex the same.
-  auto given = [&](double V::*f) { return g[0].*f != kAbsent; };
-  m.dimension = given(&V::z) ? (given(&V::t) ? 4 : 3) : 2;
+  m.dimension = g.vertices[0][2] != kAbsent ? (g.vertices[0][3] != kAbsent ? 4 : 3) : 2;
   m.coords.resize(m.dimension, static_cast<Eigen::Index>(n));
   for (std::size_t i = 0; i < n; ++i) {
-    const double c[4] = {g[i].x, g[i].y, g[i].z, g[i].t};
+    const auto& c = g.vertices[i];
     const char* names[4] = {"x", "y", "z", "t"};
     for (int d = 0; d < 4; ++d) {
       const bool present = c[d] != kAbsent;
@@ -170,19 +141,18 @@ Roadmap read_roadmap(const std::string& path) {
     }
   }
   for (std::size_t i = 0; i < n; ++i) {
-    const double c = g[i].collapse;
+    const double c = g.vertices[i][4];
     if (c == kAbsent) continue;
     if (c != 0 && c != 1) throw InputError(path + ": vertex " + std::to_string(i) + ": 'collapse' must be 0 or 1");
     if (m.collapse.empty()) m.collapse.assign(n, 0);
     m.collapse[i] = static_cast<std::uint8_t>(c);
   }
-  std::size_t k = 0;
-  for (auto [it, end] = boost::edges(g); it != end; ++it, ++k) {
-    const auto a = static_cast<std::uint32_t>(boost::source(*it, g)),
-               b = static_cast<std::uint32_t>(boost::target(*it, g));
+  for (std::size_t k = 0; k < g.edges.size(); ++k) {
+    const auto& e = g.edges[k];
+    const std::uint32_t a = e.a, b = e.b;
     if (a == b) continue;  // a loop edge carries no path
     const double len = (m.coords.col(a) - m.coords.col(b)).norm();
-    const double ws = g[*it].weight;
+    const double ws = e.weight;
     const double w = ws == kAbsent ? len : ws;
     if (ws != kAbsent && !(w > 0 && std::isfinite(w)))
       throw InputError(path + ": edge " + std::to_string(k) + " (" + std::to_string(a) + " - " + std::to_string(b) +
