@@ -4,10 +4,12 @@
 
 #include <filesystem>
 #include <fstream>
+#include <random>
 #include <sstream>
 
 #include "hsig/io/bcc.hpp"
 #include "hsig/kernel/certified_linking.hpp"
+#include "hsig/kernel/detail/box_tree.hpp"
 #include "hsig/kernel/errors.hpp"
 #include "hsig/kernel/generators.hpp"
 #include "hsig/kernel/linking.hpp"
@@ -262,6 +264,31 @@ TEST(Linking, ResultsDoNotDependOnTheThreadCount) {
       EXPECT_EQ(r.candidates, one.candidates) << to_string(m);
       EXPECT_TRUE(r.error_estimate == one.error_estimate) << to_string(m);
     }
+  }
+}
+
+TEST(Linking, BoxTreeBuiltOnTwoThreadsAnswersAsTheSerialOne) {
+  // Above 2^12 boxes the tree's two halves are built on two threads: every query must report the same boxes in
+  // the same order as the serial tree's (what makes the matrices independent of the thread count).
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> at(0, 100), size(0, 2);
+  for (const std::size_t n : {std::size_t{4095}, std::size_t{4097}, std::size_t{40000}}) {
+    std::vector<double> boxes(6 * n);
+    for (std::size_t i = 0; i < n; ++i)
+      for (int d = 0; d < 3; ++d) {
+        boxes[6 * i + 2 * d] = at(rng);
+        boxes[6 * i + 2 * d + 1] = boxes[6 * i + 2 * d] + size(rng);
+      }
+    const detail::BoxTree serial(3, boxes, 1), parallel(3, boxes, 2);
+    std::size_t reported = 0;
+    for (std::size_t q = 0; q < 2000; ++q) {
+      std::vector<std::size_t> a, b;
+      serial.query_fast(&boxes[6 * (q * 7919 % n)], [&](std::size_t i) { a.push_back(i); });
+      parallel.query_fast(&boxes[6 * (q * 7919 % n)], [&](std::size_t i) { b.push_back(i); });
+      ASSERT_EQ(a, b) << n << " boxes, query " << q;
+      reported += a.size();
+    }
+    EXPECT_GT(reported, 2000u) << n;  // every query finds at least its own box
   }
 }
 

@@ -16,11 +16,12 @@ BoxTree::BoxTree(int m, std::vector<double> boxes, int threads) : m_(m), boxes_(
   order_.resize(count_);
   std::iota(order_.begin(), order_.end(), 0);
   if (!count_) return;
-  // Leaves hold 2..4 boxes and every split halves, so there are fewer than count_ / 2 leaves: count_ nodes bound
+  // Two threads pay from 2^12 boxes on (knittubeinit's 18,943 segments: its 2-thread count 76.6 -> 72 ms, medians of
+  // 25).  Leaves hold 2..4 boxes and every split halves, so there are fewer than count_ / 2 leaves: count_ nodes bound
   // the tree.
   nodes_.reserve(count_ + 8);
   node_boxes_.reserve((count_ + 8) * 2 * m_);
-  if (threads < 2 || count_ < (std::size_t{1} << 15)) {
+  if (threads < 2 || count_ < (std::size_t{1} << 12)) {
     build(nodes_, node_boxes_, 0, count_, 0);
     return;
   }
