@@ -33,6 +33,32 @@ json cases() {
 
 }  // namespace
 
+// The exact cost-to-go heuristic (a backward Dijkstra over every cell) is given up for the octile distance on
+// grids above 2^23 cells, and the JSON says so; below it the exact one is kept.  Empty grids (runs form): the
+// heuristic is chosen before the search, whatever the obstacles.
+TEST(Cli, ExactHeuristicGivesWayToOctileAbove2To23Cells) {
+  const fs::path dir = fs::temp_directory_path() / ("hsig_cli_big_grid_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  auto plan = [&](int nx) {
+    const fs::path grid = dir / ("g" + std::to_string(nx) + ".json");
+    std::ofstream(grid) << "{\"shape\": [" << nx << ", 64, 64], \"runs\": [" << nx * 64 * 64 << "]}";
+    const CliRun r = run("plan --map " + grid.string() + " --start 0,0,0 --goal 5,3,2 -k 1 --heuristic exact");
+    EXPECT_EQ(r.status, 0) << r.err;
+    return r.status == 0 ? json::parse(r.out) : json();
+  };
+  const json above = plan(2049);  // 2^23 + 4096 cells
+  EXPECT_EQ(above["heuristic"], "octile");
+  EXPECT_NE(above.value("heuristic_note", "").find("more than 2^23"), std::string::npos) << above.dump();
+  const json below = plan(16);  // 2^16 cells
+  EXPECT_EQ(below["heuristic"], "exact");
+  EXPECT_FALSE(below.contains("heuristic_note"));
+  for (const json* j : {&above, &below}) {  // the same straight path either way: 5 steps, 2 of them along 3 axes
+    ASSERT_EQ((*j)["classes"].size(), 1u);
+    EXPECT_NEAR((*j)["classes"][0]["cost"].get<double>(), 2 * std::sqrt(3.0) + std::sqrt(2.0) + 2, 1e-9);
+  }
+  fs::remove_all(dir);
+}
+
 TEST(Cli, PaperExampleIsTheDefaultJob) {
   const CliRun r = run("signature");
   ASSERT_EQ(r.status, 0) << r.err;
