@@ -5,11 +5,13 @@
 // up-front routes throw DegenerateDirection exactly when some edge is in special position.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <random>
 
 #include "hsig/kernel/exact.hpp"
 #include "hsig/search/edge_increments.hpp"
 #include "hsig/search/grid_space_nd.hpp"
+#include "hsig/search/shadow_cells.hpp"
 #include "hsig/search/time_grid_space.hpp"
 
 using namespace hsig;
@@ -142,6 +144,70 @@ void compare(const Space& space, const GridND& g, const Chain& sk, int attempt, 
       threw = true;
     }
     EXPECT_EQ(threw, v_special) << "vertex " << v;
+  }
+}
+
+// What the construction proves is stronger than what the labels need, and can be checked without any grid edge:
+// every cell whose centre lies within sqrt(D) of the closed shadow (an edge's length at most) is in the set.  The
+// distance is bounded above by sampling each simplex (barycentric steps of 1/32, the best t >= 0 for each sample),
+// so a cell whose bound is <= sqrt(D) is truly that near — the check cannot fail a right set — and the bound is
+// tight to ~0.1 cell, so cells near the limit, where a too short reach shows, are plentiful (counted below).
+TEST(ShadowCells, EveryCellWithinSqrtDOfTheShadowIsInTheSet) {
+  std::mt19937 rng(4242);
+  for (const std::vector<int>& shape : std::vector<std::vector<int>>{{14, 12, 11}, {9, 8, 8, 7}}) {
+    const int D = static_cast<int>(shape.size());
+    const double limit = std::sqrt(static_cast<double>(D));
+    std::size_t near_limit = 0, checked = 0;
+    for (int trial = 0; trial < 4; ++trial) {
+      const Chain sk = random_skeleton(shape, 1 + trial % 2, trial % 2 == 1, rng);
+      for (int attempt : {0, 1}) {
+        const std::vector<double> v = shadow_direction(D, attempt);
+        const ShadowCells set(shape, sk, v);
+        double vv = 0;
+        for (double x : v) vv += x * x;
+        // Sample points of every simplex.
+        std::vector<Eigen::VectorXd> samples;
+        constexpr int kSteps = 32;
+        for (const auto& c : sk.components)
+          for (std::size_t k = 0; k < c.simplex_count(); ++k)
+            for (int i = 0; i <= kSteps; ++i)
+              for (int j = 0; j <= (D == 4 ? kSteps - i : 0); ++j) {
+                const int* simplex = c.simplex(k);
+                const double a = static_cast<double>(i) / kSteps, b = static_cast<double>(j) / kSteps;
+                Eigen::VectorXd x = (1 - a - b) * c.vertices.col(simplex[0]) + a * c.vertices.col(simplex[1]);
+                if (D == 4) x += b * c.vertices.col(simplex[2]);
+                samples.push_back(x);
+              }
+        std::size_t cells = 1;
+        for (int n : shape) cells *= static_cast<std::size_t>(n);
+        for (std::uint32_t idx = 0; idx < cells; ++idx) {
+          Eigen::VectorXd y(D);
+          std::size_t r = idx;
+          for (int d = 0; d < D; ++d) {
+            y(d) = static_cast<double>(r % static_cast<std::size_t>(shape[d])) + 0.5;
+            r /= static_cast<std::size_t>(shape[d]);
+          }
+          double best = INFINITY;
+          for (const auto& x : samples) {
+            double pv = 0;
+            for (int d = 0; d < D; ++d) pv += (y(d) - x(d)) * v[d];
+            const double t = pv > 0 ? pv / vv : 0;
+            double d2 = 0;
+            for (int d = 0; d < D; ++d) d2 += (y(d) - x(d) - t * v[d]) * (y(d) - x(d) - t * v[d]);
+            best = std::min(best, d2);
+          }
+          const double dist = std::sqrt(best);
+          if (dist <= limit) {
+            ++checked;
+            near_limit += dist > limit - 0.25;
+            EXPECT_TRUE(set.contains(idx)) << "cell " << idx << " at distance <= " << dist << " of the shadow (D " << D
+                                           << ", trial " << trial << ", attempt " << attempt << ") is not in the set";
+          }
+        }
+      }
+    }
+    EXPECT_GT(checked, 2000u) << D;
+    EXPECT_GT(near_limit, 200u) << D;  // cells within 1/4 of the limit: where a reach one short would miss some
   }
 }
 
