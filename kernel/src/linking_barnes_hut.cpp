@@ -75,48 +75,101 @@ void add_shifted_moments(const Moments& M, const Eigen::Vector3d& delta, Moments
   }
 }
 
+// Index tuples up to order, for symmetric tensors (m indices, each 0..2, a full index being the digits in base 3):
+// for each full index the distinct tuple it belongs to, and for each distinct tuple its digits in non-decreasing
+// order, a full index with them and how many full indices share them.  G^(4) has 15 distinct entries among 81 and
+// G^(3) 10 among 27, and the moments are symmetric in their u indices, so both the tensors and the contractions
+// work on distinct tuples.  Built at compile time, so the loops over them unroll.
+template <int m>
+struct SymmetricIndex {
+  int of[pow3(m)] = {};
+  int digits[15][m > 0 ? m : 1] = {};
+  int rep[15] = {}, mult[15] = {};
+  int distinct = 0;
+  constexpr SymmetricIndex() {
+    for (int e = 0; e < pow3(m); ++e) {
+      int d[m > 0 ? m : 1] = {};
+      for (int k = 0, x = e; k < m; ++k, x /= 3) d[m - 1 - k] = x % 3;
+      for (int i = 1; i < m; ++i)  // insertion sort
+        for (int j = i; j > 0 && d[j] < d[j - 1]; --j) {
+          const int t = d[j];
+          d[j] = d[j - 1];
+          d[j - 1] = t;
+        }
+      int u = 0;
+      for (; u < distinct; ++u) {
+        bool same = true;
+        for (int k = 0; k < m; ++k) same = same && digits[u][k] == d[k];
+        if (same) break;
+      }
+      if (u == distinct) {
+        for (int k = 0; k < m; ++k) digits[u][k] = d[k];
+        rep[u] = e;
+        ++distinct;
+      }
+      ++mult[u];
+      of[e] = u;
+    }
+  }
+};
+
 // The derivative tensors G^(2..4) of 1/|r| at r, full (3^m entries, index i1 ... im in base 3).
 struct KernelDerivatives {
   std::array<double, 9> g2;
   std::array<double, 27> g3;
   std::array<double, 81> g4;
   explicit KernelDerivatives(const Eigen::Vector3d& x) {
+    static constexpr SymmetricIndex<3> s3{};
+    static constexpr SymmetricIndex<4> s4{};
     const double r2 = x.squaredNorm(), r = std::sqrt(r2);
     const double i3 = 1.0 / (r2 * r), i5 = i3 / r2, i7 = i5 / r2, i9 = i7 / r2;
     auto dl = [](int i, int j) { return i == j ? 1.0 : 0.0; };
     for (int i = 0; i < 3; ++i)
-      for (int j = 0; j < 3; ++j) {
-        g2[i * 3 + j] = 3 * x[i] * x[j] * i5 - dl(i, j) * i3;
-        for (int k = 0; k < 3; ++k) {
-          g3[(i * 3 + j) * 3 + k] =
-              -15 * x[i] * x[j] * x[k] * i7 + 3 * (dl(i, j) * x[k] + dl(i, k) * x[j] + dl(j, k) * x[i]) * i5;
-          for (int l = 0; l < 3; ++l)
-            g4[((i * 3 + j) * 3 + k) * 3 + l] =
-                105 * x[i] * x[j] * x[k] * x[l] * i9 -
-                15 *
-                    (dl(i, j) * x[k] * x[l] + dl(i, k) * x[j] * x[l] + dl(i, l) * x[j] * x[k] + dl(j, k) * x[i] * x[l] +
-                     dl(j, l) * x[i] * x[k] + dl(k, l) * x[i] * x[j]) *
-                    i7 +
-                3 * (dl(i, j) * dl(k, l) + dl(i, k) * dl(j, l) + dl(i, l) * dl(j, k)) * i5;
-        }
-      }
+      for (int j = 0; j < 3; ++j) g2[i * 3 + j] = 3 * x[i] * x[j] * i5 - dl(i, j) * i3;
+    double u3[15], u4[15];
+#pragma GCC unroll 15
+    for (int u = 0; u < s3.distinct; ++u) {
+      const int i = s3.digits[u][0], j = s3.digits[u][1], k = s3.digits[u][2];
+      u3[u] = -15 * x[i] * x[j] * x[k] * i7 + 3 * (dl(i, j) * x[k] + dl(i, k) * x[j] + dl(j, k) * x[i]) * i5;
+    }
+#pragma GCC unroll 15
+    for (int u = 0; u < s4.distinct; ++u) {
+      const int i = s4.digits[u][0], j = s4.digits[u][1], k = s4.digits[u][2], l = s4.digits[u][3];
+      u4[u] = 105 * x[i] * x[j] * x[k] * x[l] * i9 -
+              15 *
+                  (dl(i, j) * x[k] * x[l] + dl(i, k) * x[j] * x[l] + dl(i, l) * x[j] * x[k] + dl(j, k) * x[i] * x[l] +
+                   dl(j, l) * x[i] * x[k] + dl(k, l) * x[i] * x[j]) *
+                  i7 +
+              3 * (dl(i, j) * dl(k, l) + dl(i, k) * dl(j, l) + dl(i, l) * dl(j, k)) * i5;
+    }
+    for (int e = 0; e < 27; ++e) g3[e] = u3[s3.of[e]];
+    for (int e = 0; e < 81; ++e) g4[e] = u4[s4.of[e]];
   }
 };
 
 // sum over (p, q, s) of eps_pqs, over T (k indices) and W (l indices), of G[s T W] A[p T] B[q W]; G has k + l + 1
-// indices.  eps vanishes unless p != s, so only those six (p, s) rows of the partial contraction are formed.
+// indices.  eps vanishes unless p != s, so only those six (p, s) rows of the partial contraction are formed; A and
+// B are symmetric in T and W, so T and W run over distinct tuples only.
 template <int k, int l>
 double contract(const double* G, const double* A, const double* B) {
+  constexpr SymmetricIndex<k> tk{};
+  constexpr SymmetricIndex<l> tl{};
   constexpr int nk = pow3(k), nl = pow3(l), n = nk * nl;
   constexpr int eps[6][4] = {{0, 1, 2, 1}, {1, 2, 0, 1}, {2, 0, 1, 1}, {0, 2, 1, -1}, {2, 1, 0, -1}, {1, 0, 2, -1}};
   double total = 0;
   for (const auto& e : eps) {
     const int p = e[0], q = e[1], s = e[2];
     double sum = 0;
-    for (int W = 0; W < nl; ++W) {
+#pragma GCC unroll 10
+    for (int w = 0; w < tl.distinct; ++w) {
+      const int W = tl.rep[w];
       double h = 0;
-      for (int T = 0; T < nk; ++T) h += G[s * n + T * nl + W] * A[p * nk + T];
-      sum += h * B[q * nl + W];
+#pragma GCC unroll 10
+      for (int t = 0; t < tk.distinct; ++t) {
+        const int T = tk.rep[t];
+        h += tk.mult[t] * G[s * n + T * nl + W] * A[p * nk + T];
+      }
+      sum += tl.mult[w] * h * B[q * nl + W];
     }
     total += e[3] * sum;
   }
