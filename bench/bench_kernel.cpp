@@ -205,13 +205,17 @@ void BM_GloveDirect(benchmark::State& state) {
 
 // Edge labels by the exact shadow index (what a roadmap or grid search asks per edge): a skeleton of random
 // obstacles — 400 points in a 1000 x 1000 square (D = 2), or 40 rings of 16 segments in a 100^3 cube (D = 3) —
-// against 4096 random edges, short (length ~1.4, a grid move) or long (both ends anywhere in the domain).  The
-// figure is ns per edge-simplex pair (time per edge over the skeleton's simplices), and `crossings` the signed
-// crossings found per edge; range(0) is D, range(1) 0 short / 1 long.
+// against 4096 random edges, short (length ~1.4, a grid move) or long (both ends anywhere in the domain); range(2)
+// multiplies the obstacles (16: 6400 points, 640 rings), which shows how each kind of query grows with them.  The
+// figure is ns per edge-simplex pair (time per edge over the skeleton's simplices), per edge and per simplex
+// crossing, with `crossings_per_edge` the per-obstacle counts' sum of moduli and `simplex_crossings_per_edge` the
+// single simplices' shadows crossed; range(0) is D, range(1) 0 short / 1 long.
 void BM_EdgeLabels(benchmark::State& state) {
   const int D = static_cast<int>(state.range(0));
   const bool long_edges = state.range(1) != 0;
-  state.SetLabel(std::string(long_edges ? "long" : "short") + " edges, D = " + std::to_string(D));
+  const int scale = static_cast<int>(state.range(2));  // obstacles: 400 / 40 times this, in the same domain
+  state.SetLabel(std::string(long_edges ? "long" : "short") + " edges, D = " + std::to_string(D) + ", " +
+                 std::to_string((D == 2 ? 400 : 40) * scale) + " obstacles");
   std::mt19937_64 rng(11);
   const double side = D == 2 ? 1000.0 : 100.0;
   std::uniform_real_distribution<double> u(0.0, side), unit(-1.0, 1.0);
@@ -219,13 +223,13 @@ void BM_EdgeLabels(benchmark::State& state) {
   skeleton.dimension = D;
   std::size_t simplices = 0;
   if (D == 2) {
-    for (int k = 0; k < 400; ++k) {
+    for (int k = 0; k < 400 * scale; ++k) {
       Component c = point_cycle(Eigen::Vector2d(u(rng), u(rng)));
       simplices += c.simplex_count();
       skeleton.components.push_back(c);
     }
   } else {
-    for (int k = 0; k < 40; ++k) {
+    for (int k = 0; k < 40 * scale; ++k) {
       const Eigen::Vector3d centre(u(rng), u(rng), u(rng));
       Component ring = polygon_circle(3, 16, 3.0, centre);
       simplices += ring.simplex_count();
@@ -252,6 +256,24 @@ void BM_EdgeLabels(benchmark::State& state) {
     index.crossings(p, 1, counts.data());
     for (const auto c : counts) crossings += static_cast<std::size_t>(std::abs(c));
   }
+  // The crossings of the edges with single simplices' shadows, by the bare predicate (untimed): what the query must
+  // decide one by one, as the per-component counts only net them (a segment through a ring's shadow tube crosses
+  // it twice, with opposite signs).
+  std::size_t simplex_crossings = 0;
+  {
+    const std::vector<double> v = shadow_direction(D, 0);
+    std::vector<const double*> tau;
+    for (const auto& c : skeleton.components)
+      for (std::size_t k = 0; k < c.simplex_count(); ++k) {
+        tau.clear();
+        for (int i = 0; i < c.simplex_order; ++i) tau.push_back(c.vertices.col(c.simplex(k)[i]).data());
+        for (std::size_t e = 0; e < ends.size(); e += 2) {
+          const double* p[2] = {ends[e].data(), ends[e + 1].data()};
+          const CrossingKind x = shadow_crossing(p, 1, tau.data(), c.simplex_order - 1, D, v.data());
+          simplex_crossings += x == CrossingKind::Positive || x == CrossingKind::Negative;
+        }
+      }
+  }
   // Timed: the index's queries alone (counts accumulate; resetting one slot per component is the caller's cost).
   for (auto _ : state)
     for (std::size_t e = 0; e < ends.size(); e += 2) {
@@ -260,6 +282,15 @@ void BM_EdgeLabels(benchmark::State& state) {
     }
   state.counters["ns_per_pair"] = per_pair(static_cast<double>(ends.size() / 2 * simplices));
   state.counters["crossings_per_edge"] = static_cast<double>(crossings) / (ends.size() / 2);
+  // Per edge, and per simplex crossing: each is a decision the query must make whatever the index — the
+  // like-for-like figure between short edges (which cross almost nothing) and long ones.
+  state.counters["ns_per_edge"] =
+      benchmark::Counter(static_cast<double>(ends.size() / 2),
+                         benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+  state.counters["simplex_crossings_per_edge"] = static_cast<double>(simplex_crossings) / (ends.size() / 2);
+  state.counters["ns_per_simplex_crossing"] =
+      benchmark::Counter(static_cast<double>(std::max<std::size_t>(simplex_crossings, 1)),
+                         benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
 
 }  // namespace
@@ -292,7 +323,7 @@ BENCHMARK(BM_GloveBarnesHut)
     ->Arg(3)
     ->Unit(benchmark::kMillisecond)
     ->Iterations(1);
-BENCHMARK(BM_EdgeLabels)->Name("edge_labels")->ArgsProduct({{2, 3}, {0, 1}})->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_EdgeLabels)->Name("edge_labels")->ArgsProduct({{2, 3}, {0, 1}, {1, 16}})->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_GloveDirect)->Name("glove/direct_baseline")->Unit(benchmark::kMillisecond)->Iterations(1);
 
 BENCHMARK_MAIN();
