@@ -86,6 +86,73 @@ std::size_t num_vertices(const MoveGraph<Space>& g) {
   return g.size();
 }
 
+// Dijkstra from `goal` over a space whose moves take a few distinct costs (a grid: 1, sqrt 2, sqrt 3 times its
+// resolution), with one FIFO queue per cost instead of a priority queue: vertices leave in order of distance, so
+// the entries pushed over moves of one cost arrive in order of distance too, and the least entry is at the head of
+// one of the queues — O(1) a push or pop.  Same distances as any exact Dijkstra: each is the least of d[v] + cost
+// over the neighbours v (rounded alike), every v with a smaller sum leaving first.  Fills d (d[goal] = 0 on entry,
+// the rest +inf) and returns true; false as soon as a ninth distinct cost appears (d is then partial).
+template <class Space>
+bool dijkstra_by_move_costs(const Space& space, typename Space::Vertex goal, std::vector<double>& d) {
+  using Vertex = typename Space::Vertex;
+  struct Entry {
+    double key;
+    std::uint32_t node;
+  };
+  // A ring buffer: the live entries are the search's frontier over one cost, far fewer than the pushes.
+  struct Fifo {
+    double cost = 0;
+    std::vector<Entry> ring = std::vector<Entry>(1024);
+    std::size_t head = 0, size = 0;
+    void push(const Entry& e) {
+      if (size == ring.size()) {
+        std::vector<Entry> bigger(2 * ring.size());
+        for (std::size_t i = 0; i < size; ++i) bigger[i] = ring[(head + i) & (ring.size() - 1)];
+        ring.swap(bigger);
+        head = 0;
+      }
+      ring[(head + size++) & (ring.size() - 1)] = e;
+    }
+    const Entry& front() const { return ring[head]; }
+    void pop() {
+      head = (head + 1) & (ring.size() - 1);
+      --size;
+    }
+  };
+  constexpr int kMaxCosts = 8;
+  Fifo fifo[kMaxCosts + 1];  // fifo[0]: the goal; then one per distinct cost, in order of appearance
+  int costs = 0;
+  fifo[0].push({0.0, static_cast<std::uint32_t>(goal)});
+  bool too_many = false;
+  while (!too_many) {
+    int best = -1;
+    for (int q = 0; q <= costs; ++q) {
+      Fifo& f = fifo[q];
+      while (f.size && f.front().key > d[f.front().node]) f.pop();  // outdated entries
+      if (f.size && (best < 0 || f.front().key < fifo[best].front().key)) best = q;
+    }
+    if (best < 0) return true;
+    const std::uint32_t v = fifo[best].front().node;
+    const double dv = d[v];
+    fifo[best].pop();
+    detail::for_each_move(space, static_cast<Vertex>(v), [&](Vertex u, double cost) {
+      const double du = dv + cost;
+      if (!(du < d[u]) || too_many) return;
+      int q = 1;
+      while (q <= costs && fifo[q].cost != cost) ++q;
+      if (q > costs) {
+        if (costs == kMaxCosts) {
+          too_many = true;
+          return;
+        }
+        fifo[++costs].cost = cost;
+      }
+      d[u] = du;
+      fifo[q].push({du, static_cast<std::uint32_t>(u)});
+    });
+  }
+  return false;
+}
 }  // namespace detail
 }  // namespace hsig::search
 
@@ -118,13 +185,18 @@ CostToGo exact_cost_to_go(const Space& space, typename Space::Vertex goal) {
   const std::size_t n = space.vertex_count();
   if (n >= 0xFFFFFFFEull) throw std::length_error("base graph too large for the exact heuristic");
   if (detail::symmetric_moves(space) && !has_goal_set<Space>::value) {
-    // The reversed graph is the graph itself: Dijkstra from the goal on the moves, in place — by hand on the radix
-    // queue rather than BGL's Dijkstra over MoveGraph: the moves then inline into the loop (no edge buffer, no
-    // property-map calls), 65 -> ~10 ns per relaxed edge on a 26-connected grid (hsig_grid_bench).
+    // The reversed graph is the graph itself: Dijkstra from the goal on the moves, in place — by hand rather than
+    // BGL's Dijkstra over MoveGraph: the moves then inline into the loop (no edge buffer, no property-map calls),
+    // 65 -> ~10 ns per relaxed edge on a 26-connected grid on the radix queue (hsig_grid_bench), less with a FIFO
+    // per move cost where the costs are few (dijkstra_by_move_costs).
     auto dist = std::make_shared<std::vector<double>>(n, std::numeric_limits<double>::infinity());
     std::vector<double>& d = *dist;
-    detail::RadixOpenList open;
     d[goal] = 0;
+    if (detail::dijkstra_by_move_costs(space, goal, d)) return dist;
+    // More distinct move costs than FIFO queues: the radix queue.
+    std::fill(d.begin(), d.end(), std::numeric_limits<double>::infinity());
+    d[goal] = 0;
+    detail::RadixOpenList open;
     open.push({0.0, 0.0f, static_cast<std::uint32_t>(goal)});
     while (!open.empty()) {
       const detail::OpenEntry e = open.top();
