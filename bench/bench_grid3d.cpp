@@ -111,12 +111,16 @@ struct PlainAstar {
   // The cost of the goal state reached (infinity if none); `expanded` counts this run's expansions.
   template <class Space, class AtGoal>
   double run(const Space& space, std::uint32_t s, std::uint32_t t, AtGoal at_goal) {
+    return run(space, s, at_goal, [&](std::uint32_t u) { return space.heuristic(u, t); });
+  }
+  template <class Space, class AtGoal, class Heuristic>
+  double run(const Space& space, std::uint32_t s, AtGoal at_goal, Heuristic heuristic) {
     expanded = 0;
     double cost = std::numeric_limits<double>::infinity();
     detail::RadixOpenList open;
     g[s] = 0;
     touched.push_back(s);
-    open.push({space.heuristic(s, t), 0.0f, s});
+    open.push({heuristic(s), 0.0f, s});
     while (!open.empty()) {
       const detail::OpenEntry e = open.top();
       open.pop();
@@ -133,7 +137,7 @@ struct PlainAstar {
         if (gu < g[u]) {
           if (g[u] == std::numeric_limits<double>::infinity()) touched.push_back(u);
           g[u] = gu;
-          open.push({gu + space.heuristic(u, t), static_cast<float>(gu), u});
+          open.push({gu + heuristic(u), static_cast<float>(gu), u});
         }
       });
     }
@@ -148,16 +152,26 @@ struct PlainAstar {
 };
 
 // Plain A* on the grid's moves, the same heuristic and open list as the lifted search.
+// range(1): 0 the exact cost-to-go (it leads straight to the goal: a few dozen expansions, all in cache), 1 the
+// octile distance (the heuristic of the lifted route 3 below, which it is compared with; on these scenes it too
+// leads straight there), 2 none (Dijkstra to the goal: about as many expansions as the 10-class lifted search,
+// spread over as much of the grid — the per-expansion cost of a plain search whose states do not fit in cache).
 void BM_PlainAstar3D(benchmark::State& state) {
   const Scene& sc = scene(kSides[state.range(0)]);
+  const bool octile = state.range(1) == 1, dijkstra = state.range(1) == 2;
   GridSpaceND space(sc.grid, sc.skeleton, true, 1.0, 1);
-  space.set_cost_to_go(sc.cost_to_go);
+  if (!octile) space.set_cost_to_go(sc.cost_to_go);
   const std::uint32_t s = space.vertex(sc.start), t = space.vertex(sc.goal);
   PlainAstar plain(space.vertex_count());
   double cost = 0;
-  for (auto _ : state) cost = plain.run(space, s, t, [&](std::uint32_t v) { return v == t; });
+  const auto at_goal = [&](std::uint32_t v) { return v == t; };
+  for (auto _ : state)
+    cost = dijkstra ? plain.run(space, s, at_goal, [](std::uint32_t) { return 0.0; }) : plain.run(space, s, t, at_goal);
   const std::size_t expanded = plain.expanded;
-  state.SetLabel(std::to_string(kSides[state.range(0)]) + "^3 plain A*");
+  state.SetLabel(std::to_string(kSides[state.range(0)]) + "^3 plain " +
+                 (dijkstra ? "Dijkstra"
+                  : octile ? "A*, octile"
+                           : "A*"));
   state.counters["expanded"] = static_cast<double>(expanded);
   state.counters["cost"] = cost;
   state.counters["ns_per_expansion"] = benchmark::Counter(
@@ -379,7 +393,7 @@ void BM_SpaceTime4D(benchmark::State& state) {
 }  // namespace
 
 BENCHMARK(BM_Prepare3D)->DenseRange(0, 2)->Iterations(1)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_PlainAstar3D)->DenseRange(0, 2)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_PlainAstar3D)->ArgsProduct({{0, 1, 2}, {0, 1, 2}})->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Lifted3D)->ArgsProduct({{0, 1, 2}, {1, 2}})->Iterations(1)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Lifted3D)->ArgsProduct({{0, 1}, {0}})->Iterations(1)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Lifted3D)->ArgsProduct({{0, 1, 2}, {3}})->Iterations(1)->Unit(benchmark::kMillisecond);
