@@ -335,8 +335,9 @@ std::pair<int, int> map_cell(const PointSpec& p, const kernel::GridMap2D& m, con
 }
 
 // Grids above this many cells get the octile heuristic instead of the exact cost-to-go when the exact one is asked
-// for: its backward Dijkstra costs ~0.6 us a cell on 3-D grids (10 s on 256^3), and on the scenes of
-// hsig_grid_bench the octile distance leads the search through as few states (9.36 M against 9.35 M on 256^3).
+// for: its backward Dijkstra costs ~0.27 us a cell on 3-D grids (4.5 s on 256^3, hsig_grid_bench Prepare3D), and
+// on the scenes of hsig_grid_bench the octile distance leads the search through as few states (9.36 M against
+// 9.35 M on 256^3).
 constexpr std::size_t kMaxExactHeuristicCells = std::size_t{1} << 23;
 
 // The options of a grid search, the heuristic chosen by the grid's size (the reason recorded in `out`).
