@@ -104,18 +104,40 @@ class GridSpaceND {
   /// Space concept: f(u, cost, increment) for every move v -> u allowed by the box rule.
   template <class F>
   void for_each_neighbor(Vertex v, F&& f) const {
+    if (near_) {
+      // Exact labels: decided per cell once — a cell away from the shadow has only unlabelled moves, a near one
+      // its row of ids (found once for all its moves); only an undecided move calls out.
+      if (!near_->near(v)) {
+        moves(v, [&](Vertex u, double cost, std::size_t) { f(u, cost, std::uint32_t{0}); });
+        return;
+      }
+      std::uint32_t* ids = near_->slots(v);
+      moves(v, [&](Vertex u, double cost, std::size_t o) {
+        const std::uint32_t id = ids[o];
+        f(u, cost, id != detail::EdgeLabelStore::kUnknown ? id : increment(v, o, u));
+      });
+      return;
+    }
     moves(v, [&](Vertex u, double cost, std::size_t o) { f(u, cost, increment(v, o, u)); });
   }
   /// Space concept: the exact cost-to-go (exact_cost_to_go) as heuristic; nullptr: Euclidean.
-  void set_cost_to_go(CostToGo h) { cost_to_go_ = std::move(h); }
+  void set_cost_to_go(CostToGo h) {
+    cost_to_go_ = std::move(h);
+    cost_to_go_data_ = cost_to_go_ ? cost_to_go_->data() : nullptr;
+  }
 
   /// Space concept: the exact cost-to-go when installed, else the cost on the grid without obstacles (octile or
   /// Manhattan) times the resolution.
   double heuristic(Vertex v, Vertex goal) const {
-    if (cost_to_go_) return (*cost_to_go_)[v];
-    // The cost on the grid without obstacles: with all moves, the D-dimensional octile distance — the differences
-    // sorted d_1 >= ... >= d_D cost sum_k d_k (sqrt(k) - sqrt(k - 1)) — and with axis moves the Manhattan one.
-    // Both are shortest-path metrics, so admissible and consistent, and tighter than the Euclidean distance.
+    return cost_to_go_data_ ? cost_to_go_data_[v] : free_grid_cost(v, goal);
+  }
+
+ private:
+  // The cost on the grid without obstacles: with all moves, the D-dimensional octile distance — the differences
+  // sorted d_1 >= ... >= d_D cost sum_k d_k (sqrt(k) - sqrt(k - 1)) — and with axis moves the Manhattan one.  Both
+  // are shortest-path metrics, so admissible and consistent, and tighter than the Euclidean distance.  Apart from
+  // heuristic() so that the table lookup inlines into the search's loop.
+  double free_grid_cost(Vertex v, Vertex goal) const {
     int diff[kernel::kMaxGridDimensions];
     std::uint64_t a = v, b = goal;
     const int D = dims();
@@ -136,7 +158,6 @@ class GridSpaceND {
     return h * resolution_;
   }
 
- private:
   // f(u, cost, move index) for every move allowed by the box rule, from a free cell.  Cells away from the grid's
   // faces (the usual case) test the box by index offsets alone; the others check each box cell's coordinates.
   template <class F>
@@ -210,6 +231,7 @@ class GridSpaceND {
   mutable detail::EdgeLabelStore labels_;  // phi labels: edge vertex * moves + offset
   mutable std::optional<detail::NearShadowLabels> near_;  // exact labels: the moves of the cells near the shadow
   CostToGo cost_to_go_;
+  const double* cost_to_go_data_ = nullptr;  // cost_to_go_'s entries, read once per neighbour by the search
 };
 
 /// The lifted search on a D-dimensional grid, retrying with the next shadow direction whenever an edge is in

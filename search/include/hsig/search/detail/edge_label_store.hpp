@@ -82,6 +82,8 @@ class NearShadowLabels {
   bool near(std::uint32_t v) const { return cells_.contains(v); }
   // The id of move o from near cell v (kUnknown: not decided yet).
   std::uint32_t& slot(std::uint32_t v, std::size_t o) { return ids_[cells_.rank(v) * moves_ + o]; }
+  // All of near cell v's move ids, indexed by move (one rank for all the moves of an expansion).
+  std::uint32_t* slots(std::uint32_t v) { return ids_.data() + cells_.rank(v) * moves_; }
   // Decided moves that cross something.
   std::size_t crossing() const {
     return static_cast<std::size_t>(std::count_if(
