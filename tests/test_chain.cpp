@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 
 #include "hsig/kernel/chain.hpp"
 #include "hsig/kernel/generators.hpp"
@@ -90,6 +91,21 @@ TEST(Chain, ValidationNamesTheProblem) {
     Component repeated = flat;
     repeated.add_simplex({0, 1, 1});
     EXPECT_THROW(validate(repeated, 3, "f.json"), InputError);  // a repeated vertex is not a simplex
+  }
+  {
+    // Segments: flat exactly when of length zero (two vertices at one place); a tiny one is not, nor a NaN-free
+    // long one.  A NaN coordinate counts as flat too.
+    Component path = make_component(3, 1);
+    path.add_vertex(Eigen::Vector3d(0, 0, 0));
+    path.add_vertex(Eigen::Vector3d(0, 0, 0));
+    path.add_vertex(Eigen::Vector3d(1e-300, 0, 0));
+    path.add_vertex(Eigen::Vector3d(5, 6, 7));
+    path.add_simplex({0, 1});  // length 0
+    path.add_simplex({1, 2});  // 1e-300
+    path.add_simplex({2, 3});
+    EXPECT_EQ(degenerate_simplices(path), 1u);
+    path.vertices(0, 3) = std::numeric_limits<double>::quiet_NaN();
+    EXPECT_EQ(degenerate_simplices(path), 2u);
   }
 }
 

@@ -67,6 +67,22 @@ std::size_t degenerate_simplices(const Component& c) {
   const int k = c.simplex_order - 1;
   if (k < 1) return 0;
   std::size_t n = 0;
+  if (k == 1) {
+    // A segment's one singular value is its length: flat exactly when its ends coincide (or a coordinate is not
+    // finite); no SVD (the linking-matrix path counts these for every segment of a yarn model).  Compared
+    // coordinate by coordinate, as a squared length would underflow for segments shorter than 1e-154.
+    for (std::size_t s = 0; s < c.simplex_count(); ++s) {
+      const int* v = c.simplex(s);
+      bool apart = false, finite = true;
+      for (int d = 0; d < D; ++d) {
+        const double a = c.vertices(d, v[0]), b = c.vertices(d, v[1]);
+        finite = finite && std::isfinite(a) && std::isfinite(b);
+        apart = apart || a != b;
+      }
+      if (!finite || !apart) ++n;
+    }
+    return n;
+  }
   Eigen::MatrixXd E(D, k);
   for (std::size_t s = 0; s < c.simplex_count(); ++s) {
     const int* v = c.simplex(s);
