@@ -50,7 +50,7 @@ endforeach()
 
 if(HSIG_BUILD_TOOLS AND "tasks" IN_LIST HSIG_LIBRARIES)
   find_package(CLI11 REQUIRED)
-  add_executable(hsig tools/hsig.cpp)
+  add_executable(hsig tools/hsig.cpp tools/large_blocks.cpp)
   target_link_libraries(hsig PRIVATE hsig::tasks CLI11::CLI11 hsig_build_flags)
   install(TARGETS hsig RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 endif()
