@@ -16,14 +16,16 @@ data=data/external/curves
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 
-# median wall seconds and max peak MiB of REPS runs of a command; sets $med and $mem
+# median wall seconds and max peak MiB of REPS runs of a command; sets $med and $mem.  The wall time is bash's
+# clock around the run (microseconds, no process of its own), the memory /usr/bin/time's peak resident size.
 measure() {
   local times=() mems=()
   for _ in $(seq "$reps"); do
-    /usr/bin/time -f "%e %M" -o "$work/t" "$@" > /dev/null 2>&1
-    local t kb
-    read -r t kb < "$work/t"
-    times+=("$t")
+    local t0=$EPOCHREALTIME
+    /usr/bin/time -f "%M" -o "$work/t" "$@" > /dev/null 2>&1
+    local t1=$EPOCHREALTIME kb
+    read -r kb < "$work/t"
+    times+=("$(awk -v a="$t0" -v b="$t1" 'BEGIN {printf "%.3f", b - a}')")
     mems+=("$kb")
   done
   med=$(printf '%s\n' "${times[@]}" | sort -g | awk '{a[NR]=$1} END {print a[int((NR+1)/2)]}')
