@@ -182,6 +182,23 @@ void BM_LinkingScaling(benchmark::State& state) {
       hsig::bench::peak_extra_mb([&] { benchmark::DoNotOptimize(linking_matrix_exact(rings, threads)); });
 }
 
+// Chain mail: many small rings, sparse exact results (the linked pairs, no L x L matrix): range(0) rings of 50
+// segments (2 * 10^4 and 2 * 10^5 rings: 10^6 and 10^7 segments), range(1) threads.  `wrong_pairs` counts the
+// linked pairs that are not the known neighbours with their signs, plus the neighbours missing (0 when right).
+void BM_ChainMailSparse(benchmark::State& state) {
+  const int count = static_cast<int>(state.range(0)), threads = static_cast<int>(state.range(1));
+  const auto rings = ring_chain(count, 50);
+  LinkingResult r;
+  for (auto _ : state) benchmark::DoNotOptimize(r = linking_matrix_exact(rings, threads, true));
+  std::size_t wrong = static_cast<std::size_t>(count - 1) - std::min<std::size_t>(r.linked.size(), count - 1);
+  for (const auto& p : r.linked) wrong += !(p.b == p.a + 1 && p.lk == (p.a % 2 ? 1 : -1));
+  state.counters["loops"] = count;
+  state.counters["segments"] = static_cast<double>(segments(rings));
+  state.counters["wrong_pairs"] = static_cast<double>(wrong);
+  state.counters["peak_MB"] =
+      hsig::bench::peak_extra_mb([&] { benchmark::DoNotOptimize(linking_matrix_exact(rings, threads, true)); });
+}
+
 void BM_GloveBarnesHut(benchmark::State& state) {
   if (!std::filesystem::exists(kGlove)) return state.SkipWithError("shared data not present");
   const auto loops = glove_loops();
@@ -315,6 +332,11 @@ BENCHMARK(BM_RingChainExact)->Name("ring_chain_2000/exact")->Unit(benchmark::kMi
 BENCHMARK(BM_LinkingScaling)
     ->Name("linking_scaling/ring_chain_2000")
     ->ArgsProduct({{5, 50, 500, 5000}, {1, 2}})
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1);
+BENCHMARK(BM_ChainMailSparse)
+    ->Name("linking_scaling/chain_mail_sparse")
+    ->ArgsProduct({{20000, 200000}, {1, 2}})
     ->Unit(benchmark::kMillisecond)
     ->Iterations(1);
 BENCHMARK(BM_GloveBarnesHut)

@@ -15,6 +15,8 @@
 #include <string>
 
 #include "cli_support.hpp"
+#include "hsig/io/chain_files.hpp"
+#include "hsig/kernel/generators.hpp"
 
 using nlohmann::json;
 namespace fs = std::filesystem;
@@ -32,6 +34,61 @@ json cases() {
 }
 
 }  // namespace
+
+// Exact linking matrices of many loops are sparse: a chain mail of 5000 rings (above the 4096-loop limit) gives
+// its 4999 linked neighbours without a 5000 x 5000 matrix, writes and compares certificates in that form, and
+// agrees with the dense result where both exist; --sparse is refused for the other methods.
+TEST(Cli, SparseLinkingOfAChainMail) {
+  const fs::path dir = fs::temp_directory_path() / ("hsig_cli_sparse_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const std::string mail = (dir / "mail.json").string(), cert = (dir / "mail.txt").string();
+  hsig::io::write_chain_any(mail, hsig::kernel::Chain{3, hsig::kernel::ring_chain(5000, 12)});
+  const CliRun r = run("signature --cycle " + mail + " --certificate " + cert);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const json j = json::parse(r.out);
+  EXPECT_TRUE(j["sparse"].get<bool>());
+  EXPECT_FALSE(j.contains("phi"));
+  EXPECT_FALSE(j.contains("integer"));
+  EXPECT_EQ(j["loops"], 5000);
+  ASSERT_EQ(j["nonzero"].size(), 4999u);
+  for (int a = 0; a < 4999; ++a) {  // the generator's signs: -1 after an even ring, +1 after an odd one
+    EXPECT_EQ(j["nonzero"][a][0], a);
+    EXPECT_EQ(j["nonzero"][a][1], a + 1);
+    EXPECT_EQ(j["nonzero"][a][2], a % 2 ? 1 : -1) << a;
+  }
+  std::ifstream in(cert);
+  std::string first;
+  std::getline(in, first);
+  EXPECT_EQ(first, "5000");
+  std::size_t lines = 0;
+  for (std::string line; std::getline(in, line);) ++lines;
+  EXPECT_EQ(lines, 4999u);
+  const CliRun same = run("signature --cycle " + mail + " --compare-with " + cert);
+  EXPECT_EQ(same.status, 0) << same.err;
+  // A certificate with one sign flipped and one pair that is not linked: both listed, exit 3.
+  {
+    std::ofstream out(dir / "wrong.txt");
+    out << "5000\n0,1,1\n0,2,1\n";
+    for (int a = 1; a < 4999; ++a) out << a << "," << a + 1 << "," << (a % 2 ? 1 : -1) << "\n";
+  }
+  const CliRun wrong = run("signature --cycle " + mail + " --compare-with " + (dir / "wrong.txt").string());
+  EXPECT_EQ(wrong.status, 3);
+  const json w = json::parse(wrong.out);
+  EXPECT_EQ(w["comparison"]["differences"], json::parse("[[0, 1, -1, 1], [0, 2, 0, 1]]"));
+  // Small collections: dense by default, sparse when asked, the same pairs.
+  const std::string few = (dir / "few.json").string();
+  hsig::io::write_chain_any(few, hsig::kernel::Chain{3, hsig::kernel::ring_chain(40, 12)});
+  const json dense = json::parse(run("signature --cycle " + few).out);
+  const json sparse = json::parse(run("signature --cycle " + few + " --sparse").out);
+  EXPECT_FALSE(dense["sparse"].get<bool>());
+  EXPECT_TRUE(dense.contains("phi"));
+  EXPECT_TRUE(sparse["sparse"].get<bool>());
+  EXPECT_EQ(dense["nonzero"], sparse["nonzero"]);
+  const CliRun bh = run("signature --cycle " + few + " --sparse --method barnes-hut");
+  EXPECT_EQ(bh.status, 2);
+  EXPECT_NE(bh.err.find("--sparse"), std::string::npos) << bh.err;
+  fs::remove_all(dir);
+}
 
 // The exact cost-to-go heuristic (a backward Dijkstra over every cell) is given up for the octile distance on
 // grids above 2^23 cells, and the JSON says so; below it the exact one is kept.  Empty grids (runs form): the

@@ -62,6 +62,7 @@ TEST(JsonSchema, SignatureOutputsOfEveryMode) {
       {"open.json", "signature -s " + kKernel + "centre2d.json -w " + kKernel + "circle2d_ccw.json -m quadrature"},
       {"links.json", "signature -w " + kSource + "/data/external/curves/knittubebroken.bcc"},
       {"links_bh.json", "signature -w " + kSource + "/data/external/curves/knittubeinit.bcc -m barnes-hut"},
+      {"links_sparse.json", "signature -w " + kSource + "/data/external/curves/knittubeinit.bcc --sparse"},
   };
   std::vector<std::string> files;
   for (const auto& [name, args] : runs) {

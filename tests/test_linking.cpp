@@ -215,6 +215,40 @@ TEST(Linking, ThousandsOfLoops) {
     }
 }
 
+TEST(Linking, SparseExactResultIsTheLinkedPairsOfTheMatrix) {
+  // A chain of rings and Borromean rings beside it: the sparse count lists exactly the non-zero pairs of the dense
+  // matrix, in increasing (a, b), with no matrix; the dense result carries the same list.
+  std::vector<Component> loops = ring_chain(300, 24);
+  const Chain b = borromean_rings(90);
+  for (const auto& c : b.components)
+    loops.push_back(transformed(c, Eigen::Matrix3d::Identity(), Eigen::Vector3d(0, 30, 0)));
+  const LinkingResult dense = linking_matrix_exact(loops, 2);
+  const LinkingResult sparse = linking_matrix_exact(loops, 3, true);
+  EXPECT_EQ(sparse.matrix.size(), 0);
+  std::vector<LinkedPair> expected;
+  for (Eigen::Index a = 0; a < dense.matrix.rows(); ++a)
+    for (Eigen::Index c = a + 1; c < dense.matrix.cols(); ++c)
+      if (dense.matrix(a, c) != 0)
+        expected.push_back({static_cast<std::uint32_t>(a), static_cast<std::uint32_t>(c),
+                            static_cast<std::int64_t>(dense.matrix(a, c))});
+  ASSERT_EQ(expected.size(), 299u);  // neighbours in the chain; the Borromean rings link pairwise 0
+  for (const auto* r : {&dense, &sparse}) {
+    ASSERT_EQ(r->linked.size(), expected.size());
+    for (std::size_t i = 0; i < expected.size(); ++i) {
+      EXPECT_EQ(r->linked[i].a, expected[i].a) << i;
+      EXPECT_EQ(r->linked[i].b, expected[i].b) << i;
+      EXPECT_EQ(r->linked[i].lk, expected[i].lk) << i;
+      EXPECT_EQ(std::abs(r->linked[i].lk), 1) << i;
+      EXPECT_EQ(r->linked[i].b, r->linked[i].a + 1) << i;
+    }
+  }
+  EXPECT_EQ(sparse.candidates, dense.candidates);
+  LinkingOptions bh;
+  bh.method = LinkingMethod::BarnesHut;
+  bh.sparse = true;
+  EXPECT_THROW(linking_matrix(loops, bh), InputError);
+}
+
 TEST(Linking, BarnesHutWithinItsBoundAndDirectAgrees) {
   // Generated links: Hopf (+-1), Borromean (0), torus knot and its core (-q).
   std::vector<Component> loops;

@@ -115,6 +115,9 @@ int main(int argc, char** argv) {
   sig->add_option(
       "--compare-with", sq.compare_with,
       "linking matrices: compare with a certificate; the pairs that differ are listed, exit 3 (default: none)");
+  sig->add_flag("--sparse", sq.sparse,
+                "exact linking matrices: the linked pairs only ('nonzero'), no loops x loops matrix (default: off; "
+                "on by itself above 4096 loops)");
   sig->footer(kExitStatuses);
 
   // ---- generate ----

@@ -81,6 +81,39 @@ std::string linking_certificate_text(const Eigen::MatrixXd& linking) {
   return out;
 }
 
+std::string linking_certificate_text(std::size_t loops, const std::vector<kernel::LinkedPair>& linked) {
+  std::string out = std::to_string(loops) + "\n";
+  for (const auto& p : linked)
+    out += std::to_string(p.a) + "," + std::to_string(p.b) + "," + std::to_string(p.lk) + "\n";
+  return out;
+}
+
+std::vector<CertificateDifference> compare_with_certificate(std::size_t loops,
+                                                            const std::vector<kernel::LinkedPair>& linked,
+                                                            const LinkingCertificate& certificate,
+                                                            const std::string& what) {
+  if (loops != certificate.loops)
+    throw InputError(what + ": the certificate is for " + std::to_string(certificate.loops) + " loops, the input has " +
+                     std::to_string(loops));
+  // Both lists in increasing (i, j): one merge.
+  std::vector<CertificateDifference> out;
+  auto c = certificate.links.begin();
+  std::size_t k = 0;
+  while (k < linked.size() || c != certificate.links.end()) {
+    const bool take_computed =
+        k < linked.size() && (c == certificate.links.end() || std::make_pair(linked[k].a, linked[k].b) <= c->first);
+    const bool take_certified =
+        c != certificate.links.end() && (k == linked.size() || c->first <= std::make_pair(linked[k].a, linked[k].b));
+    const std::uint32_t i = take_computed ? linked[k].a : c->first.first;
+    const std::uint32_t j = take_computed ? linked[k].b : c->first.second;
+    const std::int64_t v = take_computed ? linked[k].lk : 0, w = take_certified ? c->second : 0;
+    if (v != w) out.push_back({i, j, v, w});
+    if (take_computed) ++k;
+    if (take_certified) ++c;
+  }
+  return out;
+}
+
 std::vector<CertificateDifference> compare_with_certificate(const Eigen::MatrixXd& linking,
                                                             const LinkingCertificate& certificate,
                                                             const std::string& what) {

@@ -227,7 +227,7 @@ CertifiedLinking certified_linking(const CurveSet& set, const std::string& sourc
     out.loops.push_back(std::move(comp));
     i = j;
   }
-  if (options.count) out.linking = linking_matrix_exact(out.loops, options.threads);
+  if (options.count) out.linking = linking_matrix_exact(out.loops, options.threads, options.sparse);
   return out;
 }
 

@@ -58,7 +58,7 @@ void detail::check_loops(const std::vector<Component>& loops, int threads) {
       });
 }
 
-LinkingResult linking_matrix_exact(const std::vector<Component>& loops, int threads) {
+LinkingResult linking_matrix_exact(const std::vector<Component>& loops, int threads, bool sparse) {
   const int T = detail::resolve_threads(threads);
   const auto segs = segments_of(loops, T);
   const std::size_t L = loops.size();
@@ -110,14 +110,23 @@ LinkingResult linking_matrix_exact(const std::vector<Component>& loops, int thre
       last = e.what();
       continue;
     }
-    r.matrix = Eigen::MatrixXd::Zero(L, L);
+    // The chunks' counts summed per loop pair (integers: any order gives the same sums), in increasing key order.
+    std::vector<std::pair<std::uint64_t, std::int64_t>> pairs;
     for (std::size_t k = 0; k < chunks; ++k) {
       r.candidates += candidates[k];
-      for (const auto& [key, c] : counts[k]) {
-        const auto a = static_cast<Eigen::Index>(key / L), b = static_cast<Eigen::Index>(key % L);
-        r.matrix(a, b) += static_cast<double>(c);
-        r.matrix(b, a) += static_cast<double>(c);
-      }
+      pairs.insert(pairs.end(), counts[k].begin(), counts[k].end());
+      counts[k] = {};
+    }
+    std::sort(pairs.begin(), pairs.end());
+    for (std::size_t i = 0; i < pairs.size();) {
+      std::int64_t lk = 0;
+      const std::uint64_t key = pairs[i].first;
+      for (; i < pairs.size() && pairs[i].first == key; ++i) lk += pairs[i].second;
+      if (lk != 0) r.linked.push_back({static_cast<std::uint32_t>(key / L), static_cast<std::uint32_t>(key % L), lk});
+    }
+    if (!sparse) {
+      r.matrix = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(L), static_cast<Eigen::Index>(L));
+      for (const LinkedPair& p : r.linked) r.matrix(p.a, p.b) = r.matrix(p.b, p.a) = static_cast<double>(p.lk);
     }
     return r;
   }
@@ -171,8 +180,11 @@ std::string to_string(LinkingMethod m) {
 
 LinkingResult linking_matrix(const std::vector<Component>& loops, const LinkingOptions& options) {
   if (loops.empty()) throw InputError("a linking matrix needs at least one loop");
+  if (options.sparse && options.method != LinkingMethod::Exact)
+    throw InputError("a sparse linking result (the linked pairs only) is made by the exact method, not by " +
+                     to_string(options.method));
   switch (options.method) {
-    case LinkingMethod::Exact: return linking_matrix_exact(loops, options.threads);
+    case LinkingMethod::Exact: return linking_matrix_exact(loops, options.threads, options.sparse);
     case LinkingMethod::Direct: return linking_matrix_direct(loops, options.threads);
     case LinkingMethod::BarnesHut:
       if (!(options.theta > 0 && options.theta < 1))

@@ -68,8 +68,13 @@ SignatureResult linking(const SignatureRequest& q) {
     throw OptionError("--tolerance", "applies to linking matrices with --method barnes-hut only (and to quadrature)");
   opt.tolerance = q.tolerance.value_or(0.0);
   if (!(opt.tolerance >= 0) || !std::isfinite(opt.tolerance)) throw OptionError("--tolerance", "must be a number >= 0");
+  if (q.sparse && opt.method != kernel::LinkingMethod::Exact)
+    throw OptionError("--sparse", "applies to exact linking matrices only (the other methods give every entry)");
   const bool bcc = io::has_extension(q.cycle, ".bcc");
   if (q.bcc_samples && !bcc) throw OptionError("--bcc-samples", "applies to BCC curve files only");
+  auto sparse_for = [&](std::size_t loops) {
+    return opt.method == kernel::LinkingMethod::Exact && (q.sparse || loops > kDenseLinkingLoops);
+  };
   SignatureResult r;
   r.mode = SignatureResult::Mode::Linking;
   r.dimension = 3;
@@ -85,6 +90,7 @@ SignatureResult linking(const SignatureRequest& q) {
     kernel::CertifyOptions co;
     co.threads = opt.threads;
     co.count = opt.method == kernel::LinkingMethod::Exact;  // another method counts the polygons itself
+    co.sparse = sparse_for(curves.curves.size());
     auto cert = kernel::certified_linking(curves, q.cycle, co);
     loops = std::move(cert.loops);
     r.bcc_sampling = "certified";
@@ -111,7 +117,10 @@ SignatureResult linking(const SignatureRequest& q) {
       throw kernel::InputError(q.cycle + ": component " + std::to_string(i) + " ('" + c.name +
                                "') is not a closed polygonal loop");
   }
+  opt.sparse = sparse_for(loops.size());
   if (!have) lr = kernel::linking_matrix(loops, opt);
+  r.sparse = opt.sparse;
+  r.linked = std::move(lr.linked);
   for (const auto& c : loops) {
     r.rows.push_back(c.name);
     r.segments += c.simplex_count();
@@ -131,13 +140,15 @@ SignatureResult linking(const SignatureRequest& q) {
   }
   if (certificate) {
     r.compared_with = q.compare_with;
-    r.differences = io::compare_with_certificate(lr.matrix, *certificate, q.compare_with);
+    r.differences = r.sparse ? io::compare_with_certificate(loops.size(), r.linked, *certificate, q.compare_with)
+                             : io::compare_with_certificate(lr.matrix, *certificate, q.compare_with);
     r.status = r.differences.empty() ? 0 : 3;
   }
   return r;
 }
 
 SignatureResult pairwise(const SignatureRequest& q) {
+  if (q.sparse) throw OptionError("--sparse", "applies to linking matrices (one loop collection) only");
   if (q.theta) throw OptionError("--theta", "applies to linking matrices with --method barnes-hut only");
   if (!q.certificate_out.empty())
     throw OptionError("--certificate", "applies to linking matrices (one loop collection) only");
@@ -211,7 +222,7 @@ json signature_json(const SignatureResult& r) {
   if (!r.row_methods.empty()) j["row_methods"] = r.row_methods;
   j["rows"] = r.rows;
   j["columns"] = r.columns;
-  j["phi"] = matrix_json(r.phi);
+  if (!r.sparse) j["phi"] = matrix_json(r.phi);
   if (r.mode != SignatureResult::Mode::Linking) j["error_estimate"] = matrix_json(r.error_estimate);
   json closed = json::array();
   for (bool c : r.closed) closed.push_back(c);
@@ -234,7 +245,7 @@ json signature_json(const SignatureResult& r) {
     }
     integer.push_back(row);
   }
-  if (any_closed) {
+  if (any_closed && !r.sparse) {
     j["integer"] = integer;
     j["max_deviation"] = max_dev;
   }
@@ -263,12 +274,17 @@ json signature_json(const SignatureResult& r) {
       j["far_pairs"] = r.far_pairs;
     }
     json nz = json::array();
-    for (Eigen::Index a = 0; a < r.phi.rows(); ++a)
-      for (Eigen::Index b = a + 1; b < r.phi.cols(); ++b) {
-        const long long v = std::llround(r.phi(a, b));
-        if (v != 0) nz.push_back({a, b, v});
-      }
+    if (r.sparse) {
+      for (const auto& p : r.linked) nz.push_back({p.a, p.b, p.lk});
+    } else {
+      for (Eigen::Index a = 0; a < r.phi.rows(); ++a)
+        for (Eigen::Index b = a + 1; b < r.phi.cols(); ++b) {
+          const long long v = std::llround(r.phi(a, b));
+          if (v != 0) nz.push_back({a, b, v});
+        }
+    }
     j["nonzero"] = nz;
+    j["sparse"] = r.sparse;
     if (!r.compared_with.empty()) {
       json diff = json::array();
       for (const auto& d : r.differences) diff.push_back({d.i, d.j, d.computed, d.certified});
@@ -284,7 +300,9 @@ void write_signature_outputs(const SignatureRequest& request, const SignatureRes
   io::OutputSet out;
   out.add(request.json_out.empty() ? "-" : request.json_out,
           signature_json(result).dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
-  if (!request.certificate_out.empty()) out.add(request.certificate_out, io::linking_certificate_text(result.phi));
+  if (!request.certificate_out.empty())
+    out.add(request.certificate_out, result.sparse ? io::linking_certificate_text(result.rows.size(), result.linked)
+                                                   : io::linking_certificate_text(result.phi));
   out.commit();
 }
 

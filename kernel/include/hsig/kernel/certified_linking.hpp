@@ -25,6 +25,7 @@ struct CertifyOptions {
   double margin = 1e-12;
   int threads = 1;    ///< for the overlap queries and the exact count (0: every core); the result does not depend on it
   bool count = true;  ///< count the polygons' exact linking matrix (false: only refine, for another method)
+  bool sparse = false;  ///< with count: the linked pairs only, no L x L matrix (linking_matrix_exact)
 };
 
 /// What certified_linking found.

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -11,9 +12,20 @@
 
 namespace hsig::kernel {
 
+/// A pair of linked loops: a < b and Lk(a, b) != 0.
+struct LinkedPair {
+  std::uint32_t a = 0;  ///< the lower loop index
+  std::uint32_t b = 0;  ///< the higher one
+  std::int64_t lk = 0;  ///< their linking number (never 0)
+};
+
 /// A linking matrix and the work that produced it.
 struct LinkingResult {
-  Eigen::MatrixXd matrix;           ///< L x L, symmetric, zero diagonal: entry (a, b) is Lk(loop a, loop b)
+  /// L x L, symmetric, zero diagonal: entry (a, b) is Lk(loop a, loop b).  Empty (0 x 0) for a sparse exact result.
+  Eigen::MatrixXd matrix;
+  /// Exact: the linked pairs in increasing (a, b) — the whole result of a sparse count, beside the matrix
+  /// otherwise (empty for the other methods).
+  std::vector<LinkedPair> linked;
   Eigen::MatrixXd error_estimate;   ///< Barnes–Hut: per entry, the estimated |entry - exact| (empty otherwise)
   double max_error_estimate = 0.0;  ///< Barnes–Hut: the largest entry of error_estimate
   std::size_t near_pairs = 0;       ///< segment pairs evaluated in closed form
@@ -24,9 +36,10 @@ struct LinkingResult {
 };
 
 /// Exact integer linking numbers of every pair of loops (1-cycles in R^3, unit coefficients; the paper's
-/// D = 3, N = 2 case), on `threads` threads (0: every core; the result does not depend on it).  Throws InputError
-/// for a loop that is not one, DegenerateGeometry when loops meet.
-LinkingResult linking_matrix_exact(const std::vector<Component>& loops, int threads = 1);
+/// D = 3, N = 2 case), on `threads` threads (0: every core; the result does not depend on it): the matrix and the
+/// linked pairs, or with `sparse` the linked pairs only (no L x L matrix: for many loops, e.g. chain mail).  Throws
+/// InputError for a loop that is not one, DegenerateGeometry when loops meet.
+LinkingResult linking_matrix_exact(const std::vector<Component>& loops, int threads = 1, bool sparse = false);
 /// The double sum of the closed-form segment-pair term over all pairs of segments (the O(n^2) baseline), rows on
 /// `threads` threads (each entry summed in a fixed order: the result does not depend on the thread count).
 LinkingResult linking_matrix_direct(const std::vector<Component>& loops, int threads = 1);
@@ -57,9 +70,11 @@ struct LinkingOptions {
   double theta = 0.5;                           ///< Barnes–Hut opening ratio, in (0, 1)
   double tolerance = 0.0;                       ///< Barnes–Hut: largest error estimate per entry (0: one pass)
   int threads = 1;                              ///< threads (0: every core); the result does not depend on it
+  bool sparse = false;                          ///< exact only: the linked pairs without the L x L matrix
 };
 /// The linking matrix by the chosen method.  Throws InputError when there are no loops, a loop is not a closed
-/// 1-chain in R^3 with unit coefficients, or theta is out of range; DegenerateGeometry when loops meet.
+/// 1-chain in R^3 with unit coefficients, theta is out of range, or a sparse result is asked of another method than
+/// the exact one; DegenerateGeometry when loops meet.
 LinkingResult linking_matrix(const std::vector<Component>& loops, const LinkingOptions& options = {});
 
 }  // namespace hsig::kernel

@@ -29,8 +29,14 @@ struct SignatureRequest {
   std::string json_out;                   ///< empty or "-": standard output
   std::string certificate_out;            ///< linking matrices: also write the certificate ("i,j,lk" lines) here
   std::string compare_with;               ///< linking matrices: a certificate to compare with (exit 3 if it differs)
+  /// Linking matrices by the exact method: the linked pairs only, no L x L matrix (also chosen by itself above
+  /// kDenseLinkingLoops loops); another method refuses it.
+  bool sparse = false;
   std::function<void(const std::string&)> progress;  ///< optional status lines
 };
+
+/// Loop collections larger than this get a sparse exact result (the linked pairs, no L x L matrix) by themselves.
+constexpr std::size_t kDenseLinkingLoops = 4096;
 
 /// The evaluated matrix and how it was obtained.
 struct SignatureResult {
@@ -40,23 +46,25 @@ struct SignatureResult {
     Linking,      ///< the linking matrix of one loop collection
     PaperExample  ///< the paper's 5-D example
   };
-  Mode mode = Mode::Pairwise;            ///< what was evaluated
-  int dimension = 0;                     ///< D
-  int N = 0;                             ///< W is an (N-1)-chain
-  std::string method;                    ///< the method used ("mixed" when rows differ)
-  std::vector<std::string> row_methods;  ///< per row when mixed
-  std::vector<std::string> rows;         ///< component names of W (loops for linking matrices)
-  std::vector<std::string> columns;      ///< component names of S (loops for linking matrices)
-  Eigen::MatrixXd phi;                   ///< rows x columns
-  Eigen::MatrixXd error_estimate;        ///< per entry
-  std::vector<bool> closed;              ///< per row
-  std::size_t evaluations = 0;           ///< quadrature integrand evaluations
-  std::size_t degenerate_simplices = 0;  ///< flat simplices in the inputs (valid, counted)
-  std::size_t segments = 0;              ///< linking matrices: segments over all loops
-  std::string bcc_sampling;              ///< BCC input: "certified" (refined until proven) or "fixed" (--bcc-samples)
-  std::optional<int> bcc_samples;        ///< BCC input with --bcc-samples: the samples per span used
-  std::optional<std::size_t> bcc_spans;  ///< BCC input, certified: the spans of the splines (`segments`: after)
-  std::optional<int> bcc_rounds;         ///< BCC input, certified: refinement rounds
+  Mode mode = Mode::Pairwise;              ///< what was evaluated
+  int dimension = 0;                       ///< D
+  int N = 0;                               ///< W is an (N-1)-chain
+  std::string method;                      ///< the method used ("mixed" when rows differ)
+  std::vector<std::string> row_methods;    ///< per row when mixed
+  std::vector<std::string> rows;           ///< component names of W (loops for linking matrices)
+  std::vector<std::string> columns;        ///< component names of S (loops for linking matrices)
+  Eigen::MatrixXd phi;                     ///< rows x columns (empty for a sparse linking result)
+  bool sparse = false;                     ///< linking matrices: `linked` is the result, `phi` is empty
+  std::vector<kernel::LinkedPair> linked;  ///< exact linking matrices: the linked pairs, increasing (a, b)
+  Eigen::MatrixXd error_estimate;          ///< per entry
+  std::vector<bool> closed;                ///< per row
+  std::size_t evaluations = 0;             ///< quadrature integrand evaluations
+  std::size_t degenerate_simplices = 0;    ///< flat simplices in the inputs (valid, counted)
+  std::size_t segments = 0;                ///< linking matrices: segments over all loops
+  std::string bcc_sampling;                ///< BCC input: "certified" (refined until proven) or "fixed" (--bcc-samples)
+  std::optional<int> bcc_samples;          ///< BCC input with --bcc-samples: the samples per span used
+  std::optional<std::size_t> bcc_spans;    ///< BCC input, certified: the spans of the splines (`segments`: after)
+  std::optional<int> bcc_rounds;           ///< BCC input, certified: refinement rounds
   std::optional<double> max_error_estimate;            ///< Barnes–Hut: the largest entry of error_estimate
   std::optional<double> bh_tolerance;                  ///< Barnes–Hut: the tolerance asked for (--tolerance)
   std::size_t refined_pairs = 0;                       ///< Barnes–Hut: loop-pair walks repeated with theta halved
