@@ -104,21 +104,11 @@ class GridSpaceND {
   /// Space concept: f(u, cost, increment) for every move v -> u allowed by the box rule.
   template <class F>
   void for_each_neighbor(Vertex v, F&& f) const {
-    if (near_) {
-      // Exact labels: decided per cell once — a cell away from the shadow has only unlabelled moves, a near one
-      // its row of ids (found once for all its moves); only an undecided move calls out.
-      if (!near_->near(v)) {
-        moves(v, [&](Vertex u, double cost, std::size_t) { f(u, cost, std::uint32_t{0}); });
-        return;
-      }
-      std::uint32_t* ids = near_->slots(v);
-      moves(v, [&](Vertex u, double cost, std::size_t o) {
-        const std::uint32_t id = ids[o];
-        f(u, cost, id != detail::EdgeLabelStore::kUnknown ? id : increment(v, o, u));
-      });
-      return;
-    }
-    moves(v, [&](Vertex u, double cost, std::size_t o) { f(u, cost, increment(v, o, u)); });
+    if (near_)  // exact labels, looked up once per cell (NearShadowLabels::for_each_labelled)
+      near_->for_each_labelled(
+          v, [&](auto&& g) { moves(v, g); }, [&](std::size_t o, Vertex u) { return increment(v, o, u); }, f);
+    else
+      moves(v, [&](Vertex u, double cost, std::size_t o) { f(u, cost, increment(v, o, u)); });
   }
   /// Space concept: the exact cost-to-go (exact_cost_to_go) as heuristic; nullptr: Euclidean.
   void set_cost_to_go(CostToGo h) {

@@ -64,20 +64,11 @@ class TimeGridSpace {
   /// Space concept: f(u, cost, increment) for every allowed step v -> u (waiting included).
   template <class F>
   void for_each_neighbor(Vertex v, F&& f) const {
-    if (near_) {
-      // As GridSpaceND: a cell away from the shadow has only unlabelled steps, a near one its row of ids.
-      if (!near_->near(v)) {
-        moves(v, [&](Vertex u, double cost, std::size_t) { f(u, cost, std::uint32_t{0}); });
-        return;
-      }
-      std::uint32_t* ids = near_->slots(v);
-      moves(v, [&](Vertex u, double cost, std::size_t o) {
-        const std::uint32_t id = ids[o];
-        f(u, cost, id != detail::EdgeLabelStore::kUnknown ? id : increment(v, o, u));
-      });
-      return;
-    }
-    moves(v, [&](Vertex u, double cost, std::size_t o) { f(u, cost, increment(v, o, u)); });
+    if (near_)  // exact labels, looked up once per cell, as in GridSpaceND (NearShadowLabels::for_each_labelled)
+      near_->for_each_labelled(
+          v, [&](auto&& g) { moves(v, g); }, [&](std::size_t o, Vertex u) { return increment(v, o, u); }, f);
+    else
+      moves(v, [&](Vertex u, double cost, std::size_t o) { f(u, cost, increment(v, o, u)); });
   }
   /// Space concept: the exact cost-to-go to the goal position at any time (exact_cost_to_go; it sees the moving
   /// obstacles) as heuristic; nullptr: the lower bound of heuristic().

@@ -84,6 +84,21 @@ class NearShadowLabels {
   std::uint32_t& slot(std::uint32_t v, std::size_t o) { return ids_[cells_.rank(v) * moves_ + o]; }
   // All of near cell v's move ids, indexed by move (one rank for all the moves of an expansion).
   std::uint32_t* slots(std::uint32_t v) { return ids_.data() + cells_.rank(v) * moves_; }
+  // f(u, cost, id) for the moves from v that moves(g) lists as g(u, cost, o): a cell away from the shadow has only
+  // moves labelled 0, a near one its row of ids (one rank for all its moves); decide(o, u) labels a move not
+  // decided yet (and stores it).
+  template <class Moves, class Decide, class F>
+  void for_each_labelled(std::uint32_t v, Moves&& moves, Decide&& decide, F&& f) {
+    if (!near(v)) {
+      moves([&](auto u, double cost, std::size_t) { f(u, cost, std::uint32_t{0}); });
+      return;
+    }
+    const std::uint32_t* ids = slots(v);
+    moves([&](auto u, double cost, std::size_t o) {
+      const std::uint32_t id = ids[o];
+      f(u, cost, id != EdgeLabelStore::kUnknown ? id : decide(o, u));
+    });
+  }
   // Decided moves that cross something.
   std::size_t crossing() const {
     return static_cast<std::size_t>(std::count_if(
