@@ -71,14 +71,23 @@ LinkingCertificate read_linking_certificate(const std::string& path) {
   return c;
 }
 
-std::string linking_certificate_text(const Eigen::MatrixXd& linking) {
-  std::string out = std::to_string(linking.rows()) + "\n";
+namespace {
+
+// A matrix's linked pairs: its upper triangle's entries rounded to the nearest integer, the non-zero ones in
+// increasing (i, j) — the form the sparse functions below take.
+std::vector<kernel::LinkedPair> linked_pairs_of(const Eigen::MatrixXd& linking) {
+  std::vector<kernel::LinkedPair> out;
   for (Eigen::Index i = 0; i < linking.rows(); ++i)
-    for (Eigen::Index j = i + 1; j < linking.cols(); ++j) {
-      const long long v = std::llround(linking(i, j));
-      if (v != 0) out += std::to_string(i) + "," + std::to_string(j) + "," + std::to_string(v) + "\n";
-    }
+    for (Eigen::Index j = i + 1; j < linking.cols(); ++j)
+      if (const long long v = std::llround(linking(i, j)); v != 0)
+        out.push_back({static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(j), v});
   return out;
+}
+
+}  // namespace
+
+std::string linking_certificate_text(const Eigen::MatrixXd& linking) {
+  return linking_certificate_text(static_cast<std::size_t>(linking.rows()), linked_pairs_of(linking));
 }
 
 std::string linking_certificate_text(std::size_t loops, const std::vector<kernel::LinkedPair>& linked) {
@@ -117,18 +126,8 @@ std::vector<CertificateDifference> compare_with_certificate(std::size_t loops,
 std::vector<CertificateDifference> compare_with_certificate(const Eigen::MatrixXd& linking,
                                                             const LinkingCertificate& certificate,
                                                             const std::string& what) {
-  if (static_cast<std::size_t>(linking.rows()) != certificate.loops)
-    throw InputError(what + ": the certificate is for " + std::to_string(certificate.loops) + " loops, the input has " +
-                     std::to_string(linking.rows()));
-  std::vector<CertificateDifference> out;
-  for (Eigen::Index i = 0; i < linking.rows(); ++i)
-    for (Eigen::Index j = i + 1; j < linking.cols(); ++j) {
-      const long long v = std::llround(linking(i, j));
-      const auto it = certificate.links.find({static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(j)});
-      const long long c = it == certificate.links.end() ? 0 : it->second;
-      if (v != c) out.push_back({static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(j), v, c});
-    }
-  return out;
+  return compare_with_certificate(static_cast<std::size_t>(linking.rows()), linked_pairs_of(linking), certificate,
+                                  what);
 }
 
 }  // namespace hsig::io
