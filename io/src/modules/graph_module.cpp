@@ -46,11 +46,8 @@ bool parse(const std::string& text, bool dot, ParsedRoadmap& out, std::string& e
     error = e.what();
     return false;
   }
+  // The vertex count is checked by the caller (read_roadmap: LimitExceeded past 2^32 - 1).
   const std::size_t n = boost::num_vertices(g);
-  if (n >= 0xFFFFFFFFull) {
-    error = "too many vertices";
-    return false;
-  }
   out.vertices.resize(n);
   for (std::size_t i = 0; i < n; ++i) out.vertices[i] = {g[i].x, g[i].y, g[i].z, g[i].t, g[i].collapse};
   out.edges.clear();
