@@ -5,7 +5,7 @@ find_package(CGAL REQUIRED)
 find_package(GSL REQUIRED)
 find_package(Threads REQUIRED)
 hsig_library(kernel SOURCES
-  kernel/src/chain.cpp kernel/src/grid.cpp kernel/src/curves.cpp kernel/src/mesh.cpp kernel/src/closed_forms.cpp
+  kernel/src/bit_vector.cpp kernel/src/chain.cpp kernel/src/grid.cpp kernel/src/curves.cpp kernel/src/mesh.cpp kernel/src/closed_forms.cpp
   kernel/src/quadrature.cpp kernel/src/exact.cpp kernel/src/partition_sum.cpp kernel/src/signature.cpp
   kernel/src/generators.cpp kernel/src/linking.cpp kernel/src/linking_barnes_hut.cpp kernel/src/box_tree.cpp kernel/src/certified_linking.cpp)
 # The floating-point kernels (quadrature, closed forms) vectorize only with sqrt free of errno and of the rounding

@@ -53,7 +53,7 @@ std::shared_ptr<const GridND> random_grid(const std::vector<int>& shape, double 
   for (int s : shape) n *= static_cast<std::size_t>(s);
   g->occupied.assign(n, 0);
   std::bernoulli_distribution b(density);
-  for (auto& o : g->occupied) o = b(rng);
+  for (std::size_t i = 0; i < n; ++i) g->occupied[i] = b(rng);
   return g;
 }
 

@@ -108,7 +108,7 @@ TEST(GridSkeleton, TwoDimensionalPointsMatchTheRepresentativePoints) {
   Grid2D g2;
   g2.width = 30;
   g2.height = 20;
-  g2.occupied = g.occupied;
+  g2.occupied = g.occupied.to_bytes();
   EXPECT_EQ(representative_points(g2).components.size(), 2u);
 }
 
@@ -149,7 +149,7 @@ TEST(GridSkeleton, RandomGridsThreeIndependentRanksAgree) {
       g.shape = cs.shape;
       g.occupied.resize(g.size());
       std::bernoulli_distribution occupied(cs.density);
-      for (auto& o : g.occupied) o = occupied(rng);
+      for (std::size_t i = 0; i < g.size(); ++i) g.occupied[i] = occupied(rng);
       const int D = g.dims();
       for (int N = 2; N <= D; ++N)
         for (const bool shell : {true, false}) {

@@ -73,7 +73,7 @@ kernel::GridND read_grid_json(const std::string& path) {
       const auto n = static_cast<std::size_t>(
           detail::json_integer(runs[k], path, "runs[" + std::to_string(k) + "]", 0, static_cast<long long>(total)));
       if (n > total - pos) throw InputError(path + ": \"runs\" cover more cells than the shape has");
-      if (occupied) std::fill(g.occupied.begin() + pos, g.occupied.begin() + pos + n, 1);
+      if (occupied) g.occupied.fill(pos, pos + n, true);
       pos += n;
       occupied = !occupied;
     }

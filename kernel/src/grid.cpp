@@ -77,7 +77,7 @@ bool GridND::free(const std::vector<int>& c) const { return inside(c) && !occupi
 GridND to_grid_nd(const Grid2D& g) {
   GridND n;
   n.shape = {g.width, g.height};
-  n.occupied = g.occupied;
+  n.occupied = BitVector::from_bytes(g.occupied);
   return n;
 }
 

@@ -68,6 +68,19 @@ MoveOffsets move_offsets(const GridMoves& moves, const std::vector<int>& shape) 
     masks.push_back(m);
   }
   out.box_mask = std::move(masks);
+  for (std::size_t o = 0; o < moves.offsets.size(); ++o) {
+    const int dx = moves.offsets[o][0];
+    const std::int64_t row = out.target[o] - dx;
+    auto at = std::find(out.row_offset.begin(), out.row_offset.end(), row);
+    if (at == out.row_offset.end()) {
+      out.row_offset.push_back(row);
+      out.row_masks.resize(out.row_masks.size() + 8, 0);
+      at = out.row_offset.end() - 1;
+    }
+    const auto r = static_cast<std::size_t>(at - out.row_offset.begin());
+    for (unsigned p = 0; p < 8; ++p)
+      if (p >> (dx + 1) & 1u) out.row_masks[8 * r + p] |= std::uint64_t{1} << o;
+  }
   return out;
 }
 
@@ -92,6 +105,8 @@ GridSpaceND::GridSpaceND(std::shared_ptr<const kernel::GridND> grid, const kerne
   box_offsets_ = std::move(offsets.box);
   box_begin_ = std::move(offsets.box_begin);
   box_mask_ = std::move(offsets.box_mask);
+  row_offset_ = std::move(offsets.row_offset);
+  row_masks_ = std::move(offsets.row_masks);
   for (std::size_t o = 0; o < moves_.offsets.size(); ++o) {
     std::vector<int> back = moves_.offsets[o];
     for (int& x : back) x = -x;

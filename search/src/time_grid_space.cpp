@@ -28,6 +28,8 @@ TimeGridSpace::TimeGridSpace(std::shared_ptr<const kernel::GridND> grid, const k
   box_offsets_ = std::move(offsets.box);
   box_begin_ = std::move(offsets.box_begin);
   box_mask_ = std::move(offsets.box_mask);
+  row_offset_ = std::move(offsets.row_offset);
+  row_masks_ = std::move(offsets.row_masks);
   if (kind == EdgeSignatureKind::Exact && shadow_cells) {
     near_.emplace(ShadowCells(grid_->shape, skeleton, kernel::shadow_direction(D, attempt)), moves_.offsets.size());
   } else {

@@ -459,18 +459,21 @@ void add_collapse(PlanResult& out, const PlanRequest& r, const search::Collapsed
   out.collapse = std::move(c);
 }
 
-// --inflate on a grid's cells: the occupied cells that are not unknown (`unknown` may be empty) grow by `radius`
-// cells; the free cells that closes become occupied, and are returned (a flag per cell) and counted in `out`.
-std::vector<std::uint8_t> inflate_grid(std::vector<std::uint8_t>& occupied, const std::vector<int>& shape,
+// --inflate on a grid's cells (a byte or a bit per cell: Grid2D's or GridND's): the occupied cells that are not
+// unknown (`unknown` may be empty) grow by `radius` cells; the free cells that closes become occupied, and are
+// returned (a flag per cell) and counted in `out`.
+template <class Cells>
+std::vector<std::uint8_t> inflate_grid(Cells& occupied, const std::vector<int>& shape,
                                        const std::vector<std::uint8_t>& unknown, double radius, PlanResult& out) {
   out.inflate_cells = radius;
-  std::vector<std::uint8_t> sources = occupied;
-  for (std::size_t i = 0; i < unknown.size(); ++i) sources[i] = sources[i] && !unknown[i];
+  std::vector<std::uint8_t> sources(occupied.size());
+  for (std::size_t i = 0; i < sources.size(); ++i) sources[i] = occupied[i] && !(i < unknown.size() && unknown[i]);
   const auto grown = kernel::inflate_cells(sources, shape, radius);
   std::vector<std::uint8_t> closed(occupied.size(), 0);
   for (std::size_t i = 0; i < occupied.size(); ++i)
     if (grown[i] && !occupied[i]) {
-      occupied[i] = closed[i] = 1;
+      occupied[i] = true;
+      closed[i] = 1;
       ++out.inflated;
     }
   return closed;
@@ -854,7 +857,7 @@ PlanResult plan_nd(const PlanRequest& r) {
     if (mask.shape != grid->shape)
       throw InputError(r.collapse + ": the mask's shape differs from the shape of " + r.map);
     const auto co = collapse_options(
-        r, mask.occupied, [&](std::size_t v) { return grid->occupied[v] == 0; },
+        r, mask.occupied.to_bytes(), [&](std::size_t v) { return !grid->occupied[v]; },
         [&](std::size_t v) {
           std::string c;
           for (int x : grid->cell(static_cast<std::uint32_t>(v))) c += (c.empty() ? "cell " : ",") + std::to_string(x);
@@ -1547,7 +1550,7 @@ io::Scene3D plan_scene_3d(const PlanResult& r) {
                                      "-dimensional); --svg draws its x-y projection");
   io::Scene3D sc;
   sc.shape = g.shape;
-  sc.occupied = g.occupied;
+  sc.occupied = g.occupied.to_bytes();
   if (r.kind == MapKind::MeshScene || r.kind == MapKind::OctoMap) {
     sc.origin = {r.origin[0], r.origin[1], r.origin[2]};
     sc.voxel = r.resolution;

@@ -176,7 +176,7 @@ long long elementary_rank(const kernel::GridND& g, int k, bool shell) {
       for (int d = 0; d < D && ++p[d] == shape[d]; ++d) p[d] = 0;
     }
   } else {
-    occ.assign(g.occupied.begin(), g.occupied.end());
+    occ = g.occupied.to_bytes();
   }
   std::vector<std::uint8_t> free(occ.size());
   for (std::size_t i = 0; i < occ.size(); ++i) free[i] = occ[i] ? 0 : 1;

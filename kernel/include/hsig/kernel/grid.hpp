@@ -7,11 +7,13 @@
 #include <string>
 #include <vector>
 
+#include "hsig/kernel/bit_vector.hpp"
 #include "hsig/kernel/errors.hpp"
 
 namespace hsig::kernel {
 
-/// Largest grid any hsig reader or space accepts: vertex ids are 32-bit, and a byte per cell must fit in memory.
+/// Largest grid any hsig reader or space accepts: vertex ids are 32-bit, and a search's arrays per cell must fit in
+/// memory.
 constexpr std::size_t kMaxGridCells = std::size_t{1} << 31;
 /// Most axes of a D-dimensional grid: its 3^D - 1 Chebyshev moves are enumerated (3^8 - 1 = 6560).
 constexpr int kMaxGridDimensions = 8;
@@ -52,10 +54,10 @@ struct GridMap2D {
   void cell_to_world(int x, int y, double* wx, double* wy) const;
 };
 
-/// A D-dimensional occupancy grid, D >= 1: `occupied[i_1 + n_1 (i_2 + n_2 (...))]`.
+/// A D-dimensional occupancy grid, D >= 1: `occupied[i_1 + n_1 (i_2 + n_2 (...))]`, a bit per cell.
 struct GridND {
-  std::vector<int> shape;              ///< n_1, ..., n_D
-  std::vector<std::uint8_t> occupied;  ///< 1 = obstacle, first axis fastest
+  std::vector<int> shape;  ///< n_1, ..., n_D
+  BitVector occupied;      ///< 1 = obstacle, first axis fastest
   /// D, the number of axes.
   int dims() const { return static_cast<int>(shape.size()); }
   std::size_t size() const;                                 ///< number of cells
@@ -65,7 +67,7 @@ struct GridND {
   bool free(const std::vector<int>& cell) const;            ///< inside and not occupied
 };
 
-/// The same cells as a D = 2 GridND (shape {width, height}; the memory layouts agree).
+/// The same cells as a D = 2 GridND (shape {width, height}; cell (x, y) has the same index in both).
 GridND to_grid_nd(const Grid2D& g);
 
 /// Obstacles grown by a ball, as a robot of radius `radius` (in cells) sees them: a cell is set in the result when its

@@ -42,6 +42,12 @@ struct MoveOffsets {
   /// Move o's box as a mask over the moves' targets (bit k: move k's target), for the one-load-per-neighbour test;
   /// empty unless every box cell is a target and there are at most 64 moves.
   std::vector<std::uint64_t> box_mask;
+  /// With box_mask, the targets by rows along the first axis, for reading their occupancy three bits at a time: row r
+  /// holds the targets whose offset off the first axis is row_offset[r], and row_masks[8 r + p] is the mask over the
+  /// moves of those of its targets whose cells are set in p (bit j + 1 of p: the cell at row_offset[r] + j, j = -1,
+  /// 0, 1).
+  std::vector<std::int64_t> row_offset;
+  std::vector<std::uint64_t> row_masks;  ///< 8 per row
 };
 /// The index offsets of `moves` on a grid of `shape`.
 MoveOffsets move_offsets(const GridMoves& moves, const std::vector<int>& shape);
@@ -164,14 +170,14 @@ class GridSpaceND {
         interior = interior && c[d] > 0 && c[d] + 1 < grid_->shape[d];
       }
     }
-    const std::uint8_t* occ = grid_->occupied.data();
+    const kernel::BitVector& occ = grid_->occupied;
     const std::size_t M = moves_.offsets.size();
     if (interior && !box_mask_.empty()) {
-      // The move targets' occupancy as one mask (every box cell is a move target): move o is allowed when its box
-      // mask meets no occupied target — one load per neighbour instead of one per box cell.
+      // The move targets' occupancy as one mask (every box cell is a move target), read three cells of a row at a
+      // time: move o is allowed when its box mask meets no occupied target.
       std::uint64_t blocked = 0;
-      for (std::size_t o = 0; o < M; ++o)
-        blocked |= static_cast<std::uint64_t>(occ[static_cast<std::int64_t>(v) + move_offset_[o]] != 0) << o;
+      for (std::size_t r = 0; r < row_offset_.size(); ++r)
+        blocked |= row_masks_[8 * r + (occ.bits_from(static_cast<std::size_t>(v + row_offset_[r] - 1)) & 7u)];
       for (std::size_t o = 0; o < M; ++o)
         if ((blocked & box_mask_[o]) == 0)
           f(static_cast<Vertex>(static_cast<std::int64_t>(v) + move_offset_[o]), moves_.lengths[o] * resolution_, o);
@@ -182,14 +188,14 @@ class GridSpaceND {
       const std::size_t box_size = box_begin_[o + 1] - box_begin_[o];
       bool ok = true;
       if (interior) {
-        for (std::size_t b = 0; b < box_size && ok; ++b) ok = occ[static_cast<std::int64_t>(v) + box[b]] == 0;
+        for (std::size_t b = 0; b < box_size && ok; ++b) ok = !occ[static_cast<std::size_t>(v + box[b])];
       } else {
         // Box rule with bounds: every cell of the box spanned by c and c + offset is inside and free.
         for (const auto& sub : moves_.boxes[o]) {
           for (int d = 0; d < D && ok; ++d) ok = c[d] + sub[d] >= 0 && c[d] + sub[d] < grid_->shape[d];
           if (!ok) break;
         }
-        for (std::size_t b = 0; b < box_size && ok; ++b) ok = occ[static_cast<std::int64_t>(v) + box[b]] == 0;
+        for (std::size_t b = 0; b < box_size && ok; ++b) ok = !occ[static_cast<std::size_t>(v + box[b])];
       }
       if (!ok) continue;
       f(static_cast<Vertex>(static_cast<std::int64_t>(v) + move_offset_[o]), moves_.lengths[o] * resolution_, o);
@@ -218,7 +224,9 @@ class GridSpaceND {
   std::vector<std::size_t> box_begin_;     // move o's box cells: box_offsets_[box_begin_[o] .. box_begin_[o + 1])
   std::vector<std::size_t> reverse_;       // per move: the index of the opposite move
   std::vector<std::uint64_t> box_mask_;    // per move: its box cells as a mask over the move targets (<= 64 moves)
-  mutable detail::EdgeLabelStore labels_;  // phi labels: edge vertex * moves + offset
+  std::vector<std::int64_t> row_offset_;   // MoveOffsets::row_offset and row_masks: the targets by rows
+  std::vector<std::uint64_t> row_masks_;
+  mutable detail::EdgeLabelStore labels_;                 // phi labels: edge vertex * moves + offset
   mutable std::optional<detail::NearShadowLabels> near_;  // exact labels: the moves of the cells near the shadow
   CostToGo cost_to_go_;
   const double* cost_to_go_data_ = nullptr;  // cost_to_go_'s entries, read once per neighbour by the search

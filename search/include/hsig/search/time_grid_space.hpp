@@ -114,16 +114,15 @@ class TimeGridSpace {
       if (d < S) interior = interior && c[d] > 0 && c[d] + 1 < grid_->shape[d];
     }
     if (c[S] + 1 >= grid_->shape[S]) return;
-    const std::uint8_t* occ = grid_->occupied.data();
-    const auto layer = static_cast<std::int64_t>(layer_);
+    const kernel::BitVector& occ = grid_->occupied;
     const std::size_t M = moves_.offsets.size();
     if (interior && !box_mask_.empty()) {
-      // The targets' occupancy at t or t + 1 as one mask (every box cell is a target): move o is allowed when its
-      // box mask meets no blocked target — two loads per neighbour instead of two per box cell.
+      // The targets' occupancy at t or t + 1 as one mask (every box cell is a target), read three cells of a spatial
+      // row at a time: move o is allowed when its box mask meets no blocked target.
       std::uint64_t blocked = 0;
-      for (std::size_t o = 0; o < M; ++o) {
-        const std::int64_t w = static_cast<std::int64_t>(v) + move_offset_[o] - layer;
-        blocked |= static_cast<std::uint64_t>((occ[w] | occ[w + layer]) != 0) << o;
+      for (std::size_t r = 0; r < row_offset_.size(); ++r) {
+        const auto w = static_cast<std::size_t>(static_cast<std::int64_t>(v) + row_offset_[r] - 1);
+        blocked |= row_masks_[8 * r + ((occ.bits_from(w) | occ.bits_from(w + layer_)) & 7u)];
       }
       for (std::size_t o = 0; o < M; ++o)
         if ((blocked & box_mask_[o]) == 0)
@@ -138,8 +137,8 @@ class TimeGridSpace {
           if (!ok) break;
         }
       for (std::size_t b = box_begin_[o]; b < box_begin_[o + 1] && ok; ++b) {
-        const std::int64_t w = static_cast<std::int64_t>(v) + box_offsets_[b];
-        ok = occ[w] == 0 && occ[w + layer] == 0;
+        const auto w = static_cast<std::size_t>(static_cast<std::int64_t>(v) + box_offsets_[b]);
+        ok = !occ[w] && !occ[w + layer_];
       }
       if (!ok) continue;
       f(static_cast<Vertex>(static_cast<std::int64_t>(v) + move_offset_[o]), moves_.lengths[o] + time_cost_, o);
@@ -158,7 +157,9 @@ class TimeGridSpace {
   std::vector<std::int64_t> box_offsets_;  // index offsets of the box cells of every move, at time t
   std::vector<std::size_t> box_begin_;     // move o's box cells: box_offsets_[box_begin_[o] .. box_begin_[o + 1])
   std::vector<std::uint64_t> box_mask_;    // move o's box cells as a mask over the moves' targets (<= 64 moves)
-  mutable detail::EdgeLabelStore labels_;  // phi labels: step vertex * moves + move
+  std::vector<std::int64_t> row_offset_;   // MoveOffsets::row_offset and row_masks: the spatial targets by rows
+  std::vector<std::uint64_t> row_masks_;
+  mutable detail::EdgeLabelStore labels_;                 // phi labels: step vertex * moves + move
   mutable std::optional<detail::NearShadowLabels> near_;  // exact labels: the steps of the cells near the shadow
   CostToGo cost_to_go_;
 };

@@ -1,0 +1,183 @@
+// Bit-packed occupancy (kernel::BitVector) and the grid spaces' moves read from it: every bit operation against a
+// byte per bit, and every cell's moves against the box rule (DESIGN.md §4) enumerated from coordinates alone.
+#include <gtest/gtest.h>
+
+#include <random>
+#include <set>
+#include <tuple>
+
+#include "hsig/kernel/bit_vector.hpp"
+#include "hsig/search/grid_space_nd.hpp"
+#include "hsig/search/time_grid_space.hpp"
+
+using namespace hsig;
+using namespace hsig::kernel;
+using namespace hsig::search;
+
+namespace {
+
+TEST(BitVector, AgreesWithABytePerBit) {
+  std::mt19937 rng(7);
+  for (const std::size_t n : {std::size_t{0}, std::size_t{1}, std::size_t{63}, std::size_t{64}, std::size_t{65},
+                              std::size_t{200}, std::size_t{1031}}) {
+    std::vector<std::uint8_t> bytes(n);
+    for (auto& b : bytes) b = rng() % 3 == 0;
+    BitVector bits = BitVector::from_bytes(bytes);
+    ASSERT_EQ(bits.size(), n);
+    EXPECT_EQ(bits.to_bytes(), bytes);
+    std::size_t ones = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      EXPECT_EQ(bits[i], bytes[i] != 0) << "bit " << i;
+      ones += bytes[i];
+    }
+    EXPECT_EQ(bits.count(), ones);
+    // bits_from(i): bit k of the result is bit i + k for the 57 bits after i (0 past the end).
+    for (std::size_t i = 0; i < n; ++i) {
+      const std::uint64_t w = bits.bits_from(i);
+      for (std::size_t k = 0; k < 57; ++k)
+        ASSERT_EQ((w >> k) & 1u, i + k < n ? bytes[i + k] : 0u) << "bits_from(" << i << ") bit " << k;
+    }
+    // Writes through the reference, and fills over word boundaries.
+    for (std::size_t t = 0; t < 50 && n; ++t) {
+      const std::size_t a = rng() % n, b = a + rng() % (n - a + 1);
+      const bool v = rng() & 1u;
+      bits.fill(a, b, v);
+      for (std::size_t i = a; i < b; ++i) bytes[i] = v;
+      const std::size_t j = rng() % n;
+      bits[j] = !bits[j];
+      bytes[j] = !bytes[j];
+    }
+    EXPECT_EQ(bits.to_bytes(), bytes);
+  }
+}
+
+TEST(BitVector, AssignResizeAndTheTailStayExact) {
+  BitVector b(130, true);
+  EXPECT_EQ(b.count(), 130u);  // the words past the end hold no stray ones
+  EXPECT_EQ(b.bits_from(129), 1u);
+  b.resize(70);
+  EXPECT_EQ(b.count(), 70u);
+  EXPECT_EQ(b.bits_from(64), 0x3Fu);  // bits 64..69, nothing past 70
+  b.resize(140, false);
+  EXPECT_EQ(b.count(), 70u);
+  b.resize(150, true);
+  EXPECT_EQ(b.count(), 80u);
+  EXPECT_FALSE(b[139]);
+  EXPECT_TRUE(b[140]);
+  b.assign(5, false);
+  EXPECT_EQ(b.count(), 0u);
+  EXPECT_EQ(b, BitVector({0, 0, 0, 0, 0}));
+  EXPECT_NE(b, BitVector({0, 0, 0, 0, 1}));
+  const BitVector listed{1, 0, 2, 0};
+  EXPECT_EQ(listed.to_bytes(), (std::vector<std::uint8_t>{1, 0, 1, 0}));
+  EXPECT_LE(BitVector(256 * 256 * 256).bytes(), (256u * 256 * 256) / 8 + 16);  // a bit per cell: 2 MiB for 256^3
+}
+
+// A random grid of `shape`, a fraction `density` of its cells occupied.
+std::shared_ptr<const GridND> random_grid(const std::vector<int>& shape, double density, unsigned seed) {
+  auto g = std::make_shared<GridND>();
+  g->shape = shape;
+  g->occupied.assign(g->size(), false);
+  std::mt19937 rng(seed);
+  std::bernoulli_distribution b(density);
+  for (std::size_t i = 0; i < g->size(); ++i) g->occupied[i] = b(rng);
+  return g;
+}
+
+Chain no_skeleton(int D) {
+  Chain c;
+  c.dimension = D;
+  return c;
+}
+
+using Move = std::tuple<std::uint32_t, long long>;  // target, cost in millionths
+
+// The moves from cell c by the box rule alone: to c + o for every offset o in {-1, 0, 1}^S (o != 0, and with one
+// non-zero entry unless `chebyshev`; o = 0 too when `with_wait`) whose box — c + s for every s that keeps a subset of
+// o's non-zero entries, the empty one included when `origin` — has every cell inside and free in each of `layers`
+// (0: the cell's own layer, 1: the next).  Space-time: the last axis is time, S = D - 1, `layer` its stride.
+std::set<Move> box_rule_moves(const GridND& g, const std::vector<int>& c, int S, bool chebyshev, bool with_wait,
+                              bool origin, const std::vector<int>& layers, double extra_cost) {
+  std::set<Move> out;
+  const int D = g.dims();
+  std::vector<int> o(S, -1);
+  while (true) {
+    int nz = 0;
+    for (int x : o) nz += x != 0;
+    if ((nz == 0 && with_wait) || nz == 1 || (chebyshev && nz > 1)) {
+      bool ok = true;
+      std::vector<int> axes;
+      for (int d = 0; d < S; ++d)
+        if (o[d]) axes.push_back(d);
+      for (unsigned m = origin ? 0 : 1; m < (1u << axes.size()) && ok; ++m)
+        for (int l : layers) {
+          std::vector<int> q = c;
+          for (std::size_t i = 0; i < axes.size(); ++i)
+            if (m >> i & 1u) q[axes[i]] += o[axes[i]];
+          if (S < D) q[S] += l;
+          ok = ok && g.free(q);
+        }
+      if (ok) {
+        std::vector<int> t = c;
+        for (int d = 0; d < S; ++d) t[d] += o[d];
+        if (S < D) t[S] += 1;
+        out.insert({g.index(t), std::llround(1e6 * (std::sqrt(static_cast<double>(nz)) + extra_cost))});
+      }
+    }
+    int d = 0;
+    while (d < S && o[d] == 1) o[d++] = -1;
+    if (d == S) break;
+    ++o[d];
+  }
+  return out;
+}
+
+TEST(GridMoves, EveryCellsMovesFollowTheBoxRule) {
+  // Shapes whose cells are mostly on faces or near them, in 2-D to 4-D; axis moves and all moves (4-D with all
+  // moves has 80, past the 64-move masks: the per-box-cell route).
+  const std::vector<std::vector<int>> shapes = {{9, 7}, {70, 3}, {6, 5, 4}, {67, 3, 3}, {4, 3, 5, 3}};
+  unsigned seed = 1;
+  for (const auto& shape : shapes)
+    for (const bool chebyshev : {false, true})
+      for (const double density : {0.15, 0.4}) {
+        const auto g = random_grid(shape, density, seed++);
+        const GridSpaceND space(g, no_skeleton(g->dims()), chebyshev, 1.0);
+        std::size_t moves = 0;
+        for (std::uint32_t v = 0; v < g->size(); ++v) {
+          std::set<Move> got;
+          space.for_each_move(v, [&](std::uint32_t u, double cost) { got.insert({u, std::llround(1e6 * cost)}); });
+          const auto c = g->cell(v);
+          const std::set<Move> want =
+              g->occupied[v] ? std::set<Move>{} : box_rule_moves(*g, c, g->dims(), chebyshev, false, false, {0}, 0.0);
+          ASSERT_EQ(got, want) << "grid " << g->dims() << "-D, cell " << v
+                               << (chebyshev ? ", all moves" : ", axis moves");
+          moves += got.size();
+        }
+        EXPECT_GT(moves, 0u);
+      }
+}
+
+TEST(GridMoves, EveryTimeStepFollowsTheBoxRuleAtBothTimes) {
+  const std::vector<std::vector<int>> shapes = {{8, 6, 5}, {66, 3, 4}, {5, 4, 3, 4}};
+  unsigned seed = 100;
+  for (const auto& shape : shapes)
+    for (const double density : {0.1, 0.3}) {
+      const auto g = random_grid(shape, density, seed++);
+      const double time_cost = 0.25;
+      const TimeGridSpace space(g, no_skeleton(g->dims()), time_cost, 1);
+      const int S = g->dims() - 1;
+      std::size_t moves = 0;
+      for (std::uint32_t v = 0; v < g->size(); ++v) {
+        std::set<Move> got;
+        space.for_each_move(v, [&](std::uint32_t u, double cost) { got.insert({u, std::llround(1e6 * cost)}); });
+        const auto c = g->cell(v);
+        const std::set<Move> want =
+            c[S] + 1 < shape[S] ? box_rule_moves(*g, c, S, true, true, true, {0, 1}, time_cost) : std::set<Move>{};
+        ASSERT_EQ(got, want) << "space-time grid " << g->dims() << "-D, cell " << v;
+        moves += got.size();
+      }
+      EXPECT_GT(moves, 0u);
+    }
+}
+
+}  // namespace
