@@ -111,32 +111,32 @@ SearchResult<typename Space::Vertex> lifted_astar(const Space& space, typename S
            index.bytes() + peak_open * sizeof(detail::OpenEntry);
   };
 
-  // The node of state (u, s), created with cost g2 and parent `from` if new; *inserted tells which.
-  auto find_or_insert = [&](Vertex u, std::uint32_t s, double g2, std::uint32_t from, bool* inserted) {
-    const auto id_new = static_cast<std::uint32_t>(nodes.size());
-    std::uint32_t id;
+  // The node of state (u, s), or kNone; *chain_length: the number of states in u's chain (walked to its end when
+  // the state is not in it), which tells insert_state whether the chain has room.
+  auto find_state = [&](Vertex u, std::uint32_t s, unsigned* chain_length) {
+    *chain_length = 0;
     if (use_chains) {
-      std::uint32_t& h = chains.head(static_cast<std::uint32_t>(u));
-      for (id = h; id != kNone; id = links[id].next)
-        if (links[id].sig == s) {
-          *inserted = false;
-          return id;
-        }
-      std::uint8_t& len = chains.length(static_cast<std::uint32_t>(u));
-      if (len < detail::VertexChains::kMaxChain) {
-        nodes.push_back({g2, from, u});
-        links.push_back({s, 0u, h});
-        h = id_new;
-        ++len;
-        *inserted = true;
-        return id_new;
+      for (std::uint32_t id = chains.head(static_cast<std::uint32_t>(u)); id != kNone; id = links[id].next) {
+        if (links[id].sig == s) return id;
+        ++*chain_length;
       }
+      if (*chain_length < detail::VertexChains::kMaxChain) return kNone;
     }
-    id = index.find_or_insert((static_cast<std::uint64_t>(s) << 32) | static_cast<std::uint32_t>(u), id_new, inserted);
-    if (*inserted) {
-      nodes.push_back({g2, from, u});
-      links.push_back({s, 0u, kNone});
+    return index.find((static_cast<std::uint64_t>(s) << 32) | static_cast<std::uint32_t>(u));
+  };
+  // A new node for state (u, s), which find_state did not find (chain_length: what it said), with cost g2 and
+  // parent `from`.
+  auto insert_state = [&](Vertex u, std::uint32_t s, double g2, std::uint32_t from, unsigned chain_length) {
+    const auto id = static_cast<std::uint32_t>(nodes.size());
+    nodes.push_back({g2, from, u});
+    if (use_chains && chain_length < detail::VertexChains::kMaxChain) {
+      std::uint32_t& h = chains.head(static_cast<std::uint32_t>(u));
+      links.push_back({s, 0u, h});
+      h = id;
+      return id;
     }
+    links.push_back({s, 0u, kNone});
+    index.insert((static_cast<std::uint64_t>(s) << 32) | static_cast<std::uint32_t>(u), id);
     return id;
   };
 
@@ -148,8 +148,7 @@ SearchResult<typename Space::Vertex> lifted_astar(const Space& space, typename S
     result.seconds = elapsed();
     return result;
   }
-  bool ins = false;
-  find_or_insert(start, SignatureTable::kZero, 0.0, kNone, &ins);
+  insert_state(start, SignatureTable::kZero, 0.0, kNone, 0);
   open.push({w * h0, 0.0f, 0});
   result.generated = 1;
   while (!open.empty()) {
@@ -230,24 +229,25 @@ SearchResult<typename Space::Vertex> lifted_astar(const Space& space, typename S
       const std::uint32_t s2 = inc ? table.apply(sig, inc) : sig;
       if (s2 >= 0x80000000u) throw std::length_error("too many homology signatures (2^31)");
       const double g2 = g + cost;
+      // An existing state first: most moves reach one that is closed or no cheaper, and need no heuristic.
+      unsigned chain_length;
+      std::uint32_t id = find_state(u, s2, &chain_length);
+      if (id != kNone && (links[id].closed || g2 >= nodes[id].g)) return;
       const double hv = space.heuristic(u, goal);
       if (!std::isfinite(hv)) return;  // the goal cannot be reached from u
       if (g2 + hv > cost_bound) {
         ++result.pruned_by_cost;
         return;
       }
-      if (nodes.size() >= max_states) {
-        full = true;
-        return;
-      }
-      bool inserted = false;
-      const std::uint32_t id = find_or_insert(u, s2, g2, self, &inserted);
-      if (!inserted) {
-        if (links[id].closed) return;
-        Node& m = nodes[id];
-        if (g2 >= m.g) return;
-        m.g = g2;
-        m.parent = self;
+      if (id == kNone) {
+        if (nodes.size() >= max_states) {
+          full = true;
+          return;
+        }
+        id = insert_state(u, s2, g2, self, chain_length);
+      } else {
+        nodes[id].g = g2;
+        nodes[id].parent = self;
       }
       ++result.generated;
       open.push({g2 + w * hv, static_cast<float>(g2), id});

@@ -12,25 +12,20 @@ namespace hsig::search::detail {
 class StateIndex {
  public:
   StateIndex() { rehash(1u << 12); }
-  // Returns the stored value for `key`, inserting `value` if absent; *inserted tells which.
-  std::uint32_t find_or_insert(std::uint64_t key, std::uint32_t value, bool* inserted) {
+  // The stored value for `key`, or 0xFFFFFFFF.
+  std::uint32_t find(std::uint64_t key) const {
+    for (std::size_t i = mix(key) & mask_;; i = (i + 1) & mask_) {
+      const Slot& s = slots_[i];
+      if (s.value == kEmpty || s.key == key) return s.value;
+    }
+  }
+  // Stores `value` for `key`, which is not stored yet.
+  void insert(std::uint64_t key, std::uint32_t value) {
     if (2 * (size_ + 1) > slots_.size()) rehash(2 * slots_.size());
     std::size_t i = mix(key) & mask_;
-    while (true) {
-      Slot& s = slots_[i];
-      if (s.value == kEmpty) {
-        s.key = key;
-        s.value = value;
-        ++size_;
-        *inserted = true;
-        return value;
-      }
-      if (s.key == key) {
-        *inserted = false;
-        return s.value;
-      }
-      i = (i + 1) & mask_;
-    }
+    while (slots_[i].value != kEmpty) i = (i + 1) & mask_;
+    slots_[i] = Slot{key, value};
+    ++size_;
   }
   std::size_t bytes() const { return slots_.size() * sizeof(Slot); }
 
@@ -53,10 +48,7 @@ class StateIndex {
     mask_ = n - 1;
     size_ = 0;
     for (const Slot& s : old)
-      if (s.value != kEmpty) {
-        bool ins;
-        find_or_insert(s.key, s.value, &ins);
-      }
+      if (s.value != kEmpty) insert(s.key, s.value);
   }
   std::vector<Slot> slots_;
   std::size_t mask_ = 0, size_ = 0;
@@ -69,16 +61,14 @@ class StateIndex {
 // tells its vertex count (the hash alone serves the others).
 class VertexChains {
  public:
-  explicit VertexChains(std::size_t n) : head_(n, kNone), length_(n, 0) {}
+  explicit VertexChains(std::size_t n) : head_(n, kNone) {}
   static constexpr std::uint32_t kNone = 0xFFFFFFFFu;
-  static constexpr std::uint8_t kMaxChain = 6;
+  static constexpr unsigned kMaxChain = 6;
   std::uint32_t& head(std::uint32_t v) { return head_[v]; }
-  std::uint8_t& length(std::uint32_t v) { return length_[v]; }
-  std::size_t bytes() const { return head_.size() * (sizeof(std::uint32_t) + sizeof(std::uint8_t)); }
+  std::size_t bytes() const { return head_.size() * sizeof(std::uint32_t); }
 
  private:
-  std::vector<std::uint32_t> head_;
-  std::vector<std::uint8_t> length_;
+  std::vector<std::uint32_t> head_;  // a chain's length is counted by the lookup that walks it
 };
 
 }  // namespace hsig::search::detail
