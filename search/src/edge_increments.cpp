@@ -54,9 +54,12 @@ SparseSignature EdgeIncrements::segment(const double* a, const double* b) const 
   SparseSignature inc;
   if (kind_ == EdgeSignatureKind::Exact) {
     const double* ends[2] = {a, b};
-    std::vector<std::int64_t> counts(components_, 0);
-    shadows_->crossings(ends, 1, counts.data());
-    for (std::size_t k = 0; k < counts.size(); ++k)
+    // The counts on the stack for up to 64 obstacles (most edges cross nothing: no allocation at all then).
+    std::int64_t small[64] = {};
+    std::vector<std::int64_t> large(components_ > 64 ? components_ : 0, 0);
+    std::int64_t* counts = components_ > 64 ? large.data() : small;
+    shadows_->crossings(ends, 1, counts);
+    for (std::size_t k = 0; k < components_; ++k)
       if (counts[k]) inc.emplace_back(static_cast<std::uint32_t>(k), static_cast<std::int32_t>(counts[k]));
     return inc;
   }

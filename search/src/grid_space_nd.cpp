@@ -120,6 +120,19 @@ GridSpaceND::GridSpaceND(std::shared_ptr<const kernel::GridND> grid, const kerne
   }
 }
 
+SparseSignature GridSpaceND::centre_segment_increment(Vertex v, Vertex u) const {
+  double pa[kernel::kMaxGridDimensions], pb[kernel::kMaxGridDimensions];
+  std::uint64_t a = v, b = u;
+  for (int d = 0; d < dims(); ++d) {
+    const auto n = static_cast<std::uint64_t>(grid_->shape[d]);
+    pa[d] = static_cast<double>(a % n) + 0.5;
+    pb[d] = static_cast<double>(b % n) + 0.5;
+    a /= n;
+    b /= n;
+  }
+  return edges_.segment(pa, pb);
+}
+
 std::size_t GridSpaceND::crossing_edges() const { return near_ ? near_->crossing() : labels_.crossing(); }
 
 std::uint32_t GridSpaceND::increment(Vertex v, std::size_t o, Vertex u) const {
@@ -129,9 +142,9 @@ std::uint32_t GridSpaceND::increment(Vertex v, std::size_t o, Vertex u) const {
     std::uint32_t& id = near_->slot(v, o);
     if (id == detail::EdgeLabelStore::kUnknown) {
       // The edge and its reverse (u is near too: both ends of a crossing edge are), from one exact count.
-      const SparseSignature inc = cell_segment_increment(edges_, cell(v), cell(u));
+      const SparseSignature inc = centre_segment_increment(v, u);
       id = table_.add_increment(inc);
-      if (near_->near(u)) near_->slot(u, reverse_[o]) = table_.add_increment(negated(inc));
+      if (near_->near(u)) near_->slot(u, reverse_[o]) = inc.empty() ? 0 : table_.add_increment(negated(inc));
     }
     return id;
   }

@@ -203,6 +203,9 @@ class GridSpaceND {
   }
 
   std::uint32_t increment(Vertex v, std::size_t o, Vertex u) const;
+  // The increment of the segment between the centres of cells v and u (cell_segment_increment without the cells'
+  // coordinate vectors).
+  SparseSignature centre_segment_increment(Vertex v, Vertex u) const;
 
   // sqrt(k + 1) - sqrt(k): the octile distance's weights.
   static constexpr double kOctileStep[kernel::kMaxGridDimensions] = {1.0,
