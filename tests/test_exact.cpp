@@ -1,6 +1,11 @@
 // The exact evaluator: integers equal to the rounded closed forms on random inputs, robust in special position
 // (axis-aligned grids, shadow rays through vertices), contact reported.
+#include <CGAL/Gmpq.h>
 #include <gtest/gtest.h>
+
+#include <algorithm>
+#include <iostream>
+#include <map>
 
 #include "hsig/kernel/generators.hpp"
 #include "test_support.hpp"
@@ -192,4 +197,126 @@ TEST(ShadowIndexEdges, EqualTheBarePredicateOnShortLongAndSpecialEdges) {
       }
     }
   }
+}
+
+namespace {
+
+// The predicate by rational Gaussian elimination (GMP), written apart from the kernel's Cramer signs: solve
+// E lambda - F mu - t v = b0 - a0 (E: sigma's edge vectors from a0, F: tau's from b0), then read the answer off the
+// solution — the reference for shadow_crossing's own semantics: None when some coordinate (t, a barycentric
+// coordinate of either simplex) is negative or the singular system has no solution, Meets when t = 0 and every
+// other coordinate is positive, Degenerate for any other zero or a singular system with solutions, else the
+// orientation sign of det[v, E, F].
+CrossingKind rational_crossing(const std::vector<std::vector<double>>& a, const std::vector<std::vector<double>>& b,
+                               const std::vector<double>& v) {
+  using Q = CGAL::Gmpq;
+  const int k1 = static_cast<int>(a.size()) - 1, k2 = static_cast<int>(b.size()) - 1, D = static_cast<int>(v.size());
+  std::vector<std::vector<Q>> m(D, std::vector<Q>(D + 1));  // [M | r]
+  for (int r = 0; r < D; ++r) {
+    for (int i = 1; i <= k1; ++i) m[r][i - 1] = Q(a[i][r]) - Q(a[0][r]);
+    for (int j = 1; j <= k2; ++j) m[r][k1 + j - 1] = Q(b[0][r]) - Q(b[j][r]);
+    m[r][D - 1] = -Q(v[r]);
+    m[r][D] = Q(b[0][r]) - Q(a[0][r]);
+  }
+  // Row echelon form, tracking det M through the pivots.
+  Q det = 1;
+  int rank = 0;
+  std::vector<int> pivot_col;
+  for (int c = 0; c <= D && rank < D; ++c) {
+    int piv = -1;
+    for (int r = rank; r < D; ++r)
+      if (m[r][c] != 0) {
+        piv = r;
+        break;
+      }
+    if (piv < 0) {
+      if (c < D) det = 0;
+      continue;
+    }
+    if (piv != rank) {
+      std::swap(m[piv], m[rank]);
+      det = -det;
+    }
+    if (c < D) det *= m[rank][c];
+    for (int r = 0; r < D; ++r)
+      if (r != rank && m[r][c] != 0) {
+        const Q f = m[r][c] / m[rank][c];
+        for (int cc = c; cc <= D; ++cc) m[r][cc] -= f * m[rank][cc];
+      }
+    pivot_col.push_back(c);
+    ++rank;
+  }
+  const bool singular = rank < D || pivot_col.back() == D || det == 0;
+  if (singular) {
+    const bool consistent = std::find(pivot_col.begin(), pivot_col.end(), D) == pivot_col.end();
+    return consistent ? CrossingKind::Degenerate : CrossingKind::None;
+  }
+  std::vector<Q> x(D);  // reduced: row r has its pivot in column r
+  for (int r = 0; r < D; ++r) x[r] = m[r][D] / m[r][r];
+  std::vector<Q> coords(x.begin(), x.end());  // lambda_1.., mu_1.., t
+  Q lambda0 = 1, mu0 = 1;
+  for (int i = 0; i < k1; ++i) lambda0 -= x[i];
+  for (int j = 0; j < k2; ++j) mu0 -= x[k1 + j];
+  coords.push_back(lambda0);
+  coords.push_back(mu0);
+  for (const Q& c : coords)
+    if (c < 0) return CrossingKind::None;
+  bool other_zero = false;
+  for (std::size_t i = 0; i < coords.size(); ++i)
+    if (static_cast<int>(i) != D - 1 && coords[i] == 0) other_zero = true;
+  if (x[D - 1] == 0) return other_zero ? CrossingKind::Degenerate : CrossingKind::Meets;
+  if (other_zero) return CrossingKind::Degenerate;
+  const int s0 = det > 0 ? 1 : -1;
+  return ((k1 + 1) % 2 ? -s0 : s0) > 0 ? CrossingKind::Positive : CrossingKind::Negative;
+}
+
+}  // namespace
+
+// Every stage of the predicate's determinant signs (the static filter, the 128-bit dyadic stage, intervals,
+// rationals) against rational elimination: lattice inputs of halves and quarters, where parallel simplices, vertices
+// on planes and rays through vertices are common (exact zeros: the dyadic stage decides them), mixed with inputs of
+// full 53-bit mantissas (which it leaves to the later stages), in D = 2, 3, 4 for every split k1 + k2 = D - 1.
+TEST(Exact, ShadowCrossingAgreesWithRationalEliminationOnLatticeAndGenericInputs) {
+  std::mt19937 rng(77);
+  std::uniform_int_distribution<int> lattice(-6, 6);
+  std::uniform_real_distribution<double> generic(-3.0, 3.0);
+  std::map<CrossingKind, int> seen;
+  int compared = 0;
+  for (const int D : {2, 3, 4})
+    for (int k1 = 1; k1 <= D - 1; ++k1) {
+      const int k2 = D - 1 - k1;
+      for (int trial = 0; trial < 4000; ++trial) {
+        const int direction = trial % 4;
+        const std::vector<double> v = shadow_direction(D, direction);
+        const bool full_bits = trial % 5 == 4;
+        auto point = [&](bool dyadic) {
+          std::vector<double> p(D);
+          for (auto& x : p) x = dyadic ? lattice(rng) / (trial % 2 ? 2.0 : 4.0) : generic(rng);
+          return p;
+        };
+        std::vector<std::vector<double>> a, b;
+        for (int i = 0; i <= k1; ++i) a.push_back(point(!full_bits || i > 0));
+        for (int j = 0; j <= k2; ++j) b.push_back(point(true));
+        if (trial % 7 == 0 && k1 >= 1)  // sigma's edge parallel to tau's first edge (or to v when tau is a point)
+          for (int d = 0; d < D; ++d) a[1][d] = a[0][d] + (k2 >= 1 ? b[1][d] - b[0][d] : 2 * v[d]);
+        const CrossingKind want = rational_crossing(a, b, v);
+        std::vector<const double*> pa, pb;
+        for (const auto& p : a) pa.push_back(p.data());
+        for (const auto& p : b) pb.push_back(p.data());
+        const CrossingKind got = shadow_crossing(pa.data(), k1, pb.data(), k2, D, v.data());
+        ASSERT_EQ(static_cast<int>(got), static_cast<int>(want))
+            << "D " << D << " k1 " << k1 << " trial " << trial << (full_bits ? " (full mantissas)" : "");
+        ++seen[want];
+        ++compared;
+      }
+    }
+  EXPECT_EQ(compared, 4000 * 6);
+  // Every answer occurs often, the special ones included (the comparison is not only between "None"s).
+  for (const CrossingKind k :
+       {CrossingKind::None, CrossingKind::Positive, CrossingKind::Negative, CrossingKind::Degenerate})
+    EXPECT_GT(seen[k], 100) << "kind " << static_cast<int>(k);
+  EXPECT_GT(seen[CrossingKind::Meets], 10);
+  std::cout << "None " << seen[CrossingKind::None] << ", positive " << seen[CrossingKind::Positive] << ", negative "
+            << seen[CrossingKind::Negative] << ", meets " << seen[CrossingKind::Meets] << ", degenerate "
+            << seen[CrossingKind::Degenerate] << "\n";
 }

@@ -184,9 +184,70 @@ int float_sign(const Column* cols, int D) {
   return det > bound ? 1 : det < -bound ? -1 : 2;
 }
 
+// Sign of det[cols] for D <= 4, exactly, in 128-bit integers, when the coordinates are dyadic rationals of few bits
+// (grids: half-integer cell centres; the shadow directions: odd / 2^20; cubical skeleta: integers and halves); 2 when
+// they are not (or D > 4).  Each column is scaled by the power of two that makes its coordinates integers — exact,
+// and it changes the determinant by a positive factor only — and the differences are taken in integers.  If column
+// c's entries have at most b_c bits, the Laplace expansion's terms stay below 2^(b_1 + ... + b_D + 5) (six products
+// of two 2 x 2 minors in D = 4), so a sum of bits up to 121 cannot overflow.  This decides the determinants that are
+// exactly 0 — an edge parallel to a skeleton face, a vertex on a face's plane — without rationals: those are the
+// ones the static filter always leaves, and the only ones in most grid scenes.
+__extension__ typedef __int128 Int128;  // GCC's and Clang's 128-bit integers
+
+int dyadic_sign(const Column* cols, int D) {
+  if (D < 2 || D > 4) return 2;
+  Int128 a[4][4];
+  int total_bits = 0;
+  for (int c = 0; c < D; ++c) {
+    // The column's scale: the most fractional bits among the coordinates it reads.
+    int frac = 0;
+    for (int r = 0; r < D; ++r)
+      for (const double* x : {cols[c].p, cols[c].q}) {
+        if (!x || x[r] == 0) continue;
+        if (!std::isfinite(x[r])) return 2;
+        int e;
+        const double m = std::frexp(x[r], &e);  // |m| in [0.5, 1): x = M 2^(e - 53), M = m 2^53 an integer
+        const auto M = static_cast<std::int64_t>(std::ldexp(std::abs(m), 53));
+        frac = std::max(frac, 53 - e - __builtin_ctzll(static_cast<unsigned long long>(M)));
+      }
+    if (frac > 200) return 2;
+    int bits = 0;
+    for (int r = 0; r < D; ++r) {
+      const double p = std::ldexp(cols[c].p[r], frac), q = cols[c].q ? std::ldexp(cols[c].q[r], frac) : 0.0;
+      if (!(std::abs(p) < 0x1p62 && std::abs(q) < 0x1p62)) return 2;
+      std::int64_t d = static_cast<std::int64_t>(p) - static_cast<std::int64_t>(q);  // |d| < 2^63
+      if (cols[c].negate) d = -d;
+      a[r][c] = d;
+      const auto mag = static_cast<unsigned long long>(d < 0 ? -d : d);
+      bits = std::max(bits, mag ? 64 - __builtin_clzll(mag) : 0);
+    }
+    total_bits += bits;
+  }
+  if (total_bits > 121) return 2;
+  Int128 det;
+  if (D == 2) {
+    det = a[0][0] * a[1][1] - a[0][1] * a[1][0];
+  } else if (D == 3) {
+    det = a[0][0] * (a[1][1] * a[2][2] - a[1][2] * a[2][1]) - a[0][1] * (a[1][0] * a[2][2] - a[1][2] * a[2][0]) +
+          a[0][2] * (a[1][0] * a[2][1] - a[1][1] * a[2][0]);
+  } else {
+    const int pairs[6][2] = {{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}};
+    Int128 s[6], t[6];
+    for (int k = 0; k < 6; ++k) {
+      const int i = pairs[k][0], j = pairs[k][1];
+      s[k] = a[0][i] * a[1][j] - a[0][j] * a[1][i];
+      t[k] = a[2][i] * a[3][j] - a[2][j] * a[3][i];
+    }
+    det = s[0] * t[5] - s[1] * t[4] + s[2] * t[3] + s[3] * t[2] - s[4] * t[1] + s[5] * t[0];
+  }
+  return det > 0 ? 1 : det < 0 ? -1 : 0;
+}
+
 int det_sign(const Column* cols, int D) {
   const int f = float_sign(cols, D);
   if (f != 2) return f;
+  const int d = dyadic_sign(cols, D);
+  if (d != 2) return d;
   int s;
   {
     CGAL::Protect_FPU_rounding<true> guard;
@@ -215,6 +276,14 @@ CrossingKind shadow_crossing(const double* const* a, int k1, const double* const
     // Singular system: sigma is parallel to the shadow of tau (say a grid edge parallel to a skeleton edge, for
     // every direction).  If b0 - a0 is outside the column span, the affine hulls are disjoint and so are the
     // simplices: no crossing, and none under any small perturbation.  Otherwise the position is truly special.
+    // Outside the span for certain when a column replaced by b0 - a0 gives a non-zero determinant (then
+    // rank [M, b0 - a0] = D > rank M); the ranks decide the rest.
+    for (int col = 0; col < D; ++col) {
+      Column m[16];
+      std::copy(M, M + D, m);
+      m[col] = {b[0], a[0], false};
+      if (det_sign(m, D) != 0) return CrossingKind::None;
+    }
     M[D] = {b[0], a[0], false};
     return exact_rank(M, D + 1, D) > exact_rank(M, D, D) ? CrossingKind::None : CrossingKind::Degenerate;
   }
