@@ -275,7 +275,7 @@ void BM_Prepare3D(benchmark::State& state) {
 // <= 65}, whose only face meeting the grid runs along the pillar's axis inside its cells (the other five lie
 // outside the grid in y, z or t).  Checked before timing: a loop around each pillar links its own component once
 // and the other not at all (exact_phi).  The plain A* baseline runs on the same space-time moves with the same
-// geometric heuristic (distance plus the time cost of the fewest steps) and the same radix open list.
+// geometric heuristic (octile distance plus the time cost of the fewest steps) and the same radix open list.
 struct SpaceTimeScene {
   std::shared_ptr<const GridND> grid;
   Chain skeleton;
@@ -398,6 +398,8 @@ BENCHMARK(BM_Lifted3D)->ArgsProduct({{0, 1, 2}, {1, 2}})->Iterations(1)->Unit(be
 BENCHMARK(BM_Lifted3D)->ArgsProduct({{0, 1}, {0}})->Iterations(1)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Lifted3D)->ArgsProduct({{0, 1, 2}, {3}})->Iterations(1)->Unit(benchmark::kMillisecond);
 
-BENCHMARK(BM_SpaceTime4D)->DenseRange(0, 1)->Iterations(1)->Unit(benchmark::kMillisecond);
+// The plain search is short (a few hundred expansions): repeated like the 3-D plain runs, not timed once.
+BENCHMARK(BM_SpaceTime4D)->Arg(0)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SpaceTime4D)->Arg(1)->Iterations(1)->Unit(benchmark::kMillisecond);
 
 BENCHMARK_MAIN();

@@ -7,6 +7,7 @@
 #include <tuple>
 
 #include "hsig/kernel/bit_vector.hpp"
+#include "hsig/search/cost_to_go.hpp"
 #include "hsig/search/grid_space_nd.hpp"
 #include "hsig/search/time_grid_space.hpp"
 
@@ -178,6 +179,48 @@ TEST(GridMoves, EveryTimeStepFollowsTheBoxRuleAtBothTimes) {
       }
       EXPECT_GT(moves, 0u);
     }
+}
+
+}  // namespace
+
+namespace {
+
+// The geometric heuristics of grid and time-grid spaces against the moves and the exact cost-to-go: consistent on
+// every move (h(v) <= cost + h(u)), zero at the goal, and never above the true cost (admissible) — on random grids,
+// where the bound is tight along obstacle-free stretches.
+template <class Space>
+void expect_consistent_and_admissible(const Space& space, std::uint32_t goal, const char* what) {
+  const CostToGo exact = exact_cost_to_go(space, goal);
+  std::size_t tight = 0, reachable = 0;
+  for (std::uint32_t v = 0; v < space.vertex_count(); ++v) {
+    const double h = space.heuristic(v, goal);
+    space.for_each_move(v, [&](std::uint32_t u, double cost) {
+      ASSERT_LE(h, cost + space.heuristic(u, goal) + 1e-12) << what << ": move " << v << " -> " << u;
+    });
+    if (!std::isfinite((*exact)[v])) continue;
+    ++reachable;
+    ASSERT_LE(h, (*exact)[v] + 1e-12) << what << ": vertex " << v;
+    tight += h > (*exact)[v] - 1e-9;
+  }
+  EXPECT_GT(reachable, space.vertex_count() / 4) << what;
+  EXPECT_GT(tight, 10u) << what;  // the comparison is not with a heuristic of 0
+}
+
+TEST(GridHeuristics, OctileAndTimeCostAreConsistentAndBelowTheCostToGo) {
+  const auto g3 = random_grid({9, 8, 7}, 0.12, 5);
+  std::vector<int> goal3 = {4, 4, 3};
+  auto* cells = const_cast<GridND*>(g3.get());
+  cells->occupied[cells->index(goal3)] = false;
+  for (const bool chebyshev : {true, false}) {
+    GridSpaceND space(g3, no_skeleton(3), chebyshev, 0.5);
+    expect_consistent_and_admissible(space, space.vertex(goal3), chebyshev ? "3-D grid, all moves" : "3-D, axis");
+  }
+  const auto gt = random_grid({7, 6, 5, 9}, 0.1, 6);  // x, y, z, t
+  for (int t = 0; t < 9; ++t) const_cast<GridND*>(gt.get())->occupied[gt->index({3, 3, 2, t})] = false;
+  for (const double time_cost : {0.0, 0.1, 2.0}) {
+    TimeGridSpace space(gt, no_skeleton(4), time_cost, 1);
+    expect_consistent_and_admissible(space, space.vertex({3, 3, 2, 0}), "space-time grid");
+  }
 }
 
 }  // namespace

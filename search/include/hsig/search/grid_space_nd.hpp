@@ -52,6 +52,31 @@ struct MoveOffsets {
 /// The index offsets of `moves` on a grid of `shape`.
 MoveOffsets move_offsets(const GridMoves& moves, const std::vector<int>& shape);
 
+/// The length of the shortest path between two cells `diff` apart (absolute differences, one per axis; reordered in
+/// place) on an obstacle-free grid of `D` axes: with all moves the D-dimensional octile distance — the differences
+/// sorted d_1 >= ... >= d_D cost sum_k d_k (sqrt(k) - sqrt(k - 1)) — and with axis moves the Manhattan one.  Both
+/// are shortest-path metrics, so heuristics built on them are admissible and consistent.
+inline double free_grid_distance(int* diff, int D, bool chebyshev) {
+  // sqrt(k + 1) - sqrt(k): the octile distance's weights.
+  static constexpr double kOctileStep[kernel::kMaxGridDimensions] = {1.0,
+                                                                     0.41421356237309515,
+                                                                     0.31783724519578205,
+                                                                     0.2679491924311228,
+                                                                     0.2360679774997898,
+                                                                     0.21342176528338808,
+                                                                     0.19626156828141283,
+                                                                     0.18267581368159957};
+  double h = 0;
+  if (!chebyshev) {
+    for (int d = 0; d < D; ++d) h += diff[d];
+    return h;
+  }
+  for (int i = 1; i < D; ++i)  // insertion sort, largest first: D <= 8
+    for (int j = i; j > 0 && diff[j] > diff[j - 1]; --j) std::swap(diff[j], diff[j - 1]);
+  for (int k = 0; k < D; ++k) h += diff[k] * kOctileStep[k];
+  return h;
+}
+
 /// -s (each entry negated): the increment of the reversed edge.
 SparseSignature negated(SparseSignature s);
 
@@ -129,10 +154,8 @@ class GridSpaceND {
   }
 
  private:
-  // The cost on the grid without obstacles: with all moves, the D-dimensional octile distance — the differences
-  // sorted d_1 >= ... >= d_D cost sum_k d_k (sqrt(k) - sqrt(k - 1)) — and with axis moves the Manhattan one.  Both
-  // are shortest-path metrics, so admissible and consistent, and tighter than the Euclidean distance.  Apart from
-  // heuristic() so that the table lookup inlines into the search's loop.
+  // The cost on the grid without obstacles (free_grid_distance) times the resolution; apart from heuristic() so that
+  // the table lookup inlines into the search's loop.
   double free_grid_cost(Vertex v, Vertex goal) const {
     int diff[kernel::kMaxGridDimensions];
     std::uint64_t a = v, b = goal;
@@ -143,15 +166,7 @@ class GridSpaceND {
       a /= n;
       b /= n;
     }
-    double h = 0;
-    if (!chebyshev_) {
-      for (int d = 0; d < D; ++d) h += diff[d];
-      return h * resolution_;
-    }
-    for (int i = 1; i < D; ++i)  // insertion sort, largest first: D <= 8
-      for (int j = i; j > 0 && diff[j] > diff[j - 1]; --j) std::swap(diff[j], diff[j - 1]);
-    for (int k = 0; k < D; ++k) h += diff[k] * kOctileStep[k];
-    return h * resolution_;
+    return free_grid_distance(diff, D, chebyshev_) * resolution_;
   }
 
   // f(u, cost, move index) for every move allowed by the box rule, from a free cell.  Cells away from the grid's
@@ -207,15 +222,6 @@ class GridSpaceND {
   // coordinate vectors).
   SparseSignature centre_segment_increment(Vertex v, Vertex u) const;
 
-  // sqrt(k + 1) - sqrt(k): the octile distance's weights.
-  static constexpr double kOctileStep[kernel::kMaxGridDimensions] = {1.0,
-                                                                     0.41421356237309515,
-                                                                     0.31783724519578205,
-                                                                     0.2679491924311228,
-                                                                     0.2360679774997898,
-                                                                     0.21342176528338808,
-                                                                     0.19626156828141283,
-                                                                     0.18267581368159957};
   std::shared_ptr<const kernel::GridND> grid_;
   bool chebyshev_ = true;
   mutable SignatureTable table_;

@@ -74,22 +74,23 @@ class TimeGridSpace {
   /// obstacles) as heuristic; nullptr: the lower bound of heuristic().
   void set_cost_to_go(CostToGo h) { cost_to_go_ = std::move(h); }
 
-  /// Space concept: the exact cost-to-go when installed, else the spatial distance plus the time cost of the
-  /// fewest steps.
+  /// Space concept: the exact cost-to-go when installed, else the shortest spatial path without obstacles (the
+  /// octile distance of the 3^S - 1 moves) plus the time cost of the fewest steps (the Chebyshev distance): each a
+  /// shortest-path metric of the moves, so the sum is admissible and consistent.
   double heuristic(Vertex v, Vertex goal) const {
     if (cost_to_go_) return (*cost_to_go_)[v];
-    double s = 0;
-    int cheb = 0;
+    int diff[kernel::kMaxGridDimensions];
     std::uint64_t a = v, b = goal;
-    for (int d = 0; d + 1 < dims(); ++d) {
+    const int S = dims() - 1;
+    int cheb = 0;
+    for (int d = 0; d < S; ++d) {
       const auto n = static_cast<std::uint64_t>(grid_->shape[d]);
-      const int diff = static_cast<int>(a % n) - static_cast<int>(b % n);
+      diff[d] = std::abs(static_cast<int>(a % n) - static_cast<int>(b % n));
+      cheb = std::max(cheb, diff[d]);
       a /= n;
       b /= n;
-      s += double(diff) * double(diff);
-      cheb = std::max(cheb, std::abs(diff));
     }
-    return std::sqrt(s) + time_cost_ * cheb;
+    return free_grid_distance(diff, S, true) + time_cost_ * cheb;
   }
   /// Space concept (goal set): v is at the goal's spatial cell, at any time.
   bool is_goal(Vertex v, Vertex goal) const { return v % layer_ == goal % layer_; }
