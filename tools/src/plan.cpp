@@ -1123,9 +1123,9 @@ PlanResult plan_octomap(const PlanRequest& r) {
 
 std::string heuristic_name(Heuristic h, MapKind kind) {
   if (h == Heuristic::Exact) return "exact";
-  // Grids of every dimension use the octile distance (the cost without obstacles); time grids and roadmaps the
-  // Euclidean one.
-  return kind == MapKind::TimeGrid || kind == MapKind::Roadmap ? "euclidean" : "octile";
+  // Grids of every dimension and time grids use the octile distance (the cost without obstacles; time grids add the
+  // time cost of the fewest steps); roadmaps the Euclidean one.
+  return kind == MapKind::Roadmap ? "euclidean" : "octile";
 }
 
 json sparse_json(const search::SparseSignature& s) {
