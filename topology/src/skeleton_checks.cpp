@@ -1,5 +1,6 @@
 #include "hsig/topology/skeleton_checks.hpp"
 
+#include <algorithm>
 #include <boost/multiprecision/cpp_int.hpp>
 #include <climits>
 #include <cmath>
@@ -117,37 +118,40 @@ VoxelComponents voxel_components(const std::vector<int>& shape, const std::vecto
 }
 
 // The Euler characteristic of the closed union of the obstacle voxels (with the shell: the grid padded by a layer
-// of occupied voxels), counting each lattice cell once: a cell belongs when a voxel it bounds is occupied.
+// of occupied voxels), counting each lattice cell once: a cell belongs when a voxel it bounds is occupied.  By cell
+// type — the axes along which the cell spans an interval; along the others it is a point, between voxels j - 1 and
+// j — the cells of one type that belong are the voxels dilated by one step along each point axis: 2^D passes over
+// arrays of about the grid's size (a 258^3 grid: 8 types, 0.2 s), instead of a test per lattice cell.
 long long euler_characteristic(const std::vector<int>& shape, const std::vector<std::uint8_t>& occ) {
   const int D = static_cast<int>(shape.size());
-  std::vector<int> ext(D);
-  for (int d = 0; d < D; ++d) ext[d] = 2 * shape[d] + 1;
-  std::vector<int> c(D, 0), v(D);
   long long chi = 0;
-  auto occupied = [&](const std::vector<int>& x) {
-    std::size_t i = 0, s = 1;
+  for (unsigned type = 0; type < (1u << D); ++type) {
+    std::vector<std::size_t> ext(shape.begin(), shape.end());
+    std::vector<std::uint8_t> m = occ, next;
     for (int d = 0; d < D; ++d) {
-      if (x[d] < 0 || x[d] >= shape[d]) return false;
-      i += static_cast<std::size_t>(x[d]) * s;
-      s *= static_cast<std::size_t>(shape[d]);
+      if (type >> d & 1u) continue;
+      std::size_t inner = 1, outer = 1;
+      for (int e = 0; e < d; ++e) inner *= ext[e];
+      for (int e = d + 1; e < D; ++e) outer *= ext[e];
+      const std::size_t n = ext[d];
+      next.assign(outer * (n + 1) * inner, 0);
+      for (std::size_t o = 0; o < outer; ++o)
+        for (std::size_t j = 0; j <= n; ++j) {
+          std::uint8_t* out = next.data() + (o * (n + 1) + j) * inner;
+          if (j > 0) {
+            const std::uint8_t* below = m.data() + (o * n + j - 1) * inner;
+            for (std::size_t i = 0; i < inner; ++i) out[i] |= below[i];
+          }
+          if (j < n) {
+            const std::uint8_t* above = m.data() + (o * n + j) * inner;
+            for (std::size_t i = 0; i < inner; ++i) out[i] |= above[i];
+          }
+        }
+      m.swap(next);
+      ext[d] = n + 1;
     }
-    return occ[i] != 0;
-  };
-  while (true) {
-    // The voxels around the cell: along an odd (interval) axis the one voxel it spans, along an even (point)
-    // axis the two voxels on either side.
-    int even = 0, dim = 0;
-    for (int d = 0; d < D; ++d) (c[d] & 1) ? ++dim : ++even;
-    bool member = false;
-    for (int m = 0; m < (1 << even) && !member; ++m) {
-      int bit = 0;
-      for (int d = 0; d < D; ++d) v[d] = (c[d] & 1) ? (c[d] - 1) / 2 : c[d] / 2 - 1 + ((m >> bit++) & 1);
-      member = occupied(v);
-    }
-    if (member) chi += (dim % 2) ? -1 : 1;
-    int d = 0;
-    while (d < D && ++c[d] == ext[d]) c[d++] = 0;
-    if (d == D) break;
+    const auto members = static_cast<long long>(std::count_if(m.begin(), m.end(), [](std::uint8_t x) { return x; }));
+    chi += (__builtin_popcount(type) % 2) ? -members : members;
   }
   return chi;
 }
@@ -164,16 +168,24 @@ long long elementary_rank(const kernel::GridND& g, int k, bool shell) {
     std::size_t n = 1;
     for (int s : shape) n *= static_cast<std::size_t>(s);
     occ.assign(n, 1);
+    // Each grid cell to its padded index: one more on every axis.
+    std::size_t offset = 0, stride = 1;
+    for (int d = 0; d < D; ++d) {
+      offset += stride;
+      stride *= static_cast<std::size_t>(shape[d]);
+    }
     std::vector<int> p(D, 0);
-    for (std::size_t i = 0; i < n; ++i) {
-      bool inner = true;
-      std::vector<int> q(D);
+    for (std::size_t i = 0, at = offset; i < g.size(); ++i) {
+      occ[at] = g.occupied[i] ? 1 : 0;
+      // The next grid cell: carry along the axes, a padded row / slab jumping the two shell layers it crosses.
+      ++at;
+      std::size_t padded_stride = 1;
       for (int d = 0; d < D; ++d) {
-        q[d] = p[d] - 1;
-        inner = inner && q[d] >= 0 && q[d] < g.shape[d];
+        if (++p[d] < g.shape[d]) break;
+        p[d] = 0;
+        at += 2 * padded_stride;
+        padded_stride *= static_cast<std::size_t>(shape[d]);
       }
-      if (inner) occ[i] = g.occupied[g.index(q)] ? 1 : 0;
-      for (int d = 0; d < D && ++p[d] == shape[d]; ++d) p[d] = 0;
     }
   } else {
     occ = g.occupied.to_bytes();
