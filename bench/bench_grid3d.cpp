@@ -3,7 +3,9 @@
 // A* on the same grid, with the same exact cost-to-go heuristic, move rule and radix open list, without
 // whole-graph initialisation; measured in the same run.  Edge labels by the shadow's cells (ShadowCells, the
 // default) and, on 64^3 and 128^3, by the per-edge shadow index (the earlier route): the costs of every class are
-// compared between the two.  Also: the exact cost-to-go (one backward Dijkstra) on each grid, and the skeleton.
+// compared between the two, and every class path is checked: a chain of box-rule moves between free cells whose
+// labels sum to the class's signature (`valid_paths`).  Also: the exact cost-to-go (one backward Dijkstra) on each
+// grid, and the skeleton.
 // Run: build/bench/hsig_grid_bench
 #include <benchmark/benchmark.h>
 
@@ -192,7 +194,7 @@ void BM_Lifted3D(benchmark::State& state) {
   ClassQuery q;
   q.k = 10;
   SearchResult<std::uint32_t> r;
-  std::size_t near = 0, crossing = 0;
+  std::size_t near = 0, crossing = 0, valid_paths = 0;
   double build = 0, label = 0;
   int attempt = 0;
   for (auto _ : state) {
@@ -210,6 +212,10 @@ void BM_Lifted3D(benchmark::State& state) {
         }
         if (!octile) space.set_cost_to_go(sc.cost_to_go);
         r = lifted_astar(space, space.vertex(sc.start), space.vertex(sc.goal), q, SearchBounds{});
+        // Every class path is a chain of box-rule moves between free cells (path_signature throws otherwise)
+        // whose labels add up to the class's signature.
+        valid_paths = 0;
+        for (const auto& c : r.classes) valid_paths += path_signature(space, c.path) == c.signature;
         near = space.shadow_cells() ? space.shadow_cells()->count() : 0;
         crossing = space.crossing_edges();
         break;
@@ -232,6 +238,7 @@ void BM_Lifted3D(benchmark::State& state) {
   state.counters["label_ms"] = 1e3 * label;
   state.counters["search_ns_per_expansion"] = 1e9 * r.seconds / std::max<std::size_t>(1, r.expanded);
   state.counters["classes"] = static_cast<double>(r.classes.size());
+  state.counters["valid_paths"] = static_cast<double>(valid_paths);
   state.counters["obstacles"] = static_cast<double>(sc.skeleton.components.size());
   state.counters["expanded"] = static_cast<double>(r.expanded);
   state.counters["cost1"] = r.classes.empty() ? 0 : r.classes.front().cost;
