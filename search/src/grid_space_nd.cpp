@@ -141,10 +141,12 @@ std::uint32_t GridSpaceND::increment(Vertex v, std::size_t o, Vertex u) const {
     if (!near_->near(v)) return 0;
     std::uint32_t& id = near_->slot(v, o);
     if (id == detail::EdgeLabelStore::kUnknown) {
-      // The edge and its reverse (u is near too: both ends of a crossing edge are), from one exact count.
+      // An edge with an end away from the shadow crosses nothing (both ends of a crossing edge are near).
+      if (!near_->near(u)) return id = 0;
+      // The edge and its reverse, from one exact count.
       const SparseSignature inc = centre_segment_increment(v, u);
       id = table_.add_increment(inc);
-      if (near_->near(u)) near_->slot(u, reverse_[o]) = inc.empty() ? 0 : table_.add_increment(negated(inc));
+      near_->slot(u, reverse_[o]) = inc.empty() ? 0 : table_.add_increment(negated(inc));
     }
     return id;
   }
@@ -158,15 +160,16 @@ std::uint32_t GridSpaceND::increment(Vertex v, std::size_t o, Vertex u) const {
 
 void GridSpaceND::precompute_increments(int threads) {
   if (near_) {
-    // Each edge once, from its lower end when both are near; the reverse gets the negated increment.
+    // Each edge between near cells once, from its lower end, the reverse getting the negated increment; an edge to
+    // a cell away from the shadow crosses nothing.
     near_->precompute(threads, table_, [&](Vertex v, auto&& emit) {
-      const std::vector<int> a = cell(v);
       moves(v, [&](Vertex u, double, std::size_t o) {
-        if (u < v && near_->near(u)) return;
-        SparseSignature inc = cell_segment_increment(edges_, a, cell(u));
+        if (!near_->near(u)) return emit(v, o, SparseSignature{});
+        if (u < v) return;
+        SparseSignature inc = centre_segment_increment(v, u);
         SparseSignature back = negated(inc);
         emit(v, o, std::move(inc));
-        if (near_->near(u)) emit(u, reverse_[o], std::move(back));
+        emit(u, reverse_[o], std::move(back));
       });
     });
     return;

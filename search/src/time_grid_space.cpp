@@ -43,11 +43,13 @@ std::uint32_t TimeGridSpace::segment_increment(const std::vector<int>& a, const 
 
 void TimeGridSpace::precompute_increments(int threads) {
   if (near_) {
-    // A step v -> u crossing the shadow has both ends near it.
+    // A step v -> u crossing the shadow has both ends near it: a step to a cell away from it crosses nothing.
     near_->precompute(threads, table_, [&](Vertex v, auto&& emit) {
       if (grid_->occupied[v]) return;
       const std::vector<int> a = cell(v);
-      moves(v, [&](Vertex u, double, std::size_t o) { emit(v, o, cell_segment_increment(edges_, a, cell(u))); });
+      moves(v, [&](Vertex u, double, std::size_t o) {
+        emit(v, o, near_->near(u) ? cell_segment_increment(edges_, a, cell(u)) : SparseSignature{});
+      });
     });
     return;
   }
@@ -64,7 +66,8 @@ std::uint32_t TimeGridSpace::increment(Vertex v, std::size_t o, Vertex u) const 
   if (near_) {
     if (!near_->near(v)) return 0;  // far from the shadow: no crossing, by construction (ShadowCells)
     std::uint32_t& id = near_->slot(v, o);
-    if (id == detail::EdgeLabelStore::kUnknown) id = segment_increment(cell(v), cell(u));
+    // A step to a cell away from the shadow crosses nothing (both ends of a crossing step are near).
+    if (id == detail::EdgeLabelStore::kUnknown) id = near_->near(u) ? segment_increment(cell(v), cell(u)) : 0;
     return id;
   }
   const std::uint64_t key = static_cast<std::uint64_t>(v) * moves_.offsets.size() + o;
