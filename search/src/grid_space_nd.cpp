@@ -120,19 +120,6 @@ GridSpaceND::GridSpaceND(std::shared_ptr<const kernel::GridND> grid, const kerne
   }
 }
 
-SparseSignature GridSpaceND::centre_segment_increment(Vertex v, Vertex u) const {
-  double pa[kernel::kMaxGridDimensions], pb[kernel::kMaxGridDimensions];
-  std::uint64_t a = v, b = u;
-  for (int d = 0; d < dims(); ++d) {
-    const auto n = static_cast<std::uint64_t>(grid_->shape[d]);
-    pa[d] = static_cast<double>(a % n) + 0.5;
-    pb[d] = static_cast<double>(b % n) + 0.5;
-    a /= n;
-    b /= n;
-  }
-  return edges_.segment(pa, pb);
-}
-
 std::size_t GridSpaceND::crossing_edges() const { return near_ ? near_->crossing() : labels_.crossing(); }
 
 std::uint32_t GridSpaceND::increment(Vertex v, std::size_t o, Vertex u) const {
@@ -144,7 +131,7 @@ std::uint32_t GridSpaceND::increment(Vertex v, std::size_t o, Vertex u) const {
       // An edge with an end away from the shadow crosses nothing (both ends of a crossing edge are near).
       if (!near_->near(u)) return id = 0;
       // The edge and its reverse, from one exact count.
-      const SparseSignature inc = centre_segment_increment(v, u);
+      const SparseSignature inc = cell_segment_increment(edges_, grid_->shape, v, u);
       id = table_.add_increment(inc);
       near_->slot(u, reverse_[o]) = inc.empty() ? 0 : table_.add_increment(negated(inc));
     }
@@ -153,7 +140,7 @@ std::uint32_t GridSpaceND::increment(Vertex v, std::size_t o, Vertex u) const {
   const std::uint64_t key = static_cast<std::uint64_t>(v) * moves_.offsets.size() + o;
   const std::uint32_t known = labels_.find(key);
   if (known != detail::EdgeLabelStore::kUnknown) return known;
-  const std::uint32_t id = table_.add_increment(cell_segment_increment(edges_, cell(v), cell(u)));
+  const std::uint32_t id = table_.add_increment(cell_segment_increment(edges_, grid_->shape, v, u));
   labels_.set(key, id);
   return id;
 }
@@ -166,7 +153,7 @@ void GridSpaceND::precompute_increments(int threads) {
       moves(v, [&](Vertex u, double, std::size_t o) {
         if (!near_->near(u)) return emit(v, o, SparseSignature{});
         if (u < v) return;
-        SparseSignature inc = centre_segment_increment(v, u);
+        SparseSignature inc = cell_segment_increment(edges_, grid_->shape, v, u);
         SparseSignature back = negated(inc);
         emit(v, o, std::move(inc));
         emit(u, reverse_[o], std::move(back));
@@ -176,9 +163,8 @@ void GridSpaceND::precompute_increments(int threads) {
   }
   detail::precompute_edge_labels(
       grid_->size(), moves_.offsets.size(), threads, table_, labels_, [&](std::size_t i, auto&& emit) {
-        const std::vector<int> a = cell(static_cast<Vertex>(i));
-        moves(static_cast<Vertex>(i),
-              [&](Vertex u, double, std::size_t o) { emit(o, cell_segment_increment(edges_, a, cell(u))); });
+        const auto v = static_cast<Vertex>(i);
+        moves(v, [&](Vertex u, double, std::size_t o) { emit(o, cell_segment_increment(edges_, grid_->shape, v, u)); });
       });
 }
 
@@ -196,6 +182,22 @@ SparseSignature cell_segment_increment(const EdgeIncrements& edges, const std::v
     pb[d] = b[d] + 0.5;
   }
   return edges.segment(pa.data(), pb.data());
+}
+
+SparseSignature cell_segment_increment(const EdgeIncrements& edges, const std::vector<int>& shape, std::uint32_t v,
+                                       std::uint32_t u) {
+  constexpr std::size_t kMaxAxes = kernel::kMaxGridDimensions + 1;
+  if (shape.size() > kMaxAxes) throw std::invalid_argument("cell_segment_increment: too many axes");
+  double pa[kMaxAxes], pb[kMaxAxes];
+  std::uint64_t a = v, b = u;
+  for (std::size_t d = 0; d < shape.size(); ++d) {
+    const auto n = static_cast<std::uint64_t>(shape[d]);
+    pa[d] = static_cast<double>(a % n) + 0.5;
+    pb[d] = static_cast<double>(b % n) + 0.5;
+    a /= n;
+    b /= n;
+  }
+  return edges.segment(pa, pb);
 }
 
 }  // namespace hsig::search

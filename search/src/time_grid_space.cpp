@@ -37,8 +37,8 @@ TimeGridSpace::TimeGridSpace(std::shared_ptr<const kernel::GridND> grid, const k
   }
 }
 
-std::uint32_t TimeGridSpace::segment_increment(const std::vector<int>& a, const std::vector<int>& b) const {
-  return table_.add_increment(cell_segment_increment(edges_, a, b));
+std::uint32_t TimeGridSpace::segment_increment(Vertex a, Vertex b) const {
+  return table_.add_increment(cell_segment_increment(edges_, grid_->shape, a, b));
 }
 
 void TimeGridSpace::precompute_increments(int threads) {
@@ -46,9 +46,8 @@ void TimeGridSpace::precompute_increments(int threads) {
     // A step v -> u crossing the shadow has both ends near it: a step to a cell away from it crosses nothing.
     near_->precompute(threads, table_, [&](Vertex v, auto&& emit) {
       if (grid_->occupied[v]) return;
-      const std::vector<int> a = cell(v);
       moves(v, [&](Vertex u, double, std::size_t o) {
-        emit(v, o, near_->near(u) ? cell_segment_increment(edges_, a, cell(u)) : SparseSignature{});
+        emit(v, o, near_->near(u) ? cell_segment_increment(edges_, grid_->shape, v, u) : SparseSignature{});
       });
     });
     return;
@@ -57,8 +56,7 @@ void TimeGridSpace::precompute_increments(int threads) {
       grid_->size(), moves_.offsets.size(), threads, table_, labels_, [&](std::size_t i, auto&& emit) {
         const auto v = static_cast<Vertex>(i);
         if (grid_->occupied[i]) return;
-        const std::vector<int> a = cell(v);
-        moves(v, [&](Vertex u, double, std::size_t o) { emit(o, cell_segment_increment(edges_, a, cell(u))); });
+        moves(v, [&](Vertex u, double, std::size_t o) { emit(o, cell_segment_increment(edges_, grid_->shape, v, u)); });
       });
 }
 
@@ -67,22 +65,22 @@ std::uint32_t TimeGridSpace::increment(Vertex v, std::size_t o, Vertex u) const 
     if (!near_->near(v)) return 0;  // far from the shadow: no crossing, by construction (ShadowCells)
     std::uint32_t& id = near_->slot(v, o);
     // A step to a cell away from the shadow crosses nothing (both ends of a crossing step are near).
-    if (id == detail::EdgeLabelStore::kUnknown) id = near_->near(u) ? segment_increment(cell(v), cell(u)) : 0;
+    if (id == detail::EdgeLabelStore::kUnknown) id = near_->near(u) ? segment_increment(v, u) : 0;
     return id;
   }
   const std::uint64_t key = static_cast<std::uint64_t>(v) * moves_.offsets.size() + o;
   const std::uint32_t known = labels_.find(key);
   if (known != detail::EdgeLabelStore::kUnknown) return known;
-  const std::uint32_t id = segment_increment(cell(v), cell(u));
+  const std::uint32_t id = segment_increment(v, u);
   labels_.set(key, id);
   return id;
 }
 
 std::uint32_t TimeGridSpace::goal_increment(Vertex v) const {
-  std::vector<int> a = cell(v), b = a;
-  b[dims() - 1] = grid_->shape[dims() - 1] - 1;
-  if (a == b) return 0;
-  return segment_increment(a, b);
+  // The same position at the last time step.
+  const auto last = static_cast<Vertex>(v % layer_ + (grid_->shape[dims() - 1] - 1) * layer_);
+  if (last == v) return 0;
+  return segment_increment(v, last);
 }
 
 SpaceSearch<TimeGridSpace> lifted_astar_time(std::shared_ptr<const kernel::GridND> grid, const kernel::Chain& skeleton,

@@ -83,6 +83,11 @@ SparseSignature negated(SparseSignature s);
 /// The signature increment of the segment between the centres of cells a and b (cell i's centre is i + 0.5).
 SparseSignature cell_segment_increment(const EdgeIncrements& edges, const std::vector<int>& a,
                                        const std::vector<int>& b);
+/// The same for the cells of indices v and u of a grid of `shape` (first axis fastest, at most
+/// kernel::kMaxGridDimensions + 1 axes: a time grid's), from the indices alone — no coordinate vectors, so an edge
+/// that crosses nothing allocates nothing.
+SparseSignature cell_segment_increment(const EdgeIncrements& edges, const std::vector<int>& shape, std::uint32_t v,
+                                       std::uint32_t u);
 
 /// A D-dimensional occupancy grid as a Space (space.hpp): vertex = cell index (first axis fastest); edge labels
 /// from a (D-2)-cycle skeleton by the kernel (EdgeIncrements), computed on first use or up front.
@@ -218,9 +223,6 @@ class GridSpaceND {
   }
 
   std::uint32_t increment(Vertex v, std::size_t o, Vertex u) const;
-  // The increment of the segment between the centres of cells v and u (cell_segment_increment without the cells'
-  // coordinate vectors).
-  SparseSignature centre_segment_increment(Vertex v, Vertex u) const;
 
   std::shared_ptr<const kernel::GridND> grid_;
   bool chebyshev_ = true;

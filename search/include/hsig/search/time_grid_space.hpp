@@ -145,7 +145,7 @@ class TimeGridSpace {
       f(static_cast<Vertex>(static_cast<std::int64_t>(v) + move_offset_[o]), moves_.lengths[o] + time_cost_, o);
     }
   }
-  std::uint32_t segment_increment(const std::vector<int>& a, const std::vector<int>& b) const;
+  std::uint32_t segment_increment(Vertex a, Vertex b) const;  // the id of the segment between cell centres
   std::uint32_t increment(Vertex v, std::size_t o, Vertex u) const;
 
   std::shared_ptr<const kernel::GridND> grid_;
