@@ -4,6 +4,7 @@
 
 #include <random>
 #include <set>
+#include <string>
 #include <tuple>
 
 #include "hsig/kernel/bit_vector.hpp"
@@ -133,6 +134,20 @@ std::set<Move> box_rule_moves(const GridND& g, const std::vector<int>& c, int S,
   return out;
 }
 
+// Every cell's moves by space.for_each_move against want(v, cell), the box rule's; `what` names the grid in
+// failures.  Expects some moves in all (the comparison is not between empty sets).
+template <class Space, class Want>
+void expect_moves(const Space& space, const GridND& g, Want&& want, const std::string& what) {
+  std::size_t moves = 0;
+  for (std::uint32_t v = 0; v < g.size(); ++v) {
+    std::set<Move> got;
+    space.for_each_move(v, [&](std::uint32_t u, double cost) { got.insert({u, std::llround(1e6 * cost)}); });
+    ASSERT_EQ(got, want(v, g.cell(v))) << what << ", cell " << v;
+    moves += got.size();
+  }
+  EXPECT_GT(moves, 0u) << what;
+}
+
 TEST(GridMoves, EveryCellsMovesFollowTheBoxRule) {
   // Shapes whose cells are mostly on faces or near them, in 2-D to 4-D; axis moves and all moves (4-D with all
   // moves has 80, past the 64-move masks: the per-box-cell route).
@@ -143,18 +158,13 @@ TEST(GridMoves, EveryCellsMovesFollowTheBoxRule) {
       for (const double density : {0.15, 0.4}) {
         const auto g = random_grid(shape, density, seed++);
         const GridSpaceND space(g, no_skeleton(g->dims()), chebyshev, 1.0);
-        std::size_t moves = 0;
-        for (std::uint32_t v = 0; v < g->size(); ++v) {
-          std::set<Move> got;
-          space.for_each_move(v, [&](std::uint32_t u, double cost) { got.insert({u, std::llround(1e6 * cost)}); });
-          const auto c = g->cell(v);
-          const std::set<Move> want =
-              g->occupied[v] ? std::set<Move>{} : box_rule_moves(*g, c, g->dims(), chebyshev, false, false, {0}, 0.0);
-          ASSERT_EQ(got, want) << "grid " << g->dims() << "-D, cell " << v
-                               << (chebyshev ? ", all moves" : ", axis moves");
-          moves += got.size();
-        }
-        EXPECT_GT(moves, 0u);
+        expect_moves(
+            space, *g,
+            [&](std::uint32_t v, const std::vector<int>& c) {
+              return g->occupied[v] ? std::set<Move>{}
+                                    : box_rule_moves(*g, c, g->dims(), chebyshev, false, false, {0}, 0.0);
+            },
+            "grid " + std::to_string(g->dims()) + "-D" + (chebyshev ? ", all moves" : ", axis moves"));
       }
 }
 
@@ -167,17 +177,13 @@ TEST(GridMoves, EveryTimeStepFollowsTheBoxRuleAtBothTimes) {
       const double time_cost = 0.25;
       const TimeGridSpace space(g, no_skeleton(g->dims()), time_cost, 1);
       const int S = g->dims() - 1;
-      std::size_t moves = 0;
-      for (std::uint32_t v = 0; v < g->size(); ++v) {
-        std::set<Move> got;
-        space.for_each_move(v, [&](std::uint32_t u, double cost) { got.insert({u, std::llround(1e6 * cost)}); });
-        const auto c = g->cell(v);
-        const std::set<Move> want =
-            c[S] + 1 < shape[S] ? box_rule_moves(*g, c, S, true, true, true, {0, 1}, time_cost) : std::set<Move>{};
-        ASSERT_EQ(got, want) << "space-time grid " << g->dims() << "-D, cell " << v;
-        moves += got.size();
-      }
-      EXPECT_GT(moves, 0u);
+      expect_moves(
+          space, *g,
+          [&](std::uint32_t, const std::vector<int>& c) {
+            return c[S] + 1 < shape[S] ? box_rule_moves(*g, c, S, true, true, true, {0, 1}, time_cost)
+                                       : std::set<Move>{};
+          },
+          "space-time grid " + std::to_string(g->dims()) + "-D");
     }
 }
 
