@@ -2,12 +2,15 @@
 // byte per bit, and every cell's moves against the box rule (DESIGN.md §4) enumerated from coordinates alone.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cstdint>
 #include <random>
 #include <set>
 #include <string>
 #include <tuple>
 
 #include "hsig/kernel/bit_vector.hpp"
+#include "hsig/kernel/large_array.hpp"
 #include "hsig/search/cost_to_go.hpp"
 #include "hsig/search/grid_space_nd.hpp"
 #include "hsig/search/time_grid_space.hpp"
@@ -17,6 +20,33 @@ using namespace hsig::kernel;
 using namespace hsig::search;
 
 namespace {
+
+TEST(LargeArray, KeepsItsContentsAcrossTheThresholdAndAlignsLargeBuffers) {
+  // Grown one element at a time from empty past 4 MiB (every reallocation below, at and above the threshold), then
+  // shrunk and copied: each element keeps its value, and every buffer of the threshold or more starts on a huge page.
+  using Alloc = LargeArrayAllocator<std::uint64_t>;
+  constexpr std::size_t kLarge = Alloc::kThreshold / sizeof(std::uint64_t);
+  LargeArray<std::uint64_t> a;
+  std::size_t large_buffers = 0;
+  const std::uint64_t* last = nullptr;
+  for (std::size_t i = 0; i < 3 * kLarge; ++i) {
+    a.push_back(i * 0x9E3779B97F4A7C15ull);
+    if (a.data() != last && a.capacity() * sizeof(std::uint64_t) >= Alloc::kThreshold) {
+      ++large_buffers;
+      EXPECT_EQ(reinterpret_cast<std::uintptr_t>(a.data()) % Alloc::kHugePage, 0u) << a.capacity();
+    }
+    last = a.data();
+  }
+  EXPECT_GE(large_buffers, 2u);
+  for (std::size_t i = 0; i < a.size(); ++i) ASSERT_EQ(a[i], i * 0x9E3779B97F4A7C15ull) << i;
+  LargeArray<std::uint64_t> b(a.begin(), a.begin() + static_cast<std::ptrdiff_t>(kLarge / 2));  // a small copy
+  a.resize(kLarge + 1);
+  a.shrink_to_fit();
+  EXPECT_EQ(a.back(), kLarge * 0x9E3779B97F4A7C15ull);
+  for (std::size_t i = 0; i < b.size(); ++i) ASSERT_EQ(b[i], a[i]) << i;
+  LargeArray<std::uint8_t> zeros(Alloc::kThreshold + 1, 0);  // a fill of the mapped pages
+  EXPECT_EQ(std::count(zeros.begin(), zeros.end(), 0), static_cast<std::ptrdiff_t>(zeros.size()));
+}
 
 TEST(BitVector, AgreesWithABytePerBit) {
   std::mt19937 rng(7);

@@ -78,7 +78,7 @@ void check_nd(const GridSpaceND& space, const Chain& skeleton, const SearchResul
 // h(v) = min over moves v -> u of cost + h(u) (+inf without a finite one).  With positive costs on a finite graph
 // the shortest distances are their only solution, so this checks h against the mathematics, not against itself.
 template <class Space>
-void expect_bellman(const Space& space, const std::vector<double>& h, std::uint32_t goal, std::size_t* finite) {
+void expect_bellman(const Space& space, const CostToGo::element_type& h, std::uint32_t goal, std::size_t* finite) {
   ASSERT_EQ(h.size(), space.vertex_count());
   *finite = 0;
   for (std::uint32_t v = 0; v < h.size(); ++v) {

@@ -11,6 +11,8 @@
 #include <numeric>
 #include <unordered_map>
 
+#include "hsig/kernel/large_array.hpp"
+
 namespace hsig::topology {
 
 namespace {
@@ -78,9 +80,10 @@ struct Complex {
 // obstacles' generators take 3.5x less time this way and the free space's ~25x less.  (The shell around the grid
 // is a thick sphere and does not collapse: it stays the bulk of what is left.)  `keep` (the shell's vertex) is never
 // removed.
-void collapse(const Lattice& L, std::vector<std::uint8_t>& alive, std::uint64_t keep, const CubicalOptions& opt) {
+void collapse(const Lattice& L, kernel::LargeArray<std::uint8_t>& alive, std::uint64_t keep,
+              const CubicalOptions& opt) {
   const int D = L.dims();
-  std::vector<std::uint8_t> cofaces(alive.size(), 0);
+  kernel::LargeArray<std::uint8_t> cofaces(alive.size(), 0);
   std::vector<long long> c;
   std::vector<std::uint64_t> stack;
   // The alive cofaces (one dimension up) of a cell: along each even axis, one step either way.
@@ -144,7 +147,7 @@ Complex build(const kernel::GridND& g, VoxelComplex which, int kmax, const Cubic
   if (L.size() > std::min<std::uint64_t>(opt.max_cells, std::uint64_t{1} << 34))
     throw kernel::LimitExceeded("the cubical subdivision of this grid has " + std::to_string(L.size()) +
                                 " cells, more than " + opt.bound_name + " = " + std::to_string(opt.max_cells));
-  std::vector<std::uint8_t> member(static_cast<std::size_t>(L.size()), 0);
+  kernel::LargeArray<std::uint8_t> member(static_cast<std::size_t>(L.size()), 0);
   std::vector<long long> c(D);
   std::vector<int> v(D);
   // A voxel of the (padded) grid is occupied: shell voxels are.
@@ -171,7 +174,7 @@ Complex build(const kernel::GridND& g, VoxelComplex which, int kmax, const Cubic
     vstride[d] = static_cast<long long>(vsize);
     vsize *= static_cast<std::size_t>(hi[d] - lo[d] + 3);
   }
-  std::vector<std::uint8_t> vocc(vsize, 0);
+  kernel::LargeArray<std::uint8_t> vocc(vsize, 0);
   {
     std::vector<int> q(D);
     std::vector<int> r(D, 0);

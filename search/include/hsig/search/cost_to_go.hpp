@@ -20,13 +20,14 @@
 #include <utility>
 #include <vector>
 
+#include "hsig/kernel/large_array.hpp"
 #include "hsig/search/detail/open_list.hpp"
 #include "hsig/search/space.hpp"
 
 namespace hsig::search {
 
 /// A cost-to-go table: entry v is the least cost from vertex v to the goal (+inf: unreachable).
-using CostToGo = std::shared_ptr<const std::vector<double>>;
+using CostToGo = std::shared_ptr<const kernel::LargeArray<double>>;
 
 namespace detail {
 // A Space's moves as a BGL IncidenceGraph + VertexListGraph (no copy): out_edges(v) runs for_each_move into a
@@ -93,7 +94,7 @@ std::size_t num_vertices(const MoveGraph<Space>& g) {
 // over the neighbours v (rounded alike), every v with a smaller sum leaving first.  Fills d (d[goal] = 0 on entry,
 // the rest +inf) and returns true; false as soon as a ninth distinct cost appears (d is then partial).
 template <class Space>
-bool dijkstra_by_move_costs(const Space& space, typename Space::Vertex goal, std::vector<double>& d) {
+bool dijkstra_by_move_costs(const Space& space, typename Space::Vertex goal, kernel::LargeArray<double>& d) {
   using Vertex = typename Space::Vertex;
   struct Entry {
     double key;
@@ -189,8 +190,8 @@ CostToGo exact_cost_to_go(const Space& space, typename Space::Vertex goal) {
     // BGL's Dijkstra over MoveGraph: the moves then inline into the loop (no edge buffer, no property-map calls),
     // 65 -> ~10 ns per relaxed edge on a 26-connected grid on the radix queue (hsig_grid_bench), less with a FIFO
     // per move cost where the costs are few (dijkstra_by_move_costs).
-    auto dist = std::make_shared<std::vector<double>>(n, std::numeric_limits<double>::infinity());
-    std::vector<double>& d = *dist;
+    auto dist = std::make_shared<kernel::LargeArray<double>>(n, std::numeric_limits<double>::infinity());
+    kernel::LargeArray<double>& d = *dist;
     d[goal] = 0;
     if (detail::dijkstra_by_move_costs(space, goal, d)) return dist;
     // More distinct move costs than FIFO queues: the radix queue.
@@ -244,7 +245,7 @@ CostToGo exact_cost_to_go(const Space& space, typename Space::Vertex goal) {
   const Graph g(boost::edges_are_unsorted_multi_pass, arcs.begin(), arcs.end(), weights.begin(), n + 1);
   arcs = {};
   weights = {};
-  auto dist = std::make_shared<std::vector<double>>(n + 1, std::numeric_limits<double>::infinity());
+  auto dist = std::make_shared<kernel::LargeArray<double>>(n + 1, std::numeric_limits<double>::infinity());
   boost::dijkstra_shortest_paths(
       g, source,
       boost::distance_map(boost::make_iterator_property_map(dist->begin(), boost::get(boost::vertex_index, g)))

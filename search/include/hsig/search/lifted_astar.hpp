@@ -15,6 +15,7 @@
 #include <utility>
 #include <vector>
 
+#include "hsig/kernel/large_array.hpp"
 #include "hsig/search/detail/open_list.hpp"
 #include "hsig/search/detail/state_index.hpp"
 #include "hsig/search/problem.hpp"
@@ -89,8 +90,8 @@ SearchResult<typename Space::Vertex> lifted_astar(const Space& space, typename S
     std::uint32_t closed : 1;
     std::uint32_t next;  // next state of the same vertex (VertexChains)
   };
-  std::vector<Node> nodes;
-  std::vector<Link> links;
+  kernel::LargeArray<Node> nodes;
+  kernel::LargeArray<Link> links;
   const std::size_t n_vertices = detail::vertex_count_or_zero(space);
   detail::VertexChains chains(n_vertices);
   detail::StateIndex index;

@@ -8,6 +8,7 @@
 #include <utility>
 #include <vector>
 
+#include "hsig/kernel/large_array.hpp"
 #include "hsig/search/detail/parallel.hpp"
 #include "hsig/search/shadow_cells.hpp"
 #include "hsig/search/signature_table.hpp"
@@ -134,7 +135,7 @@ class NearShadowLabels {
  private:
   ShadowCells cells_;
   std::size_t moves_;
-  std::vector<std::uint32_t> ids_;
+  kernel::LargeArray<std::uint32_t> ids_;
 };
 
 }  // namespace hsig::search::detail

@@ -6,6 +6,8 @@
 #include <cstring>
 #include <vector>
 
+#include "hsig/kernel/large_array.hpp"
+
 namespace hsig::search::detail {
 
 // Binary min-heap would do; a 4-ary heap halves its depth, and 16-byte entries keep four children in one cache
@@ -57,7 +59,7 @@ class HeapOpenList {
   }
 
  private:
-  std::vector<OpenEntry> h_;
+  kernel::LargeArray<OpenEntry> h_;
 };
 // Monotone radix queue on the bit patterns of non-negative f (ordered like the doubles): an entry lives in the
 // bucket of the highest bit where its key differs from the last popped minimum, so pushes are appends and a pop
@@ -107,13 +109,13 @@ class RadixOpenList {
     std::uint64_t m = buckets_[i][0].key;
     for (const Item& it : buckets_[i]) m = std::min(m, it.key);
     last_ = m;
-    std::vector<Item> moving;
+    kernel::LargeArray<Item> moving;
     moving.swap(buckets_[i]);
     for (const Item& it : moving) buckets_[bucket(it.key)].push_back(it);
     moving.clear();
     moving.swap(buckets_[i]);  // keep the capacity
   }
-  std::vector<Item> buckets_[65];
+  kernel::LargeArray<Item> buckets_[65];
   std::uint64_t last_ = 0;
   std::size_t size_ = 0;
 };

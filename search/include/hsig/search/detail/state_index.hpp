@@ -5,6 +5,8 @@
 #include <cstdint>
 #include <vector>
 
+#include "hsig/kernel/large_array.hpp"
+
 namespace hsig::search::detail {
 
 // Open-addressing map from lifted state keys (vertex, signature) to node indices: one probe sequence in a flat
@@ -42,7 +44,7 @@ class StateIndex {
     return static_cast<std::size_t>(k);
   }
   void rehash(std::size_t n) {
-    std::vector<Slot> old;
+    kernel::LargeArray<Slot> old;
     old.swap(slots_);
     slots_.assign(n, Slot{0, kEmpty});
     mask_ = n - 1;
@@ -50,7 +52,7 @@ class StateIndex {
     for (const Slot& s : old)
       if (s.value != kEmpty) insert(s.key, s.value);
   }
-  std::vector<Slot> slots_;
+  kernel::LargeArray<Slot> slots_;
   std::size_t mask_ = 0, size_ = 0;
 };
 
@@ -68,7 +70,7 @@ class VertexChains {
   std::size_t bytes() const { return head_.size() * sizeof(std::uint32_t); }
 
  private:
-  std::vector<std::uint32_t> head_;  // a chain's length is counted by the lookup that walks it
+  kernel::LargeArray<std::uint32_t> head_;  // a chain's length is counted by the lookup that walks it
 };
 
 }  // namespace hsig::search::detail
