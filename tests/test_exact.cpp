@@ -141,7 +141,8 @@ BruteCounts brute_counts(const Chain& skeleton, const double* a, const double* b
 }  // namespace
 
 // The shadow index's edge queries — the sorted 2-D path, the slab test for long edges in 3-D, the box query for
-// short ones — against the bare predicate over every simplex: equal counts on random short and long edges, and on
+// short ones, and crossings_among over the candidates of a point set that holds the edge — against the bare
+// predicate over every simplex: equal counts on random short and long edges, and on
 // edges built to be hard: ends directly below or above a point along v (lambda at 0 or 1), edges through a point.
 TEST(ShadowIndexEdges, EqualTheBarePredicateOnShortLongAndSpecialEdges) {
   std::mt19937 rng(2024);
@@ -178,15 +179,26 @@ TEST(ShadowIndexEdges, EqualTheBarePredicateOnShortLongAndSpecialEdges) {
             for (int d = 0; d < D; ++d) b[d] = 2 * p[d] - a[d];
         }
         const BruteCounts want = brute_counts(skeleton, a.data(), b.data(), direction);
-        std::vector<std::int64_t> got(skeleton.components.size(), 0);
+        std::vector<std::int64_t> got(skeleton.components.size(), 0), among(skeleton.components.size(), 0);
         const double* e[2] = {a.data(), b.data()};
+        // The same edge over the candidates of a point set around it (its ends and two more points, as a grid
+        // cell's neighbourhood): one query for several edges must give each edge's own answer.
+        std::vector<double> c(D), f(D);
+        for (int d = 0; d < D; ++d) c[d] = a[d] + unit(rng), f[d] = b[d] + unit(rng);
+        const double* around[4] = {c.data(), a.data(), f.data(), b.data()};
+        std::vector<std::uint32_t> cand;
+        index.candidates(around, 4, cand);
+        auto among_crossings = [&] { index.crossings_among(e, 1, cand.data(), cand.size(), among.data()); };
         if (want.meets || want.degenerate) {
           ++special;
           EXPECT_ANY_THROW(index.crossings(e, 1, got.data())) << "D " << D << " trial " << trial;
+          EXPECT_ANY_THROW(among_crossings()) << "D " << D << " trial " << trial;
           continue;
         }
         ASSERT_NO_THROW(index.crossings(e, 1, got.data())) << "D " << D << " trial " << trial;
+        ASSERT_NO_THROW(among_crossings()) << "D " << D << " trial " << trial;
         EXPECT_EQ(got, want.counts) << "D " << D << " direction " << direction << " trial " << trial;
+        EXPECT_EQ(among, want.counts) << "D " << D << " direction " << direction << " trial " << trial;
         ++checked;
         for (const auto x : want.counts) nonzero += x != 0;
       }

@@ -260,8 +260,9 @@ TEST(ShadowCells, LabelsEqualThePerEdgeCountOnRandomGrids) {
 }
 
 TEST(ShadowCells, TimeGridLabelsEqualThePerEdgeCount) {
+  // On first use and up front.
   std::mt19937 rng(7);
-  std::size_t crossing = 0, special = 0, far = 0;
+  std::size_t crossing = 0, special = 0, far = 0, up_front = 0;
   for (int trial = 0; trial < 8; ++trial) {
     const std::vector<int> shape{8, 7, 9};
     const auto g = random_grid(shape, 0.1, rng);
@@ -269,9 +270,34 @@ TEST(ShadowCells, TimeGridLabelsEqualThePerEdgeCount) {
     for (int attempt : {0, 1, 3}) {
       const TimeGridSpace space(g, sk, 0.1, attempt, EdgeSignatureKind::Exact);
       compare(space, *g, sk, attempt, &crossing, &special, &far);
+      // Up front: throws iff some step between cells of the set is special, else the same labels.
+      TimeGridSpace pre(g, sk, 0.1, attempt, EdgeSignatureKind::Exact);
+      const EdgeIncrements ref(sk, EdgeSignatureKind::Exact, attempt);
+      const ShadowCells& near = *pre.shadow_cells();
+      bool any_special = false;
+      for (std::uint32_t v = 0; v < g->size() && !any_special; ++v)
+        if (!g->occupied[v] && near.contains(v))
+          pre.for_each_move(v, [&](std::uint32_t u, double) {
+            any_special = any_special || (near.contains(u) && reference(ref, g->cell(v), g->cell(u)).special);
+          });
+      bool threw = false;
+      try {
+        pre.precompute_increments(2);
+      } catch (const DegenerateDirection&) {
+        threw = true;
+      } catch (const DegenerateGeometry&) {
+        threw = true;
+      }
+      EXPECT_EQ(threw, any_special) << "trial " << trial << " attempt " << attempt;
+      if (!threw) {
+        std::size_t dummy = 0, dummy2 = 0, dummy3 = 0;
+        compare(pre, *g, sk, attempt, &dummy, &dummy2, &dummy3);
+        ++up_front;
+      }
     }
   }
   EXPECT_GT(crossing, 100u);
+  EXPECT_GT(up_front, 5u);
 }
 
 // The set is small where the shadow is small: a ring in a 64^3 grid puts a few per cent of the cells near it.

@@ -501,26 +501,33 @@ void ShadowIndex::edge_crossings_2d(const double* const* a, std::int64_t* counts
   }
 }
 
+namespace {
+// The crossing of the k1-simplex a with skeleton simplex j's shadow, added into counts (ShadowIndex::crossings).
+template <class Impl>
+void add_crossing(const Impl& m, int direction, const double* const* a, int k1, std::size_t j, std::int64_t* counts) {
+  const int D = m.D;
+  const double* const* b = m.verts.data() + j * (m.k2 + 1);
+  switch (shadow_crossing(a, k1, b, m.k2, D, m.v.data())) {
+    case CrossingKind::None: break;
+    case CrossingKind::Positive: counts[m.component[j]] += m.coefficient[j]; break;
+    case CrossingKind::Negative: counts[m.component[j]] -= m.coefficient[j]; break;
+    case CrossingKind::Meets: throw DegenerateGeometry("the edge meets the skeleton");
+    case CrossingKind::Degenerate: {
+      std::string msg = "shadow direction " + std::to_string(direction) + " not generic for the edge (";
+      for (int l = 0; l <= k1; ++l)
+        for (int d = 0; d < D; ++d) msg += std::to_string(a[l][d]) + (d + 1 < D ? "," : l < k1 ? ")-(" : ")");
+      msg += " and skeleton simplex " + std::to_string(j);
+      throw DegenerateDirection(msg);
+    }
+  }
+}
+}  // namespace
+
 void ShadowIndex::crossings(const double* const* a, int k1, std::int64_t* counts) const {
   const Impl& m = *impl_;
   const int D = m.D;
   if (k1 + m.k2 != D - 1) throw InputError("simplex dimensions do not add up to D - 1");
-  auto test = [&](std::size_t j) {
-    const double* const* b = m.verts.data() + j * (m.k2 + 1);
-    switch (shadow_crossing(a, k1, b, m.k2, D, m.v.data())) {
-      case CrossingKind::None: break;
-      case CrossingKind::Positive: counts[m.component[j]] += m.coefficient[j]; break;
-      case CrossingKind::Negative: counts[m.component[j]] -= m.coefficient[j]; break;
-      case CrossingKind::Meets: throw DegenerateGeometry("the edge meets the skeleton");
-      case CrossingKind::Degenerate: {
-        std::string msg = "shadow direction " + std::to_string(direction_) + " not generic for the edge (";
-        for (int l = 0; l <= k1; ++l)
-          for (int d = 0; d < D; ++d) msg += std::to_string(a[l][d]) + (d + 1 < D ? "," : l < k1 ? ")-(" : ")");
-        msg += " and skeleton simplex " + std::to_string(j);
-        throw DegenerateDirection(msg);
-      }
-    }
-  };
+  auto test = [&](std::size_t j) { add_crossing(m, direction_, a, k1, j, counts); };
   if (k1 == 1 && D == 2 && m.k2 == 0) return edge_crossings_2d(a, counts, test);
   double box[32];
   shadow_box(a, k1 + 1, D, m.v.data(), false, box);
@@ -545,6 +552,26 @@ void ShadowIndex::crossings(const double* const* a, int k1, std::int64_t* counts
     return;
   }
   m.tree->query_fast(box, test);
+}
+
+void ShadowIndex::candidates(const double* const* points, int count, std::vector<std::uint32_t>& out) const {
+  const Impl& m = *impl_;
+  if (count <= 0) return;
+  double box[32];
+  shadow_box(points, count, m.D, m.v.data(), false, box);
+  m.tree->query_fast(box, [&](std::size_t j) { out.push_back(static_cast<std::uint32_t>(j)); });
+}
+
+void ShadowIndex::crossings_among(const double* const* a, int k1, const std::uint32_t* candidates, std::size_t n,
+                                  std::int64_t* counts) const {
+  const Impl& m = *impl_;
+  if (k1 + m.k2 != m.D - 1) throw InputError("simplex dimensions do not add up to D - 1");
+  // The filter query_fast applies (the boxes of the simplex's and the shadows' projections overlap), candidate by
+  // candidate: the same simplices reach the exact predicate as through the index.
+  double box[32];
+  shadow_box(a, k1 + 1, m.D, m.v.data(), false, box);
+  for (std::size_t i = 0; i < n; ++i)
+    if (m.tree->overlap(m.tree->box(candidates[i]), box)) add_crossing(m, direction_, a, k1, candidates[i], counts);
 }
 
 ExactResult exact_phi(const Component& w, const Component& s, const ExactOptions& opt) {

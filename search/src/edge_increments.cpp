@@ -13,6 +13,22 @@ using kernel::DegenerateDirection;
 using kernel::DegenerateGeometry;
 using kernel::InputError;
 
+namespace {
+// The increment from per-obstacle crossing counts that count(counts) adds up, the counts on the stack for up to 64
+// obstacles (most edges cross nothing: no allocation at all then).
+template <class Count>
+SparseSignature signed_counts(std::size_t components, Count&& count) {
+  std::int64_t small[64] = {};
+  std::vector<std::int64_t> large(components > 64 ? components : 0, 0);
+  std::int64_t* counts = components > 64 ? large.data() : small;
+  count(counts);
+  SparseSignature inc;
+  for (std::size_t k = 0; k < components; ++k)
+    if (counts[k]) inc.emplace_back(static_cast<std::uint32_t>(k), static_cast<std::int32_t>(counts[k]));
+  return inc;
+}
+}  // namespace
+
 std::string to_string(EdgeSignatureKind k) { return k == EdgeSignatureKind::Exact ? "exact" : "phi"; }
 
 EdgeIncrements::EdgeIncrements(const Chain& skeleton, EdgeSignatureKind kind, int attempt)
@@ -50,18 +66,24 @@ EdgeIncrements::EdgeIncrements(const Chain& skeleton, EdgeSignatureKind kind, in
 
 EdgeIncrements::~EdgeIncrements() = default;
 
+void EdgeIncrements::candidates(const double* const* points, int count, std::vector<std::uint32_t>& out) const {
+  if (kind_ == EdgeSignatureKind::Exact) shadows_->candidates(points, count, out);
+}
+
+SparseSignature EdgeIncrements::segment_among(const double* a, const double* b,
+                                              const std::vector<std::uint32_t>& candidates) const {
+  if (kind_ != EdgeSignatureKind::Exact) return segment(a, b);
+  const double* ends[2] = {a, b};
+  return signed_counts(components_, [&](std::int64_t* counts) {
+    shadows_->crossings_among(ends, 1, candidates.data(), candidates.size(), counts);
+  });
+}
+
 SparseSignature EdgeIncrements::segment(const double* a, const double* b) const {
   SparseSignature inc;
   if (kind_ == EdgeSignatureKind::Exact) {
     const double* ends[2] = {a, b};
-    // The counts on the stack for up to 64 obstacles (most edges cross nothing: no allocation at all then).
-    std::int64_t small[64] = {};
-    std::vector<std::int64_t> large(components_ > 64 ? components_ : 0, 0);
-    std::int64_t* counts = components_ > 64 ? large.data() : small;
-    shadows_->crossings(ends, 1, counts);
-    for (std::size_t k = 0; k < components_; ++k)
-      if (counts[k]) inc.emplace_back(static_cast<std::uint32_t>(k), static_cast<std::int32_t>(counts[k]));
-    return inc;
+    return signed_counts(components_, [&](std::int64_t* counts) { shadows_->crossings(ends, 1, counts); });
   }
   // The closed triangle b -> a -> c -> b against each component: closed forms in R^2 and R^3 (with the skeleton's
   // segments laid out once), quadrature beyond.

@@ -120,6 +120,24 @@ GridSpaceND::GridSpaceND(std::shared_ptr<const kernel::GridND> grid, const kerne
   }
 }
 
+template <class Wanted, class Emit>
+void GridSpaceND::label_near_moves(Vertex v, Wanted&& wanted, Emit&& emit) const {
+  // Scratch kept per thread (the up-front labelling runs cells on several threads): no allocation per cell.
+  thread_local std::vector<std::pair<std::size_t, Vertex>> pending;
+  thread_local std::vector<int> offsets;
+  thread_local std::vector<SparseSignature> increments;
+  pending.clear();
+  offsets.clear();
+  moves(v, [&](Vertex u, double, std::size_t o) {
+    if (!near_->near(u) || !wanted(o, u)) return;
+    pending.emplace_back(o, u);
+    offsets.insert(offsets.end(), moves_.offsets[o].begin(), moves_.offsets[o].end());
+  });
+  if (pending.empty()) return;
+  cell_fan_increments(edges_, grid_->shape, v, offsets.data(), pending.size(), increments);
+  for (std::size_t i = 0; i < pending.size(); ++i) emit(pending[i].first, pending[i].second, std::move(increments[i]));
+}
+
 std::size_t GridSpaceND::crossing_edges() const { return near_ ? near_->crossing() : labels_.crossing(); }
 
 std::uint32_t GridSpaceND::increment(Vertex v, std::size_t o, Vertex u) const {
@@ -130,10 +148,16 @@ std::uint32_t GridSpaceND::increment(Vertex v, std::size_t o, Vertex u) const {
     if (id == detail::EdgeLabelStore::kUnknown) {
       // An edge with an end away from the shadow crosses nothing (both ends of a crossing edge are near).
       if (!near_->near(u)) return id = 0;
-      // The edge and its reverse, from one exact count.
-      const SparseSignature inc = cell_segment_increment(edges_, grid_->shape, v, u);
-      id = table_.add_increment(inc);
-      near_->slot(u, reverse_[o]) = inc.empty() ? 0 : table_.add_increment(negated(inc));
+      // All of v's undecided moves to near cells at once (the search asks for each of them in this expansion),
+      // from one index query, each with its reverse.
+      std::uint32_t* ids = near_->slots(v);
+      label_near_moves(
+          v, [&](std::size_t m, Vertex) { return ids[m] == detail::EdgeLabelStore::kUnknown; },
+          [&](std::size_t m, Vertex w, SparseSignature&& inc) {
+            ids[m] = table_.add_increment(inc);
+            near_->slot(w, reverse_[m]) = inc.empty() ? 0 : table_.add_increment(negated(inc));
+          });
+      if (id == detail::EdgeLabelStore::kUnknown) throw std::logic_error("GridSpaceND: a move the cell does not list");
     }
     return id;
   }
@@ -151,13 +175,15 @@ void GridSpaceND::precompute_increments(int threads) {
     // a cell away from the shadow crosses nothing.
     near_->precompute(threads, table_, [&](Vertex v, auto&& emit) {
       moves(v, [&](Vertex u, double, std::size_t o) {
-        if (!near_->near(u)) return emit(v, o, SparseSignature{});
-        if (u < v) return;
-        SparseSignature inc = cell_segment_increment(edges_, grid_->shape, v, u);
-        SparseSignature back = negated(inc);
-        emit(v, o, std::move(inc));
-        emit(u, reverse_[o], std::move(back));
+        if (!near_->near(u)) emit(v, o, SparseSignature{});
       });
+      label_near_moves(
+          v, [&](std::size_t, Vertex u) { return u > v; },
+          [&](std::size_t o, Vertex u, SparseSignature&& inc) {
+            SparseSignature back = negated(inc);
+            emit(v, o, std::move(inc));
+            emit(u, reverse_[o], std::move(back));
+          });
     });
     return;
   }
@@ -182,6 +208,29 @@ SparseSignature cell_segment_increment(const EdgeIncrements& edges, const std::v
     pb[d] = b[d] + 0.5;
   }
   return edges.segment(pa.data(), pb.data());
+}
+
+void cell_fan_increments(const EdgeIncrements& edges, const std::vector<int>& shape, std::uint32_t v,
+                         const int* offsets, std::size_t count, std::vector<SparseSignature>& out) {
+  const std::size_t D = shape.size();
+  thread_local std::vector<double> centres;
+  thread_local std::vector<const double*> points;
+  thread_local std::vector<std::uint32_t> candidates;
+  // Cell centres: v's, then each target's (v's cell plus its offset).
+  centres.resize((count + 1) * D);
+  std::uint64_t r = v;
+  for (std::size_t d = 0; d < D; ++d) {
+    centres[d] = static_cast<double>(r % static_cast<std::uint64_t>(shape[d])) + 0.5;
+    r /= static_cast<std::uint64_t>(shape[d]);
+  }
+  for (std::size_t i = 0; i < count; ++i)
+    for (std::size_t d = 0; d < D; ++d) centres[(i + 1) * D + d] = centres[d] + offsets[i * D + d];
+  points.resize(count + 1);
+  for (std::size_t i = 0; i <= count; ++i) points[i] = centres.data() + i * D;
+  candidates.clear();
+  edges.candidates(points.data(), static_cast<int>(count + 1), candidates);
+  out.resize(count);
+  for (std::size_t i = 0; i < count; ++i) out[i] = edges.segment_among(points[0], points[i + 1], candidates);
 }
 
 SparseSignature cell_segment_increment(const EdgeIncrements& edges, const std::vector<int>& shape, std::uint32_t v,

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 #include "hsig/kernel/exact.hpp"
 
@@ -37,6 +38,27 @@ TimeGridSpace::TimeGridSpace(std::shared_ptr<const kernel::GridND> grid, const k
   }
 }
 
+template <class Wanted, class Emit>
+void TimeGridSpace::label_near_steps(Vertex v, Wanted&& wanted, Emit&& emit) const {
+  // Scratch kept per thread (the up-front labelling runs cells on several threads).
+  thread_local std::vector<std::size_t> to_near;
+  thread_local std::vector<int> offsets;
+  thread_local std::vector<SparseSignature> increments;
+  to_near.clear();
+  offsets.clear();
+  moves(v, [&](Vertex u, double, std::size_t o) {
+    if (!wanted(o)) return;
+    // A step to a cell away from the shadow crosses nothing (both ends of a crossing step are near).
+    if (!near_->near(u)) return emit(o, SparseSignature{});
+    to_near.push_back(o);
+    offsets.insert(offsets.end(), moves_.offsets[o].begin(), moves_.offsets[o].end());
+    offsets.push_back(1);  // every step advances one time step
+  });
+  if (to_near.empty()) return;
+  cell_fan_increments(edges_, grid_->shape, v, offsets.data(), to_near.size(), increments);
+  for (std::size_t i = 0; i < to_near.size(); ++i) emit(to_near[i], std::move(increments[i]));
+}
+
 std::uint32_t TimeGridSpace::segment_increment(Vertex a, Vertex b) const {
   return table_.add_increment(cell_segment_increment(edges_, grid_->shape, a, b));
 }
@@ -46,9 +68,9 @@ void TimeGridSpace::precompute_increments(int threads) {
     // A step v -> u crossing the shadow has both ends near it: a step to a cell away from it crosses nothing.
     near_->precompute(threads, table_, [&](Vertex v, auto&& emit) {
       if (grid_->occupied[v]) return;
-      moves(v, [&](Vertex u, double, std::size_t o) {
-        emit(v, o, near_->near(u) ? cell_segment_increment(edges_, grid_->shape, v, u) : SparseSignature{});
-      });
+      label_near_steps(
+          v, [](std::size_t) { return true; },
+          [&](std::size_t o, SparseSignature&& inc) { emit(v, o, std::move(inc)); });
     });
     return;
   }
@@ -64,8 +86,15 @@ std::uint32_t TimeGridSpace::increment(Vertex v, std::size_t o, Vertex u) const 
   if (near_) {
     if (!near_->near(v)) return 0;  // far from the shadow: no crossing, by construction (ShadowCells)
     std::uint32_t& id = near_->slot(v, o);
-    // A step to a cell away from the shadow crosses nothing (both ends of a crossing step are near).
-    if (id == detail::EdgeLabelStore::kUnknown) id = near_->near(u) ? segment_increment(v, u) : 0;
+    if (id == detail::EdgeLabelStore::kUnknown) {
+      // All of v's undecided steps at once (the search asks for each of them in this expansion).
+      std::uint32_t* ids = near_->slots(v);
+      label_near_steps(
+          v, [&](std::size_t m) { return ids[m] == detail::EdgeLabelStore::kUnknown; },
+          [&](std::size_t m, SparseSignature&& inc) { ids[m] = table_.add_increment(inc); });
+      if (id == detail::EdgeLabelStore::kUnknown)
+        throw std::logic_error("TimeGridSpace: a step the cell does not list");
+    }
     return id;
   }
   const std::uint64_t key = static_cast<std::uint64_t>(v) * moves_.offsets.size() + o;

@@ -73,6 +73,14 @@ class ShadowIndex {
   std::size_t components() const { return components_; }
   /// `vertices`: k1 + 1 pointers to D coordinates each.  Adds the signed counts into counts[component].
   void crossings(const double* const* vertices, int k1, std::int64_t* counts) const;
+  /// The skeleton simplices (indices in component order, then simplex order) whose shadows' boxes meet the box of
+  /// `count` points (pointers to D coordinates each), appended to `out`: every simplex whose shadow a simplex
+  /// spanned by some of the points can cross or meet is among them.  One query serves many short edges at once.
+  void candidates(const double* const* points, int count, std::vector<std::uint32_t>& out) const;
+  /// crossings() over the simplices in `candidates` only (n of them, from candidates() for points that include
+  /// `vertices`): the same counts and the same exceptions, without the index's walk.
+  void crossings_among(const double* const* vertices, int k1, const std::uint32_t* candidates, std::size_t n,
+                       std::int64_t* counts) const;
 
  private:
   struct Impl;

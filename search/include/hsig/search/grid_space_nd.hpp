@@ -88,6 +88,12 @@ SparseSignature cell_segment_increment(const EdgeIncrements& edges, const std::v
 /// that crosses nothing allocates nothing.
 SparseSignature cell_segment_increment(const EdgeIncrements& edges, const std::vector<int>& shape, std::uint32_t v,
                                        std::uint32_t u);
+/// The increments of the segments from the centre of cell v (an index of a grid of `shape`, as above) to the centres
+/// of the cells v + offsets[i] (offsets: `count` cell differences of shape.size() entries each, one after another),
+/// into out[0 .. count): the same as cell_segment_increment for each, from one shadow-index query for the box of all
+/// of them (EdgeIncrements::candidates) — how the grid spaces label a near cell's moves.  Thread-safe.
+void cell_fan_increments(const EdgeIncrements& edges, const std::vector<int>& shape, std::uint32_t v,
+                         const int* offsets, std::size_t count, std::vector<SparseSignature>& out);
 
 /// A D-dimensional occupancy grid as a Space (space.hpp): vertex = cell index (first axis fastest); edge labels
 /// from a (D-2)-cycle skeleton by the kernel (EdgeIncrements), computed on first use or up front.
@@ -223,6 +229,10 @@ class GridSpaceND {
   }
 
   std::uint32_t increment(Vertex v, std::size_t o, Vertex u) const;
+  // Exact labels, near cell v: emit(o, u, increment) for its moves to near cells for which wanted(o, u) holds, by
+  // cell_fan_increments.
+  template <class Wanted, class Emit>
+  void label_near_moves(Vertex v, Wanted&& wanted, Emit&& emit) const;
 
   std::shared_ptr<const kernel::GridND> grid_;
   bool chebyshev_ = true;

@@ -147,6 +147,10 @@ class TimeGridSpace {
   }
   std::uint32_t segment_increment(Vertex a, Vertex b) const;  // the id of the segment between cell centres
   std::uint32_t increment(Vertex v, std::size_t o, Vertex u) const;
+  // Exact labels, near cell v: emit(o, increment) for its steps o with wanted(o) (0 for steps to cells away from
+  // the shadow), by cell_fan_increments.
+  template <class Wanted, class Emit>
+  void label_near_steps(Vertex v, Wanted&& wanted, Emit&& emit) const;
 
   std::shared_ptr<const kernel::GridND> grid_;
   mutable SignatureTable table_;

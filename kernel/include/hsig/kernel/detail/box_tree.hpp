@@ -52,6 +52,9 @@ class BoxTree {
     };
     visit([&](const double* x) { return overlaps(x, box) && meets(x); }, f);
   }
+  // Stored box i (2 m bounds), and whether two boxes overlap (closed intervals), as the queries test them.
+  const double* box(std::size_t i) const { return &boxes_[i * 2 * m_]; }
+  bool overlap(const double* a, const double* b) const { return overlaps(a, b); }
   // The largest modulus of any finite box bound (the scale for query_segment's pad).
   double finite_extent() const { return finite_extent_; }
 
