@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "hsig/kernel/errors.hpp"
+#include "hsig/kernel/grid.hpp"
 
 namespace hsig::search {
 
@@ -52,7 +53,10 @@ void pieces_of(const Eigen::MatrixXd& p, double rho, std::size_t* count, F&& f) 
 
 ShadowCells::ShadowCells(const std::vector<int>& shape, const kernel::Chain& skeleton, const std::vector<double>& v) {
   const int D = static_cast<int>(shape.size());
-  if (D < 2 || static_cast<int>(v.size()) != D || !(v[D - 1] > 0))
+  if (D < 2 || D > kernel::kMaxGridDimensions + 1)
+    throw kernel::InputError("ShadowCells: grids of 2 to " + std::to_string(kernel::kMaxGridDimensions + 1) +
+                             " axes (a time grid's), not " + std::to_string(D));
+  if (static_cast<int>(v.size()) != D || !(v[D - 1] > 0))
     throw kernel::InputError("ShadowCells: the direction must have D entries and a positive last one");
   if (skeleton.dimension != D)
     throw kernel::InputError("ShadowCells: the skeleton is in R^" + std::to_string(skeleton.dimension) +
@@ -72,9 +76,6 @@ ShadowCells::ShadowCells(const std::vector<int>& shape, const kernel::Chain& ske
   const double reach = std::sqrt(static_cast<double>(D)) + rho;
   const double reach2 = (reach + 1e-6) * (reach + 1e-6);
   const int span = static_cast<int>(std::floor(reach));
-  const int side = 2 * span + 2;  // cells per axis around a cube
-  std::size_t hood = 1;
-  for (int d = 0; d < D; ++d) hood *= static_cast<std::size_t>(side);
   double vv = 0;
   for (double x : v) vv += x * x;
   std::vector<std::size_t> cell_stride(D, 1);
@@ -82,33 +83,51 @@ ShadowCells::ShadowCells(const std::vector<int>& shape, const kernel::Chain& ske
   std::vector<int> cell(D);
   std::vector<double> p(D);
   // The cells around cube kw; after a step of the walk along `axis` (>= 0) only the new face of the box, the rest
-  // having been tested against this ray at the cube before.
+  // having been tested against this ray at the cube before.  The box is clipped to the grid first, then its cells
+  // are counted through by an odometer over its other axes, the index kept along (no division per cell: this is
+  // the walk's inner loop).
+  int odometer_axes[kernel::kMaxGridDimensions + 1], lo[kernel::kMaxGridDimensions + 1],
+      hi[kernel::kMaxGridDimensions + 1];
   auto mark_near = [&](const std::vector<int>& kw, const Eigen::VectorXd& m, int axis, int dir) {
-    const std::size_t count = axis < 0 ? hood : hood / static_cast<std::size_t>(side);
-    for (std::size_t h = 0; h < count; ++h) {
-      std::size_t r = h, idx = 0;
-      bool inside = true;
-      for (int d = 0; d < D && inside; ++d) {
-        if (d == axis) {
-          cell[d] = dir > 0 ? kw[d] + span + 1 : kw[d] - span;
-        } else {
-          cell[d] = kw[d] - span + static_cast<int>(r % static_cast<std::size_t>(side));
-          r /= static_cast<std::size_t>(side);
+    int free_axes = 0;
+    std::size_t idx = 0;
+    for (int d = 0; d < D; ++d) {
+      if (d == axis) {
+        lo[d] = hi[d] = dir > 0 ? kw[d] + span + 1 : kw[d] - span;
+      } else {
+        lo[d] = std::max(0, kw[d] - span);
+        hi[d] = std::min(shape[d] - 1, kw[d] + span + 1);
+        odometer_axes[free_axes++] = d;
+      }
+      if (lo[d] > hi[d] || lo[d] < 0 || hi[d] >= shape[d]) return;  // the box misses the grid
+      cell[d] = lo[d];
+      idx += static_cast<std::size_t>(lo[d]) * cell_stride[d];
+    }
+    while (true) {
+      if (!((bits_[idx >> 6] >> (idx & 63)) & 1u)) {
+        // Distance from the cell's centre to the ray m + t v, t >= 0.
+        double pv = 0;
+        for (int d = 0; d < D; ++d) {
+          p[d] = cell[d] + 0.5 - m(d);
+          pv += p[d] * v[d];
         }
-        inside = cell[d] >= 0 && cell[d] < shape[d];
-        idx += static_cast<std::size_t>(cell[d]) * cell_stride[d];
+        const double t = pv > 0 ? pv / vv : 0;
+        double d2 = 0;
+        for (int d = 0; d < D; ++d) d2 += (p[d] - t * v[d]) * (p[d] - t * v[d]);
+        if (d2 <= reach2) bits_[idx >> 6] |= std::uint64_t{1} << (idx & 63);
       }
-      if (!inside || ((bits_[idx >> 6] >> (idx & 63)) & 1u)) continue;
-      // Distance from the cell's centre to the ray m + t v, t >= 0.
-      double pv = 0;
-      for (int d = 0; d < D; ++d) {
-        p[d] = cell[d] + 0.5 - m(d);
-        pv += p[d] * v[d];
+      int i = 0;
+      for (; i < free_axes; ++i) {
+        const int d = odometer_axes[i];
+        if (cell[d] < hi[d]) {
+          ++cell[d];
+          idx += cell_stride[d];
+          break;
+        }
+        idx -= static_cast<std::size_t>(cell[d] - lo[d]) * cell_stride[d];
+        cell[d] = lo[d];
       }
-      const double t = pv > 0 ? pv / vv : 0;
-      double d2 = 0;
-      for (int d = 0; d < D; ++d) d2 += (p[d] - t * v[d]) * (p[d] - t * v[d]);
-      if (d2 <= reach2) bits_[idx >> 6] |= std::uint64_t{1} << (idx & 63);
+      if (i == free_axes) break;
     }
   };
   const double inf = std::numeric_limits<double>::infinity();

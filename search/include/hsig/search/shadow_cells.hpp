@@ -18,7 +18,8 @@ class ShadowCells {
  public:
   /// `shape`: the grid (first axis fastest); `skeleton`: (D-2)-simplices in cell units (cell i spans [i, i + 1),
   /// its centre is i + 0.5); `direction`: the shadow direction v, D numbers with v_D > 0 (kernel::shadow_direction).
-  /// Throws kernel::InputError for a skeleton that does not fit, kernel::LimitExceeded past 2^26 pieces.
+  /// Throws kernel::InputError for a skeleton that does not fit or a grid of more than kernel::kMaxGridDimensions + 1
+  /// axes, kernel::LimitExceeded past 2^26 pieces.
   ShadowCells(const std::vector<int>& shape, const kernel::Chain& skeleton, const std::vector<double>& direction);
 
   /// True when `cell` (an index of the grid) is in the set.
