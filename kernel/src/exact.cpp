@@ -566,12 +566,16 @@ void ShadowIndex::crossings_among(const double* const* a, int k1, const std::uin
                                   std::int64_t* counts) const {
   const Impl& m = *impl_;
   if (k1 + m.k2 != m.D - 1) throw InputError("simplex dimensions do not add up to D - 1");
-  // The filter query_fast applies (the boxes of the simplex's and the shadows' projections overlap), candidate by
-  // candidate: the same simplices reach the exact predicate as through the index.
+  // The filter of a short edge's own query (its box meets the shadow's), candidate by candidate: every simplex the
+  // index would test for this edge reaches the exact predicate, and the others it lets through are decided by the
+  // predicate as well (no crossing, no contact), so the counts and exceptions are the same.
   double box[32];
   shadow_box(a, k1 + 1, m.D, m.v.data(), false, box);
-  for (std::size_t i = 0; i < n; ++i)
+  for (std::size_t i = 0; i < n; ++i) {
+    if (candidates[i] >= m.component.size())
+      throw InputError("crossings_among: candidate " + std::to_string(candidates[i]) + " is not a skeleton simplex");
     if (m.tree->overlap(m.tree->box(candidates[i]), box)) add_crossing(m, direction_, a, k1, candidates[i], counts);
+  }
 }
 
 ExactResult exact_phi(const Component& w, const Component& s, const ExactOptions& opt) {

@@ -80,11 +80,11 @@ SparseSignature EdgeIncrements::segment_among(const double* a, const double* b,
 }
 
 SparseSignature EdgeIncrements::segment(const double* a, const double* b) const {
-  SparseSignature inc;
   if (kind_ == EdgeSignatureKind::Exact) {
     const double* ends[2] = {a, b};
     return signed_counts(components_, [&](std::int64_t* counts) { shadows_->crossings(ends, 1, counts); });
   }
+  SparseSignature inc;
   // The closed triangle b -> a -> c -> b against each component: closed forms in R^2 and R^3 (with the skeleton's
   // segments laid out once), quadrature beyond.
   const int D = skeleton_.dimension;
