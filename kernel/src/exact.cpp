@@ -502,6 +502,25 @@ void ShadowIndex::edge_crossings_2d(const double* const* a, std::int64_t* counts
 }
 
 namespace {
+// The images of edge a's ends in the boxes' coordinates (the projection along v, then the height) into pa and pb
+// (D each), and the pad for the slab test: 1e-9 of the scale, far above the rounding of the images (about 1e-16 of
+// it).
+template <class Impl>
+double edge_images(const Impl& m, const double* const* a, double* pa, double* pb) {
+  const int D = m.D;
+  double scale = m.tree->finite_extent();
+  for (int d = 0; d < D - 1; ++d) {
+    pa[d] = a[0][d] - m.v[d] * a[0][D - 1];
+    pb[d] = a[1][d] - m.v[d] * a[1][D - 1];
+    scale = std::max({scale, std::abs(a[0][d]) + std::abs(m.v[d] * a[0][D - 1]),
+                      std::abs(a[1][d]) + std::abs(m.v[d] * a[1][D - 1])});
+  }
+  pa[D - 1] = a[0][D - 1];
+  pb[D - 1] = a[1][D - 1];
+  scale = std::max({scale, std::abs(pa[D - 1]), std::abs(pb[D - 1])});
+  return 1e-9 * (scale + 1.0);
+}
+
 // The crossing of the k1-simplex a with skeleton simplex j's shadow, added into counts (ShadowIndex::crossings).
 template <class Impl>
 void add_crossing(const Impl& m, int direction, const double* const* a, int k1, std::size_t j, std::int64_t* counts) {
@@ -537,18 +556,9 @@ void ShadowIndex::crossings(const double* const* a, int k1, std::int64_t* counts
     // A long edge: in the boxes' coordinates (the projection along v, then the height) it is the segment between
     // its ends' images, and it can meet a shadow only where that segment meets the shadow's box — the slab test
     // drops the boxes it passes by, most of those its own box overlaps.  (A short edge's own box is tight already.)
-    // The pad is 1e-9 of the scale, far above the rounding of the images (about 1e-16 of it).
-    double pa[16], pb[16], scale = m.tree->finite_extent();
-    for (int d = 0; d < D - 1; ++d) {
-      pa[d] = a[0][d] - m.v[d] * a[0][D - 1];
-      pb[d] = a[1][d] - m.v[d] * a[1][D - 1];
-      scale = std::max({scale, std::abs(a[0][d]) + std::abs(m.v[d] * a[0][D - 1]),
-                        std::abs(a[1][d]) + std::abs(m.v[d] * a[1][D - 1])});
-    }
-    pa[D - 1] = a[0][D - 1];
-    pb[D - 1] = a[1][D - 1];
-    scale = std::max({scale, std::abs(pa[D - 1]), std::abs(pb[D - 1])});
-    m.tree->query_segment(pa, pb, 1e-9 * (scale + 1.0), test);
+    double pa[16], pb[16];
+    const double pad = edge_images(m, a, pa, pb);
+    m.tree->query_segment(pa, pb, pad, test);
     return;
   }
   m.tree->query_fast(box, test);
@@ -566,15 +576,20 @@ void ShadowIndex::crossings_among(const double* const* a, int k1, const std::uin
                                   std::int64_t* counts) const {
   const Impl& m = *impl_;
   if (k1 + m.k2 != m.D - 1) throw InputError("simplex dimensions do not add up to D - 1");
-  // The filter of a short edge's own query (its box meets the shadow's), candidate by candidate: every simplex the
-  // index would test for this edge reaches the exact predicate, and the others it lets through are decided by the
-  // predicate as well (no crossing, no contact), so the counts and exceptions are the same.
-  double box[32];
+  // The filters of the edge's own query, candidate by candidate: its box meets the shadow's and, for an edge, the
+  // slab test of the long-edge walk (conservative for any length).  Every simplex the index would test for this
+  // edge reaches the exact predicate, and the others let through are decided by the predicate as well (no
+  // crossing, no contact), so the counts and exceptions are the same.
+  double box[32], pa[16], pb[16], pad = 0;
   shadow_box(a, k1 + 1, m.D, m.v.data(), false, box);
+  const bool slab = k1 == 1;
+  if (slab) pad = edge_images(m, a, pa, pb);
   for (std::size_t i = 0; i < n; ++i) {
     if (candidates[i] >= m.component.size())
       throw InputError("crossings_among: candidate " + std::to_string(candidates[i]) + " is not a skeleton simplex");
-    if (m.tree->overlap(m.tree->box(candidates[i]), box)) add_crossing(m, direction_, a, k1, candidates[i], counts);
+    const double* x = m.tree->box(candidates[i]);
+    if (m.tree->overlap(x, box) && (!slab || m.tree->segment_meets(x, pa, pb, pad)))
+      add_crossing(m, direction_, a, k1, candidates[i], counts);
   }
 }
 

@@ -34,23 +34,25 @@ class BoxTree {
       box[2 * d] = std::min(a[d], b[d]) - pad;
       box[2 * d + 1] = std::max(a[d], b[d]) + pad;
     }
-    auto meets = [&](const double* x) {
-      double t0 = 0, t1 = 1;
-      for (int d = 0; d < m_; ++d) {
-        const double delta = b[d] - a[d], lo = x[2 * d] - pad, hi = x[2 * d + 1] + pad;
-        if (delta == 0) {
-          if (a[d] < lo || a[d] > hi) return false;
-          continue;
-        }
-        double u0 = (lo - a[d]) / delta, u1 = (hi - a[d]) / delta;
-        if (u0 > u1) std::swap(u0, u1);
-        t0 = std::max(t0, u0);
-        t1 = std::min(t1, u1);
-        if (t0 > t1) return false;
+    visit([&](const double* x) { return overlaps(x, box) && segment_meets(x, a, b, pad); }, f);
+  }
+  // Whether the closed segment from a to b may meet box x widened by `pad` on each side (the slab test of
+  // query_segment).
+  bool segment_meets(const double* x, const double* a, const double* b, double pad) const {
+    double t0 = 0, t1 = 1;
+    for (int d = 0; d < m_; ++d) {
+      const double delta = b[d] - a[d], lo = x[2 * d] - pad, hi = x[2 * d + 1] + pad;
+      if (delta == 0) {
+        if (a[d] < lo || a[d] > hi) return false;
+        continue;
       }
-      return true;
-    };
-    visit([&](const double* x) { return overlaps(x, box) && meets(x); }, f);
+      double u0 = (lo - a[d]) / delta, u1 = (hi - a[d]) / delta;
+      if (u0 > u1) std::swap(u0, u1);
+      t0 = std::max(t0, u0);
+      t1 = std::min(t1, u1);
+      if (t0 > t1) return false;
+    }
+    return true;
   }
   // Stored box i (2 m bounds), and whether two boxes overlap (closed intervals), as the queries test them.
   const double* box(std::size_t i) const { return &boxes_[i * 2 * m_]; }
