@@ -147,6 +147,34 @@ void compare(const Space& space, const GridND& g, const Chain& sk, int attempt, 
   }
 }
 
+// The up-front route of a fresh space `pre` on the same scene: precompute_increments throws iff some move between
+// cells of the set is special (the others were shown far from the shadow by compare), else every label is the
+// per-edge count.  True when it labelled.
+template <class Space>
+bool compare_up_front(Space& pre, const GridND& g, const Chain& sk, int attempt) {
+  const EdgeIncrements ref(sk, EdgeSignatureKind::Exact, attempt);
+  const ShadowCells& near = *pre.shadow_cells();
+  bool any_special = false;
+  for (std::uint32_t v = 0; v < g.size() && !any_special; ++v)
+    if (!g.occupied[v] && near.contains(v))
+      pre.for_each_move(v, [&](std::uint32_t u, double) {
+        any_special = any_special || (near.contains(u) && reference(ref, g.cell(v), g.cell(u)).special);
+      });
+  bool threw = false;
+  try {
+    pre.precompute_increments(2);
+  } catch (const DegenerateDirection&) {
+    threw = true;
+  } catch (const DegenerateGeometry&) {
+    threw = true;
+  }
+  EXPECT_EQ(threw, any_special) << "attempt " << attempt;
+  if (threw) return false;
+  std::size_t crossing = 0, special = 0, far = 0;
+  compare(pre, g, sk, attempt, &crossing, &special, &far);
+  return true;
+}
+
 // What the construction proves is stronger than what the labels need, and can be checked without any grid edge:
 // every cell whose centre lies within sqrt(D) of the closed shadow (an edge's length at most) is in the set.  The
 // distance is bounded above by sampling each simplex (barycentric steps of 1/32, the best t >= 0 for each sample),
@@ -223,30 +251,8 @@ TEST(ShadowCells, LabelsEqualThePerEdgeCountOnRandomGrids) {
         for (bool chebyshev : {true, false}) {
           const GridSpaceND space(g, sk, chebyshev, 1.0, attempt, EdgeSignatureKind::Exact);
           compare(space, *g, sk, attempt, &crossing, &special, &far);
-          // Up front: throws iff some edge at the set's cells is special (the others were shown far from the
-          // shadow above), else the same labels.
           GridSpaceND pre(g, sk, chebyshev, 1.0, attempt, EdgeSignatureKind::Exact);
-          const EdgeIncrements ref(sk, EdgeSignatureKind::Exact, attempt);
-          const ShadowCells& near = *pre.shadow_cells();
-          bool any_special = false;
-          for (std::uint32_t v = 0; v < g->size() && !any_special; ++v)
-            if (!g->occupied[v] && near.contains(v))
-              pre.for_each_move(v, [&](std::uint32_t u, double) {
-                any_special = any_special || (near.contains(u) && reference(ref, g->cell(v), g->cell(u)).special);
-              });
-          bool threw = false;
-          try {
-            pre.precompute_increments(2);
-          } catch (const DegenerateDirection&) {
-            threw = true;
-          } catch (const DegenerateGeometry&) {
-            threw = true;
-          }
-          EXPECT_EQ(threw, any_special);
-          if (!threw) {
-            std::size_t dummy = 0, dummy2 = 0, dummy3 = 0;
-            compare(pre, *g, sk, attempt, &dummy, &dummy2, &dummy3);
-          }
+          compare_up_front(pre, *g, sk, attempt);
           ++scenes;
         }
       }
@@ -270,30 +276,8 @@ TEST(ShadowCells, TimeGridLabelsEqualThePerEdgeCount) {
     for (int attempt : {0, 1, 3}) {
       const TimeGridSpace space(g, sk, 0.1, attempt, EdgeSignatureKind::Exact);
       compare(space, *g, sk, attempt, &crossing, &special, &far);
-      // Up front: throws iff some step between cells of the set is special, else the same labels.
       TimeGridSpace pre(g, sk, 0.1, attempt, EdgeSignatureKind::Exact);
-      const EdgeIncrements ref(sk, EdgeSignatureKind::Exact, attempt);
-      const ShadowCells& near = *pre.shadow_cells();
-      bool any_special = false;
-      for (std::uint32_t v = 0; v < g->size() && !any_special; ++v)
-        if (!g->occupied[v] && near.contains(v))
-          pre.for_each_move(v, [&](std::uint32_t u, double) {
-            any_special = any_special || (near.contains(u) && reference(ref, g->cell(v), g->cell(u)).special);
-          });
-      bool threw = false;
-      try {
-        pre.precompute_increments(2);
-      } catch (const DegenerateDirection&) {
-        threw = true;
-      } catch (const DegenerateGeometry&) {
-        threw = true;
-      }
-      EXPECT_EQ(threw, any_special) << "trial " << trial << " attempt " << attempt;
-      if (!threw) {
-        std::size_t dummy = 0, dummy2 = 0, dummy3 = 0;
-        compare(pre, *g, sk, attempt, &dummy, &dummy2, &dummy3);
-        ++up_front;
-      }
+      up_front += compare_up_front(pre, *g, sk, attempt) ? 1 : 0;
     }
   }
   EXPECT_GT(crossing, 100u);
