@@ -17,6 +17,7 @@
 
 #include "hsig/kernel/exact.hpp"
 #include "hsig/kernel/generators.hpp"
+#include "hsig/kernel/large_array.hpp"
 #include "hsig/search/cost_to_go.hpp"
 #include "hsig/search/detail/open_list.hpp"
 #include "hsig/search/grid_space_nd.hpp"
@@ -113,10 +114,12 @@ struct PlainAstar {
   // The cost of the goal state reached (infinity if none); `expanded` counts this run's expansions.
   template <class Space, class AtGoal>
   double run(const Space& space, std::uint32_t s, std::uint32_t t, AtGoal at_goal) {
-    return run(space, s, at_goal, [&](std::uint32_t u) { return space.heuristic(u, t); });
+    return run(
+        space, s, at_goal, [&](std::uint32_t u) { return space.heuristic(u, t); }, true);
   }
+  // The same with another heuristic; space_heuristic: it is the space's (whose entries are then prefetched).
   template <class Space, class AtGoal, class Heuristic>
-  double run(const Space& space, std::uint32_t s, AtGoal at_goal, Heuristic heuristic) {
+  double run(const Space& space, std::uint32_t s, AtGoal at_goal, Heuristic heuristic, bool space_heuristic = false) {
     expanded = 0;
     double cost = std::numeric_limits<double>::infinity();
     detail::RadixOpenList open;
@@ -134,14 +137,28 @@ struct PlainAstar {
         cost = g[v];
         break;
       }
-      space.for_each_move(v, [&](std::uint32_t u, double c) {
-        const double gu = g[v] + c;
-        if (gu < g[u]) {
-          if (g[u] == std::numeric_limits<double>::infinity()) touched.push_back(u);
-          g[u] = gu;
-          open.push({gu + heuristic(u), static_cast<float>(gu), u});
+      // The moves gathered first and their g (and the heuristic's entry) prefetched, as the lifted search does
+      // with its states, so that both searches overlap their memory accesses alike.
+      std::size_t batch_size = 0;
+      auto flush = [&] {
+        for (std::size_t i = 0; i < batch_size; ++i) {
+          const auto [u, c] = batch[i];
+          const double gu = g[v] + c;
+          if (gu < g[u]) {
+            if (g[u] == std::numeric_limits<double>::infinity()) touched.push_back(u);
+            g[u] = gu;
+            open.push({gu + heuristic(u), static_cast<float>(gu), u});
+          }
         }
+        batch_size = 0;
+      };
+      space.for_each_move(v, [&](std::uint32_t u, double c) {
+        kernel::prefetch(&g[u]);
+        if (space_heuristic) hsig::search::detail::prefetch_heuristic(space, u);
+        batch[batch_size++] = {u, c};
+        if (batch_size == std::size(batch)) flush();
       });
+      flush();
     }
     for (auto v : touched) g[v] = std::numeric_limits<double>::infinity(), closed[v] = 0;
     touched.clear();
@@ -150,6 +167,7 @@ struct PlainAstar {
   std::vector<double> g;
   std::vector<std::uint8_t> closed;
   std::vector<std::uint32_t> touched;
+  std::pair<std::uint32_t, double> batch[32];  // moves gathered before they are relaxed, as in the lifted search
   std::size_t expanded = 0;
 };
 

@@ -10,6 +10,7 @@
 #include "hsig/io/chain_json.hpp"
 #include "hsig/io/map2d.hpp"
 #include "hsig/io/roadmap_graph.hpp"
+#include "hsig/kernel/generators.hpp"
 #include "hsig/search/graph_space.hpp"
 #include "hsig/search/grid_space_2d.hpp"
 #include "hsig/search/lifted_astar.hpp"
@@ -151,4 +152,51 @@ TEST(GraphSpace, AnyBglGraphWithItsOwnVertexStorageIsASpace) {
   boost::put(boost::edge_weight, *bad, *boost::edges(*bad).first, 0.0);
   EXPECT_THROW(Space(bad, boost::get(boost::edge_weight, *bad), boost::get(boost::vertex_name, *bad), 2, skeleton),
                InputError);
+}
+
+TEST(LiftedSearch, VerticesOfHighDegreeRelaxEveryMove) {
+  // The search gathers a vertex's moves in batches before it looks their states up; a vertex with more moves than
+  // a batch must still have every one relaxed.  A star in the plane: start (-2, 0) and goal (2, 0) each joined to
+  // 100 middle vertices (0, y) on both sides of a point obstacle at the origin.  The three best classes, by
+  // elementary geometry: over y = 1 (2 sqrt 5), under y = -1.5 (2 x 2.5), and once around the obstacle: over,
+  // back under through the goal and the start, over again (4 sqrt 5 + 5; going under twice costs 2 sqrt 5 + 10).
+  // The moves that make them are the start's first and last and the goal's 51st: the first batch, the last
+  // (partial) one and one in between.
+  using Graph = boost::adjacency_list<boost::vecS, boost::vecS, boost::undirectedS, std::array<double, 2>,
+                                      boost::property<boost::edge_weight_t, double>>;
+  auto g = std::make_shared<Graph>();
+  const auto start = boost::add_vertex({-2.0, 0.0}, *g), goal = boost::add_vertex({2.0, 0.0}, *g);
+  std::vector<Graph::vertex_descriptor> over, under;  // y = 1, 2, ..., 50 and y = -1.5, -2.5, ..., -50.5
+  for (int i = 0; i < 50; ++i) over.push_back(boost::add_vertex({0.0, 1.0 + i}, *g));
+  for (int i = 0; i < 50; ++i) under.push_back(boost::add_vertex({0.0, -1.5 - i}, *g));
+  auto join = [&](Graph::vertex_descriptor a, Graph::vertex_descriptor m) {
+    boost::add_edge(a, m, std::hypot(2.0, (*g)[m][1]), *g);
+  };
+  join(start, over[0]);  // the start's moves: over y = 1 first, under y = -1.5 last
+  for (int i = 1; i < 50; ++i) join(start, over[i]), join(start, under[i]);
+  join(start, under[0]);
+  for (int i = 49; i >= 0; --i) join(goal, over[i]);  // the goal's: under y = -1.5 51st
+  for (int i = 0; i < 50; ++i) join(goal, under[i]);
+  ASSERT_EQ(boost::out_degree(start, *g), 100u);
+  ASSERT_EQ(boost::out_degree(goal, *g), 100u);
+  Chain skeleton;
+  skeleton.dimension = 2;
+  skeleton.components.push_back(point_cycle(Eigen::Vector2d(0, 0)));
+  using Space = GraphSpace<Graph, boost::property_map<Graph, boost::edge_weight_t>::type,
+                           boost::property_map<Graph, boost::vertex_bundle_t>::type>;
+  // Shadow direction 1: direction 0 runs along the middles' line x = 0 through the obstacle.
+  const Space space(g, boost::get(boost::edge_weight, *g), boost::get(boost::vertex_bundle, *g), 2, skeleton, 1);
+  ClassQuery q;
+  q.k = 3;
+  const auto r = lifted_astar(space, static_cast<std::uint32_t>(start), static_cast<std::uint32_t>(goal), q);
+  ASSERT_EQ(r.classes.size(), 3u);
+  const double over_cost = 2 * std::sqrt(5.0), under_cost = 5.0;
+  EXPECT_NEAR(r.classes[0].cost, over_cost, 1e-12);
+  EXPECT_NEAR(r.classes[1].cost, under_cost, 1e-12);
+  EXPECT_NEAR(r.classes[2].cost, 2 * over_cost + under_cost, 1e-12);
+  const auto s = static_cast<std::uint32_t>(start), t = static_cast<std::uint32_t>(goal);
+  const auto a = static_cast<std::uint32_t>(over[0]), b = static_cast<std::uint32_t>(under[0]);
+  EXPECT_EQ(r.classes[0].path, (std::vector<std::uint32_t>{s, a, t}));
+  EXPECT_EQ(r.classes[1].path, (std::vector<std::uint32_t>{s, b, t}));
+  EXPECT_EQ(r.classes[2].path, (std::vector<std::uint32_t>{s, a, t, b, s, a, t}));
 }

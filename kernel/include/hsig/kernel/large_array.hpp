@@ -3,7 +3,8 @@
 // array of hundreds of MB takes 512 times fewer page faults and reading it scattered fewer TLB misses; smaller ones
 // go to operator new.  The hsig program does the same for every large block by replacing operator new
 // (tools/large_blocks.cpp), which a library must not do: this allocator gives the libraries' own large arrays those
-// pages in any program that links them (users' experiments, the benchmarks).
+// pages in any program that links them (users' experiments, the benchmarks).  Also: a prefetch hint for reads
+// scattered over such arrays.
 #pragma once
 
 #include <cstddef>
@@ -17,6 +18,16 @@
 #endif
 
 namespace hsig::kernel {
+
+/// Starts fetching the cache line of `p` for a read soon (a hint: no effect on results; nothing where the compiler
+/// has no prefetch builtin).
+inline void prefetch(const void* p) {
+#if defined(__GNUC__) || defined(__clang__)
+  __builtin_prefetch(p);
+#else
+  (void)p;
+#endif
+}
 
 /// A std::allocator replacement (stateless, all instances equal) for large arrays, as described above.
 template <class T>

@@ -194,6 +194,10 @@ class CollapsedSpace {
   void set_cost_to_go(CostToGo h) { cost_to_go_ = std::move(h); }
   /// Space concept: the cost-to-go table's entry, or 0 without one.
   double heuristic(Vertex v, Vertex) const { return cost_to_go_ ? (*cost_to_go_)[v] : 0.0; }
+  /// Space concept: starts fetching v's cost-to-go entry, when a table is installed.
+  void prefetch_heuristic(Vertex v) const {
+    if (cost_to_go_) kernel::prefetch(cost_to_go_->data() + v);
+  }
   /// Space concept: labels every edge of the base now (when the base can).
   void precompute_increments(int threads) {
     if constexpr (has_precompute_increments<Base>::value) base_->precompute_increments(threads);

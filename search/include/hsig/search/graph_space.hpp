@@ -138,6 +138,10 @@ class GraphSpace {
     if (cost_to_go_) return (*cost_to_go_)[v];
     return scale_ * (coords_.col(v) - coords_.col(goal)).norm();
   }
+  /// Space concept: starts fetching v's cost-to-go entry, when a table is installed.
+  void prefetch_heuristic(Vertex v) const {
+    if (cost_to_go_) kernel::prefetch(cost_to_go_->data() + v);
+  }
 
  private:
   struct Arc {

@@ -91,6 +91,10 @@ class GridSpace2D {
     if (!eight_) return (dx + dy) * resolution_;
     return (std::max(dx, dy) + (M_SQRT2 - 1.0) * std::min(dx, dy)) * resolution_;
   }
+  /// Space concept: starts fetching v's cost-to-go entry, when a table is installed.
+  void prefetch_heuristic(Vertex v) const {
+    if (cost_to_go_) kernel::prefetch(cost_to_go_->data() + v);
+  }
 
  private:
   std::shared_ptr<const kernel::Grid2D> grid_;

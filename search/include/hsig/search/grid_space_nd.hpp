@@ -15,6 +15,7 @@
 
 #include "hsig/kernel/chain.hpp"
 #include "hsig/kernel/grid.hpp"
+#include "hsig/kernel/large_array.hpp"
 #include "hsig/search/attempts.hpp"
 #include "hsig/search/cost_to_go.hpp"
 #include "hsig/search/detail/edge_label_store.hpp"
@@ -162,6 +163,10 @@ class GridSpaceND {
   /// Manhattan) times the resolution.
   double heuristic(Vertex v, Vertex goal) const {
     return cost_to_go_data_ ? cost_to_go_data_[v] : free_grid_cost(v, goal);
+  }
+  /// Space concept: starts fetching v's entry of the cost-to-go (the search asks for it a few moves later).
+  void prefetch_heuristic(Vertex v) const {
+    if (cost_to_go_data_) kernel::prefetch(cost_to_go_data_ + v);
   }
 
  private:

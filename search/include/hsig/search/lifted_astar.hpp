@@ -141,6 +141,16 @@ SearchResult<typename Space::Vertex> lifted_astar(const Space& space, typename S
     return id;
   };
 
+  // A batch of moves out of the vertex being expanded (see the neighbour loop).
+  struct Move {
+    Vertex u;
+    double cost;
+    std::uint32_t inc;
+  };
+  constexpr unsigned kBatch = 32;
+  Move batch[kBatch];
+  unsigned batch_size = 0;
+
   result.stop = StopReason::Exhausted;
   const double h0 = space.heuristic(start, goal);
   if (!std::isfinite(h0) || h0 > cost_bound) {
@@ -224,12 +234,17 @@ SearchResult<typename Space::Vertex> lifted_astar(const Space& space, typename S
       // Goal states are expanded too: a class may need paths through the goal (on a ring roadmap every class
       // but the two direct ones winds past it).
     }
+    // The moves are gathered in batches before any is looked up, so that the heads, links and nodes of a batch's
+    // states are fetched from memory together (prefetched in two rounds: the heads, then what they point to)
+    // instead of one dependent miss after another; they are then taken in the order the space gave them, as if
+    // one at a time.
     bool full = false;
-    space.for_each_neighbor(v, [&](Vertex u, double cost, std::uint32_t inc) {
+    auto relax = [&](const Move& m) {
       if (full) return;
-      const std::uint32_t s2 = inc ? table.apply(sig, inc) : sig;
+      const Vertex u = m.u;
+      const std::uint32_t s2 = m.inc ? table.apply(sig, m.inc) : sig;
       if (s2 >= 0x80000000u) throw std::length_error("too many homology signatures (2^31)");
-      const double g2 = g + cost;
+      const double g2 = g + m.cost;
       // An existing state first: most moves reach one that is closed or no cheaper, and need no heuristic.
       unsigned chain_length;
       std::uint32_t id = find_state(u, s2, &chain_length);
@@ -253,7 +268,28 @@ SearchResult<typename Space::Vertex> lifted_astar(const Space& space, typename S
       ++result.generated;
       open.push({g2 + w * hv, static_cast<float>(g2), id});
       peak_open = std::max(peak_open, open.size());
+    };
+    auto flush = [&] {
+      if (use_chains) {
+        for (unsigned i = 0; i < batch_size; ++i) {
+          const std::uint32_t h = chains.head(static_cast<std::uint32_t>(batch[i].u));
+          if (h != kNone) {
+            kernel::prefetch(&links[h]);
+            kernel::prefetch(&nodes[h]);
+          }
+        }
+      }
+      for (unsigned i = 0; i < batch_size; ++i) detail::prefetch_heuristic(space, batch[i].u);
+      for (unsigned i = 0; i < batch_size; ++i) relax(batch[i]);
+      batch_size = 0;
+    };
+    batch_size = 0;
+    space.for_each_neighbor(v, [&](Vertex u, double cost, std::uint32_t inc) {
+      if (use_chains) kernel::prefetch(&chains.head(static_cast<std::uint32_t>(u)));
+      batch[batch_size++] = Move{u, cost, inc};
+      if (batch_size == kBatch) flush();
     });
+    flush();
     if (full) {
       result.stop = StopReason::MaxStates;
       break;

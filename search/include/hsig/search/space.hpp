@@ -19,6 +19,8 @@
 //                                              its signature is compared                         (default: 0)
 //   s.symmetric_moves() -> bool                every move's reverse is a move of the same cost: the exact
 //                                              heuristic runs in place                        (default: false)
+//   s.prefetch_heuristic(v)                    a hint that heuristic(v, goal) is asked soon: a table heuristic
+//                                              starts fetching v's entry                        (default: nothing)
 //   s.set_cost_to_go(CostToGo)                 installs the exact cost-to-go as the heuristic
 //   s.precompute_increments(int threads)       labels every edge up front
 #pragma once
@@ -94,6 +96,12 @@ template <class S>
 struct has_symmetric_moves<S, std::void_t<decltype(static_cast<bool>(std::declval<const S&>().symmetric_moves()))>>
     : std::true_type {};
 template <class S, class = void>
+struct has_prefetch_heuristic : std::false_type {};
+template <class S>
+struct has_prefetch_heuristic<
+    S, std::void_t<decltype(std::declval<const S&>().prefetch_heuristic(std::declval<typename S::Vertex>()))>>
+    : std::true_type {};
+template <class S, class = void>
 struct has_precompute_increments : std::false_type {};
 template <class S>
 struct has_precompute_increments<S, std::void_t<decltype(std::declval<S&>().precompute_increments(1))>>
@@ -146,6 +154,10 @@ std::uint32_t goal_increment(const S& s, V v) {
     return s.goal_increment(v);
   else
     return 0;
+}
+template <class S, class V>
+void prefetch_heuristic(const S& s, V v) {
+  if constexpr (has_prefetch_heuristic<S>::value) s.prefetch_heuristic(v);
 }
 template <class S>
 bool symmetric_moves(const S& s) {
