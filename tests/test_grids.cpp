@@ -1,5 +1,6 @@
 // Bit-packed occupancy (kernel::BitVector) and the grid spaces' moves read from it: every bit operation against a
-// byte per bit, and every cell's moves against the box rule (DESIGN.md §4) enumerated from coordinates alone.
+// byte per bit, and every cell's moves against the box rule (DESIGN.md §4) enumerated from coordinates alone; the
+// heuristics' division by multiplication (kernel::FixedDivisor) against the division instruction.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -10,6 +11,7 @@
 #include <tuple>
 
 #include "hsig/kernel/bit_vector.hpp"
+#include "hsig/kernel/fixed_divisor.hpp"
 #include "hsig/kernel/large_array.hpp"
 #include "hsig/search/cost_to_go.hpp"
 #include "hsig/search/grid_space_nd.hpp"
@@ -46,6 +48,32 @@ TEST(LargeArray, KeepsItsContentsAcrossTheThresholdAndAlignsLargeBuffers) {
   for (std::size_t i = 0; i < b.size(); ++i) ASSERT_EQ(b[i], a[i]) << i;
   LargeArray<std::uint8_t> zeros(Alloc::kThreshold + 1, 0);  // a fill of the mapped pages
   EXPECT_EQ(std::count(zeros.begin(), zeros.end(), 0), static_cast<std::ptrdiff_t>(zeros.size()));
+}
+
+TEST(FixedDivisor, EqualsTheDivisionInstruction) {
+  // Divisors at and around the edge cases (1, powers of two, 2^32 - 1, the grids' sides) and random ones, each
+  // against numerators at the ends of the range, around multiples of the divisor and random.
+  std::mt19937_64 rng(7);
+  std::vector<std::uint32_t> divisors = {
+      1,   2,    3,    5,     7,     63,    64,          65,          127,         128,         129,        255,
+      256, 1000, 4096, 65535, 65536, 65537, 0x7FFFFFFFu, 0x80000000u, 0x80000001u, 0xFFFFFFFEu, 0xFFFFFFFFu};
+  for (int i = 0; i < 200; ++i) divisors.push_back(static_cast<std::uint32_t>(rng() >> (32 + rng() % 32)) | 1u);
+  for (const std::uint32_t d : divisors) {
+    const FixedDivisor f(d);
+    ASSERT_EQ(f.divisor(), d);
+    std::vector<std::uint32_t> as = {0, 1, 2, d - 1, d, d + 1, 0x7FFFFFFFu, 0x80000000u, 0xFFFFFFFEu, 0xFFFFFFFFu};
+    for (std::uint64_t k : {std::uint64_t{2}, std::uint64_t{3}, std::uint64_t{0xFFFFFFFFu} / d})
+      for (const std::int64_t off : {-1, 0, 1}) {
+        const std::int64_t a = static_cast<std::int64_t>(k * d) + off;
+        if (a >= 0 && a <= 0xFFFFFFFFll) as.push_back(static_cast<std::uint32_t>(a));
+      }
+    for (int i = 0; i < 200; ++i) as.push_back(static_cast<std::uint32_t>(rng()));
+    for (const std::uint32_t a : as) {
+      ASSERT_EQ(f.quotient(a), a / d) << a << " / " << d;
+      ASSERT_EQ(f.remainder(a), a % d) << a << " % " << d;
+    }
+  }
+  EXPECT_EQ(FixedDivisor(0).divisor(), 1u);  // 0 is taken as 1, not a division by zero
 }
 
 TEST(BitVector, AgreesWithABytePerBit) {
@@ -198,6 +226,22 @@ TEST(GridMoves, EveryCellsMovesFollowTheBoxRule) {
       }
 }
 
+TEST(GridMoves, TimeGridsOfMoreThanEightSpatialAxesAreRefused) {
+  // The heuristic and the moves keep per-axis arrays of kMaxGridDimensions spatial axes: a ninth is refused by
+  // name, not written past them.
+  GridND g;
+  g.shape.assign(kMaxGridDimensions + 2, 2);  // 9 spatial axes and time
+  g.occupied.assign(g.size(), 0);
+  Chain skeleton;
+  skeleton.dimension = kMaxGridDimensions + 2;
+  try {
+    TimeGridSpace(std::make_shared<const GridND>(g), skeleton, 0.1, 1);
+    FAIL() << "a time grid of 9 spatial axes was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("at most 8 spatial axes, not 9"), std::string::npos) << e.what();
+  }
+}
+
 TEST(GridMoves, EveryTimeStepFollowsTheBoxRuleAtBothTimes) {
   const std::vector<std::vector<int>> shapes = {{8, 6, 5}, {66, 3, 4}, {5, 4, 3, 4}};
   unsigned seed = 100;
@@ -256,6 +300,41 @@ TEST(GridHeuristics, OctileAndTimeCostAreConsistentAndBelowTheCostToGo) {
   for (const double time_cost : {0.0, 0.1, 2.0}) {
     TimeGridSpace space(gt, no_skeleton(4), time_cost, 1);
     expect_consistent_and_admissible(space, space.vertex({3, 3, 2, 0}), "space-time grid");
+  }
+}
+
+TEST(GridHeuristics, EqualTheCostToGoWithoutObstacles) {
+  // On a grid without obstacles the octile (all moves) and Manhattan (axis moves) distances are the shortest path
+  // lengths themselves, and on a time grid the shortest spatial path also takes the fewest steps: each heuristic
+  // must equal the exact cost-to-go (a Dijkstra) wherever the goal is reachable, in 2 to 4 dimensions.
+  auto check = [](const auto& space, std::uint32_t goal, const std::string& what) {
+    const CostToGo exact = exact_cost_to_go(space, goal);
+    std::size_t reachable = 0;
+    for (std::uint32_t v = 0; v < space.vertex_count(); ++v) {
+      if (!std::isfinite((*exact)[v])) continue;
+      ++reachable;
+      ASSERT_NEAR(space.heuristic(v, goal), (*exact)[v], 1e-9) << what << ": vertex " << v;
+    }
+    EXPECT_GT(reachable, space.vertex_count() / 2) << what;
+  };
+  for (const std::vector<int>& shape : {std::vector<int>{7, 5}, {6, 5, 4}, {5, 4, 3, 4}}) {
+    auto g = std::make_shared<GridND>();
+    g->shape = shape;
+    g->occupied.assign(g->size(), false);
+    const int D = static_cast<int>(shape.size());
+    std::vector<int> goal(shape.size());
+    for (int d = 0; d < D; ++d) goal[d] = shape[d] / 3;
+    for (const bool chebyshev : {true, false}) {
+      GridSpaceND space(g, no_skeleton(D), chebyshev, 0.5);
+      check(space, space.vertex(goal), std::to_string(D) + "-D, " + (chebyshev ? "all moves" : "axis moves"));
+    }
+  }
+  auto gt = std::make_shared<GridND>();
+  gt->shape = {6, 5, 4, 8};  // x, y, z, t
+  gt->occupied.assign(gt->size(), false);
+  for (const double time_cost : {0.0, 0.1, 2.0}) {
+    TimeGridSpace space(gt, no_skeleton(4), time_cost, 1);
+    check(space, space.vertex({1, 3, 2, 0}), "space-time grid, time cost " + std::to_string(time_cost));
   }
 }
 

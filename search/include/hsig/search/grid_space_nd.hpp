@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "hsig/kernel/chain.hpp"
+#include "hsig/kernel/fixed_divisor.hpp"
 #include "hsig/kernel/grid.hpp"
 #include "hsig/kernel/large_array.hpp"
 #include "hsig/search/attempts.hpp"
@@ -53,10 +54,10 @@ struct MoveOffsets {
 /// The index offsets of `moves` on a grid of `shape`.
 MoveOffsets move_offsets(const GridMoves& moves, const std::vector<int>& shape);
 
-/// The length of the shortest path between two cells `diff` apart (absolute differences, one per axis; reordered in
-/// place) on an obstacle-free grid of `D` axes: with all moves the D-dimensional octile distance — the differences
-/// sorted d_1 >= ... >= d_D cost sum_k d_k (sqrt(k) - sqrt(k - 1)) — and with axis moves the Manhattan one.  Both
-/// are shortest-path metrics, so heuristics built on them are admissible and consistent.
+/// The length of the shortest path between two cells `diff` apart (absolute differences, one per axis; may be
+/// reordered in place) on an obstacle-free grid of `D` axes: with all moves the D-dimensional octile distance — the
+/// differences sorted d_1 >= ... >= d_D cost sum_k d_k (sqrt(k) - sqrt(k - 1)) — and with axis moves the Manhattan one.
+/// Both are shortest-path metrics, so heuristics built on them are admissible and consistent.
 inline double free_grid_distance(int* diff, int D, bool chebyshev) {
   // sqrt(k + 1) - sqrt(k): the octile distance's weights.
   static constexpr double kOctileStep[kernel::kMaxGridDimensions] = {1.0,
@@ -70,6 +71,16 @@ inline double free_grid_distance(int* diff, int D, bool chebyshev) {
   double h = 0;
   if (!chebyshev) {
     for (int d = 0; d < D; ++d) h += diff[d];
+    return h;
+  }
+  if (D == 3) {
+    // Sorted by min and max, without the sort's swaps: their 4-byte stores reloaded as 8-byte pairs stalled on store
+    // forwarding (a third of plain A*'s time with this heuristic).  The same sum in the same order as below.
+    const int hi = std::max({diff[0], diff[1], diff[2]}), lo = std::min({diff[0], diff[1], diff[2]});
+    const int mid = diff[0] + diff[1] + diff[2] - hi - lo;
+    h += hi * kOctileStep[0];
+    h += mid * kOctileStep[1];
+    h += lo * kOctileStep[2];
     return h;
   }
   for (int i = 1; i < D; ++i)  // insertion sort, largest first: D <= 8
@@ -174,13 +185,12 @@ class GridSpaceND {
   // the table lookup inlines into the search's loop.
   double free_grid_cost(Vertex v, Vertex goal) const {
     int diff[kernel::kMaxGridDimensions];
-    std::uint64_t a = v, b = goal;
+    std::uint32_t a = v, b = goal;
     const int D = dims();
     for (int d = 0; d < D; ++d) {
-      const auto n = static_cast<std::uint64_t>(grid_->shape[d]);
-      diff[d] = std::abs(static_cast<int>(a % n) - static_cast<int>(b % n));
-      a /= n;
-      b /= n;
+      diff[d] = std::abs(static_cast<int>(axis_[d].remainder(a)) - static_cast<int>(axis_[d].remainder(b)));
+      a = axis_[d].quotient(a);
+      b = axis_[d].quotient(b);
     }
     return free_grid_distance(diff, D, chebyshev_) * resolution_;
   }
@@ -194,10 +204,10 @@ class GridSpaceND {
     int c[kernel::kMaxGridDimensions];
     bool interior = true;
     {
-      std::uint64_t r = v;
+      std::uint32_t r = v;
       for (int d = 0; d < D; ++d) {
-        c[d] = static_cast<int>(r % static_cast<std::uint64_t>(grid_->shape[d]));
-        r /= static_cast<std::uint64_t>(grid_->shape[d]);
+        c[d] = static_cast<int>(axis_[d].remainder(r));
+        r = axis_[d].quotient(r);
         interior = interior && c[d] > 0 && c[d] + 1 < grid_->shape[d];
       }
     }
@@ -240,6 +250,7 @@ class GridSpaceND {
   void label_near_moves(Vertex v, Wanted&& wanted, Emit&& emit) const;
 
   std::shared_ptr<const kernel::GridND> grid_;
+  kernel::FixedDivisor axis_[kernel::kMaxGridDimensions];  // the sides, to split ids into coordinates
   bool chebyshev_ = true;
   mutable SignatureTable table_;
   EdgeIncrements edges_;
