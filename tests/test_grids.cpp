@@ -1,6 +1,6 @@
 // Bit-packed occupancy (kernel::BitVector) and the grid spaces' moves read from it: every bit operation against a
 // byte per bit, and every cell's moves against the box rule (DESIGN.md §4) enumerated from coordinates alone; the
-// heuristics' division by multiplication (kernel::FixedDivisor) against the division instruction.
+// grids' heuristics against the exact cost-to-go.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -11,7 +11,6 @@
 #include <tuple>
 
 #include "hsig/kernel/bit_vector.hpp"
-#include "hsig/kernel/fixed_divisor.hpp"
 #include "hsig/kernel/large_array.hpp"
 #include "hsig/search/cost_to_go.hpp"
 #include "hsig/search/grid_space_nd.hpp"
@@ -48,32 +47,6 @@ TEST(LargeArray, KeepsItsContentsAcrossTheThresholdAndAlignsLargeBuffers) {
   for (std::size_t i = 0; i < b.size(); ++i) ASSERT_EQ(b[i], a[i]) << i;
   LargeArray<std::uint8_t> zeros(Alloc::kThreshold + 1, 0);  // a fill of the mapped pages
   EXPECT_EQ(std::count(zeros.begin(), zeros.end(), 0), static_cast<std::ptrdiff_t>(zeros.size()));
-}
-
-TEST(FixedDivisor, EqualsTheDivisionInstruction) {
-  // Divisors at and around the edge cases (1, powers of two, 2^32 - 1, the grids' sides) and random ones, each
-  // against numerators at the ends of the range, around multiples of the divisor and random.
-  std::mt19937_64 rng(7);
-  std::vector<std::uint32_t> divisors = {
-      1,   2,    3,    5,     7,     63,    64,          65,          127,         128,         129,        255,
-      256, 1000, 4096, 65535, 65536, 65537, 0x7FFFFFFFu, 0x80000000u, 0x80000001u, 0xFFFFFFFEu, 0xFFFFFFFFu};
-  for (int i = 0; i < 200; ++i) divisors.push_back(static_cast<std::uint32_t>(rng() >> (32 + rng() % 32)) | 1u);
-  for (const std::uint32_t d : divisors) {
-    const FixedDivisor f(d);
-    ASSERT_EQ(f.divisor(), d);
-    std::vector<std::uint32_t> as = {0, 1, 2, d - 1, d, d + 1, 0x7FFFFFFFu, 0x80000000u, 0xFFFFFFFEu, 0xFFFFFFFFu};
-    for (std::uint64_t k : {std::uint64_t{2}, std::uint64_t{3}, std::uint64_t{0xFFFFFFFFu} / d})
-      for (const std::int64_t off : {-1, 0, 1}) {
-        const std::int64_t a = static_cast<std::int64_t>(k * d) + off;
-        if (a >= 0 && a <= 0xFFFFFFFFll) as.push_back(static_cast<std::uint32_t>(a));
-      }
-    for (int i = 0; i < 200; ++i) as.push_back(static_cast<std::uint32_t>(rng()));
-    for (const std::uint32_t a : as) {
-      ASSERT_EQ(f.quotient(a), a / d) << a << " / " << d;
-      ASSERT_EQ(f.remainder(a), a % d) << a << " % " << d;
-    }
-  }
-  EXPECT_EQ(FixedDivisor(0).divisor(), 1u);  // 0 is taken as 1, not a division by zero
 }
 
 TEST(BitVector, AgreesWithABytePerBit) {

@@ -20,7 +20,6 @@ TimeGridSpace::TimeGridSpace(std::shared_ptr<const kernel::GridND> grid, const k
   if (S > kernel::kMaxGridDimensions)
     throw kernel::InputError("time grids have at most " + std::to_string(kernel::kMaxGridDimensions) +
                              " spatial axes, not " + std::to_string(S));
-  for (int d = 0; d < D; ++d) axis_[d] = kernel::FixedDivisor(static_cast<std::uint32_t>(grid_->shape[d]));
   if (skeleton.dimension != D)
     throw kernel::InputError("the skeleton is in R^" + std::to_string(skeleton.dimension) +
                              " but the space-time grid is " + std::to_string(D) + "-dimensional");

@@ -14,7 +14,6 @@
 #include <vector>
 
 #include "hsig/kernel/chain.hpp"
-#include "hsig/kernel/fixed_divisor.hpp"
 #include "hsig/kernel/grid.hpp"
 #include "hsig/kernel/large_array.hpp"
 #include "hsig/search/attempts.hpp"
@@ -185,12 +184,13 @@ class GridSpaceND {
   // the table lookup inlines into the search's loop.
   double free_grid_cost(Vertex v, Vertex goal) const {
     int diff[kernel::kMaxGridDimensions];
-    std::uint32_t a = v, b = goal;
+    std::uint64_t a = v, b = goal;
     const int D = dims();
     for (int d = 0; d < D; ++d) {
-      diff[d] = std::abs(static_cast<int>(axis_[d].remainder(a)) - static_cast<int>(axis_[d].remainder(b)));
-      a = axis_[d].quotient(a);
-      b = axis_[d].quotient(b);
+      const auto n = static_cast<std::uint64_t>(grid_->shape[d]);
+      diff[d] = std::abs(static_cast<int>(a % n) - static_cast<int>(b % n));
+      a /= n;
+      b /= n;
     }
     return free_grid_distance(diff, D, chebyshev_) * resolution_;
   }
@@ -204,10 +204,10 @@ class GridSpaceND {
     int c[kernel::kMaxGridDimensions];
     bool interior = true;
     {
-      std::uint32_t r = v;
+      std::uint64_t r = v;
       for (int d = 0; d < D; ++d) {
-        c[d] = static_cast<int>(axis_[d].remainder(r));
-        r = axis_[d].quotient(r);
+        c[d] = static_cast<int>(r % static_cast<std::uint64_t>(grid_->shape[d]));
+        r /= static_cast<std::uint64_t>(grid_->shape[d]);
         interior = interior && c[d] > 0 && c[d] + 1 < grid_->shape[d];
       }
     }
@@ -250,7 +250,6 @@ class GridSpaceND {
   void label_near_moves(Vertex v, Wanted&& wanted, Emit&& emit) const;
 
   std::shared_ptr<const kernel::GridND> grid_;
-  kernel::FixedDivisor axis_[kernel::kMaxGridDimensions];  // the sides, to split ids into coordinates
   bool chebyshev_ = true;
   mutable SignatureTable table_;
   EdgeIncrements edges_;

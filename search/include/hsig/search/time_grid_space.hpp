@@ -13,7 +13,6 @@
 #include <vector>
 
 #include "hsig/kernel/chain.hpp"
-#include "hsig/kernel/fixed_divisor.hpp"
 #include "hsig/kernel/grid.hpp"
 #include "hsig/search/attempts.hpp"
 #include "hsig/search/cost_to_go.hpp"
@@ -81,14 +80,15 @@ class TimeGridSpace {
   double heuristic(Vertex v, Vertex goal) const {
     if (cost_to_go_) return (*cost_to_go_)[v];
     int diff[kernel::kMaxGridDimensions];
-    std::uint32_t a = v, b = goal;
+    std::uint64_t a = v, b = goal;
     const int S = dims() - 1;
     int cheb = 0;
     for (int d = 0; d < S; ++d) {
-      diff[d] = std::abs(static_cast<int>(axis_[d].remainder(a)) - static_cast<int>(axis_[d].remainder(b)));
+      const auto n = static_cast<std::uint64_t>(grid_->shape[d]);
+      diff[d] = std::abs(static_cast<int>(a % n) - static_cast<int>(b % n));
       cheb = std::max(cheb, diff[d]);
-      a = axis_[d].quotient(a);
-      b = axis_[d].quotient(b);
+      a /= n;
+      b /= n;
     }
     return free_grid_distance(diff, S, true) + time_cost_ * cheb;
   }
@@ -107,10 +107,11 @@ class TimeGridSpace {
     const int D = dims(), S = D - 1;
     int c[kernel::kMaxGridDimensions + 1] = {};
     bool interior = true;
-    std::uint32_t r = v;
+    std::uint64_t r = v;
     for (int d = 0; d < D; ++d) {
-      c[d] = static_cast<int>(axis_[d].remainder(r));
-      r = axis_[d].quotient(r);
+      const auto n = static_cast<std::uint64_t>(grid_->shape[d]);
+      c[d] = static_cast<int>(r % n);
+      r /= n;
       if (d < S) interior = interior && c[d] > 0 && c[d] + 1 < grid_->shape[d];
     }
     if (c[S] + 1 >= grid_->shape[S]) return;
@@ -152,7 +153,6 @@ class TimeGridSpace {
   void label_near_steps(Vertex v, Wanted&& wanted, Emit&& emit) const;
 
   std::shared_ptr<const kernel::GridND> grid_;
-  kernel::FixedDivisor axis_[kernel::kMaxGridDimensions + 1];  // the sides, to split ids into coordinates
   mutable SignatureTable table_;
   EdgeIncrements edges_;
   double time_cost_;
