@@ -107,8 +107,8 @@ const Scene& scene(int n) {
 const int kSides[] = {64, 128, 256};
 
 // Plain A* on a space's moves (no signatures) to the first state at_goal(v) accepts, with the space's heuristic and
-// the radix open list, as the lifted search has them; g and the closed flags are allocated once, and after each run
-// only the vertices it touched are reset.
+// the radix open list, as the lifted search has them; g, the closed flags and the open list are allocated once, and
+// after each run only the vertices it touched are reset (so a short run's time is its expansions', not set-up).
 struct PlainAstar {
   explicit PlainAstar(std::size_t n) : g(n, std::numeric_limits<double>::infinity()), closed(n, 0) {}
   // The cost of the goal state reached (infinity if none); `expanded` counts this run's expansions.
@@ -122,7 +122,7 @@ struct PlainAstar {
   double run(const Space& space, std::uint32_t s, AtGoal at_goal, Heuristic heuristic, bool space_heuristic = false) {
     expanded = 0;
     double cost = std::numeric_limits<double>::infinity();
-    detail::RadixOpenList open;
+    open.clear();  // its buckets' capacity kept from the last run: no allocation in a run's time
     g[s] = 0;
     touched.push_back(s);
     open.push({heuristic(s), 0.0f, s});
@@ -167,6 +167,7 @@ struct PlainAstar {
   std::vector<double> g;
   std::vector<std::uint8_t> closed;
   std::vector<std::uint32_t> touched;
+  detail::RadixOpenList open;
   std::pair<std::uint32_t, double> batch[32];  // moves gathered before they are relaxed, as in the lifted search
   std::size_t expanded = 0;
 };

@@ -88,6 +88,12 @@ class RadixOpenList {
     buckets_[0].pop_back();
     --size_;
   }
+  // Empties the list and keeps its buckets' capacity, for repeated short searches.
+  void clear() {
+    for (auto& b : buckets_) b.clear();
+    last_ = 0;
+    size_ = 0;
+  }
 
  private:
   struct Item {
