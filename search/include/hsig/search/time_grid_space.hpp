@@ -92,6 +92,10 @@ class TimeGridSpace {
     }
     return free_grid_distance(diff, S, true) + time_cost_ * cheb;
   }
+  /// Space concept: starts fetching v's cost-to-go entry, when a table is installed.
+  void prefetch_heuristic(Vertex v) const {
+    if (cost_to_go_) kernel::prefetch(cost_to_go_->data() + v);
+  }
   /// Space concept (goal set): v is at the goal's spatial cell, at any time.
   bool is_goal(Vertex v, Vertex goal) const { return v % layer_ == goal % layer_; }
   /// Space concept: the increment of the closing segment from a goal state's time to the last time step at the
