@@ -154,7 +154,7 @@ struct PlainAstar {
       };
       space.for_each_move(v, [&](std::uint32_t u, double c) {
         kernel::prefetch(&g[u]);
-        if (space_heuristic) hsig::search::detail::prefetch_heuristic(space, u);
+        if (space_heuristic) detail::prefetch_heuristic(space, u);
         batch[batch_size++] = {u, c};
         if (batch_size == std::size(batch)) flush();
       });

@@ -235,9 +235,9 @@ SearchResult<typename Space::Vertex> lifted_astar(const Space& space, typename S
       // but the two direct ones winds past it).
     }
     // The moves are gathered in batches before any is looked up, so that the heads, links and nodes of a batch's
-    // states are fetched from memory together (prefetched in two rounds: the heads, then what they point to)
-    // instead of one dependent miss after another; they are then taken in the order the space gave them, as if
-    // one at a time.
+    // states are fetched from memory together (prefetched in two rounds: the heads, then what they point to and the
+    // heuristic's entries) instead of one dependent miss after another; they are then taken in the order the space gave
+    // them, as if one at a time.
     bool full = false;
     auto relax = [&](const Move& m) {
       if (full) return;
@@ -270,20 +270,17 @@ SearchResult<typename Space::Vertex> lifted_astar(const Space& space, typename S
       peak_open = std::max(peak_open, open.size());
     };
     auto flush = [&] {
-      if (use_chains) {
-        for (unsigned i = 0; i < batch_size; ++i) {
-          const std::uint32_t h = chains.head(static_cast<std::uint32_t>(batch[i].u));
-          if (h != kNone) {
-            kernel::prefetch(&links[h]);
-            kernel::prefetch(&nodes[h]);
-          }
+      for (unsigned i = 0; i < batch_size; ++i) {
+        const std::uint32_t h = use_chains ? chains.head(static_cast<std::uint32_t>(batch[i].u)) : kNone;
+        if (h != kNone) {
+          kernel::prefetch(&links[h]);
+          kernel::prefetch(&nodes[h]);
         }
+        detail::prefetch_heuristic(space, batch[i].u);
       }
-      for (unsigned i = 0; i < batch_size; ++i) detail::prefetch_heuristic(space, batch[i].u);
       for (unsigned i = 0; i < batch_size; ++i) relax(batch[i]);
       batch_size = 0;
     };
-    batch_size = 0;
     space.for_each_neighbor(v, [&](Vertex u, double cost, std::uint32_t inc) {
       if (use_chains) kernel::prefetch(&chains.head(static_cast<std::uint32_t>(u)));
       batch[batch_size++] = Move{u, cost, inc};
