@@ -114,6 +114,7 @@ namespace {
 struct BruteCounts {
   std::vector<std::int64_t> counts;
   bool meets = false, degenerate = false;
+  bool touching = false;  // rational_counts: a special pair whose system is regular (the segment touches the shadow)
 };
 BruteCounts brute_counts(const Chain& skeleton, const double* a, const double* b, int direction) {
   const int D = skeleton.dimension;
@@ -220,7 +221,7 @@ namespace {
 // other coordinate is positive, Degenerate for any other zero or a singular system with solutions, else the
 // orientation sign of det[v, E, F].
 CrossingKind rational_crossing(const std::vector<std::vector<double>>& a, const std::vector<std::vector<double>>& b,
-                               const std::vector<double>& v) {
+                               const std::vector<double>& v, bool* singular_system = nullptr) {
   using Q = CGAL::Gmpq;
   const int k1 = static_cast<int>(a.size()) - 1, k2 = static_cast<int>(b.size()) - 1, D = static_cast<int>(v.size());
   std::vector<std::vector<Q>> m(D, std::vector<Q>(D + 1));  // [M | r]
@@ -259,6 +260,7 @@ CrossingKind rational_crossing(const std::vector<std::vector<double>>& a, const 
     ++rank;
   }
   const bool singular = rank < D || pivot_col.back() == D || det == 0;
+  if (singular_system) *singular_system = singular;
   if (singular) {
     const bool consistent = std::find(pivot_col.begin(), pivot_col.end(), D) == pivot_col.end();
     return consistent ? CrossingKind::Degenerate : CrossingKind::None;
@@ -331,4 +333,170 @@ TEST(Exact, ShadowCrossingAgreesWithRationalEliminationOnLatticeAndGenericInputs
   std::cout << "None " << seen[CrossingKind::None] << ", positive " << seen[CrossingKind::Positive] << ", negative "
             << seen[CrossingKind::Negative] << ", meets " << seen[CrossingKind::Meets] << ", degenerate "
             << seen[CrossingKind::Degenerate] << "\n";
+}
+
+namespace {
+
+// The signed per-component counts of the segment a -> b against every simplex of `skeleton` by rational elimination
+// (rational_crossing, independent of the kernel's predicates and filters), or which failure it sees.
+BruteCounts rational_counts(const Chain& skeleton, const std::vector<double>& a, const std::vector<double>& b,
+                            const std::vector<double>& v) {
+  const int D = skeleton.dimension;
+  BruteCounts r;
+  r.counts.assign(skeleton.components.size(), 0);
+  for (std::size_t k = 0; k < skeleton.components.size(); ++k) {
+    const Component& c = skeleton.components[k];
+    for (std::size_t j = 0; j < c.simplex_count(); ++j) {
+      std::vector<std::vector<double>> s;
+      for (int l = 0; l < c.simplex_order; ++l) {
+        const double* p = c.vertices.data() + c.simplex(j)[l] * D;
+        s.emplace_back(p, p + D);
+      }
+      bool singular = false;
+      const CrossingKind kind = rational_crossing({a, b}, s, v, &singular);
+      switch (kind) {
+        case CrossingKind::Positive: r.counts[k] += c.coefficients[j]; break;
+        case CrossingKind::Negative: r.counts[k] -= c.coefficients[j]; break;
+        case CrossingKind::Meets: r.meets = true; break;
+        case CrossingKind::Degenerate: r.degenerate = true; break;
+        case CrossingKind::None: break;
+      }
+      if ((kind == CrossingKind::Meets || kind == CrossingKind::Degenerate) && !singular) r.touching = true;
+    }
+  }
+  return r;
+}
+
+}  // namespace
+
+// The shadow index's fans (fan_crossings: one query for a cell's moves; in R^3 a doubles' predicate with static
+// bounds before the exact one) and its single edges (crossings) against rational elimination, on grid fans — a
+// lattice centre and its 3^D - 1 neighbours — around skeleta built to be special: loops on the half-integer lattice
+// (grid edges parallel to skeleton edges, skeleton vertices at cell centres, shadow rays through grid points, edges
+// through the skeleton), loops of full 53-bit coordinates, and in R^4 closed triangle surfaces on the lattice.  Every
+// count must equal the reference's, and wherever the reference sees contact or special position the index must
+// throw, as crossings() throws.
+TEST(ShadowIndexFans, EqualRationalEliminationOnGridFansAroundSpecialSkeleta) {
+  std::mt19937 rng(31);
+  std::uniform_int_distribution<int> lattice(-8, 8);
+  std::uniform_real_distribution<double> generic(-4.0, 4.0);
+  for (const int D : {3, 4}) {
+    Chain skeleton;
+    skeleton.dimension = D;
+    auto lattice_point = [&](double step) {
+      Eigen::VectorXd p(D);
+      for (int d = 0; d < D; ++d) p(d) = step * lattice(rng);
+      return p;
+    };
+    for (int k = 0; k < 6; ++k) {
+      Component c = make_component(D, D - 2, "obstacle " + std::to_string(k));
+      const bool full_bits = k == 5;
+      if (D == 3) {
+        // A closed polygon of 4-6 vertices: lattice halves (most), or full mantissas; one loop axis-aligned.
+        const int n = 4 + k % 3;
+        for (int i = 0; i < n; ++i) {
+          Eigen::VectorXd p = full_bits ? Eigen::VectorXd(Eigen::Vector3d(generic(rng), generic(rng), generic(rng)))
+                                        : lattice_point(0.5);
+          if (k == 0) p = Eigen::Vector3d(i == 1 || i == 2 ? 2.5 : -1.5, i >= 2 ? 2.0 : -1.0, 0.5);  // a square
+          c.add_vertex(p);
+        }
+        for (int i = 0; i < n; ++i) c.add_simplex({i, (i + 1) % n}, 1 + k % 2);
+      } else {
+        // The boundary of a tetrahedron with lattice vertices: a closed 2-cycle in R^4.
+        for (int i = 0; i < 4; ++i)
+          c.add_vertex(full_bits
+                           ? Eigen::VectorXd(Eigen::Vector4d(generic(rng), generic(rng), generic(rng), generic(rng)))
+                           : lattice_point(0.5));
+        c.add_simplex({1, 2, 3});
+        c.add_simplex({0, 3, 2});
+        c.add_simplex({0, 1, 3});
+        c.add_simplex({0, 2, 1}, 1 + k % 2);
+      }
+      skeleton.components.push_back(c);
+    }
+    std::vector<std::vector<int>> offsets;  // the 3^D - 1 moves
+    for (int code = 0; code < static_cast<int>(std::pow(3, D)); ++code) {
+      std::vector<int> o(D);
+      int x = code;
+      for (int d = 0; d < D; ++d, x /= 3) o[d] = x % 3 - 1;
+      if (std::any_of(o.begin(), o.end(), [](int y) { return y != 0; })) offsets.push_back(o);
+    }
+    for (const int direction : {0, 1, 2}) {
+      const ShadowIndex index(skeleton, direction);
+      const std::vector<double> v = shadow_direction(D, direction);
+      int fans = 0, throwing_fans = 0, nonzero = 0, special = 0;
+      for (int trial = 0; trial < (D == 3 ? 120 : 60); ++trial) {
+        // The centre: a cell centre (half-integers) or a lattice point of the skeleton's own lattice (so that moves
+        // run along skeleton edges and through its vertices), now and then a skeleton vertex moved by -2 v (a move
+        // ends right below it).
+        std::vector<double> c(D);
+        for (int d = 0; d < D; ++d) c[d] = 0.5 * lattice(rng) + (trial % 3 == 0 ? 0.0 : 0.25);
+        if (trial % 11 == 0) {
+          const Component& s = skeleton.components[trial % 5];
+          const double* p = s.vertices.data() + s.simplex(0)[0] * D;
+          for (int d = 0; d < D; ++d) c[d] = p[d] - 2 * v[d] - offsets[trial % offsets.size()][d];
+        }
+        std::vector<std::vector<double>> targets;
+        std::vector<const double*> target_ptrs;
+        for (const auto& o : offsets) {
+          std::vector<double> t(D);
+          for (int d = 0; d < D; ++d) t[d] = c[d] + o[d];
+          targets.push_back(t);
+        }
+        for (const auto& t : targets) target_ptrs.push_back(t.data());
+        const std::size_t K = skeleton.components.size();
+        // Each move alone by crossings(): it must throw where the reference finds the segment touching the shadow
+        // (contact, or an end or the crossing on the shadow's boundary), must not where the reference finds nothing
+        // special, and may either way for a segment in a shadow's hyperplane (a singular system: only the pairs the
+        // index's filters let through are tested).  When it does not throw, its counts are the reference's.
+        std::vector<BruteCounts> want;
+        bool some_move_throws = false;
+        for (std::size_t i = 0; i < targets.size(); ++i) {
+          want.push_back(rational_counts(skeleton, c, targets[i], v));
+          const BruteCounts& w = want.back();
+          const double* e[2] = {c.data(), targets[i].data()};
+          std::vector<std::int64_t> one(K, 0);
+          bool threw = false;
+          try {
+            index.crossings(e, 1, one.data());
+          } catch (const std::exception&) {
+            threw = true;
+          }
+          some_move_throws = some_move_throws || threw;
+          if (w.touching) {
+            ++special;
+            EXPECT_TRUE(threw) << "D " << D << " direction " << direction << " trial " << trial << " move " << i;
+          } else if (!w.meets && !w.degenerate) {
+            EXPECT_FALSE(threw) << "D " << D << " direction " << direction << " trial " << trial << " move " << i;
+          }
+          if (!threw) EXPECT_EQ(one, w.counts) << "D " << D << " direction " << direction << " trial " << trial;
+          for (const auto x : w.counts) nonzero += x != 0;
+        }
+        // The fan throws exactly when one of its moves does, and otherwise gives every move's counts.
+        std::vector<std::int64_t> fan(targets.size() * K, 0);
+        ++fans;
+        bool fan_threw = false;
+        try {
+          index.fan_crossings(c.data(), target_ptrs.data(), static_cast<int>(targets.size()), fan.data());
+        } catch (const std::exception&) {
+          fan_threw = true;
+        }
+        EXPECT_EQ(fan_threw, some_move_throws) << "D " << D << " direction " << direction << " trial " << trial;
+        if (fan_threw) {
+          ++throwing_fans;
+          continue;
+        }
+        for (std::size_t i = 0; i < targets.size(); ++i)
+          EXPECT_EQ(std::vector<std::int64_t>(fan.begin() + i * K, fan.begin() + (i + 1) * K), want[i].counts)
+              << "D " << D << " direction " << direction << " trial " << trial << " move " << i;
+      }
+      // Neither side of the comparison is trivial: crossings, special moves, and fans that do not throw all occur.
+      std::cout << "D " << D << " direction " << direction << ": " << fans << " fans (" << throwing_fans << " throw), "
+                << nonzero << " non-zero counts, " << special << " moves touching a shadow\n";
+      EXPECT_GT(nonzero, D == 3 ? 300 : 40) << "D " << D << " direction " << direction;
+      // (In R^4 only the axis direction e_4 puts many grid moves in special position.)
+      EXPECT_GT(special, D == 3 || direction == 0 ? 20 : 0) << "D " << D << " direction " << direction;
+      EXPECT_GT(fans - throwing_fans, D == 3 ? 30 : 10) << "D " << D << " direction " << direction;
+    }
+  }
 }

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <limits>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "hsig/kernel/detail/box_tree.hpp"
@@ -432,6 +433,9 @@ struct ShadowIndex::Impl {
   Chain skeleton;  // owns the coordinates the pointers refer to
   // D = 2 (point skeleta): the points by their projection P(p) = p_0 - v_0 p_1 along v, for edge queries.
   std::vector<std::pair<double, std::size_t>> by_projection;
+  // D = 3 (segment skeleta): per segment b0 -> b1, F = b1 - b0, n = F x v and n's rounding bounds, 9 numbers, for
+  // segment_crossing_3d.
+  std::vector<double> segments_3d;
 };
 
 ShadowIndex::ShadowIndex(const Chain& skeleton, int direction_index)
@@ -455,6 +459,20 @@ ShadowIndex::ShadowIndex(const Chain& skeleton, int direction_index)
     }
   }
   m.tree = std::make_unique<BoxTree>(m.D, std::move(boxes));
+  if (m.D == 3 && m.k2 == 1) {
+    m.segments_3d.resize(m.component.size() * 9);
+    for (std::size_t j = 0; j < m.component.size(); ++j) {
+      const double *b0 = m.verts[2 * j], *b1 = m.verts[2 * j + 1], *v = m.v.data();
+      double* F = &m.segments_3d[9 * j];
+      double *n = F + 3, *mag = F + 6;
+      for (int d = 0; d < 3; ++d) F[d] = b1[d] - b0[d];
+      for (int d = 0; d < 3; ++d) {
+        const int x = (d + 1) % 3, y = (d + 2) % 3;
+        n[d] = F[x] * v[y] - F[y] * v[x];
+        mag[d] = std::abs(F[x] * v[y]) + std::abs(F[y] * v[x]);
+      }
+    }
+  }
   if (m.D == 2 && m.k2 == 0) {
     for (std::size_t j = 0; j < m.component.size(); ++j)
       m.by_projection.emplace_back(m.verts[j][0] - m.v[0] * m.verts[j][1], j);
@@ -522,11 +540,78 @@ double edge_images(const Impl& m, const double* const* a, double* pa, double* pb
 }
 
 // The crossing of the k1-simplex a with skeleton simplex j's shadow, added into counts (ShadowIndex::crossings).
+// The sign of a 3 x 3 determinant computed as x . c in doubles, c a cross product, given the sum `size` of the
+// moduli of its six terms: +1 or -1 when certain, 0 when the doubles cannot tell.  About eight roundings of that
+// size at most separate the value from the exact determinant of the exact differences (the entries' differences,
+// the cross product's products and difference, the dot product), so 1e-14 size bounds the error with a wide margin;
+// underflow, overflow and NaN are left undecided.
+inline int certain_sign(double value, double size) {
+  if (!(size > 1e-200 && size < 1e200)) return 0;
+  const double bound = 1e-14 * size;
+  return value > bound ? 1 : value < -bound ? -1 : 0;
+}
+
+// shadow_crossing for an edge a0 -> a1 against skeleton segment j in R^3, in doubles where the static bounds decide:
+// the six Cramer signs of shadow_crossing's system written as triple products with the segment's n = F x v (kept),
+// w = E x v and u = E x F (E = a1 - a0, F = b1 - b0, r = b0 - a0): det M = E.n, lambda ~ r.n, 1 - lambda ~
+// (b0 - a1).n, mu ~ r.w, 1 - mu ~ (b1 - a0).w, t ~ -r.u.  Any certainly negative coordinate means None (as in
+// shadow_crossing, whatever the others are); all certainly positive means a crossing of the sign of det M; anything
+// else (a sign the doubles cannot certify, det M near 0) returns std::nullopt and the caller takes shadow_crossing.
+template <class Impl>
+std::optional<CrossingKind> segment_crossing_3d(const Impl& m, const double* const* a, std::size_t j) {
+  const double* F = &m.segments_3d[9 * j];
+  const double *n = F + 3, *nmag = F + 6, *b0 = m.verts[2 * j], *b1 = m.verts[2 * j + 1], *v = m.v.data();
+  const double *a0 = a[0], *a1 = a[1];
+  double E[3], r[3];
+  for (int d = 0; d < 3; ++d) {
+    E[d] = a1[d] - a0[d];
+    r[d] = b0[d] - a0[d];
+  }
+  auto dot_sign = [](const double* x, const double* c, const double* cmag) {
+    return certain_sign(x[0] * c[0] + x[1] * c[1] + x[2] * c[2],
+                        std::abs(x[0]) * cmag[0] + std::abs(x[1]) * cmag[1] + std::abs(x[2]) * cmag[2]);
+  };
+  const int s0 = dot_sign(E, n, nmag);
+  if (s0 == 0) return std::nullopt;
+  bool undecided = false;
+  // One coordinate's sign: true when it is certainly negative (None).
+  auto negative = [&](int sign) {
+    if (sign == 0) undecided = true;
+    return sign < 0;
+  };
+  if (negative(s0 * dot_sign(r, n, nmag))) return CrossingKind::None;  // lambda
+  {
+    const double q[3] = {b0[0] - a1[0], b0[1] - a1[1], b0[2] - a1[2]};
+    if (negative(-s0 * dot_sign(q, n, nmag))) return CrossingKind::None;  // 1 - lambda
+  }
+  double w[3], wmag[3], u[3], umag[3];
+  for (int d = 0; d < 3; ++d) {
+    const int x = (d + 1) % 3, y = (d + 2) % 3;
+    w[d] = E[x] * v[y] - E[y] * v[x];
+    wmag[d] = std::abs(E[x] * v[y]) + std::abs(E[y] * v[x]);
+  }
+  if (negative(s0 * dot_sign(r, w, wmag))) return CrossingKind::None;  // mu
+  {
+    const double p[3] = {b1[0] - a0[0], b1[1] - a0[1], b1[2] - a0[2]};
+    if (negative(-s0 * dot_sign(p, w, wmag))) return CrossingKind::None;  // 1 - mu
+  }
+  for (int d = 0; d < 3; ++d) {
+    const int x = (d + 1) % 3, y = (d + 2) % 3;
+    u[d] = E[x] * F[y] - E[y] * F[x];
+    umag[d] = std::abs(E[x] * F[y]) + std::abs(E[y] * F[x]);
+  }
+  if (negative(-s0 * dot_sign(r, u, umag))) return CrossingKind::None;  // t
+  if (undecided) return std::nullopt;
+  return s0 > 0 ? CrossingKind::Positive : CrossingKind::Negative;  // N = 2: the sign of det M
+}
+
 template <class Impl>
 void add_crossing(const Impl& m, int direction, const double* const* a, int k1, std::size_t j, std::int64_t* counts) {
   const int D = m.D;
   const double* const* b = m.verts.data() + j * (m.k2 + 1);
-  switch (shadow_crossing(a, k1, b, m.k2, D, m.v.data())) {
+  std::optional<CrossingKind> fast;
+  if (k1 == 1 && !m.segments_3d.empty()) fast = segment_crossing_3d(m, a, j);
+  switch (fast ? *fast : shadow_crossing(a, k1, b, m.k2, D, m.v.data())) {
     case CrossingKind::None: break;
     case CrossingKind::Positive: counts[m.component[j]] += m.coefficient[j]; break;
     case CrossingKind::Negative: counts[m.component[j]] -= m.coefficient[j]; break;
@@ -590,6 +675,70 @@ void ShadowIndex::crossings_among(const double* const* a, int k1, const std::uin
     const double* x = m.tree->box(candidates[i]);
     if (m.tree->overlap(x, box) && (!slab || m.tree->segment_meets(x, pa, pb, pad)))
       add_crossing(m, direction_, a, k1, candidates[i], counts);
+  }
+}
+
+void ShadowIndex::fan_crossings(const double* centre, const double* const* targets, int count,
+                                std::int64_t* counts) const {
+  const Impl& m = *impl_;
+  const int D = m.D;
+  if (1 + m.k2 != D - 1) throw InputError("simplex dimensions do not add up to D - 1");
+  if (count <= 0) return;
+  thread_local std::vector<const double*> points;
+  thread_local std::vector<std::uint32_t> found;
+  points.assign(1, centre);
+  points.insert(points.end(), targets, targets + count);
+  found.clear();
+  // Each point's image in the boxes' coordinates (the projection along v, then the height), its rounding slack and
+  // its scale, once for the fan: a segment's box and slab test are then those of shadow_box and edge_images for its
+  // two ends (the same expressions, so the same doubles).
+  thread_local std::vector<double> images;  // per point: D images, D slacks, the scale
+  const std::size_t stride = 2 * static_cast<std::size_t>(D) + 1;
+  images.resize(stride * points.size());
+  const double eps = 8 * std::numeric_limits<double>::epsilon();
+  for (std::size_t p = 0; p < points.size(); ++p) {
+    const double* x = points[p];
+    double* img = &images[p * stride];
+    double scale = 0;
+    for (int d = 0; d < D - 1; ++d) {
+      img[d] = x[d] - m.v[d] * x[D - 1];
+      img[D + d] = eps * (std::abs(x[d]) + std::abs(m.v[d] * x[D - 1])) + std::numeric_limits<double>::denorm_min();
+      scale = std::max(scale, std::abs(x[d]) + std::abs(m.v[d] * x[D - 1]));
+    }
+    img[D - 1] = x[D - 1];
+    img[2 * D - 1] = 0;
+    img[2 * D] = std::max(scale, std::abs(x[D - 1]));
+  }
+  // One index query for the fan's box (the union of its points' boxes, as shadow_box would make it).
+  double box[32];
+  for (int d = 0; d < D; ++d) {
+    box[2 * d] = INFINITY;
+    box[2 * d + 1] = -INFINITY;
+    for (std::size_t p = 0; p < points.size(); ++p) {
+      const double* img = &images[p * stride];
+      box[2 * d] = std::min(box[2 * d], img[d] - img[D + d]);
+      box[2 * d + 1] = std::max(box[2 * d + 1], img[d] + img[D + d]);
+    }
+  }
+  m.tree->query_fast(box, [&](std::size_t j) { found.push_back(static_cast<std::uint32_t>(j)); });
+  if (found.empty()) return;  // the usual case away from the skeleton's shadow: nothing to test
+  // Segment by segment, candidate by candidate in the index's order, so that the first special pair (and the
+  // exception) is the one crossings() would meet first; each pair takes the filters of the segment's own query (its
+  // box meets the shadow's, the slab test) and then the predicate, as in crossings_among.
+  const double* c = images.data();
+  for (int i = 0; i < count; ++i) {
+    const double* e[2] = {centre, targets[i]};
+    std::int64_t* out = counts + static_cast<std::size_t>(i) * components_;
+    const double* t = &images[(static_cast<std::size_t>(i) + 1) * stride];
+    for (int d = 0; d < D; ++d) {
+      box[2 * d] = std::min(c[d] - c[D + d], t[d] - t[D + d]);
+      box[2 * d + 1] = std::max(c[d] + c[D + d], t[d] + t[D + d]);
+    }
+    const double pad = 1e-9 * (std::max({m.tree->finite_extent(), c[2 * D], t[2 * D]}) + 1.0);
+    for (const std::uint32_t j : found) {
+      const double* x = m.tree->box(j);
+      if (m.tree->overlap(x, box) && m.tree->segment_meets(x, c, t, pad)) add_crossing(m, direction_, e, 1, j, out);
+    }
   }
 }
 

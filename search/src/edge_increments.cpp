@@ -66,17 +66,23 @@ EdgeIncrements::EdgeIncrements(const Chain& skeleton, EdgeSignatureKind kind, in
 
 EdgeIncrements::~EdgeIncrements() = default;
 
-void EdgeIncrements::candidates(const double* const* points, int count, std::vector<std::uint32_t>& out) const {
-  if (kind_ == EdgeSignatureKind::Exact) shadows_->candidates(points, count, out);
-}
-
-SparseSignature EdgeIncrements::segment_among(const double* a, const double* b,
-                                              const std::vector<std::uint32_t>& candidates) const {
-  if (kind_ != EdgeSignatureKind::Exact) return segment(a, b);
-  const double* ends[2] = {a, b};
-  return signed_counts(components_, [&](std::int64_t* counts) {
-    shadows_->crossings_among(ends, 1, candidates.data(), candidates.size(), counts);
-  });
+void EdgeIncrements::fan(const double* centre, const double* const* targets, int count,
+                         std::vector<SparseSignature>& out) const {
+  out.resize(static_cast<std::size_t>(std::max(0, count)));
+  if (kind_ != EdgeSignatureKind::Exact) {
+    for (int i = 0; i < count; ++i) out[i] = segment(centre, targets[i]);
+    return;
+  }
+  // Every segment's counts at once (most are all 0: no allocation for their increments).
+  thread_local std::vector<std::int64_t> counts;
+  counts.assign(out.size() * components_, 0);
+  shadows_->fan_crossings(centre, targets, count, counts.data());
+  for (std::size_t i = 0; i < out.size(); ++i) {
+    out[i].clear();
+    const std::int64_t* c = counts.data() + i * components_;
+    for (std::size_t k = 0; k < components_; ++k)
+      if (c[k]) out[i].emplace_back(static_cast<std::uint32_t>(k), static_cast<std::int32_t>(c[k]));
+  }
 }
 
 SparseSignature EdgeIncrements::segment(const double* a, const double* b) const {

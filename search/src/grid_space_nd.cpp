@@ -215,7 +215,6 @@ void cell_fan_increments(const EdgeIncrements& edges, const std::vector<int>& sh
   const std::size_t D = shape.size();
   thread_local std::vector<double> centres;
   thread_local std::vector<const double*> points;
-  thread_local std::vector<std::uint32_t> candidates;
   // Cell centres: v's, then each target's (v's cell plus its offset).
   centres.resize((count + 1) * D);
   std::uint64_t r = v;
@@ -225,12 +224,9 @@ void cell_fan_increments(const EdgeIncrements& edges, const std::vector<int>& sh
   }
   for (std::size_t i = 0; i < count; ++i)
     for (std::size_t d = 0; d < D; ++d) centres[(i + 1) * D + d] = centres[d] + offsets[i * D + d];
-  points.resize(count + 1);
-  for (std::size_t i = 0; i <= count; ++i) points[i] = centres.data() + i * D;
-  candidates.clear();
-  edges.candidates(points.data(), static_cast<int>(count + 1), candidates);
-  out.resize(count);
-  for (std::size_t i = 0; i < count; ++i) out[i] = edges.segment_among(points[0], points[i + 1], candidates);
+  points.resize(count);
+  for (std::size_t i = 0; i < count; ++i) points[i] = centres.data() + (i + 1) * D;
+  edges.fan(centres.data(), points.data(), static_cast<int>(count), out);
 }
 
 SparseSignature cell_segment_increment(const EdgeIncrements& edges, const std::vector<int>& shape, std::uint32_t v,

@@ -46,12 +46,9 @@ class EdgeIncrements {
   /// The increment of the segment a -> b (D coordinates each).  Throws kernel::DegenerateDirection when the
   /// segment is in special position for this attempt, kernel::DegenerateGeometry when it meets the skeleton.
   SparseSignature segment(const double* a, const double* b) const;
-  /// Exact: the skeleton simplices whose shadows a segment between any two of `count` points (pointers to D
-  /// coordinates each) may cross, for segment_among (kernel::ShadowIndex::candidates); Phi: none.
-  void candidates(const double* const* points, int count, std::vector<std::uint32_t>& out) const;
-  /// segment(a, b), with Exact testing only `candidates` (from candidates() over points that include a and b):
-  /// the same increment and exceptions, one index query shared by the edges of a cell.
-  SparseSignature segment_among(const double* a, const double* b, const std::vector<std::uint32_t>& candidates) const;
+  /// segment(centre, targets[i]) into out[i] for i < count (a fan: a grid cell's moves): the same increments and
+  /// exceptions, with Exact from one index query and side tests shared by the fan (kernel::ShadowIndex::fan_crossings).
+  void fan(const double* centre, const double* const* targets, int count, std::vector<SparseSignature>& out) const;
 
  private:
   EdgeSignatureKind kind_;
