@@ -469,7 +469,9 @@ TEST(ShadowIndexFans, EqualRationalEliminationOnGridFansAroundSpecialSkeleta) {
           } else if (!w.meets && !w.degenerate) {
             EXPECT_FALSE(threw) << "D " << D << " direction " << direction << " trial " << trial << " move " << i;
           }
-          if (!threw) EXPECT_EQ(one, w.counts) << "D " << D << " direction " << direction << " trial " << trial;
+          if (!threw) {
+            EXPECT_EQ(one, w.counts) << "D " << D << " direction " << direction << " trial " << trial;
+          }
           for (const auto x : w.counts) nonzero += x != 0;
         }
         // The fan throws exactly when one of its moves does, and otherwise gives every move's counts.

@@ -436,7 +436,30 @@ struct ShadowIndex::Impl {
   // D = 3 (segment skeleta): per segment b0 -> b1, F = b1 - b0, n = F x v and n's rounding bounds, 9 numbers, for
   // segment_crossing_3d.
   std::vector<double> segments_3d;
+  // D = 4 (triangle skeleta): per triangle b0 b1 b2, F1 = b1 - b0, F2 = b2 - b0, G = b1 - b2, n = X(F1, F2, v) and
+  // n's rounding bounds, 20 numbers, for triangle_crossing_4d.
+  std::vector<double> triangles_4d;
 };
+
+namespace {
+// The 4-D cross product X(a, b, c) of three vectors, det[x, a, b, c] = x . X, its entries the signed 3 x 3 minors of
+// [a, b, c], and `mag` the same minors' permanents of absolute values (their rounding bounds).
+void cross4(const double* a, const double* b, const double* c, double* X, double* mag) {
+  for (int i = 0; i < 4; ++i) {
+    int r[3];
+    for (int k = 0, row = 0; row < 4; ++row)
+      if (row != i) r[k++] = row;
+    const double m0 = b[r[1]] * c[r[2]] - b[r[2]] * c[r[1]], m1 = b[r[0]] * c[r[2]] - b[r[2]] * c[r[0]],
+                 m2 = b[r[0]] * c[r[1]] - b[r[1]] * c[r[0]];
+    const double p0 = std::abs(b[r[1]] * c[r[2]]) + std::abs(b[r[2]] * c[r[1]]),
+                 p1 = std::abs(b[r[0]] * c[r[2]]) + std::abs(b[r[2]] * c[r[0]]),
+                 p2 = std::abs(b[r[0]] * c[r[1]]) + std::abs(b[r[1]] * c[r[0]]);
+    const double det = a[r[0]] * m0 - a[r[1]] * m1 + a[r[2]] * m2;
+    X[i] = i % 2 ? -det : det;
+    mag[i] = std::abs(a[r[0]]) * p0 + std::abs(a[r[1]]) * p1 + std::abs(a[r[2]]) * p2;
+  }
+}
+}  // namespace
 
 ShadowIndex::ShadowIndex(const Chain& skeleton, int direction_index)
     : impl_(new Impl), direction_(direction_index), components_(skeleton.components.size()) {
@@ -471,6 +494,20 @@ ShadowIndex::ShadowIndex(const Chain& skeleton, int direction_index)
         n[d] = F[x] * v[y] - F[y] * v[x];
         mag[d] = std::abs(F[x] * v[y]) + std::abs(F[y] * v[x]);
       }
+    }
+  }
+  if (m.D == 4 && m.k2 == 2) {
+    m.triangles_4d.resize(m.component.size() * 20);
+    for (std::size_t j = 0; j < m.component.size(); ++j) {
+      const double *b0 = m.verts[3 * j], *b1 = m.verts[3 * j + 1], *b2 = m.verts[3 * j + 2];
+      double* F1 = &m.triangles_4d[20 * j];
+      double *F2 = F1 + 4, *G = F1 + 8, *n = F1 + 12, *mag = F1 + 16;
+      for (int d = 0; d < 4; ++d) {
+        F1[d] = b1[d] - b0[d];
+        F2[d] = b2[d] - b0[d];
+        G[d] = b1[d] - b2[d];
+      }
+      cross4(F1, F2, m.v.data(), n, mag);
     }
   }
   if (m.D == 2 && m.k2 == 0) {
@@ -605,12 +642,64 @@ std::optional<CrossingKind> segment_crossing_3d(const Impl& m, const double* con
   return s0 > 0 ? CrossingKind::Positive : CrossingKind::Negative;  // N = 2: the sign of det M
 }
 
+// The same for an edge a0 -> a1 against skeleton triangle j in R^4 (the time grids' skeleta), with the 4-D cross
+// products X (cross4): det M = -E.n (n = X(F1, F2, v), kept), lambda ~ -r.n, 1 - lambda ~ (b0 - a1).n,
+// mu_1 ~ -r.X(E, F2, v), mu_2 ~ r.X(E, F1, v), mu_0 ~ (b1 - a0).X(E, b1 - b2, v), t ~ -r.X(E, F1, F2), each times
+// sign det M (the 1 - lambda and mu_0 ones of their rebased systems, -det M); about fourteen roundings of each sum's
+// size bound its error.
+template <class Impl>
+std::optional<CrossingKind> triangle_crossing_4d(const Impl& m, const double* const* a, std::size_t j) {
+  const double* F1 = &m.triangles_4d[20 * j];
+  const double *F2 = F1 + 4, *G = F1 + 8, *n = F1 + 12, *nmag = F1 + 16, *v = m.v.data();
+  const double *b0 = m.verts[3 * j], *b1 = m.verts[3 * j + 1], *a0 = a[0], *a1 = a[1];
+  double E[4], r[4];
+  for (int d = 0; d < 4; ++d) {
+    E[d] = a1[d] - a0[d];
+    r[d] = b0[d] - a0[d];
+  }
+  auto dot_sign = [](const double* x, const double* c, const double* cmag) {
+    double value = 0, size = 0;
+    for (int d = 0; d < 4; ++d) {
+      value += x[d] * c[d];
+      size += std::abs(x[d]) * cmag[d];
+    }
+    return certain_sign(value, size);
+  };
+  const int s0 = -dot_sign(E, n, nmag);
+  if (s0 == 0) return std::nullopt;
+  bool undecided = false;
+  auto negative = [&](int sign) {  // true when the coordinate is certainly negative (None)
+    if (sign == 0) undecided = true;
+    return sign < 0;
+  };
+  if (negative(-s0 * dot_sign(r, n, nmag))) return CrossingKind::None;  // lambda
+  {
+    const double q[4] = {b0[0] - a1[0], b0[1] - a1[1], b0[2] - a1[2], b0[3] - a1[3]};
+    if (negative(s0 * dot_sign(q, n, nmag))) return CrossingKind::None;  // 1 - lambda
+  }
+  double X[4], Xmag[4];
+  cross4(E, F2, v, X, Xmag);
+  if (negative(-s0 * dot_sign(r, X, Xmag))) return CrossingKind::None;  // mu_1
+  cross4(E, F1, v, X, Xmag);
+  if (negative(s0 * dot_sign(r, X, Xmag))) return CrossingKind::None;  // mu_2
+  cross4(E, G, v, X, Xmag);
+  {
+    const double p[4] = {b1[0] - a0[0], b1[1] - a0[1], b1[2] - a0[2], b1[3] - a0[3]};
+    if (negative(-s0 * dot_sign(p, X, Xmag))) return CrossingKind::None;  // mu_0
+  }
+  cross4(E, F1, F2, X, Xmag);
+  if (negative(-s0 * dot_sign(r, X, Xmag))) return CrossingKind::None;  // t
+  if (undecided) return std::nullopt;
+  return s0 > 0 ? CrossingKind::Positive : CrossingKind::Negative;  // N = 2: the sign of det M
+}
+
 template <class Impl>
 void add_crossing(const Impl& m, int direction, const double* const* a, int k1, std::size_t j, std::int64_t* counts) {
   const int D = m.D;
   const double* const* b = m.verts.data() + j * (m.k2 + 1);
   std::optional<CrossingKind> fast;
   if (k1 == 1 && !m.segments_3d.empty()) fast = segment_crossing_3d(m, a, j);
+  if (k1 == 1 && !m.triangles_4d.empty()) fast = triangle_crossing_4d(m, a, j);
   switch (fast ? *fast : shadow_crossing(a, k1, b, m.k2, D, m.v.data())) {
     case CrossingKind::None: break;
     case CrossingKind::Positive: counts[m.component[j]] += m.coefficient[j]; break;
