@@ -576,7 +576,6 @@ double edge_images(const Impl& m, const double* const* a, double* pa, double* pb
   return 1e-9 * (scale + 1.0);
 }
 
-// The crossing of the k1-simplex a with skeleton simplex j's shadow, added into counts (ShadowIndex::crossings).
 // The sign of a 3 x 3 determinant computed as x . c in doubles, c a cross product, given the sum `size` of the
 // moduli of its six terms: +1 or -1 when certain, 0 when the doubles cannot tell.  About eight roundings of that
 // size at most separate the value from the exact determinant of the exact differences (the entries' differences,
@@ -693,6 +692,8 @@ std::optional<CrossingKind> triangle_crossing_4d(const Impl& m, const double* co
   return s0 > 0 ? CrossingKind::Positive : CrossingKind::Negative;  // N = 2: the sign of det M
 }
 
+// The crossing of the k1-simplex a with skeleton simplex j's shadow, added into counts (ShadowIndex::crossings): the
+// doubles' predicate first where there is one (R^3 segments, R^4 triangles), the general one where it cannot tell.
 template <class Impl>
 void add_crossing(const Impl& m, int direction, const double* const* a, int k1, std::size_t j, std::int64_t* counts) {
   const int D = m.D;
