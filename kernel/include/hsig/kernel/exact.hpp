@@ -81,9 +81,10 @@ class ShadowIndex {
   /// `vertices`): the same counts and the same exceptions, without the index's walk.
   void crossings_among(const double* const* vertices, int k1, const std::uint32_t* candidates, std::size_t n,
                        std::int64_t* counts) const;
-  /// crossings() of the `count` segments from `centre` to each of `targets` (a fan, as a grid cell's moves), added
-  /// into counts[i * components() + k] for segment i: the same counts and the same exceptions (the first special
-  /// pair in segment order) as crossings() for each, from one index query for the whole fan.
+  /// The crossings of the `count` segments from `centre` to each of `targets` (a fan, as a grid cell's moves), added
+  /// into counts[i * components() + k] for segment i: what crossings_among() over candidates() of the fan's points
+  /// gives for each segment in turn — the same counts as crossings(), and the same exception as crossings_among()
+  /// at the first special pair in segment order — from one index query for the whole fan.
   void fan_crossings(const double* centre, const double* const* targets, int count, std::int64_t* counts) const;
 
  private:
