@@ -330,23 +330,38 @@ CrossingKind shadow_crossing(const double* const* a, int k1, const double* const
   return ((N % 2 ? -s0 : s0) > 0) ? CrossingKind::Positive : CrossingKind::Negative;
 }
 
+namespace {
+// Point x's image in the shadow boxes' coordinates along v = (q, 1): img_d = x_d - q_d x_D for d < D - 1 and
+// img_{D-1} = x_D, with slack_d the allowance for img_d's rounding (0 for the height, which is not rounded); returns
+// x's scale, max(|x_d| + |q_d x_D|, |x_D|).  shadow_box, the slab test's images (edge_images) and fan_crossings all
+// take their numbers from here, so they agree to the bit.
+inline double box_image(const double* x, int D, const double* v, double* img, double* slack) {
+  const double eps = 8 * std::numeric_limits<double>::epsilon();
+  double scale = std::abs(x[D - 1]);
+  for (int d = 0; d < D - 1; ++d) {
+    img[d] = x[d] - v[d] * x[D - 1];
+    const double size = std::abs(x[d]) + std::abs(v[d] * x[D - 1]);
+    slack[d] = eps * size + std::numeric_limits<double>::denorm_min();
+    scale = std::max(scale, size);
+  }
+  img[D - 1] = x[D - 1];
+  slack[D - 1] = 0;
+  return scale;
+}
+}  // namespace
+
 void shadow_box(const double* const* vertices, int count, int D, const double* v, bool shadow, double* box) {
   for (int d = 0; d < D; ++d) {
     box[2 * d] = INFINITY;
     box[2 * d + 1] = -INFINITY;
   }
-  const double eps = 8 * std::numeric_limits<double>::epsilon();
+  double img[16], slack[16];
   for (int l = 0; l < count; ++l) {
-    const double* x = vertices[l];
-    for (int d = 0; d < D - 1; ++d) {
-      const double p = x[d] - v[d] * x[D - 1];
-      const double slack =
-          eps * (std::abs(x[d]) + std::abs(v[d] * x[D - 1])) + std::numeric_limits<double>::denorm_min();
-      box[2 * d] = std::min(box[2 * d], p - slack);
-      box[2 * d + 1] = std::max(box[2 * d + 1], p + slack);
+    box_image(vertices[l], D, v, img, slack);
+    for (int d = 0; d < D; ++d) {
+      box[2 * d] = std::min(box[2 * d], img[d] - slack[d]);
+      box[2 * d + 1] = std::max(box[2 * d + 1], img[d] + slack[d]);
     }
-    box[2 * (D - 1)] = std::min(box[2 * (D - 1)], x[D - 1]);
-    box[2 * (D - 1) + 1] = std::max(box[2 * (D - 1) + 1], x[D - 1]);
   }
   if (shadow) box[2 * (D - 1) + 1] = INFINITY;
 }
@@ -442,6 +457,15 @@ struct ShadowIndex::Impl {
 };
 
 namespace {
+// c = a x b in R^3 and mag_d = |a_x b_y| + |a_y b_x|, the bound on c_d's rounding (x, y the other two axes).
+inline void cross3(const double* a, const double* b, double* c, double* mag) {
+  for (int d = 0; d < 3; ++d) {
+    const int x = (d + 1) % 3, y = (d + 2) % 3;
+    c[d] = a[x] * b[y] - a[y] * b[x];
+    mag[d] = std::abs(a[x] * b[y]) + std::abs(a[y] * b[x]);
+  }
+}
+
 // The 4-D cross product X(a, b, c) of three vectors, det[x, a, b, c] = x . X, its entries the signed 3 x 3 minors of
 // [a, b, c], and `mag` the same minors' permanents of absolute values (their rounding bounds).
 void cross4(const double* a, const double* b, const double* c, double* X, double* mag) {
@@ -487,13 +511,8 @@ ShadowIndex::ShadowIndex(const Chain& skeleton, int direction_index)
     for (std::size_t j = 0; j < m.component.size(); ++j) {
       const double *b0 = m.verts[2 * j], *b1 = m.verts[2 * j + 1], *v = m.v.data();
       double* F = &m.segments_3d[9 * j];
-      double *n = F + 3, *mag = F + 6;
       for (int d = 0; d < 3; ++d) F[d] = b1[d] - b0[d];
-      for (int d = 0; d < 3; ++d) {
-        const int x = (d + 1) % 3, y = (d + 2) % 3;
-        n[d] = F[x] * v[y] - F[y] * v[x];
-        mag[d] = std::abs(F[x] * v[y]) + std::abs(F[y] * v[x]);
-      }
+      cross3(F, v, F + 3, F + 6);  // n = F x v and its bounds
     }
   }
   if (m.D == 4 && m.k2 == 2) {
@@ -562,17 +581,9 @@ namespace {
 // it).
 template <class Impl>
 double edge_images(const Impl& m, const double* const* a, double* pa, double* pb) {
-  const int D = m.D;
-  double scale = m.tree->finite_extent();
-  for (int d = 0; d < D - 1; ++d) {
-    pa[d] = a[0][d] - m.v[d] * a[0][D - 1];
-    pb[d] = a[1][d] - m.v[d] * a[1][D - 1];
-    scale = std::max({scale, std::abs(a[0][d]) + std::abs(m.v[d] * a[0][D - 1]),
-                      std::abs(a[1][d]) + std::abs(m.v[d] * a[1][D - 1])});
-  }
-  pa[D - 1] = a[0][D - 1];
-  pb[D - 1] = a[1][D - 1];
-  scale = std::max({scale, std::abs(pa[D - 1]), std::abs(pb[D - 1])});
+  double slack[16];
+  const double scale = std::max({m.tree->finite_extent(), box_image(a[0], m.D, m.v.data(), pa, slack),
+                                 box_image(a[1], m.D, m.v.data(), pb, slack)});
   return 1e-9 * (scale + 1.0);
 }
 
@@ -621,21 +632,13 @@ std::optional<CrossingKind> segment_crossing_3d(const Impl& m, const double* con
     if (negative(-s0 * dot_sign(q, n, nmag))) return CrossingKind::None;  // 1 - lambda
   }
   double w[3], wmag[3], u[3], umag[3];
-  for (int d = 0; d < 3; ++d) {
-    const int x = (d + 1) % 3, y = (d + 2) % 3;
-    w[d] = E[x] * v[y] - E[y] * v[x];
-    wmag[d] = std::abs(E[x] * v[y]) + std::abs(E[y] * v[x]);
-  }
+  cross3(E, v, w, wmag);
   if (negative(s0 * dot_sign(r, w, wmag))) return CrossingKind::None;  // mu
   {
     const double p[3] = {b1[0] - a0[0], b1[1] - a0[1], b1[2] - a0[2]};
     if (negative(-s0 * dot_sign(p, w, wmag))) return CrossingKind::None;  // 1 - mu
   }
-  for (int d = 0; d < 3; ++d) {
-    const int x = (d + 1) % 3, y = (d + 2) % 3;
-    u[d] = E[x] * F[y] - E[y] * F[x];
-    umag[d] = std::abs(E[x] * F[y]) + std::abs(E[y] * F[x]);
-  }
+  cross3(E, F, u, umag);
   if (negative(-s0 * dot_sign(r, u, umag))) return CrossingKind::None;  // t
   if (undecided) return std::nullopt;
   return s0 > 0 ? CrossingKind::Positive : CrossingKind::Negative;  // N = 2: the sign of det M
@@ -781,23 +784,13 @@ void ShadowIndex::fan_crossings(const double* centre, const double* const* targe
   found.clear();
   // Each point's image in the boxes' coordinates (the projection along v, then the height), its rounding slack and
   // its scale, once for the fan: a segment's box and slab test are then those of shadow_box and edge_images for its
-  // two ends (the same expressions, so the same doubles).
+  // two ends (box_image: the same doubles).
   thread_local std::vector<double> images;  // per point: D images, D slacks, the scale
   const std::size_t stride = 2 * static_cast<std::size_t>(D) + 1;
   images.resize(stride * points.size());
-  const double eps = 8 * std::numeric_limits<double>::epsilon();
   for (std::size_t p = 0; p < points.size(); ++p) {
-    const double* x = points[p];
     double* img = &images[p * stride];
-    double scale = 0;
-    for (int d = 0; d < D - 1; ++d) {
-      img[d] = x[d] - m.v[d] * x[D - 1];
-      img[D + d] = eps * (std::abs(x[d]) + std::abs(m.v[d] * x[D - 1])) + std::numeric_limits<double>::denorm_min();
-      scale = std::max(scale, std::abs(x[d]) + std::abs(m.v[d] * x[D - 1]));
-    }
-    img[D - 1] = x[D - 1];
-    img[2 * D - 1] = 0;
-    img[2 * D] = std::max(scale, std::abs(x[D - 1]));
+    img[2 * D] = box_image(points[p], D, m.v.data(), img, img + D);
   }
   // One index query for the fan's box (the union of its points' boxes, as shadow_box would make it).
   double box[32];

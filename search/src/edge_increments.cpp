@@ -14,6 +14,14 @@ using kernel::DegenerateGeometry;
 using kernel::InputError;
 
 namespace {
+// The increment of per-obstacle crossing counts: their non-zero entries in obstacle order (none allocates nothing).
+SparseSignature sparse_increment(const std::int64_t* counts, std::size_t components) {
+  SparseSignature inc;
+  for (std::size_t k = 0; k < components; ++k)
+    if (counts[k]) inc.emplace_back(static_cast<std::uint32_t>(k), static_cast<std::int32_t>(counts[k]));
+  return inc;
+}
+
 // The increment from per-obstacle crossing counts that count(counts) adds up, the counts on the stack for up to 64
 // obstacles (most edges cross nothing: no allocation at all then).
 template <class Count>
@@ -22,10 +30,7 @@ SparseSignature signed_counts(std::size_t components, Count&& count) {
   std::vector<std::int64_t> large(components > 64 ? components : 0, 0);
   std::int64_t* counts = components > 64 ? large.data() : small;
   count(counts);
-  SparseSignature inc;
-  for (std::size_t k = 0; k < components; ++k)
-    if (counts[k]) inc.emplace_back(static_cast<std::uint32_t>(k), static_cast<std::int32_t>(counts[k]));
-  return inc;
+  return sparse_increment(counts, components);
 }
 }  // namespace
 
@@ -77,12 +82,7 @@ void EdgeIncrements::fan(const double* centre, const double* const* targets, int
   thread_local std::vector<std::int64_t> counts;
   counts.assign(out.size() * components_, 0);
   shadows_->fan_crossings(centre, targets, count, counts.data());
-  for (std::size_t i = 0; i < out.size(); ++i) {
-    out[i].clear();
-    const std::int64_t* c = counts.data() + i * components_;
-    for (std::size_t k = 0; k < components_; ++k)
-      if (c[k]) out[i].emplace_back(static_cast<std::uint32_t>(k), static_cast<std::int32_t>(c[k]));
-  }
+  for (std::size_t i = 0; i < out.size(); ++i) out[i] = sparse_increment(counts.data() + i * components_, components_);
 }
 
 SparseSignature EdgeIncrements::segment(const double* a, const double* b) const {

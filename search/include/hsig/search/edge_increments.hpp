@@ -46,8 +46,9 @@ class EdgeIncrements {
   /// The increment of the segment a -> b (D coordinates each).  Throws kernel::DegenerateDirection when the
   /// segment is in special position for this attempt, kernel::DegenerateGeometry when it meets the skeleton.
   SparseSignature segment(const double* a, const double* b) const;
-  /// segment(centre, targets[i]) into out[i] for i < count (a fan: a grid cell's moves): the same increments and
-  /// exceptions, with Exact from one index query and side tests shared by the fan (kernel::ShadowIndex::fan_crossings).
+  /// segment(centre, targets[i]) into out[i] for i < count (a fan: a grid cell's moves): the same increments, with
+  /// Exact from one index query for the whole fan (kernel::ShadowIndex::fan_crossings, which also says which
+  /// exception a special pair raises).
   void fan(const double* centre, const double* const* targets, int count, std::vector<SparseSignature>& out) const;
 
  private:

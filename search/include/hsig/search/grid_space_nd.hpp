@@ -102,7 +102,7 @@ SparseSignature cell_segment_increment(const EdgeIncrements& edges, const std::v
 /// The increments of the segments from the centre of cell v (an index of a grid of `shape`, as above) to the centres
 /// of the cells v + offsets[i] (offsets: `count` cell differences of shape.size() entries each, one after another),
 /// into out[0 .. count): the same as cell_segment_increment for each, as one fan (EdgeIncrements::fan: one
-/// shadow-index query and shared side tests) — how the grid spaces label a near cell's moves.  Thread-safe.
+/// shadow-index query for all of them) — how the grid spaces label a near cell's moves.  Thread-safe.
 void cell_fan_increments(const EdgeIncrements& edges, const std::vector<int>& shape, std::uint32_t v,
                          const int* offsets, std::size_t count, std::vector<SparseSignature>& out);
 
