@@ -351,6 +351,7 @@ inline double box_image(const double* x, int D, const double* v, double* img, do
 }  // namespace
 
 void shadow_box(const double* const* vertices, int count, int D, const double* v, bool shadow, double* box) {
+  if (D > 16) throw InputError("the exact evaluator supports D <= 16");  // box_image's scratch below
   for (int d = 0; d < D; ++d) {
     box[2 * d] = INFINITY;
     box[2 * d + 1] = -INFINITY;
