@@ -112,21 +112,10 @@ SearchResult<typename Space::Vertex> lifted_astar(const Space& space, typename S
            index.bytes() + peak_open * sizeof(detail::OpenEntry);
   };
 
-  // The node of state (u, s), or kNone; *chain_length: the number of states in u's chain (walked to its end when
-  // the state is not in it), which tells insert_state whether the chain has room.
-  auto find_state = [&](Vertex u, std::uint32_t s, unsigned* chain_length) {
-    *chain_length = 0;
-    if (use_chains) {
-      for (std::uint32_t id = chains.head(static_cast<std::uint32_t>(u)); id != kNone; id = links[id].next) {
-        if (links[id].sig == s) return id;
-        ++*chain_length;
-      }
-      if (*chain_length < detail::VertexChains::kMaxChain) return kNone;
-    }
-    return index.find((static_cast<std::uint64_t>(s) << 32) | static_cast<std::uint32_t>(u));
-  };
-  // A new node for state (u, s), which find_state did not find (chain_length: what it said), with cost g2 and
-  // parent `from`.
+  // The first state of each vertex's chain (VertexChains; the array never moves), or nullptr: the hash alone.
+  std::uint32_t* const heads = use_chains ? chains.heads() : nullptr;
+  // A new node for state (u, s), which the lookup did not find (chain_length: the chain it walked), with cost g2
+  // and parent `from`.
   auto insert_state = [&](Vertex u, std::uint32_t s, double g2, std::uint32_t from, unsigned chain_length) {
     const auto id = static_cast<std::uint32_t>(nodes.size());
     nodes.push_back({g2, from, u});
@@ -239,54 +228,80 @@ SearchResult<typename Space::Vertex> lifted_astar(const Space& space, typename S
     // heuristic's entries) instead of one dependent miss after another; they are then taken in the order the space gave
     // them, as if one at a time.
     bool full = false;
-    auto relax = [&](const Move& m) {
-      if (full) return;
-      const Vertex u = m.u;
-      const std::uint32_t s2 = m.inc ? table.apply(sig, m.inc) : sig;
-      if (s2 >= 0x80000000u) throw std::length_error("too many homology signatures (2^31)");
-      const double g2 = g + m.cost;
-      // An existing state first: most moves reach one that is closed or no cheaper, and need no heuristic.
-      unsigned chain_length;
-      std::uint32_t id = find_state(u, s2, &chain_length);
-      if (id != kNone && (links[id].closed || g2 >= nodes[id].g)) return;
-      const double hv = space.heuristic(u, goal);
-      if (!std::isfinite(hv)) return;  // the goal cannot be reached from u
-      if (g2 + hv > cost_bound) {
-        ++result.pruned_by_cost;
+    auto flush = [&] {
+      if (full) {  // the states' bound was met earlier in this expansion: its remaining moves are not taken
+        batch_size = 0;
         return;
       }
-      if (id == kNone) {
-        if (nodes.size() >= max_states) {
-          full = true;
-          return;
-        }
-        id = insert_state(u, s2, g2, self, chain_length);
-      } else {
-        nodes[id].g = g2;
-        nodes[id].parent = self;
-      }
-      ++result.generated;
-      open.push({g2 + w * hv, static_cast<float>(g2), id});
-      peak_open = std::max(peak_open, open.size());
-    };
-    auto flush = [&] {
+      // This expansion's values and the arrays' addresses as locals: the lambda's by-reference captures would
+      // otherwise be re-read from memory after every store into the states' arrays (the compiler cannot rule out
+      // that they alias).  The arrays move only when a state is added, after which the addresses are taken again.
+      const double g0 = g, bound = cost_bound;
+      const std::uint32_t sig0 = sig, from = self;
+      Link* ls = links.data();
+      Node* ns = nodes.data();
+      std::size_t generated = 0, pruned = 0;
       for (unsigned i = 0; i < batch_size; ++i) {
-        const std::uint32_t h = use_chains ? chains.head(static_cast<std::uint32_t>(batch[i].u)) : kNone;
+        const std::uint32_t h = heads ? heads[static_cast<std::uint32_t>(batch[i].u)] : kNone;
         if (h != kNone) {
-          kernel::prefetch(&links[h]);
-          kernel::prefetch(&nodes[h]);
+          kernel::prefetch(ls + h);
+          kernel::prefetch(ns + h);
         }
         detail::prefetch_heuristic(space, batch[i].u);
       }
-      for (unsigned i = 0; i < batch_size; ++i) relax(batch[i]);
+      for (unsigned i = 0; i < batch_size; ++i) {
+        const Move& m = batch[i];
+        const Vertex u = m.u;
+        const std::uint32_t s2 = m.inc ? table.apply(sig0, m.inc) : sig0;
+        if (s2 >= 0x80000000u) throw std::length_error("too many homology signatures (2^31)");
+        const double g2 = g0 + m.cost;
+        // An existing state first: most moves reach one that is closed or no cheaper, and need no heuristic.  The
+        // state (u, s2) is in u's chain, or in the hash when the chain is full (chain_length: how long the walk
+        // found it, which tells insert_state whether the chain has room).
+        unsigned chain_length = 0;
+        std::uint32_t id = kNone;
+        if (heads) {
+          for (id = heads[static_cast<std::uint32_t>(u)]; id != kNone && ls[id].sig != s2; id = ls[id].next)
+            ++chain_length;
+          if (id == kNone && chain_length >= detail::VertexChains::kMaxChain)
+            id = index.find((static_cast<std::uint64_t>(s2) << 32) | static_cast<std::uint32_t>(u));
+        } else {
+          id = index.find((static_cast<std::uint64_t>(s2) << 32) | static_cast<std::uint32_t>(u));
+        }
+        if (id != kNone && (ls[id].closed || g2 >= ns[id].g)) continue;
+        const double hv = space.heuristic(u, goal);
+        if (!std::isfinite(hv)) continue;  // the goal cannot be reached from u
+        if (g2 + hv > bound) {
+          ++pruned;
+          continue;
+        }
+        if (id == kNone) {
+          if (nodes.size() >= max_states) {
+            full = true;
+            break;
+          }
+          id = insert_state(u, s2, g2, from, chain_length);
+          ls = links.data();
+          ns = nodes.data();
+        } else {
+          ns[id].g = g2;
+          ns[id].parent = from;
+        }
+        ++generated;
+        open.push({g2 + w * hv, static_cast<float>(g2), id});
+      }
+      result.generated += generated;
+      result.pruned_by_cost += pruned;
       batch_size = 0;
     };
     space.for_each_neighbor(v, [&](Vertex u, double cost, std::uint32_t inc) {
-      if (use_chains) kernel::prefetch(&chains.head(static_cast<std::uint32_t>(u)));
+      if (heads) kernel::prefetch(heads + static_cast<std::uint32_t>(u));
       batch[batch_size++] = Move{u, cost, inc};
       if (batch_size == kBatch) flush();
     });
     flush();
+    // The open list only grows during an expansion (its one pop came before), so its peak is seen here.
+    peak_open = std::max(peak_open, open.size());
     if (full) {
       result.stop = StopReason::MaxStates;
       break;

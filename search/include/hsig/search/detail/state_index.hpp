@@ -67,6 +67,7 @@ class VertexChains {
   static constexpr std::uint32_t kNone = 0xFFFFFFFFu;
   static constexpr unsigned kMaxChain = 6;
   std::uint32_t& head(std::uint32_t v) { return head_[v]; }
+  std::uint32_t* heads() { return head_.data(); }  // head(v) is heads()[v]; the array never moves
   std::size_t bytes() const { return head_.size() * sizeof(std::uint32_t); }
 
  private:
