@@ -11,12 +11,14 @@
 #include <random>
 #include <set>
 #include <sstream>
+#include <stdexcept>
 
 #include "hsig/io/map2d.hpp"
 #include "hsig/kernel/exact.hpp"
 #include "hsig/kernel/generators.hpp"
 #include "hsig/search/grid_space_2d.hpp"
 #include "hsig/search/lifted_astar.hpp"
+#include "hsig/search/signature_table.hpp"
 #include "hsig/topology/representative_points.hpp"
 #include "test_support.hpp"
 
@@ -344,6 +346,31 @@ TEST(Maps, RosTestmapMatchesMapServer) {
       EXPECT_EQ(cy, y);
     }
   EXPECT_FALSE(m.world_to_cell(2.05, 3.05 - 0.2, &cx, &cy));  // below the rotated map
+}
+
+TEST(SignatureTable, NegationIsTheNegatedIncrementRegisteredOnceBothWays) {
+  // The reverse of a crossing grid move takes negation(id) instead of interning the negated vector again: it must be
+  // the id add_increment gives that vector, whether the negation was registered before or not, and undo itself.
+  SignatureTable t;
+  EXPECT_EQ(t.negation(0), 0u);
+  const SparseSignature a{{1, 2}, {4, -1}}, minus_a{{1, -2}, {4, 1}}, b{{0, 1}}, minus_b{{0, -1}};
+  const std::uint32_t ia = t.add_increment(a);
+  const std::size_t before = t.increment_count();
+  const std::uint32_t na = t.negation(ia);  // not registered yet: added
+  EXPECT_EQ(t.increment_count(), before + 1);
+  EXPECT_EQ(t.increment(na), minus_a);
+  EXPECT_EQ(t.add_increment(minus_a), na);
+  EXPECT_EQ(t.negation(na), ia);
+  EXPECT_EQ(t.negation(ia), na);                                               // remembered
+  const std::uint32_t nb = t.add_increment(minus_b), ib = t.add_increment(b);  // the negation first this time
+  const std::size_t count = t.increment_count();
+  EXPECT_EQ(t.negation(ib), nb);
+  EXPECT_EQ(t.negation(nb), ib);
+  EXPECT_EQ(t.increment_count(), count);  // nothing new registered
+  // Applying an increment and its negation returns to the start.
+  const std::uint32_t s = t.intern(SparseSignature{{1, 5}});
+  EXPECT_EQ(t.apply(t.apply(s, ia), na), s);
+  EXPECT_THROW(t.negation(static_cast<std::uint32_t>(count)), std::out_of_range);
 }
 
 TEST(OpenLists, RadixQueuePopsInOrderOfF) {

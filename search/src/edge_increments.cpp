@@ -1,5 +1,6 @@
 #include "hsig/search/edge_increments.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "hsig/kernel/closed_forms.hpp"
@@ -17,6 +18,10 @@ namespace {
 // The increment of per-obstacle crossing counts: their non-zero entries in obstacle order (none allocates nothing).
 SparseSignature sparse_increment(const std::int64_t* counts, std::size_t components) {
   SparseSignature inc;
+  const auto nonzero =
+      static_cast<std::size_t>(std::count_if(counts, counts + components, [](std::int64_t c) { return c != 0; }));
+  if (nonzero == 0) return inc;  // most moves cross nothing
+  inc.reserve(nonzero);          // one allocation, not one per doubling
   for (std::size_t k = 0; k < components; ++k)
     if (counts[k]) inc.emplace_back(static_cast<std::uint32_t>(k), static_cast<std::int32_t>(counts[k]));
   return inc;

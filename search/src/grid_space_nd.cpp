@@ -155,7 +155,7 @@ std::uint32_t GridSpaceND::increment(Vertex v, std::size_t o, Vertex u) const {
           v, [&](std::size_t m, Vertex) { return ids[m] == detail::EdgeLabelStore::kUnknown; },
           [&](std::size_t m, Vertex w, SparseSignature&& inc) {
             ids[m] = table_.add_increment(inc);
-            near_->slot(w, reverse_[m]) = inc.empty() ? 0 : table_.add_increment(negated(inc));
+            near_->slot(w, reverse_[m]) = table_.negation(ids[m]);
           });
       if (id == detail::EdgeLabelStore::kUnknown) throw std::logic_error("GridSpaceND: a move the cell does not list");
     }

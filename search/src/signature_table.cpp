@@ -30,9 +30,20 @@ std::uint32_t SignatureTable::add_increment(const SparseSignature& inc) {
   auto it = increment_index_.find(inc);
   if (it != increment_index_.end()) return it->second;
   increments_.push_back(inc);
+  negations_.push_back(kNoNegation);
   const auto id = static_cast<std::uint32_t>(increments_.size() - 1);
   increment_index_.emplace(inc, id);
   return id;
+}
+
+std::uint32_t SignatureTable::negation(std::uint32_t id) {
+  if (negations_.at(id) != kNoNegation) return negations_[id];
+  SparseSignature minus = increments_[id];
+  for (auto& e : minus) e.second = -e.second;
+  const std::uint32_t other = add_increment(minus);  // may grow negations_: indexed afresh below
+  negations_[id] = other;
+  negations_[other] = id;
+  return other;
 }
 
 std::uint32_t SignatureTable::apply(std::uint32_t sig, std::uint32_t inc) {

@@ -37,6 +37,9 @@ class SignatureTable {
   std::uint32_t add_increment(const SparseSignature& inc);
   /// The id of get(sig) + increment(inc), cached.  Throws std::overflow_error past 32-bit entries.
   std::uint32_t apply(std::uint32_t sig, std::uint32_t inc);
+  /// The id of the increment -increment(id), registered on first use and remembered both ways (the reverse of a
+  /// crossing move crosses the same obstacles the other way).
+  std::uint32_t negation(std::uint32_t id);
   /// The increment of an id from add_increment.
   const SparseSignature& increment(std::uint32_t id) const { return increments_[id]; }
   /// The number of increments registered (ids 0 .. n-1).
@@ -63,6 +66,8 @@ class SignatureTable {
   std::unordered_map<SparseSignature, std::uint32_t, Hash> index_;
   std::vector<SparseSignature> increments_{SparseSignature{}};
   std::unordered_map<SparseSignature, std::uint32_t, Hash> increment_index_;
+  static constexpr std::uint32_t kNoNegation = 0xFFFFFFFFu;
+  std::vector<std::uint32_t> negations_{0};  // per increment id: its negation's id once known, else kNoNegation
   std::unordered_map<std::uint64_t, std::uint32_t> transitions_;
   std::function<SparseSignature(const SparseSignature&)> canonical_;
 };
