@@ -87,7 +87,16 @@ void EdgeIncrements::fan(const double* centre, const double* const* targets, int
   thread_local std::vector<std::int64_t> counts;
   counts.assign(out.size() * components_, 0);
   shadows_->fan_crossings(centre, targets, count, counts.data());
-  for (std::size_t i = 0; i < out.size(); ++i) out[i] = sparse_increment(counts.data() + i * components_, components_);
+  for (std::size_t i = 0; i < out.size(); ++i) {
+    const std::int64_t* c = counts.data() + i * components_;
+    // Most segments cross nothing: an OR over the row (which vectorises) tells so before any increment is built.
+    std::int64_t any = 0;
+    for (std::size_t k = 0; k < components_; ++k) any |= c[k];
+    if (any)
+      out[i] = sparse_increment(c, components_);
+    else
+      out[i].clear();
+  }
 }
 
 SparseSignature EdgeIncrements::segment(const double* a, const double* b) const {

@@ -131,7 +131,7 @@ void GridSpaceND::label_near_moves(Vertex v, Wanted&& wanted, Emit&& emit) const
   moves(v, [&](Vertex u, double, std::size_t o) {
     if (!near_->near(u) || !wanted(o, u)) return;
     pending.emplace_back(o, u);
-    offsets.insert(offsets.end(), moves_.offsets[o].begin(), moves_.offsets[o].end());
+    for (const int x : moves_.offsets[o]) offsets.push_back(x);  // a few entries: cheaper than a range insert
   });
   if (pending.empty()) return;
   cell_fan_increments(edges_, grid_->shape, v, offsets.data(), pending.size(), increments);
@@ -154,8 +154,9 @@ std::uint32_t GridSpaceND::increment(Vertex v, std::size_t o, Vertex u) const {
       label_near_moves(
           v, [&](std::size_t m, Vertex) { return ids[m] == detail::EdgeLabelStore::kUnknown; },
           [&](std::size_t m, Vertex w, SparseSignature&& inc) {
-            ids[m] = table_.add_increment(inc);
-            near_->slot(w, reverse_[m]) = table_.negation(ids[m]);
+            const std::uint32_t id_m = inc.empty() ? 0 : table_.add_increment(inc);  // most moves cross nothing
+            ids[m] = id_m;
+            near_->slot(w, reverse_[m]) = id_m ? table_.negation(id_m) : 0;
           });
       if (id == detail::EdgeLabelStore::kUnknown) throw std::logic_error("GridSpaceND: a move the cell does not list");
     }
