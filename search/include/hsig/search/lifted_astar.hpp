@@ -21,14 +21,6 @@
 #include "hsig/search/problem.hpp"
 #include "hsig/search/space.hpp"
 
-// The batch's relaxation is inlined where it is called (left out of line by the compiler's size limits, it paid a
-// call and the reloading of every captured variable per expansion: 2 % of the search's instructions).
-#if defined(__GNUC__) || defined(__clang__)
-#define HSIG_LIFTED_ALWAYS_INLINE __attribute__((always_inline))
-#else
-#define HSIG_LIFTED_ALWAYS_INLINE
-#endif
-
 namespace hsig::search {
 
 /// The visitor interface, all of it optional (a visitor may define any subset):
@@ -236,7 +228,7 @@ SearchResult<typename Space::Vertex> lifted_astar(const Space& space, typename S
     // heuristic's entries) instead of one dependent miss after another; they are then taken in the order the space gave
     // them, as if one at a time.
     bool full = false;
-    auto flush = [&]() HSIG_LIFTED_ALWAYS_INLINE {
+    auto flush = [&] {
       if (full) {  // the states' bound was met earlier in this expansion: its remaining moves are not taken
         batch_size = 0;
         return;
@@ -348,5 +340,3 @@ SparseSignature path_signature(const Space& space, const std::vector<typename Sp
 }
 
 }  // namespace hsig::search
-
-#undef HSIG_LIFTED_ALWAYS_INLINE
