@@ -256,8 +256,8 @@ SearchResult<typename Space::Vertex> lifted_astar(const Space& space, typename S
         if (s2 >= 0x80000000u) throw std::length_error("too many homology signatures (2^31)");
         const double g2 = g0 + m.cost;
         // An existing state first: most moves reach one that is closed or no cheaper, and need no heuristic.  The
-        // state (u, s2) is in u's chain, or in the hash when the chain is full (chain_length: how long the walk
-        // found it, which tells insert_state whether the chain has room).
+        // state (u, s2) is in u's chain, or in the hash when the chain is full (chain_length: the states the walk
+        // passed — the whole chain when (u, s2) is not in it — which tells insert_state whether the chain has room).
         unsigned chain_length = 0;
         std::uint32_t id = kNone;
         if (heads) {
