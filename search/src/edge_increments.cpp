@@ -15,16 +15,17 @@ using kernel::DegenerateGeometry;
 using kernel::InputError;
 
 namespace {
-// The increment of per-obstacle crossing counts: their non-zero entries in obstacle order (none allocates nothing).
-SparseSignature sparse_increment(const std::int64_t* counts, std::size_t components) {
-  SparseSignature inc;
-  const auto nonzero =
-      static_cast<std::size_t>(std::count_if(counts, counts + components, [](std::int64_t c) { return c != 0; }));
-  if (nonzero == 0) return inc;  // most moves cross nothing
-  inc.reserve(nonzero);          // one allocation, not one per doubling
+// `inc` becomes the increment of per-obstacle crossing counts: their non-zero entries in obstacle order (it keeps its
+// capacity; counts all 0 allocate nothing).
+void sparse_increment(const std::int64_t* counts, std::size_t components, SparseSignature& inc) {
+  inc.clear();
+  std::int64_t any = 0;  // most segments cross nothing: an OR over the counts (which vectorises) tells so first
+  for (std::size_t k = 0; k < components; ++k) any |= counts[k];
+  if (!any) return;
+  inc.reserve(
+      static_cast<std::size_t>(std::count_if(counts, counts + components, [](std::int64_t c) { return c != 0; })));
   for (std::size_t k = 0; k < components; ++k)
     if (counts[k]) inc.emplace_back(static_cast<std::uint32_t>(k), static_cast<std::int32_t>(counts[k]));
-  return inc;
 }
 
 // The increment from per-obstacle crossing counts that count(counts) adds up, the counts on the stack for up to 64
@@ -35,7 +36,9 @@ SparseSignature signed_counts(std::size_t components, Count&& count) {
   std::vector<std::int64_t> large(components > 64 ? components : 0, 0);
   std::int64_t* counts = components > 64 ? large.data() : small;
   count(counts);
-  return sparse_increment(counts, components);
+  SparseSignature inc;
+  sparse_increment(counts, components, inc);
+  return inc;
 }
 }  // namespace
 
@@ -87,16 +90,7 @@ void EdgeIncrements::fan(const double* centre, const double* const* targets, int
   thread_local std::vector<std::int64_t> counts;
   counts.assign(out.size() * components_, 0);
   shadows_->fan_crossings(centre, targets, count, counts.data());
-  for (std::size_t i = 0; i < out.size(); ++i) {
-    const std::int64_t* c = counts.data() + i * components_;
-    // Most segments cross nothing: an OR over the row (which vectorises) tells so before any increment is built.
-    std::int64_t any = 0;
-    for (std::size_t k = 0; k < components_; ++k) any |= c[k];
-    if (any)
-      out[i] = sparse_increment(c, components_);
-    else
-      out[i].clear();
-  }
+  for (std::size_t i = 0; i < out.size(); ++i) sparse_increment(counts.data() + i * components_, components_, out[i]);
 }
 
 SparseSignature EdgeIncrements::segment(const double* a, const double* b) const {

@@ -154,9 +154,8 @@ std::uint32_t GridSpaceND::increment(Vertex v, std::size_t o, Vertex u) const {
       label_near_moves(
           v, [&](std::size_t m, Vertex) { return ids[m] == detail::EdgeLabelStore::kUnknown; },
           [&](std::size_t m, Vertex w, SparseSignature&& inc) {
-            const std::uint32_t id_m = inc.empty() ? 0 : table_.add_increment(inc);  // most moves cross nothing
-            ids[m] = id_m;
-            near_->slot(w, reverse_[m]) = id_m ? table_.negation(id_m) : 0;
+            ids[m] = table_.add_increment(inc);
+            near_->slot(w, reverse_[m]) = table_.negation(ids[m]);
           });
       if (id == detail::EdgeLabelStore::kUnknown) throw std::logic_error("GridSpaceND: a move the cell does not list");
     }

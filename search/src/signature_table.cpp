@@ -25,8 +25,7 @@ std::uint32_t SignatureTable::intern(const SparseSignature& raw) {
   return id;
 }
 
-std::uint32_t SignatureTable::add_increment(const SparseSignature& inc) {
-  if (inc.empty()) return 0;
+std::uint32_t SignatureTable::register_increment(const SparseSignature& inc) {
   auto it = increment_index_.find(inc);
   if (it != increment_index_.end()) return it->second;
   increments_.push_back(inc);
@@ -36,7 +35,7 @@ std::uint32_t SignatureTable::add_increment(const SparseSignature& inc) {
   return id;
 }
 
-std::uint32_t SignatureTable::negation(std::uint32_t id) {
+std::uint32_t SignatureTable::negation_of(std::uint32_t id) {
   if (negations_.at(id) != kNoNegation) return negations_[id];
   SparseSignature minus = increments_[id];
   for (auto& e : minus) e.second = -e.second;

@@ -260,14 +260,11 @@ SearchResult<typename Space::Vertex> lifted_astar(const Space& space, typename S
         // passed — the whole chain when (u, s2) is not in it — which tells insert_state whether the chain has room).
         unsigned chain_length = 0;
         std::uint32_t id = kNone;
-        if (heads) {
+        if (heads)
           for (id = heads[static_cast<std::uint32_t>(u)]; id != kNone && ls[id].sig != s2; id = ls[id].next)
             ++chain_length;
-          if (id == kNone && chain_length >= detail::VertexChains::kMaxChain)
-            id = index.find((static_cast<std::uint64_t>(s2) << 32) | static_cast<std::uint32_t>(u));
-        } else {
+        if (id == kNone && (!heads || chain_length >= detail::VertexChains::kMaxChain))
           id = index.find((static_cast<std::uint64_t>(s2) << 32) | static_cast<std::uint32_t>(u));
-        }
         if (id != kNone && (ls[id].closed || g2 >= ns[id].g)) continue;
         const double hv = space.heuristic(u, goal);
         if (!std::isfinite(hv)) continue;  // the goal cannot be reached from u

@@ -34,12 +34,12 @@ class SignatureTable {
 
   /// Registers an edge increment (a normalized sparse vector; equal ones share an id) and returns its id; 0 is
   /// "crosses nothing".
-  std::uint32_t add_increment(const SparseSignature& inc);
+  std::uint32_t add_increment(const SparseSignature& inc) { return inc.empty() ? 0 : register_increment(inc); }
   /// The id of get(sig) + increment(inc), cached.  Throws std::overflow_error past 32-bit entries.
   std::uint32_t apply(std::uint32_t sig, std::uint32_t inc);
   /// The id of the increment -increment(id), registered on first use and remembered both ways (the reverse of a
   /// crossing move crosses the same obstacles the other way).
-  std::uint32_t negation(std::uint32_t id);
+  std::uint32_t negation(std::uint32_t id) { return id == 0 ? 0 : negation_of(id); }
   /// The increment of an id from add_increment.
   const SparseSignature& increment(std::uint32_t id) const { return increments_[id]; }
   /// The number of increments registered (ids 0 .. n-1).
@@ -52,6 +52,9 @@ class SignatureTable {
   std::vector<std::int64_t> dense(std::uint32_t id, std::size_t m) const;
 
  private:
+  // add_increment and negation past their inline fast paths (most grid moves cross nothing: id 0, no call).
+  std::uint32_t register_increment(const SparseSignature& inc);
+  std::uint32_t negation_of(std::uint32_t id);
   struct Hash {
     std::size_t operator()(const SparseSignature& s) const {
       std::uint64_t h = 1469598103934665603ull;
