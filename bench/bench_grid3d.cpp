@@ -5,7 +5,7 @@
 // default) and, on 64^3 and 128^3, by the per-edge shadow index (the earlier route): the costs of every class are
 // compared between the two, and every class path is checked: a chain of box-rule moves between free cells whose
 // labels sum to the class's signature (`valid_paths`).  Also: the exact cost-to-go (one backward Dijkstra) on each
-// grid, and the skeleton.
+// grid, with its distances fetched ahead and without (CostToGo3D), and the skeleton.
 // Run: build/bench/hsig_grid_bench
 #include <benchmark/benchmark.h>
 
@@ -294,6 +294,45 @@ void BM_Prepare3D(benchmark::State& state) {
   });
 }
 
+// The grid's moves without the prefetch hook (prefetch_move_targets): the exact cost-to-go's baseline, the same
+// backward Dijkstra on the same moves, only without fetching its distances ahead.
+struct WithoutPrefetch {
+  using Vertex = GridSpaceND::Vertex;
+  const GridSpaceND* s;
+  std::size_t vertex_count() const { return s->vertex_count(); }
+  bool symmetric_moves() const { return s->symmetric_moves(); }
+  template <class F>
+  void for_each_move(Vertex v, F&& f) const {
+    s->for_each_move(v, f);
+  }
+  template <class F>
+  void for_each_neighbor(Vertex v, F&& f) const {
+    s->for_each_neighbor(v, f);
+  }
+  double heuristic(Vertex v, Vertex g) const { return s->heuristic(v, g); }
+  SignatureTable& table() const { return s->table(); }
+};
+static_assert(has_prefetch_move_targets<GridSpaceND>::value && !has_prefetch_move_targets<WithoutPrefetch>::value);
+
+// The exact cost-to-go (exact_cost_to_go: one backward Dijkstra from the goal over every cell) on each scene;
+// range(1): 1 with the distances fetched ahead (the library's route), 0 without (the baseline, run just before it).
+void BM_CostToGo3D(benchmark::State& state) {
+  const int n = kSides[state.range(0)];
+  const bool ahead = state.range(1) == 1;
+  const Scene& sc = scene(n);
+  const GridSpaceND space(sc.grid, sc.skeleton, true, 1.0, 1);
+  const WithoutPrefetch plain{&space};
+  CostToGo d;
+  for (auto _ : state)
+    d = ahead ? exact_cost_to_go(space, space.vertex(sc.goal)) : exact_cost_to_go(plain, space.vertex(sc.goal));
+  state.SetLabel(std::to_string(n) + "^3 exact cost-to-go, " + (ahead ? "distances fetched ahead" : "baseline"));
+  // The scene's table was computed by the library's route when the scene was built: equal entry for entry.
+  state.counters["equal_to_scene_table"] = *d == *sc.cost_to_go;
+  state.counters["cells"] = static_cast<double>(d->size());
+  state.counters["ns_per_cell"] = benchmark::Counter(
+      static_cast<double>(d->size()), benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
+
 // X-Y-Z-T at scale: 64^3 space x 64 time steps, two floor-to-ceiling pillars, one moving along x at half a cell
 // per step and one standing; 26 spatial moves and waiting per step (time cost 0.1), 10 classes from (8, 56, 32) to
 // (56, 8, 32) at any step.  The skeleton is given, not extracted (the cubical complex of 129^4 cells would exceed the
@@ -419,6 +458,16 @@ void BM_SpaceTime4D(benchmark::State& state) {
 }  // namespace
 
 BENCHMARK(BM_Prepare3D)->DenseRange(0, 2)->Iterations(1)->Unit(benchmark::kMillisecond);
+// Each size's baseline, then the library's route, in turn.
+BENCHMARK(BM_CostToGo3D)
+    ->Args({0, 0})
+    ->Args({0, 1})
+    ->Args({1, 0})
+    ->Args({1, 1})
+    ->Args({2, 0})
+    ->Args({2, 1})
+    ->Iterations(1)
+    ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_PlainAstar3D)->ArgsProduct({{0, 1, 2}, {0, 1, 2}})->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Lifted3D)->ArgsProduct({{0, 1, 2}, {1, 2}})->Iterations(1)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Lifted3D)->ArgsProduct({{0, 1}, {0}})->Iterations(1)->Unit(benchmark::kMillisecond);

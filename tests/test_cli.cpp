@@ -91,9 +91,9 @@ TEST(Cli, SparseLinkingOfAChainMail) {
 }
 
 // The exact cost-to-go heuristic (a backward Dijkstra over every cell) is given up for the octile distance on
-// grids above 2^23 cells, and the JSON says so; below it the exact one is kept.  Empty grids (runs form): the
+// grids above 2^24 cells, and the JSON says so; below it the exact one is kept.  Empty grids (runs form): the
 // heuristic is chosen before the search, whatever the obstacles.
-TEST(Cli, ExactHeuristicGivesWayToOctileAbove2To23Cells) {
+TEST(Cli, ExactHeuristicGivesWayToOctileAbove2To24Cells) {
   const fs::path dir = fs::temp_directory_path() / ("hsig_cli_big_grid_" + std::to_string(::getpid()));
   fs::create_directories(dir);
   auto plan = [&](int nx) {
@@ -103,9 +103,9 @@ TEST(Cli, ExactHeuristicGivesWayToOctileAbove2To23Cells) {
     EXPECT_EQ(r.status, 0) << r.err;
     return r.status == 0 ? json::parse(r.out) : json();
   };
-  const json above = plan(2049);  // 2^23 + 4096 cells
+  const json above = plan(4097);  // 2^24 + 4096 cells
   EXPECT_EQ(above["heuristic"], "octile");
-  EXPECT_NE(above.value("heuristic_note", "").find("more than 2^23"), std::string::npos) << above.dump();
+  EXPECT_NE(above.value("heuristic_note", "").find("more than 2^24"), std::string::npos) << above.dump();
   const json below = plan(16);  // 2^16 cells
   EXPECT_EQ(below["heuristic"], "exact");
   EXPECT_FALSE(below.contains("heuristic_note"));

@@ -121,7 +121,8 @@ bool dijkstra_by_move_costs(const Space& space, typename Space::Vertex goal, ker
     }
   };
   constexpr int kMaxCosts = 8;
-  Fifo fifo[kMaxCosts + 1];  // fifo[0]: the goal; then one per distinct cost, in order of appearance
+  constexpr std::size_t kAhead = 12;  // 12 and 24 measured alike on 256^3 (hsig_grid_bench CostToGo3D)
+  Fifo fifo[kMaxCosts + 1];           // fifo[0]: the goal; then one per distinct cost, in order of appearance
   int costs = 0;
   fifo[0].push({0.0, static_cast<std::uint32_t>(goal)});
   bool too_many = false;
@@ -136,6 +137,12 @@ bool dijkstra_by_move_costs(const Space& space, typename Space::Vertex goal, ker
     const std::uint32_t v = fifo[best].front().node;
     const double dv = d[v];
     fifo[best].pop();
+    // The distances are read scattered over a table too large for the caches (134 MB on 256^3): the moves of the
+    // entry kAhead places behind in the same queue are fetched now, so that they have arrived when it leaves.
+    if constexpr (has_prefetch_move_targets<Space>::value) {
+      const Fifo& f = fifo[best];
+      if (f.size > kAhead) space.prefetch_move_targets(f.ring[(f.head + kAhead) & (f.ring.size() - 1)].node, d.data());
+    }
     detail::for_each_move(space, static_cast<Vertex>(v), [&](Vertex u, double cost) {
       const double du = dv + cost;
       if (!(du < d[u]) || too_many) return;

@@ -174,6 +174,16 @@ class GridSpaceND {
   double heuristic(Vertex v, Vertex goal) const {
     return cost_to_go_data_ ? cost_to_go_data_[v] : free_grid_cost(v, goal);
   }
+  /// Space concept: starts fetching the entries of a table indexed by vertex (vertex_count() entries) that v's
+  /// moves will read, the rows of its neighbours: the exact cost-to-go asks for it a dozen expansions ahead.  Nothing
+  /// where the moves are not kept by rows (more than 64 moves: D > 3 with all moves).
+  void prefetch_move_targets(Vertex v, const double* table) const {
+    const auto n = static_cast<std::int64_t>(grid_->size());
+    for (const std::int64_t r : row_offset_) {
+      const std::int64_t i = static_cast<std::int64_t>(v) + r;
+      if (i >= 0 && i < n) kernel::prefetch(table + i);
+    }
+  }
   /// Space concept: starts fetching v's entry of the cost-to-go (the search asks for it a few moves later).
   void prefetch_heuristic(Vertex v) const {
     if (cost_to_go_data_) kernel::prefetch(cost_to_go_data_ + v);

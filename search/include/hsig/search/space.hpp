@@ -21,6 +21,9 @@
 //                                              heuristic runs in place                        (default: false)
 //   s.prefetch_heuristic(v)                    a hint that heuristic(v, goal) is asked soon: a table heuristic
 //                                              starts fetching v's entry                        (default: nothing)
+//   s.prefetch_move_targets(v, table)          a hint that the moves of v read table[u] (a const double* indexed
+//                                              by vertex) soon: the exact cost-to-go's backward Dijkstra fetches
+//                                              its distances ahead                             (default: nothing)
 //   s.set_cost_to_go(CostToGo)                 installs the exact cost-to-go as the heuristic
 //   s.precompute_increments(int threads)       labels every edge up front
 #pragma once
@@ -100,6 +103,12 @@ struct has_prefetch_heuristic : std::false_type {};
 template <class S>
 struct has_prefetch_heuristic<
     S, std::void_t<decltype(std::declval<const S&>().prefetch_heuristic(std::declval<typename S::Vertex>()))>>
+    : std::true_type {};
+template <class S, class = void>
+struct has_prefetch_move_targets : std::false_type {};
+template <class S>
+struct has_prefetch_move_targets<S, std::void_t<decltype(std::declval<const S&>().prefetch_move_targets(
+                                        std::declval<typename S::Vertex>(), std::declval<const double*>()))>>
     : std::true_type {};
 template <class S, class = void>
 struct has_precompute_increments : std::false_type {};
