@@ -171,19 +171,15 @@ std::uint32_t GridSpaceND::increment(Vertex v, std::size_t o, Vertex u) const {
 
 void GridSpaceND::precompute_increments(int threads) {
   if (near_) {
-    // Each edge between near cells once, from its lower end, the reverse getting the negated increment; an edge to
-    // a cell away from the shadow crosses nothing.
+    // Each edge between near cells once, from its lower end, the reverse getting the increment's negation; an edge
+    // to a cell away from the shadow crosses nothing.
     near_->precompute(threads, table_, [&](Vertex v, auto&& emit) {
       moves(v, [&](Vertex u, double, std::size_t o) {
         if (!near_->near(u)) emit(v, o, SparseSignature{});
       });
       label_near_moves(
           v, [&](std::size_t, Vertex u) { return u > v; },
-          [&](std::size_t o, Vertex u, SparseSignature&& inc) {
-            SparseSignature back = negated(inc);
-            emit(v, o, std::move(inc));
-            emit(u, reverse_[o], std::move(back));
-          });
+          [&](std::size_t o, Vertex u, SparseSignature&& inc) { emit(v, o, std::move(inc), u, reverse_[o]); });
     });
     return;
   }
@@ -192,11 +188,6 @@ void GridSpaceND::precompute_increments(int threads) {
         const auto v = static_cast<Vertex>(i);
         moves(v, [&](Vertex u, double, std::size_t o) { emit(o, cell_segment_increment(edges_, grid_->shape, v, u)); });
       });
-}
-
-SparseSignature negated(SparseSignature s) {
-  for (auto& e : s) e.second = -e.second;
-  return s;
 }
 
 SparseSignature cell_segment_increment(const EdgeIncrements& edges, const std::vector<int>& a,

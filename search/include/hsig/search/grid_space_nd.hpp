@@ -88,9 +88,6 @@ inline double free_grid_distance(int* diff, int D, bool chebyshev) {
   return h;
 }
 
-/// -s (each entry negated): the increment of the reversed edge.
-SparseSignature negated(SparseSignature s);
-
 /// The signature increment of the segment between the centres of cells a and b (cell i's centre is i + 0.5).
 SparseSignature cell_segment_increment(const EdgeIncrements& edges, const std::vector<int>& a,
                                        const std::vector<int>& b);

@@ -106,8 +106,10 @@ class NearShadowLabels {
         ids_.begin(), ids_.end(), [](std::uint32_t id) { return id != 0 && id != EdgeLabelStore::kUnknown; }));
   }
   // Decides every move of the near cells up front: label_cell(v, emit) calls emit(w, o, increment) for the moves it
-  // decides (w a near cell; each (w, o) from one call only).  Cells run in parallel on `threads` threads; the
-  // crossing increments are registered in `table` serially in cell order, so ids do not depend on the thread count.
+  // decides (w a near cell; each (w, o) from one call only), or emit(w, o, increment, w2, o2) when move o2 of w2 is
+  // the same edge reversed, whose id is then the increment's negation (SignatureTable::negation, not a negated copy
+  // interned again).  Cells run in parallel on `threads` threads; the crossing increments are registered in `table`
+  // serially in cell order, so ids do not depend on the thread count.
   template <class LabelCell>
   void precompute(int threads, SignatureTable& table, LabelCell&& label_cell) {
     std::vector<std::uint32_t> cells;
@@ -116,23 +118,35 @@ class NearShadowLabels {
     // Chunks in cell order; each keeps its crossing moves (most cross nothing: those are set to 0 at once).
     const std::size_t chunks = std::max<std::size_t>(
         1, std::min<std::size_t>(cells.size(), 64 * static_cast<std::size_t>(std::max(1, threads))));
-    std::vector<std::vector<std::pair<std::size_t, SparseSignature>>> found(chunks);
+    struct Found {
+      std::size_t slot, reverse;  // reverse: the reversed edge's slot, or kNoReverse
+      SparseSignature increment;
+    };
+    std::vector<std::vector<Found>> found(chunks);
     parallel_for_chunks(chunks, threads, [&](std::size_t k0, std::size_t k1) {
       for (std::size_t k = k0; k < k1; ++k)
         for (std::size_t i = cells.size() * k / chunks; i < cells.size() * (k + 1) / chunks; ++i)
-          label_cell(cells[i], [&](std::uint32_t w, std::size_t o, SparseSignature&& inc) {
+          label_cell(cells[i], [&](std::uint32_t w, std::size_t o, SparseSignature&& inc, std::uint32_t w2 = 0,
+                                   std::size_t o2 = kNoReverse) {
             const std::size_t j = cells_.rank(w) * moves_ + o;
-            if (inc.empty())
+            const std::size_t j2 = o2 == kNoReverse ? kNoReverse : cells_.rank(w2) * moves_ + o2;
+            if (inc.empty()) {
               ids_[j] = 0;
-            else
-              found[k].emplace_back(j, std::move(inc));
+              if (j2 != kNoReverse) ids_[j2] = 0;
+            } else {
+              found[k].push_back({j, j2, std::move(inc)});
+            }
           });
     });
     for (const auto& part : found)
-      for (const auto& [j, inc] : part) ids_[j] = table.add_increment(inc);
+      for (const auto& f : part) {
+        ids_[f.slot] = table.add_increment(f.increment);
+        if (f.reverse != kNoReverse) ids_[f.reverse] = table.negation(ids_[f.slot]);
+      }
   }
 
  private:
+  static constexpr std::size_t kNoReverse = ~std::size_t{0};  // precompute's emit without a reversed edge
   ShadowCells cells_;
   std::size_t moves_;
   kernel::LargeArray<std::uint32_t> ids_;
