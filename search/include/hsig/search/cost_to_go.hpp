@@ -137,8 +137,8 @@ bool dijkstra_by_move_costs(const Space& space, typename Space::Vertex goal, ker
     const std::uint32_t v = fifo[best].front().node;
     const double dv = d[v];
     fifo[best].pop();
-    // The distances are read scattered over a table too large for the caches (134 MB on 256^3): the moves of the
-    // entry kAhead places behind in the same queue are fetched now, so that they have arrived when it leaves.
+    // The distances are read scattered over a table too large for the caches (134 MB on 256^3): the distances the
+    // moves of the entry that leaves this queue kAhead pops later will read are fetched now, to have arrived by then.
     if constexpr (has_prefetch_move_targets<Space>::value) {
       const Fifo& f = fifo[best];
       if (f.size > kAhead) space.prefetch_move_targets(f.ring[(f.head + kAhead) & (f.ring.size() - 1)].node, d.data());
