@@ -339,7 +339,8 @@ std::pair<int, int> map_cell(const PointSpec& p, const kernel::GridMap2D& m, con
 // 256^3 = 2^24 cells over stop 24's runs of hsig_grid_bench CostToGo3D and Prepare3D) and 8 bytes a cell, so 512^3
 // would take half a minute and 1 GB before the search starts; on the scenes of hsig_grid_bench the octile distance
 // leads the search through as few states (9.36 M against 9.35 M on 256^3).
-constexpr std::size_t kMaxExactHeuristicCells = std::size_t{1} << 24;
+constexpr int kMaxExactHeuristicCellsLog2 = 24;
+constexpr std::size_t kMaxExactHeuristicCells = std::size_t{1} << kMaxExactHeuristicCellsLog2;
 
 // The options of a grid search, the heuristic chosen by the grid's size (the reason recorded in `out`).
 search::BaseGraphOptions grid_options(const PlanRequest& r, std::size_t cells, PlanResult& out);
@@ -356,7 +357,8 @@ search::BaseGraphOptions grid_options(const PlanRequest& r, std::size_t cells, P
   search::BaseGraphOptions o = base_options(r);
   if (o.exact_heuristic && cells > kMaxExactHeuristicCells) {
     o.exact_heuristic = false;
-    out.heuristic_note = "octile instead of exact: the grid has " + std::to_string(cells) + " cells, more than 2^24";
+    out.heuristic_note = "octile instead of exact: the grid has " + std::to_string(cells) + " cells, more than 2^" +
+                         std::to_string(kMaxExactHeuristicCellsLog2);
   }
   return o;
 }
