@@ -8,6 +8,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <set>
 #include <stdexcept>
 #include <string>
@@ -77,19 +78,20 @@ SearchResult<typename Space::Vertex> lifted_astar(const Space& space, typename S
   auto elapsed = [&] { return std::chrono::duration<double>(Clock::now() - t0).count(); };
   constexpr std::uint32_t kNone = 0xFFFFFFFFu;
   SignatureTable& table = space.table();
-  // A state's data in two parallel arrays: the 8-byte links (signature, closed bit, next state of the same vertex)
-  // are all a chain walk reads, so they are kept apart from g, parent and vertex to make the walk's cache misses
-  // land in an array a third of the size.
+  // A state's data in two parallel arrays: the 8-byte links (signature, next state of the same vertex) are all a
+  // chain walk reads, so they are kept apart from g, parent and vertex to make the walk's cache misses land in an
+  // array a third of the size.  A closed state's g is -inf (its cost is not read again once it is expanded), so
+  // that one comparison, g2 >= g, turns away the moves to closed states and to no cheaper ones alike.
   struct Node {
     double g;
     std::uint32_t parent;
     Vertex vertex;
   };
   struct Link {
-    std::uint32_t sig : 31;
-    std::uint32_t closed : 1;
+    std::uint32_t sig;
     std::uint32_t next;  // next state of the same vertex (VertexChains)
   };
+  constexpr double kClosed = -std::numeric_limits<double>::infinity();
   kernel::LargeArray<Node> nodes;
   kernel::LargeArray<Link> links;
   const std::size_t n_vertices = detail::vertex_count_or_zero(space);
@@ -121,11 +123,11 @@ SearchResult<typename Space::Vertex> lifted_astar(const Space& space, typename S
     nodes.push_back({g2, from, u});
     if (use_chains && chain_length < detail::VertexChains::kMaxChain) {
       std::uint32_t& h = chains.head(static_cast<std::uint32_t>(u));
-      links.push_back({s, 0u, h});
+      links.push_back({s, h});
       h = id;
       return id;
     }
-    links.push_back({s, 0u, kNone});
+    links.push_back({s, kNone});
     index.insert((static_cast<std::uint64_t>(s) << 32) | static_cast<std::uint32_t>(u), id);
     return id;
   };
@@ -156,9 +158,9 @@ SearchResult<typename Space::Vertex> lifted_astar(const Space& space, typename S
     open.pop();
     // A node's g only improves before it is closed, and its h is fixed, so a re-pushed node's newer entry has the
     // smaller f and is popped first: every other entry of it is met closed.
-    if (links[top.node].closed) continue;
-    const Vertex v = nodes[top.node].vertex;
     const double g = nodes[top.node].g;
+    if (g == kClosed) continue;
+    const Vertex v = nodes[top.node].vertex;
     if (g + space.heuristic(v, goal) > cost_bound) {
       // With weight 1, f is non-decreasing: every state still open is beyond the bound as well.
       ++result.pruned_by_cost;
@@ -183,7 +185,7 @@ SearchResult<typename Space::Vertex> lifted_astar(const Space& space, typename S
         break;
       }
     }
-    links[top.node].closed = 1;
+    nodes[top.node].g = kClosed;
     ++result.expanded;
     if ((result.expanded & 0xFFFF) == 0 &&
         !detail::visit_progress(visitor, SearchProgress{result.expanded, nodes.size(), open.size(),
@@ -228,11 +230,11 @@ SearchResult<typename Space::Vertex> lifted_astar(const Space& space, typename S
     // heuristic's entries) instead of one dependent miss after another; they are then taken in the order the space gave
     // them, as if one at a time.
     bool full = false;
-    auto flush = [&] {
-      if (full) {  // the states' bound was met earlier in this expansion: its remaining moves are not taken
-        batch_size = 0;
-        return;
-      }
+    std::uint32_t batch_increments = 0;  // the OR of the batch's increments: 0 when no move crosses anything
+    // The batch's relaxation, instantiated for moves that may cross something or not (most batches: every move keeps
+    // the signature, so s2 needs no table and no range check) and for states by vertex chains or by the hash alone.
+    auto relax = [&](auto crossing, auto by_chains) {
+      constexpr bool kCrossing = decltype(crossing)::value, kChains = decltype(by_chains)::value;
       // This expansion's values and the arrays' addresses as locals: the lambda's by-reference captures would
       // otherwise be re-read from memory after every store into the states' arrays (the compiler cannot rule out
       // that they alias).  The arrays move only when a state is added, after which the addresses are taken again.
@@ -242,30 +244,38 @@ SearchResult<typename Space::Vertex> lifted_astar(const Space& space, typename S
       Node* ns = nodes.data();
       std::size_t generated = 0, pruned = 0;
       for (unsigned i = 0; i < batch_size; ++i) {
-        const std::uint32_t h = heads ? heads[static_cast<std::uint32_t>(batch[i].u)] : kNone;
-        if (h != kNone) {
-          kernel::prefetch(ls + h);
-          kernel::prefetch(ns + h);
+        if constexpr (kChains) {
+          const std::uint32_t h = heads[static_cast<std::uint32_t>(batch[i].u)];
+          if (h != kNone) {
+            kernel::prefetch(ls + h);
+            kernel::prefetch(ns + h);
+          }
         }
         detail::prefetch_heuristic(space, batch[i].u);
       }
       for (unsigned i = 0; i < batch_size; ++i) {
         const Move& m = batch[i];
         const Vertex u = m.u;
-        const std::uint32_t s2 = m.inc ? table.apply(sig0, m.inc) : sig0;
-        if (s2 >= 0x80000000u) throw std::length_error("too many homology signatures (2^31)");
+        std::uint32_t s2 = sig0;
+        if constexpr (kCrossing) {
+          if (m.inc) s2 = table.apply(sig0, m.inc);
+          if (s2 >= 0x80000000u) throw std::length_error("too many homology signatures (2^31)");
+        }
         const double g2 = g0 + m.cost;
         // An existing state first: most moves reach one that is closed or no cheaper, and need no heuristic.  The
         // state (u, s2) is in u's chain, or in the hash when the chain is full (chain_length: the states the walk
         // passed — the whole chain when (u, s2) is not in it — which tells insert_state whether the chain has room).
         unsigned chain_length = 0;
         std::uint32_t id = kNone;
-        if (heads)
+        if constexpr (kChains) {
           for (id = heads[static_cast<std::uint32_t>(u)]; id != kNone && ls[id].sig != s2; id = ls[id].next)
             ++chain_length;
-        if (id == kNone && (!heads || chain_length >= detail::VertexChains::kMaxChain))
+          if (id == kNone && chain_length >= detail::VertexChains::kMaxChain)
+            id = index.find((static_cast<std::uint64_t>(s2) << 32) | static_cast<std::uint32_t>(u));
+        } else {
           id = index.find((static_cast<std::uint64_t>(s2) << 32) | static_cast<std::uint32_t>(u));
-        if (id != kNone && (ls[id].closed || g2 >= ns[id].g)) continue;
+        }
+        if (id != kNone && g2 >= ns[id].g) continue;  // closed (g = -inf) or no cheaper
         const double hv = space.heuristic(u, goal);
         if (!std::isfinite(hv)) continue;  // the goal cannot be reached from u
         if (g2 + hv > bound) {
@@ -289,11 +299,24 @@ SearchResult<typename Space::Vertex> lifted_astar(const Space& space, typename S
       }
       result.generated += generated;
       result.pruned_by_cost += pruned;
+    };
+    auto flush = [&] {
+      // full: the states' bound was met earlier in this expansion, so its remaining moves are not taken
+      if (!full) {
+        using Yes = std::true_type;
+        using No = std::false_type;
+        if (batch_increments)
+          heads ? relax(Yes{}, Yes{}) : relax(Yes{}, No{});
+        else
+          heads ? relax(No{}, Yes{}) : relax(No{}, No{});
+      }
       batch_size = 0;
+      batch_increments = 0;
     };
     space.for_each_neighbor(v, [&](Vertex u, double cost, std::uint32_t inc) {
       if (heads) kernel::prefetch(heads + static_cast<std::uint32_t>(u));
       batch[batch_size++] = Move{u, cost, inc};
+      batch_increments |= inc;
       if (batch_size == kBatch) flush();
     });
     flush();
