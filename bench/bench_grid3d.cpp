@@ -1,7 +1,8 @@
 // 3-D search at the scale of voxel maps: the lifted A* for 10 classes on 64^3, 128^3 and 256^3 scenes (two rings, a
 // floor-to-ceiling pillar, an arch on the floor, a trefoil-knotted tube; 26-connected, the box rule) against plain
 // A* on the same grid, with the same exact cost-to-go heuristic, move rule and radix open list, without
-// whole-graph initialisation; measured in the same run.  Edge labels by the shadow's cells (ShadowCells, the
+// whole-graph initialisation; measured in the same run, and each lifted run's ratio also against the plain A* timed
+// right before and after it (`search_over_paired_plain`).  Edge labels by the shadow's cells (ShadowCells, the
 // default) and, on 64^3 and 128^3, by the per-edge shadow index (the earlier route): the costs of every class are
 // compared between the two, and every class path is checked: a chain of box-rule moves between free cells whose
 // labels sum to the class's signature (`valid_paths`).  Also: the exact cost-to-go (one backward Dijkstra) on each
@@ -172,6 +173,32 @@ struct PlainAstar {
   std::size_t expanded = 0;
 };
 
+// The plain A*'s time per expansion, repeated for at least 0.1 s, for a lifted run's ratio to a baseline timed right
+// beside it (before and after, the two averaged): this VM's speed drifts by up to 1.5x between benchmarks of one
+// run, so a ratio of two benchmarks timed minutes apart says more about the drift than about the searches.
+template <class Space, class AtGoal>
+double plain_ns_per_expansion(const Space& space, std::uint32_t s, std::uint32_t t, AtGoal at_goal) {
+  PlainAstar plain(space.vertex_count());
+  std::size_t expanded = 0;
+  const auto t0 = std::chrono::steady_clock::now();
+  double elapsed = 0;
+  do {
+    plain.run(space, s, t, at_goal);
+    expanded += plain.expanded;
+    elapsed = seconds_since(t0);
+  } while (elapsed < 0.1);
+  return 1e9 * elapsed / static_cast<double>(expanded);
+}
+
+// The ratio counters of a lifted run: the plain A* timed before and after it (paired_plain_ns_per_expansion, their
+// mean; plain_after_over_before, their drift) and the lifted search's time per expansion over it.
+void set_paired_ratio(benchmark::State& state, double lifted_ns, double before_ns, double after_ns) {
+  const double plain_ns = 0.5 * (before_ns + after_ns);
+  state.counters["paired_plain_ns_per_expansion"] = plain_ns;
+  state.counters["plain_after_over_before"] = after_ns / before_ns;
+  state.counters["search_over_paired_plain"] = lifted_ns / plain_ns;
+}
+
 // Plain A* on the grid's moves, the same heuristic and open list as the lifted search.
 // range(1): 0 the exact cost-to-go (it leads straight to the goal: a few dozen expansions, all in cache), 1 the
 // octile distance (the heuristic of the lifted route 3 below, which it is compared with; on these scenes it too
@@ -216,6 +243,12 @@ void BM_Lifted3D(benchmark::State& state) {
   std::size_t near = 0, crossing = 0, valid_paths = 0;
   double build = 0, label = 0;
   int attempt = 0;
+  // The paired baseline: plain A* on the same grid with the route's heuristic (exact cost-to-go, or octile).
+  GridSpaceND plain_space(sc.grid, sc.skeleton, true, 1.0, 1);
+  if (!octile) plain_space.set_cost_to_go(sc.cost_to_go);
+  const std::uint32_t plain_s = plain_space.vertex(sc.start), plain_t = plain_space.vertex(sc.goal);
+  const auto at_goal = [&](std::uint32_t v) { return v == plain_t; };
+  const double plain_before = plain_ns_per_expansion(plain_space, plain_s, plain_t, at_goal);
   for (auto _ : state) {
     // Shadow directions in turn from 1 (e_3, attempt 0, is in special position for every vertical grid edge that
     // meets a skeleton vertex) until one is generic for every edge the search meets, as lifted_astar_grid does.
@@ -243,6 +276,8 @@ void BM_Lifted3D(benchmark::State& state) {
     }
   }
   state.counters["direction"] = attempt;
+  set_paired_ratio(state, 1e9 * r.seconds / std::max<std::size_t>(1, r.expanded), plain_before,
+                   plain_ns_per_expansion(plain_space, plain_s, plain_t, at_goal));
   std::vector<double> costs;
   for (const auto& c : r.classes) costs.push_back(c.cost);
   if (!up_front && !octile) {
@@ -418,6 +453,11 @@ void BM_SpaceTime4D(benchmark::State& state) {
     g0.push_back(0);
     double build = 0, search = 0;
     std::size_t near = 0, pieces = 0;
+    // The paired baseline: plain A* on the same space-time moves and heuristic.
+    const TimeGridSpace plain_space(sc.grid, sc.skeleton, time_cost, 1);
+    const std::uint32_t plain_s = plain_space.vertex(s0), plain_t = plain_space.vertex(g0);
+    const auto at_goal = [&](std::uint32_t v) { return plain_space.is_goal(v, plain_t); };
+    const double plain_before = plain_ns_per_expansion(plain_space, plain_s, plain_t, at_goal);
     for (auto _ : state) {
       // Shadow directions from 1 on until one is generic for every step the search meets, as lifted_astar_time does.
       for (int attempt = 1; attempt < 8; ++attempt) {
@@ -440,6 +480,8 @@ void BM_SpaceTime4D(benchmark::State& state) {
         }
       }
     }
+    set_paired_ratio(state, 1e9 * search / std::max<std::size_t>(1, expanded), plain_before,
+                     plain_ns_per_expansion(plain_space, plain_s, plain_t, at_goal));
     state.SetLabel("64^3 x 64 lifted, shadow cells");
     state.counters["space_build_s"] = build;
     state.counters["search_ns_per_expansion"] = 1e9 * search / std::max<std::size_t>(1, expanded);
