@@ -426,7 +426,8 @@ const SpaceTimeScene& space_time_scene() {
   return sc;
 }
 
-// range(0): 0 plain A*, 1 lifted (labels on first use).
+// range(0): 0 plain A*, 1 lifted (labels on first use), 2 lifted with every step labelled up front on one thread
+// (timed apart: `label_s`; `search_ns_per_expansion` is then the search alone).
 void BM_SpaceTime4D(benchmark::State& state) {
   const SpaceTimeScene& sc = space_time_scene();
   for (int k = 0; k < 2; ++k)
@@ -451,7 +452,8 @@ void BM_SpaceTime4D(benchmark::State& state) {
     std::vector<int> s0 = sc.start, g0 = sc.goal;
     s0.push_back(0);
     g0.push_back(0);
-    double build = 0, search = 0;
+    const bool up_front = state.range(0) == 2;
+    double build = 0, label = 0, search = 0;
     std::size_t near = 0, pieces = 0;
     // The paired baseline: plain A* on the same space-time moves and heuristic.
     const TimeGridSpace plain_space(sc.grid, sc.skeleton, time_cost, 1);
@@ -465,6 +467,11 @@ void BM_SpaceTime4D(benchmark::State& state) {
           const auto t0 = std::chrono::steady_clock::now();
           TimeGridSpace space(sc.grid, sc.skeleton, time_cost, attempt);
           build = seconds_since(t0);
+          if (up_front) {
+            const auto t1 = std::chrono::steady_clock::now();
+            space.precompute_increments(1);
+            label = seconds_since(t1);
+          }
           const auto r = lifted_astar(space, space.vertex(s0), space.vertex(g0), q, SearchBounds{});
           search = r.seconds;
           expanded = r.expanded;
@@ -482,8 +489,9 @@ void BM_SpaceTime4D(benchmark::State& state) {
     }
     set_paired_ratio(state, 1e9 * search / std::max<std::size_t>(1, expanded), plain_before,
                      plain_ns_per_expansion(plain_space, plain_s, plain_t, at_goal));
-    state.SetLabel("64^3 x 64 lifted, shadow cells");
+    state.SetLabel(up_front ? "64^3 x 64 lifted, shadow cells, labelled up front" : "64^3 x 64 lifted, shadow cells");
     state.counters["space_build_s"] = build;
+    state.counters["label_s"] = label;
     state.counters["search_ns_per_expansion"] = 1e9 * search / std::max<std::size_t>(1, expanded);
     state.counters["shadow_cells"] = static_cast<double>(near);
     state.counters["pieces"] = static_cast<double>(pieces);
@@ -518,6 +526,6 @@ BENCHMARK(BM_Lifted3D)->ArgsProduct({{0, 1, 2}, {3}})->Iterations(1)->Unit(bench
 
 // The plain search is short (a few hundred expansions): repeated like the 3-D plain runs, not timed once.
 BENCHMARK(BM_SpaceTime4D)->Arg(0)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_SpaceTime4D)->Arg(1)->Iterations(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SpaceTime4D)->DenseRange(1, 2)->Iterations(1)->Unit(benchmark::kMillisecond);
 
 BENCHMARK_MAIN();
