@@ -3,8 +3,8 @@
 // A* on the same grid, with the same exact cost-to-go heuristic, move rule and radix open list, without
 // whole-graph initialisation; measured in the same run, and each lifted run's ratio also against the plain A* timed
 // right before and after it (`search_over_paired_plain`).  Edge labels by the shadow's cells (ShadowCells, the
-// default) and, on 64^3 and 128^3, by the per-edge shadow index (the earlier route): the costs of every class are
-// compared between the two, and every class path is checked: a chain of box-rule moves between free cells whose
+// default) and by the per-edge shadow index (the earlier route): the costs of every class are
+// compared between the routes, and every class path is checked: a chain of box-rule moves between free cells whose
 // labels sum to the class's signature (`valid_paths`).  Also: the exact cost-to-go (one backward Dijkstra) on each
 // grid, with its distances fetched ahead and without (CostToGo3D), and the skeleton.
 // Run: build/bench/hsig_grid_bench
@@ -230,8 +230,18 @@ void BM_PlainAstar3D(benchmark::State& state) {
 // first use; 2 by the shadow's cells, all up front on one thread (timed apart: `label_ms`, and the search alone in
 // `search_ns_per_expansion`); 3 by the shadow's cells on first use with the octile heuristic instead of the exact
 // cost-to-go (the cheaper admissible heuristic, for grids where the cost-to-go is too slow).  The space (and its
-// labels) is built afresh in each iteration: labelling is part of the search's cost.
-std::map<int, std::vector<double>> costs_by_route[2];
+// labels) is built afresh in each iteration: labelling is part of the search's cost.  Every route's class costs are
+// compared with route 1's (`costs_equal_route1`, run before the others of its size): the same labels by another
+// route, or another admissible heuristic, leave the k least costs the same (to rounding, 1e-9 relative: equal-cost
+// paths of another order sum their moves in another order).
+std::map<int, std::vector<double>> costs_by_route[4];
+
+bool same_costs(const std::vector<double>& a, const std::vector<double>& b) {
+  if (a.size() != b.size()) return false;
+  for (std::size_t i = 0; i < a.size(); ++i)
+    if (!(std::abs(a[i] - b[i]) <= 1e-9 * std::max(1.0, std::abs(b[i])))) return false;
+  return true;
+}
 
 void BM_Lifted3D(benchmark::State& state) {
   const int n = kSides[state.range(0)];
@@ -280,11 +290,10 @@ void BM_Lifted3D(benchmark::State& state) {
                    plain_ns_per_expansion(plain_space, plain_s, plain_t, at_goal));
   std::vector<double> costs;
   for (const auto& c : r.classes) costs.push_back(c.cost);
-  if (!up_front && !octile) {
-    costs_by_route[cells][n] = costs;
-    if (!costs_by_route[!cells][n].empty())
-      state.counters["costs_equal_other_route"] = costs_by_route[!cells][n] == costs;
-  }
+  const auto route = static_cast<int>(state.range(1));
+  costs_by_route[route][n] = costs;
+  if (route != 1 && !costs_by_route[1][n].empty())
+    state.counters["costs_equal_route1"] = same_costs(costs, costs_by_route[1][n]);
   state.SetLabel(std::to_string(n) + "^3 lifted, " +
                  (up_front ? "shadow cells, labelled up front"
                   : cells  ? "shadow cells"
@@ -521,7 +530,7 @@ BENCHMARK(BM_CostToGo3D)
     ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_PlainAstar3D)->ArgsProduct({{0, 1, 2}, {0, 1, 2}})->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Lifted3D)->ArgsProduct({{0, 1, 2}, {1, 2}})->Iterations(1)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_Lifted3D)->ArgsProduct({{0, 1}, {0}})->Iterations(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Lifted3D)->ArgsProduct({{0, 1, 2}, {0}})->Iterations(1)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Lifted3D)->ArgsProduct({{0, 1, 2}, {3}})->Iterations(1)->Unit(benchmark::kMillisecond);
 
 // The plain search is short (a few hundred expansions): repeated like the 3-D plain runs, not timed once.
