@@ -175,10 +175,10 @@ struct PlainAstar {
 
 // The plain A*'s time per expansion, repeated for at least 0.1 s, for a lifted run's ratio to a baseline timed right
 // beside it (before and after, the two averaged): this VM's speed drifts by up to 1.5x between benchmarks of one
-// run, so a ratio of two benchmarks timed minutes apart says more about the drift than about the searches.
+// run, so a ratio of two benchmarks timed minutes apart says more about the drift than about the searches.  `plain`
+// is the one search object of both timings (its arrays allocated once, for the space's vertices).
 template <class Space, class AtGoal>
-double plain_ns_per_expansion(const Space& space, std::uint32_t s, std::uint32_t t, AtGoal at_goal) {
-  PlainAstar plain(space.vertex_count());
+double plain_ns_per_expansion(PlainAstar& plain, const Space& space, std::uint32_t s, std::uint32_t t, AtGoal at_goal) {
   std::size_t expanded = 0;
   const auto t0 = std::chrono::steady_clock::now();
   double elapsed = 0;
@@ -258,7 +258,8 @@ void BM_Lifted3D(benchmark::State& state) {
   if (!octile) plain_space.set_cost_to_go(sc.cost_to_go);
   const std::uint32_t plain_s = plain_space.vertex(sc.start), plain_t = plain_space.vertex(sc.goal);
   const auto at_goal = [&](std::uint32_t v) { return v == plain_t; };
-  const double plain_before = plain_ns_per_expansion(plain_space, plain_s, plain_t, at_goal);
+  PlainAstar plain(plain_space.vertex_count());
+  const double plain_before = plain_ns_per_expansion(plain, plain_space, plain_s, plain_t, at_goal);
   for (auto _ : state) {
     // Shadow directions in turn from 1 (e_3, attempt 0, is in special position for every vertical grid edge that
     // meets a skeleton vertex) until one is generic for every edge the search meets, as lifted_astar_grid does.
@@ -286,8 +287,9 @@ void BM_Lifted3D(benchmark::State& state) {
     }
   }
   state.counters["direction"] = attempt;
-  set_paired_ratio(state, 1e9 * r.seconds / std::max<std::size_t>(1, r.expanded), plain_before,
-                   plain_ns_per_expansion(plain_space, plain_s, plain_t, at_goal));
+  const double search_ns = 1e9 * r.seconds / std::max<std::size_t>(1, r.expanded);
+  set_paired_ratio(state, search_ns, plain_before,
+                   plain_ns_per_expansion(plain, plain_space, plain_s, plain_t, at_goal));
   std::vector<double> costs;
   for (const auto& c : r.classes) costs.push_back(c.cost);
   const auto route = static_cast<int>(state.range(1));
@@ -299,7 +301,7 @@ void BM_Lifted3D(benchmark::State& state) {
                   : cells  ? "shadow cells"
                            : "per-edge index"));
   state.counters["label_ms"] = 1e3 * label;
-  state.counters["search_ns_per_expansion"] = 1e9 * r.seconds / std::max<std::size_t>(1, r.expanded);
+  state.counters["search_ns_per_expansion"] = search_ns;
   state.counters["classes"] = static_cast<double>(r.classes.size());
   state.counters["valid_paths"] = static_cast<double>(valid_paths);
   state.counters["obstacles"] = static_cast<double>(sc.skeleton.components.size());
@@ -468,7 +470,8 @@ void BM_SpaceTime4D(benchmark::State& state) {
     const TimeGridSpace plain_space(sc.grid, sc.skeleton, time_cost, 1);
     const std::uint32_t plain_s = plain_space.vertex(s0), plain_t = plain_space.vertex(g0);
     const auto at_goal = [&](std::uint32_t v) { return plain_space.is_goal(v, plain_t); };
-    const double plain_before = plain_ns_per_expansion(plain_space, plain_s, plain_t, at_goal);
+    PlainAstar plain(plain_space.vertex_count());
+    const double plain_before = plain_ns_per_expansion(plain, plain_space, plain_s, plain_t, at_goal);
     for (auto _ : state) {
       // Shadow directions from 1 on until one is generic for every step the search meets, as lifted_astar_time does.
       for (int attempt = 1; attempt < 8; ++attempt) {
@@ -496,12 +499,13 @@ void BM_SpaceTime4D(benchmark::State& state) {
         }
       }
     }
-    set_paired_ratio(state, 1e9 * search / std::max<std::size_t>(1, expanded), plain_before,
-                     plain_ns_per_expansion(plain_space, plain_s, plain_t, at_goal));
+    const double search_ns = 1e9 * search / std::max<std::size_t>(1, expanded);
+    set_paired_ratio(state, search_ns, plain_before,
+                     plain_ns_per_expansion(plain, plain_space, plain_s, plain_t, at_goal));
     state.SetLabel(up_front ? "64^3 x 64 lifted, shadow cells, labelled up front" : "64^3 x 64 lifted, shadow cells");
     state.counters["space_build_s"] = build;
     state.counters["label_s"] = label;
-    state.counters["search_ns_per_expansion"] = 1e9 * search / std::max<std::size_t>(1, expanded);
+    state.counters["search_ns_per_expansion"] = search_ns;
     state.counters["shadow_cells"] = static_cast<double>(near);
     state.counters["pieces"] = static_cast<double>(pieces);
     state.counters["classes"] = static_cast<double>(classes);
