@@ -11,6 +11,7 @@
 #include <tuple>
 
 #include "hsig/kernel/bit_vector.hpp"
+#include "hsig/kernel/index_divider.hpp"
 #include "hsig/kernel/large_array.hpp"
 #include "hsig/search/cost_to_go.hpp"
 #include "hsig/search/grid_space_nd.hpp"
@@ -47,6 +48,43 @@ TEST(LargeArray, KeepsItsContentsAcrossTheThresholdAndAlignsLargeBuffers) {
   for (std::size_t i = 0; i < b.size(); ++i) ASSERT_EQ(b[i], a[i]) << i;
   LargeArray<std::uint8_t> zeros(Alloc::kThreshold + 1, 0);  // a fill of the mapped pages
   EXPECT_EQ(std::count(zeros.begin(), zeros.end(), 0), static_cast<std::ptrdiff_t>(zeros.size()));
+}
+
+TEST(IndexDivider, AgreesWithTheHardwareDivisionForEvery32BitDividendItMeets) {
+  // The divisors of real axes (1, powers of two, odd and prime lengths) and the extremes of the 32-bit range, each
+  // against dividends at and around every multiple boundary that can round wrongly (q d - 1, q d, q d + 1 for the
+  // largest quotients), the range's ends and random values: quotient and remainder equal / and %.
+  std::vector<std::uint32_t> divisors = {1,        2,        3,           5,           7,           10,         63,
+                                         64,       65,       100,         127,         128,         129,        255,
+                                         256,      257,      1000,        4097,        65535,       65536,      65537,
+                                         1u << 20, 3u << 20, 2147483647u, 2147483648u, 4294967291u, 4294967295u};
+  std::mt19937_64 rng(20261221);
+  for (int i = 0; i < 200; ++i) divisors.push_back(static_cast<std::uint32_t>(rng() >> 32) | 1u);
+  for (int i = 0; i < 200; ++i) divisors.push_back(static_cast<std::uint32_t>(rng() % 5000) + 1);
+  std::size_t checked = 0;
+  for (const std::uint32_t d : divisors) {
+    const IndexDivider div(d);
+    ASSERT_EQ(div.divisor(), d);
+    std::vector<std::uint32_t> as = {0, 1, d - 1, d, 4294967295u, 4294967294u, 2147483648u, 2147483647u};
+    const std::uint32_t top = 4294967295u / d;
+    for (std::uint32_t q : {top, top - (top > 0), top / 2, std::uint32_t{1}}) {
+      const std::uint64_t base = std::uint64_t{q} * d;
+      for (std::int64_t off : {-1, 0, 1})
+        if (const std::int64_t a = static_cast<std::int64_t>(base) + off; a >= 0 && a <= 4294967295LL)
+          as.push_back(static_cast<std::uint32_t>(a));
+    }
+    for (int i = 0; i < 300; ++i) as.push_back(static_cast<std::uint32_t>(rng()));
+    for (const std::uint32_t a : as) {
+      std::uint32_t q = 0, r = 0;
+      div.divide(a, q, r);
+      ASSERT_EQ(q, a / d) << a << " / " << d;
+      ASSERT_EQ(r, a % d) << a << " % " << d;
+      ASSERT_EQ(div.quotient(a), a / d);
+      ++checked;
+    }
+  }
+  EXPECT_GT(checked, 100000u);
+  EXPECT_THROW(IndexDivider(0), InputError);
 }
 
 TEST(BitVector, AgreesWithABytePerBit) {
@@ -212,6 +250,26 @@ TEST(GridMoves, TimeGridsOfMoreThanEightSpatialAxesAreRefused) {
     FAIL() << "a time grid of 9 spatial axes was accepted";
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("at most 8 spatial axes, not 9"), std::string::npos) << e.what();
+  }
+}
+
+TEST(GridMoves, AnAxisOfNoCellsIsRefusedByName) {
+  // The spaces divide cell indices by every axis length (IndexDivider): an empty axis is refused, naming it.
+  for (const bool time_grid : {false, true}) {
+    GridND g;
+    g.shape = {4, 0, 3};
+    g.occupied.assign(g.size(), 0);
+    Chain skeleton;
+    skeleton.dimension = 3;
+    try {
+      if (time_grid)
+        TimeGridSpace(std::make_shared<const GridND>(g), skeleton, 0.1, 1);
+      else
+        GridSpaceND(std::make_shared<const GridND>(g), skeleton, true, 1.0, 1);
+      FAIL() << "an axis of length 0 was accepted";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("axis 1 has length 0"), std::string::npos) << e.what();
+    }
   }
 }
 

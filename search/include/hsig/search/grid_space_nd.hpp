@@ -15,6 +15,7 @@
 
 #include "hsig/kernel/chain.hpp"
 #include "hsig/kernel/grid.hpp"
+#include "hsig/kernel/index_divider.hpp"
 #include "hsig/kernel/large_array.hpp"
 #include "hsig/search/attempts.hpp"
 #include "hsig/search/cost_to_go.hpp"
@@ -191,13 +192,13 @@ class GridSpaceND {
   // the table lookup inlines into the search's loop.
   double free_grid_cost(Vertex v, Vertex goal) const {
     int diff[kernel::kMaxGridDimensions];
-    std::uint64_t a = v, b = goal;
+    std::uint32_t a = v, b = goal;
     const int D = dims();
     for (int d = 0; d < D; ++d) {
-      const auto n = static_cast<std::uint64_t>(grid_->shape[d]);
-      diff[d] = std::abs(static_cast<int>(a % n) - static_cast<int>(b % n));
-      a /= n;
-      b /= n;
+      std::uint32_t ca, cb;
+      axis_[d].divide(a, a, ca);
+      axis_[d].divide(b, b, cb);
+      diff[d] = std::abs(static_cast<int>(ca) - static_cast<int>(cb));
     }
     return free_grid_distance(diff, D, chebyshev_) * resolution_;
   }
@@ -211,10 +212,11 @@ class GridSpaceND {
     int c[kernel::kMaxGridDimensions];
     bool interior = true;
     {
-      std::uint64_t r = v;
+      std::uint32_t r = v;
       for (int d = 0; d < D; ++d) {
-        c[d] = static_cast<int>(r % static_cast<std::uint64_t>(grid_->shape[d]));
-        r /= static_cast<std::uint64_t>(grid_->shape[d]);
+        std::uint32_t cd;
+        axis_[d].divide(r, r, cd);
+        c[d] = static_cast<int>(cd);
         interior = interior && c[d] > 0 && c[d] + 1 < grid_->shape[d];
       }
     }
@@ -269,8 +271,9 @@ class GridSpaceND {
   std::vector<std::uint64_t> box_mask_;    // per move: its box cells as a mask over the move targets (<= 64 moves)
   std::vector<std::int64_t> row_offset_;   // MoveOffsets::row_offset and row_masks: the targets by rows
   std::vector<std::uint64_t> row_masks_;
-  mutable detail::EdgeLabelStore labels_;                 // phi labels: edge vertex * moves + offset
-  mutable std::optional<detail::NearShadowLabels> near_;  // exact labels: the moves of the cells near the shadow
+  kernel::IndexDivider axis_[kernel::kMaxGridDimensions];  // per axis: division by its length (cell coordinates)
+  mutable detail::EdgeLabelStore labels_;                  // phi labels: edge vertex * moves + offset
+  mutable std::optional<detail::NearShadowLabels> near_;   // exact labels: the moves of the cells near the shadow
   CostToGo cost_to_go_;
   const double* cost_to_go_data_ = nullptr;  // cost_to_go_'s entries, read once per neighbour by the search
 };

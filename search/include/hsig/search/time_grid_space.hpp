@@ -14,6 +14,7 @@
 
 #include "hsig/kernel/chain.hpp"
 #include "hsig/kernel/grid.hpp"
+#include "hsig/kernel/index_divider.hpp"
 #include "hsig/search/attempts.hpp"
 #include "hsig/search/cost_to_go.hpp"
 #include "hsig/search/detail/edge_label_store.hpp"
@@ -80,15 +81,15 @@ class TimeGridSpace {
   double heuristic(Vertex v, Vertex goal) const {
     if (cost_to_go_) return (*cost_to_go_)[v];
     int diff[kernel::kMaxGridDimensions];
-    std::uint64_t a = v, b = goal;
+    std::uint32_t a = v, b = goal;
     const int S = dims() - 1;
     int cheb = 0;
     for (int d = 0; d < S; ++d) {
-      const auto n = static_cast<std::uint64_t>(grid_->shape[d]);
-      diff[d] = std::abs(static_cast<int>(a % n) - static_cast<int>(b % n));
+      std::uint32_t ca, cb;
+      axis_[d].divide(a, a, ca);
+      axis_[d].divide(b, b, cb);
+      diff[d] = std::abs(static_cast<int>(ca) - static_cast<int>(cb));
       cheb = std::max(cheb, diff[d]);
-      a /= n;
-      b /= n;
     }
     return free_grid_distance(diff, S, true) + time_cost_ * cheb;
   }
@@ -97,7 +98,12 @@ class TimeGridSpace {
     if (cost_to_go_) kernel::prefetch(cost_to_go_->data() + v);
   }
   /// Space concept (goal set): v is at the goal's spatial cell, at any time.
-  bool is_goal(Vertex v, Vertex goal) const { return v % layer_ == goal % layer_; }
+  bool is_goal(Vertex v, Vertex goal) const {
+    std::uint32_t q, pv, pg;
+    layer_divider_.divide(v, q, pv);
+    layer_divider_.divide(goal, q, pg);
+    return pv == pg;
+  }
   /// Space concept: the increment of the closing segment from a goal state's time to the last time step at the
   /// same position, so that paths arriving at different times compare as homology classes.
   std::uint32_t goal_increment(Vertex v) const;
@@ -111,11 +117,11 @@ class TimeGridSpace {
     const int D = dims(), S = D - 1;
     int c[kernel::kMaxGridDimensions + 1] = {};
     bool interior = true;
-    std::uint64_t r = v;
+    std::uint32_t r = v;
     for (int d = 0; d < D; ++d) {
-      const auto n = static_cast<std::uint64_t>(grid_->shape[d]);
-      c[d] = static_cast<int>(r % n);
-      r /= n;
+      std::uint32_t cd;
+      axis_[d].divide(r, r, cd);
+      c[d] = static_cast<int>(cd);
       if (d < S) interior = interior && c[d] > 0 && c[d] + 1 < grid_->shape[d];
     }
     if (c[S] + 1 >= grid_->shape[S]) return;
@@ -162,6 +168,8 @@ class TimeGridSpace {
   double time_cost_;
   GridMoves moves_;        // spatial moves, waiting (all zero) included; boxes include the origin (checked at t + 1)
   std::size_t layer_ = 1;  // cells per time step (the spatial grid's size)
+  kernel::IndexDivider layer_divider_;                         // division by layer_ (a vertex's position)
+  kernel::IndexDivider axis_[kernel::kMaxGridDimensions + 1];  // per axis, time last: division by its length
   std::vector<std::int64_t> move_offset_;  // index offset of move o: its spatial offset plus one layer
   std::vector<std::int64_t> box_offsets_;  // index offsets of the box cells of every move, at time t
   std::vector<std::size_t> box_begin_;     // move o's box cells: box_offsets_[box_begin_[o] .. box_begin_[o + 1])
