@@ -100,12 +100,7 @@ GridSpaceND::GridSpaceND(std::shared_ptr<const kernel::GridND> grid, const kerne
     throw kernel::InputError("GridSpaceND: occupancy does not match the shape");
   moves_ = grid_moves(D, chebyshev, false, false);
   if (D > kernel::kMaxGridDimensions) throw kernel::InputError("grids have at most 8 axes");
-  for (int d = 0; d < D; ++d) {
-    if (grid_->shape[d] < 1)
-      throw kernel::InputError("GridSpaceND: axis " + std::to_string(d) + " has length " +
-                               std::to_string(grid_->shape[d]) + ", not >= 1");
-    axis_[d] = kernel::IndexDivider(static_cast<std::uint32_t>(grid_->shape[d]));
-  }
+  axis_ = kernel::AxisDividers(grid_->shape, "GridSpaceND");
   MoveOffsets offsets = move_offsets(moves_, grid_->shape);
   move_offset_ = std::move(offsets.target);
   box_offsets_ = std::move(offsets.box);

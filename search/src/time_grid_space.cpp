@@ -24,12 +24,7 @@ TimeGridSpace::TimeGridSpace(std::shared_ptr<const kernel::GridND> grid, const k
     throw kernel::InputError("the skeleton is in R^" + std::to_string(skeleton.dimension) +
                              " but the space-time grid is " + std::to_string(D) + "-dimensional");
   moves_ = grid_moves(S, true, true, true);
-  for (int d = 0; d < D; ++d) {
-    if (grid_->shape[d] < 1)
-      throw kernel::InputError("TimeGridSpace: axis " + std::to_string(d) + " has length " +
-                               std::to_string(grid_->shape[d]) + ", not >= 1");
-    axis_[d] = kernel::IndexDivider(static_cast<std::uint32_t>(grid_->shape[d]));
-  }
+  axis_ = kernel::AxisDividers(grid_->shape, "TimeGridSpace");
   layer_ = 1;
   for (int d = 0; d < S; ++d) layer_ *= static_cast<std::size_t>(grid_->shape[d]);
   layer_divider_ = kernel::IndexDivider(static_cast<std::uint32_t>(layer_));

@@ -1,10 +1,13 @@
-// Division of 32-bit cell indices by a fixed axis length with one multiply-high instead of a division: how the grid
-// spaces turn a vertex into cell coordinates on every expansion and every geometric heuristic call.
+// Division of 32-bit cell indices by a fixed axis length with one multiply-high instead of a division, one per axis
+// of a grid: how the grid spaces turn a vertex into a cell on every expansion and every geometric heuristic call.
 #pragma once
 
 #include <cstdint>
+#include <string>
+#include <vector>
 
 #include "hsig/kernel/errors.hpp"
+#include "hsig/kernel/grid.hpp"
 
 namespace hsig::kernel {
 
@@ -30,6 +33,8 @@ class IndexDivider {
     // dropping m_lo a's low word cannot change the quotient's floor.
     return static_cast<std::uint32_t>(((m_ >> 32) * a + (((m_ & 0xFFFFFFFFu) * a) >> 32)) >> 32);
   }
+  /// a % d.
+  std::uint32_t remainder(std::uint32_t a) const { return a - quotient(a) * d_; }
   /// a / d into q and a % d into r.
   void divide(std::uint32_t a, std::uint32_t& q, std::uint32_t& r) const {
     q = quotient(a);
@@ -39,6 +44,31 @@ class IndexDivider {
  private:
   std::uint32_t d_ = 1;
   std::uint64_t m_ = 0;
+};
+
+/// One IndexDivider per axis of a grid of `shape` (first axis fastest, at most kMaxGridDimensions + 1 axes: a time
+/// grid's), the lengths checked: what the grid spaces take a vertex's cell coordinates with.
+class AxisDividers {
+ public:
+  /// No axes.
+  AxisDividers() = default;
+  /// Throws InputError naming `what` for more than kMaxGridDimensions + 1 axes or an axis of length < 1.
+  AxisDividers(const std::vector<int>& shape, const std::string& what) {
+    if (shape.size() > kMaxGridDimensions + 1)
+      throw InputError(what + ": at most " + std::to_string(kMaxGridDimensions + 1) + " axes, not " +
+                       std::to_string(shape.size()));
+    for (std::size_t d = 0; d < shape.size(); ++d) {
+      if (shape[d] < 1)
+        throw InputError(what + ": axis " + std::to_string(d) + " has length " + std::to_string(shape[d]) +
+                         ", not >= 1");
+      axis_[d] = IndexDivider(static_cast<std::uint32_t>(shape[d]));
+    }
+  }
+  /// Division by the length of axis d.
+  const IndexDivider& operator[](int d) const { return axis_[d]; }
+
+ private:
+  IndexDivider axis_[kMaxGridDimensions + 1];
 };
 
 }  // namespace hsig::kernel

@@ -271,9 +271,9 @@ class GridSpaceND {
   std::vector<std::uint64_t> box_mask_;    // per move: its box cells as a mask over the move targets (<= 64 moves)
   std::vector<std::int64_t> row_offset_;   // MoveOffsets::row_offset and row_masks: the targets by rows
   std::vector<std::uint64_t> row_masks_;
-  kernel::IndexDivider axis_[kernel::kMaxGridDimensions];  // per axis: division by its length (cell coordinates)
-  mutable detail::EdgeLabelStore labels_;                  // phi labels: edge vertex * moves + offset
-  mutable std::optional<detail::NearShadowLabels> near_;   // exact labels: the moves of the cells near the shadow
+  kernel::AxisDividers axis_;                             // per axis: division by its length (cell coordinates)
+  mutable detail::EdgeLabelStore labels_;                 // phi labels: edge vertex * moves + offset
+  mutable std::optional<detail::NearShadowLabels> near_;  // exact labels: the moves of the cells near the shadow
   CostToGo cost_to_go_;
   const double* cost_to_go_data_ = nullptr;  // cost_to_go_'s entries, read once per neighbour by the search
 };

@@ -98,12 +98,7 @@ class TimeGridSpace {
     if (cost_to_go_) kernel::prefetch(cost_to_go_->data() + v);
   }
   /// Space concept (goal set): v is at the goal's spatial cell, at any time.
-  bool is_goal(Vertex v, Vertex goal) const {
-    std::uint32_t q, pv, pg;
-    layer_divider_.divide(v, q, pv);
-    layer_divider_.divide(goal, q, pg);
-    return pv == pg;
-  }
+  bool is_goal(Vertex v, Vertex goal) const { return layer_divider_.remainder(v) == layer_divider_.remainder(goal); }
   /// Space concept: the increment of the closing segment from a goal state's time to the last time step at the
   /// same position, so that paths arriving at different times compare as homology classes.
   std::uint32_t goal_increment(Vertex v) const;
@@ -168,8 +163,8 @@ class TimeGridSpace {
   double time_cost_;
   GridMoves moves_;        // spatial moves, waiting (all zero) included; boxes include the origin (checked at t + 1)
   std::size_t layer_ = 1;  // cells per time step (the spatial grid's size)
-  kernel::IndexDivider layer_divider_;                         // division by layer_ (a vertex's position)
-  kernel::IndexDivider axis_[kernel::kMaxGridDimensions + 1];  // per axis, time last: division by its length
+  kernel::IndexDivider layer_divider_;     // division by layer_ (a vertex's position)
+  kernel::AxisDividers axis_;              // per axis, time last: division by its length
   std::vector<std::int64_t> move_offset_;  // index offset of move o: its spatial offset plus one layer
   std::vector<std::int64_t> box_offsets_;  // index offsets of the box cells of every move, at time t
   std::vector<std::size_t> box_begin_;     // move o's box cells: box_offsets_[box_begin_[o] .. box_begin_[o + 1])
