@@ -331,8 +331,10 @@ TEST(CliPlan, SameOutputOnEveryRun) {
                            "/data/search/demo200.pgm --start 10,100 "
                            "--goal 190,100 -k 6";
   json a = json::parse(run(args).out), b = json::parse(run(args).out);
-  a.erase("seconds");
-  b.erase("seconds");
+  for (json* j : {&a, &b}) {
+    j->erase("seconds");
+    (*j)["verification"].erase("seconds");
+  }
   EXPECT_EQ(a, b);
 }
 

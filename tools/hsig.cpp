@@ -259,6 +259,10 @@ int main(int argc, char** argv) {
                    "only the class of this path: cells 'x,y;x,y;...' (roadmaps: vertex ids 'i;j;...'; default: none)");
   plan->add_flag("--phi", pq.phi,
                  "also report each class path's real-valued phi (closed forms or quadrature; default: off)");
+  bool no_verify = false;
+  plan->add_flag("--no-verify", no_verify,
+                 "skip re-checking each returned class's signature from its path's geometry (default: every class "
+                 "is re-checked; a mismatch exits 3)");
   plan->add_option("--weight", p_weight, "heuristic weight in [1, 100] (weighted A*; 1 is optimal)")
       ->capture_default_str();
   auto* o_time = plan->add_option("--time-cost", p_time_cost, "time grids: cost added to every step (default 0.1)");
@@ -437,6 +441,7 @@ int main(int argc, char** argv) {
     if (!p_max_cost.empty()) pq.bounds.max_cost = num(p_max_cost, "--max-cost");
     if (!p_max_factor.empty()) pq.bounds.max_cost_factor = num(p_max_factor, "--max-cost-factor");
     if (!p_max_seconds.empty()) pq.bounds.max_seconds = num(p_max_seconds, "--max-seconds");
+    pq.verify = !no_verify;
     progress.prefix = "hsig plan";
     pq.progress = progress.callback();
     const auto r = hsig::tasks::plan(pq);
@@ -447,7 +452,17 @@ int main(int argc, char** argv) {
         std::cerr << "hsig plan: k " << sum.k << ": " << sum.solved << " of " << sum.scenarios << " scenarios solved, "
                   << sum.mismatches << " first cost(s) differ from the optimum"
                   << (r.batch->comparable ? "" : " (" + r.batch->rule_difference + ")") << ", " << sum.blocked
-                  << " blocked\n";
+                  << " blocked"
+                  << (sum.verified ? ", " + std::to_string(*sum.verified) + " of " + std::to_string(sum.classes) +
+                                         " classes re-checked and agreeing"
+                                   : std::string(", classes not re-checked (--no-verify)"))
+                  << "\n";
+      if (!r.verification.failure.empty())
+        std::cerr << "hsig plan: a returned class failed its re-check: " << r.verification.failure << "\n";
+      return r.status;
+    }
+    if (!r.verification.failure.empty()) {
+      std::cerr << "hsig plan: a returned class failed its re-check: " << r.verification.failure << "\n";
       return r.status;
     }
     if (r.status != 0) {

@@ -380,10 +380,16 @@ void projected_box(const Component& c, std::size_t s, const std::vector<double>&
 }  // namespace
 
 std::vector<std::int64_t> shadow_crossings(const Component& w, const Component& s, int index, ExactResult* stats) {
+  return shadow_crossings_along(w, s, shadow_direction(w.dimension(), index), stats, index);
+}
+
+std::vector<std::int64_t> shadow_crossings_along(const Component& w, const Component& s, const std::vector<double>& v,
+                                                 ExactResult* stats, int index) {
   const int D = w.dimension();
   const int k1 = w.simplex_order - 1, k2 = s.simplex_order - 1;
   if (k1 + k2 != D - 1) throw InputError("simplex dimensions do not add up to D - 1");
-  const std::vector<double> v = shadow_direction(D, index);
+  if (static_cast<int>(v.size()) != D || v[D - 1] != 1.0)
+    throw InputError("a shadow direction has D entries and the last one 1");
   std::vector<double> sboxes(s.simplex_count() * 2 * D);
   for (std::size_t j = 0; j < s.simplex_count(); ++j) projected_box(s, j, v, true, &sboxes[j * 2 * D]);
   std::vector<std::int64_t> out(w.simplex_count(), 0);
@@ -408,7 +414,7 @@ std::vector<std::int64_t> shadow_crossings(const Component& w, const Component& 
         throw DegenerateGeometry("W meets S: simplex " + std::to_string(i) + " of '" + w.name + "' meets simplex " +
                                  std::to_string(j) + " of '" + s.name + "'");
       case CrossingKind::Degenerate:
-        throw DegenerateDirection("shadow direction " + std::to_string(index) + " is not generic for simplex " +
+        throw DegenerateDirection((index >= 0 ? "shadow direction " + std::to_string(index) : std::string("the shadow direction")) + " is not generic for simplex " +
                                   std::to_string(i) + " of '" + w.name + "' and simplex " + std::to_string(j) +
                                   " of '" + s.name + "'");
     }

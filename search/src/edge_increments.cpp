@@ -45,12 +45,11 @@ SparseSignature signed_counts(std::size_t components, Count&& count) {
 std::string to_string(EdgeSignatureKind k) { return k == EdgeSignatureKind::Exact ? "exact" : "phi"; }
 
 EdgeIncrements::EdgeIncrements(const Chain& skeleton, EdgeSignatureKind kind, int attempt)
-    : kind_(kind), components_(skeleton.components.size()) {
+    : kind_(kind), components_(skeleton.components.size()), skeleton_(skeleton) {
   if (kind == EdgeSignatureKind::Exact) {
     shadows_ = std::make_unique<kernel::ShadowIndex>(skeleton, attempt);
     return;
   }
-  skeleton_ = skeleton;
   const int D0 = skeleton.dimension;
   kernel::validate(skeleton, "skeleton");
   for (const auto& c : skeleton.components) {
@@ -91,6 +90,17 @@ void EdgeIncrements::fan(const double* centre, const double* const* targets, int
   counts.assign(out.size() * components_, 0);
   shadows_->fan_crossings(centre, targets, count, counts.data());
   for (std::size_t i = 0; i < out.size(); ++i) sparse_increment(counts.data() + i * components_, components_, out[i]);
+}
+
+SparseSignature EdgeIncrements::polyline(const Eigen::MatrixXd& points) const {
+  SparseSignature sum;
+  if (components_ == 0) return sum;  // nothing to cross
+  for (Eigen::Index i = 0; i + 1 < points.cols(); ++i) {
+    const Eigen::VectorXd a = points.col(i), b = points.col(i + 1);
+    if (a == b) continue;
+    for (const auto& e : segment(a.data(), b.data())) sum.push_back(e);
+  }
+  return normalized(std::move(sum));
 }
 
 SparseSignature EdgeIncrements::segment(const double* a, const double* b) const {

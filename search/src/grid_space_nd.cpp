@@ -139,6 +139,13 @@ void GridSpaceND::label_near_moves(Vertex v, Wanted&& wanted, Emit&& emit) const
   for (std::size_t i = 0; i < pending.size(); ++i) emit(pending[i].first, pending[i].second, std::move(increments[i]));
 }
 
+Eigen::VectorXd GridSpaceND::point(Vertex v) const {
+  const std::vector<int> c = grid_->cell(v);
+  Eigen::VectorXd p(static_cast<Eigen::Index>(c.size()));
+  for (std::size_t d = 0; d < c.size(); ++d) p(static_cast<Eigen::Index>(d)) = c[d] + 0.5;
+  return p;
+}
+
 std::size_t GridSpaceND::crossing_edges() const { return near_ ? near_->crossing() : labels_.crossing(); }
 
 std::uint32_t GridSpaceND::increment(Vertex v, std::size_t o, Vertex u) const {

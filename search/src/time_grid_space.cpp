@@ -110,6 +110,18 @@ std::uint32_t TimeGridSpace::increment(Vertex v, std::size_t o, Vertex u) const 
   return id;
 }
 
+Eigen::VectorXd TimeGridSpace::point(Vertex v) const {
+  const std::vector<int> c = grid_->cell(v);
+  Eigen::VectorXd p(static_cast<Eigen::Index>(c.size()));
+  for (std::size_t d = 0; d < c.size(); ++d) p(static_cast<Eigen::Index>(d)) = c[d] + 0.5;
+  return p;
+}
+
+std::pair<Eigen::VectorXd, Eigen::VectorXd> TimeGridSpace::frame_ends(Vertex start, Vertex goal) const {
+  const auto last = static_cast<Vertex>(goal % layer_ + (grid_->shape[dims() - 1] - 1) * layer_);
+  return {point(start), point(last)};
+}
+
 std::uint32_t TimeGridSpace::goal_increment(Vertex v) const {
   // The same position at the last time step.
   const auto last = static_cast<Vertex>(v % layer_ + (grid_->shape[dims() - 1] - 1) * layer_);

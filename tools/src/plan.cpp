@@ -1,4 +1,5 @@
 #include "hsig/tasks/plan.hpp"
+#include "hsig/tasks/verify.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -203,6 +204,20 @@ void copy_stats(PlanResult& out, const search::SearchResult<std::uint32_t>& r) {
   // Unreachable: the search ran out of states without ever reaching the goal (in any class).
   out.unreachable = r.classes.empty() && r.stop == search::StopReason::Exhausted && !std::isfinite(r.shortest_cost);
   out.status = r.classes.empty() ? kNoResult : kSuccess;
+}
+
+// The frame a skeleton-labelled search reported its signatures in, and how it labelled the edges (for the re-check's
+// messages).
+template <class Space>
+void copy_frame(PlanResult& out, const PlanRequest& r, const search::SpaceSearch<Space>& ss) {
+  out.frame = ss.frame;
+  const auto kind = r.signatures.value_or(search::EdgeSignatureKind::Exact);
+  const bool up_front = r.threads.value_or(0) > 0 || out.kind == MapKind::Roadmap;
+  out.labels_route = search::to_string(kind) + " labels " +
+                     (up_front ? "up front on " + std::to_string(std::max(1, r.threads.value_or(1))) + " thread(s)"
+                               : std::string("on first use")) +
+                     (kind == search::EdgeSignatureKind::Exact ? ", shadow direction " : ", phi base point ") +
+                     std::to_string(ss.attempt);
 }
 
 // The skeleton chain file of a D-dimensional map: (D-2)-cycles in R^D (cell units).
@@ -423,7 +438,7 @@ search::SpaceSearch<search::CollapsedSpace<Base>> collapsed_search(const PlanReq
   if (!target_path.empty())
     prepare = [&](const Space& sp, search::ClassQuery& q) {
       try {
-        auto raw = search::path_signature(sp.base(), target_path);
+        auto raw = search::path_signature(sp.base(), target_path, q.start_signature);
         raw.emplace_back(search::kComponentTag, 1);
         q.target.push_back(std::move(raw));
       } catch (const std::invalid_argument& e) {
@@ -439,14 +454,23 @@ search::SpaceSearch<search::CollapsedSpace<Base>> collapsed_search(const PlanReq
 // its tag, the path's own signature and which of its vertices lie in L; the region's summary.
 template <class Base>
 void add_collapse(PlanResult& out, const PlanRequest& r, const search::CollapsedSpace<Base>& space,
-                  const search::SearchResult<std::uint32_t>& sr,
+                  const search::SearchResult<std::uint32_t>& sr, const search::SparseSignature& start_signature,
                   const std::function<std::vector<double>(std::uint32_t)>& where) {
   for (std::size_t i = 0; i < out.classes.size(); ++i) {
     PlanClass& pc = out.classes[i];
     const auto split = search::split_collapsed(sr.classes[i].signature);
     pc.signature = split.signature;
     pc.collapse_component = split.component;
-    pc.raw_signature = search::path_signature(space.base(), sr.classes[i].path);
+    // The path's own signature in the frame, continued to the goal along its component's closure (collapsed_space.hpp).
+    pc.raw_signature = search::path_signature(space.base(), sr.classes[i].path, start_signature);
+    if constexpr (search::has_signature_frame_v<Base>) {
+      const Eigen::MatrixXd& closure = space.component_closure(split.component);
+      if (closure.cols() > 1) {
+        auto raw = pc.raw_signature;
+        for (const auto& e : space.base().polyline_labels(closure)) raw.push_back(e);
+        pc.raw_signature = search::normalized(std::move(raw));
+      }
+    }
     for (auto v : sr.classes[i].path) pc.in_collapse.push_back(space.in_region(v));
   }
   CollapseSummary c;
@@ -636,7 +660,7 @@ PlanResult plan_2d(const PlanRequest& r) {
     out.classes.push_back(std::move(pc));
   }
   if (collapsed) {
-    add_collapse(out, r, *collapsed, sr, [&](std::uint32_t v) {
+    add_collapse(out, r, *collapsed, sr, {}, [&](std::uint32_t v) {
       return std::vector<double>{double(space.x_of(v)), double(space.y_of(v))};
     });
     out.collapse->cells = collapsed->options().in_region;
@@ -744,6 +768,24 @@ PlanResult plan_2d_batch(const PlanRequest& r) {
         row.states = sr.states;
         row.seconds = sr.seconds;
         row.stopped_by = search::to_string(sr.stop);
+        if (r.verify) {
+          const auto t0 = std::chrono::steady_clock::now();
+          std::size_t agreed = 0;
+          for (const auto& c : sr.classes) {
+            std::vector<std::vector<double>> cells;
+            for (auto v : c.path) cells.push_back({double(space.x_of(v)), double(space.y_of(v))});
+            const auto recomputed = column_ray_signature(out.obstacle_points, cells);
+            if (recomputed == c.signature) {
+              ++agreed;
+            } else if (out.verification.failure.empty()) {
+              out.verification.failure = "scenario " + std::to_string(sc.index) + " (line " + std::to_string(sc.line) +
+                                         "), k " + std::to_string(k) + ": class " + std::to_string(c.rank) +
+                                         " is labelled otherwise than its path's re-computed signature";
+            }
+          }
+          row.verified = agreed;
+          row.verify_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        }
         if (!sr.classes.empty()) {
           const double c = sr.classes[0].cost;
           row.first_cost = c;
@@ -775,6 +817,9 @@ PlanResult plan_2d_batch(const PlanRequest& r) {
       sum.seconds += row.seconds;
       sum.heuristic_seconds += row.heuristic_seconds;
       sum.expanded += row.expanded;
+      sum.classes += row.classes_found;
+      if (row.verified) sum.verified = sum.verified.value_or(0) + *row.verified;
+      sum.verify_seconds += row.verify_seconds;
       secs.push_back(row.seconds);
       exps.push_back(static_cast<double>(row.expanded));
     }
@@ -783,8 +828,13 @@ PlanResult plan_2d_batch(const PlanRequest& r) {
     batch.summary.push_back(std::move(sum));
   }
   out.status = kSuccess;
+  if (r.verify) {
+    out.verification.done = true;
+    out.verification.method = "column-ray crossings, exact";
+    for (const auto& s : batch.summary) out.verification.seconds += s.verify_seconds;
+  }
   for (const auto& s : batch.summary) {
-    if (s.mismatches) out.status = kCheckFailed;
+    if (s.mismatches || (s.verified && *s.verified < s.classes)) out.status = kCheckFailed;
     if (out.status == kSuccess && s.solved + s.blocked < s.scenarios) out.status = kNoResult;
   }
   out.batch = std::move(batch);
@@ -876,7 +926,10 @@ PlanResult plan_nd(const PlanRequest& r) {
         },
         co, vs, vg, make_query(r, skeleton.components.size()), target_path, "grid");
     grid_classes(out, cs.result, cs.space->base(), skeleton, r.phi);
-    add_collapse(out, r, *cs.space, cs.result, [&](std::uint32_t v) {
+    copy_frame(out, r, cs);
+    for (std::size_t c = 0; c < cs.space->component_count(); ++c)
+      out.component_closures.push_back(cs.space->component_closure(c));
+    add_collapse(out, r, *cs.space, cs.result, cs.start_signature, [&](std::uint32_t v) {
       const auto c = grid->cell(v);
       return std::vector<double>(c.begin(), c.end());
     });
@@ -887,7 +940,7 @@ PlanResult plan_nd(const PlanRequest& r) {
   if (!target_path.empty())
     prepare = [&](const search::GridSpaceND& s, search::ClassQuery& q) {
       try {
-        q.target.push_back(search::path_signature(s, target_path));
+        q.target.push_back(search::path_signature(s, target_path, q.start_signature));
       } catch (const std::invalid_argument& e) {
         throw OptionError("--target-path", std::string(e.what()) + " (not a legal move on the grid)");
       }
@@ -896,6 +949,7 @@ PlanResult plan_nd(const PlanRequest& r) {
       search::lifted_astar_grid(grid, skeleton, chebyshev, 1.0, start, goal, make_query(r, skeleton.components.size()),
                                 r.bounds, grid_options(r, grid->size(), out), progress_visitor(r), prepare);
   grid_classes(out, ss.result, *ss.space, skeleton, r.phi);
+  copy_frame(out, r, ss);
   copy_stats(out, ss.result);
   return out;
 }
@@ -928,6 +982,7 @@ PlanResult plan_time(const PlanRequest& r) {
   out.grid = grid;
   out.skeleton = std::make_shared<const kernel::Chain>(skeleton);
   grid_classes(out, ss.result, *ss.space, skeleton, r.phi);
+  copy_frame(out, r, ss);
   for (auto& c : out.classes) c.arrival_step = static_cast<int>(c.path.back().back());
   copy_stats(out, ss.result);
   return out;
@@ -973,7 +1028,7 @@ PlanResult plan_roadmap(const PlanRequest& r) {
   if (!target_path.empty())
     prepare = [&](const search::RoadmapSpace& sp, search::ClassQuery& q) {
       try {
-        q.target.push_back(search::path_signature(sp, target_path));
+        q.target.push_back(search::path_signature(sp, target_path, q.start_signature));
       } catch (const std::invalid_argument& e) {
         throw OptionError("--target-path", std::string(e.what()) + " (not an edge of the roadmap)");
       }
@@ -997,6 +1052,9 @@ PlanResult plan_roadmap(const PlanRequest& r) {
         },
         co, s, g, make_query(r, skeleton.components.size()), target_path, "roadmap");
     ss.result = std::move(cs.result);
+    ss.frame = cs.frame;
+    ss.attempt = cs.attempt;
+    ss.start_signature = cs.start_signature;
     collapsed = std::move(cs.space);
   } else {
     ss = search::lifted_astar_roadmap(map, skeleton, s, g, make_query(r, skeleton.components.size()), r.bounds,
@@ -1028,10 +1086,14 @@ PlanResult plan_roadmap(const PlanRequest& r) {
     if (r.phi) pc.phi = path_phi(pc.points, skeleton);
     out.classes.push_back(std::move(pc));
   }
-  if (collapsed)
-    add_collapse(out, r, *collapsed, ss.result, [&](std::uint32_t v) {
+  copy_frame(out, r, ss);
+  if (collapsed) {
+    for (std::size_t c = 0; c < collapsed->component_count(); ++c)
+      out.component_closures.push_back(collapsed->component_closure(c));
+    add_collapse(out, r, *collapsed, ss.result, ss.start_signature, [&](std::uint32_t v) {
       return std::vector<double>(map->coords.col(v).data(), map->coords.col(v).data() + map->dimension);
     });
+  }
   copy_stats(out, ss.result);
   return out;
 }
@@ -1074,6 +1136,7 @@ PlanResult world_grid_search(const PlanRequest& r, std::shared_ptr<const kernel:
   out.grid = grid;
   out.skeleton = std::make_shared<const kernel::Chain>(skeleton);
   grid_classes(out, ss.result, *ss.space, skeleton, r.phi);
+  copy_frame(out, r, ss);
   for (auto& c : out.classes)
     for (const auto& cell : c.path) {
       std::vector<double> w(3);
@@ -1158,6 +1221,8 @@ PlanResult plan(const PlanRequest& r) {
   }
   out.heuristic = out.heuristic_note.empty() ? heuristic_name(r.heuristic, kind) : "octile";
   out.signatures = search::to_string(r.signatures.value_or(search::EdgeSignatureKind::Exact));
+  if (kind == MapKind::Map2D) out.labels_route = "column-ray labels of the 2-D map";
+  if (r.verify && !out.batch) verify_classes(out);
   return out;
 }
 
@@ -1166,6 +1231,13 @@ namespace {
 // The `inflate` object of both results, with --inflate.
 void add_inflate_json(json& j, const PlanResult& r) {
   if (r.inflate_cells) j["inflate"] = json{{"radius_cells", *r.inflate_cells}, {"cells_closed", r.inflated}};
+}
+
+json verification_json(const ClassVerification& v) {
+  if (!v.done) return json{{"skipped", "--no-verify"}};
+  json j{{"method", v.method}, {"seconds", v.seconds}, {"passed", v.failure.empty()}};
+  if (!v.failure.empty()) j["failure"] = v.failure;
+  return j;
 }
 
 json batch_json(const PlanResult& r) {
@@ -1196,6 +1268,7 @@ json batch_json(const PlanResult& r) {
       jr["seconds"] = w.seconds;
       jr["heuristic_seconds"] = w.heuristic_seconds;
       jr["stopped_by"] = w.stopped_by;
+      if (w.verified) jr["verified"] = *w.verified;
     }
     rows.push_back(std::move(jr));
   }
@@ -1215,9 +1288,13 @@ json batch_json(const PlanResult& r) {
                            {"heuristic_seconds", s.heuristic_seconds},
                            {"expanded", s.expanded},
                            {"seconds_percentiles", pct(s.seconds_percentiles)},
-                           {"expanded_percentiles", pct(s.expanded_percentiles)}});
+                           {"expanded_percentiles", pct(s.expanded_percentiles)},
+                           {"classes", s.classes},
+                           {"verified", s.verified ? json(*s.verified) : json(nullptr)},
+                           {"verify_seconds", s.verify_seconds}});
   }
   j["summary"] = summary;
+  j["verification"] = verification_json(r.verification);
   return j;
 }
 
@@ -1366,9 +1443,23 @@ json plan_json(const PlanResult& r) {
       jc["raw_signature"] = search::to_dense(c.raw_signature, r.obstacles);
       jc["raw_signature_sparse"] = sparse_json(c.raw_signature);
     }
+    if (c.verified) {
+      jc["verified"] = *c.verified;
+      if (!*c.verified) jc["recomputed_signature_sparse"] = sparse_json(c.recomputed_signature);
+    }
     classes.push_back(jc);
   }
   j["classes"] = classes;
+  if (r.frame) {
+    json ref = json::array();
+    for (Eigen::Index i = 0; i < r.frame->reference.cols(); ++i)
+      ref.push_back(std::vector<double>(r.frame->reference.col(i).data(),
+                                        r.frame->reference.col(i).data() + r.frame->reference.rows()));
+    j["signature_frame"] = json{{"reference_path", ref},
+                                {"shadow_direction", kernel::shadow_direction(r.dimension, r.frame->direction)},
+                                {"reference_crossings", r.frame->reference_crossings}};
+  }
+  j["verification"] = verification_json(r.verification);
   if (r.collapse) {
     const CollapseSummary& c = *r.collapse;
     json comps = json::array();

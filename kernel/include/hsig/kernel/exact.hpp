@@ -52,6 +52,11 @@ struct ExactResult {
 std::vector<std::int64_t> shadow_crossings(const Component& w, const Component& s, int index,
                                            ExactResult* stats = nullptr);
 
+/// shadow_crossings() along a given direction v = (q_1, ..., q_{D-1}, 1) (InputError for any other form); `index`
+/// only names it in messages (-1: "the shadow direction").
+std::vector<std::int64_t> shadow_crossings_along(const Component& w, const Component& s, const std::vector<double>& v,
+                                                 ExactResult* stats = nullptr, int index = -1);
+
 /// phi_s(w) for closed w (the degree of the Gauss map, an integer), trying directions until one is generic.
 /// Throws InputError for an open w, DegenerateGeometry when w meets s.
 ExactResult exact_phi(const Component& w, const Component& s, const ExactOptions& opt = {});

@@ -5,12 +5,14 @@
 
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "hsig/kernel/errors.hpp"
 #include "hsig/search/cost_to_go.hpp"
 #include "hsig/search/edge_increments.hpp"
 #include "hsig/search/lifted_astar.hpp"
+#include "hsig/search/signature_frame.hpp"
 
 namespace hsig::search {
 
@@ -42,6 +44,11 @@ struct SpaceSearch {
   std::unique_ptr<Space> space;                 ///< the space of the attempt that succeeded
   SearchResult<typename Space::Vertex> result;  ///< its search
   int attempt = 0;                              ///< the shadow direction or base point that was generic
+  /// The frame the signatures are in (signature_frame.hpp), for spaces with the frame hooks; none otherwise.
+  std::optional<kernel::PathFrame> frame;
+  /// The start signature the search ran with (ClassQuery::start_signature): path_signature(*space, path,
+  /// start_signature) gives any path's signature in the frame.
+  SparseSignature start_signature;
 };
 
 /// Adds to a query what depends on the space (e.g. the signature of a given path, via path_signature); called for
@@ -51,8 +58,11 @@ using QueryPreparation = std::function<void(const Space&, ClassQuery&)>;
 
 /// The lifted search on a space built afresh for each attempt until no edge is in special position for it.
 /// make(attempt) builds the space and may itself throw kernel::DegenerateDirection; the exact heuristic, when
-/// asked for, is computed once and shared, since it does not depend on the attempt.  After options.max_attempts
-/// failures, kernel::DegenerateGeometry names `what`.
+/// asked for, is computed once and shared, since it does not depend on the attempt.  A space with the frame hooks
+/// (signature_frame.hpp) reports every signature in the frame of start and goal, and `query`'s target and blocked
+/// classes are read in it: the same classes carry the same signatures whichever attempt succeeds.  `prepare` sees
+/// the query with its start signature set.  After options.max_attempts failures, kernel::DegenerateGeometry names
+/// `what`.
 template <class Space, class Make, class Visitor = NullSearchVisitor>
 SpaceSearch<Space> lifted_astar_attempts(Make&& make, typename Space::Vertex start, typename Space::Vertex goal,
                                          const ClassQuery& query, const SearchBounds& bounds,
@@ -60,6 +70,7 @@ SpaceSearch<Space> lifted_astar_attempts(Make&& make, typename Space::Vertex sta
                                          Visitor&& visitor = Visitor{}, const QueryPreparation<Space>& prepare = {}) {
   std::string last;
   CostToGo cost_to_go;
+  std::optional<kernel::PathFrame> frame;  // depends on the ends and the skeleton only: computed once
   for (int attempt = 0; attempt < options.max_attempts; ++attempt) {
     try {
       SpaceSearch<Space> out;
@@ -72,6 +83,15 @@ SpaceSearch<Space> lifted_astar_attempts(Make&& make, typename Space::Vertex sta
           out.space->precompute_increments(options.precompute_threads);
       }
       ClassQuery q = query;
+      if constexpr (has_signature_frame_v<Space>) {
+        if (!frame) {
+          const auto [from, to] = out.space->frame_ends(start, goal);
+          frame = kernel::path_frame(out.space->skeleton(), from, to);
+        }
+        q.start_signature = frame_correction(*frame, out.space->polyline_labels(frame->reference));
+        out.frame = frame;
+        out.start_signature = q.start_signature;
+      }
       if (prepare) prepare(*out.space, q);
       out.result = lifted_astar(*out.space, start, goal, q, bounds, visitor);
       return out;

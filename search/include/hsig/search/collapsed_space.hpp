@@ -15,6 +15,7 @@
 //    signature c is c - p(v) modulo Q — the paper's boundary identification.
 #pragma once
 
+#include <Eigen/Core>
 #include <cstdint>
 #include <functional>
 #include <limits>
@@ -28,6 +29,7 @@
 #include "hsig/kernel/errors.hpp"
 #include "hsig/search/cost_to_go.hpp"
 #include "hsig/search/integer_lattice.hpp"
+#include "hsig/search/signature_frame.hpp"
 #include "hsig/search/signature_table.hpp"
 #include "hsig/search/space.hpp"
 
@@ -146,8 +148,19 @@ class CollapsedSpace {
     }
     const IntegerLattice* q = &lattice_;
     table_.set_canonical_form([q](const SparseSignature& s) { return q->reduce(s); });
-    for (std::size_t c = 0; c < goals_.size(); ++c)
-      tags_.push_back(table_.add_increment({{kComponentTag + static_cast<std::uint32_t>(c), 1}}));
+    closures_.resize(goals_.size());
+    for (std::size_t c = 0; c < goals_.size(); ++c) {
+      SparseSignature tag{{kComponentTag + static_cast<std::uint32_t>(c), 1}};
+      if constexpr (has_signature_frame_v<Base>) {
+        // Another component's paths go on along the reference path from its goal to the goal (see the hooks).
+        if (c > 0) {
+          closures_[c] =
+              kernel::path_frame(base_->skeleton(), base_->point(goals_[c]), base_->point(goals_[0])).reference;
+          for (const auto& e : base_->polyline_labels(closures_[c])) tag.push_back(e);
+        }
+      }
+      tags_.push_back(table_.add_increment(normalized(std::move(tag))));
+    }
   }
 
   CollapsedSpace(const CollapsedSpace&) = delete;             ///< the table's canonical form refers to lattice_
@@ -185,6 +198,34 @@ class CollapsedSpace {
   void for_each_neighbor(Vertex v, F&& f) const {
     moves(v, std::forward<F>(f), true);
   }
+  /// Frame hooks (signature_frame.hpp), when the base has them: the base's skeleton, points and labels, and the ends
+  /// of the base's paths from start to goal.  A path to another component c of L is labelled as if it went on from
+  /// that component's goal along component_closure(c) to the goal, so that every class is in the frame of start and
+  /// goal.
+  template <class B = Base, class = std::enable_if_t<has_signature_frame_v<B>>>
+  const kernel::Chain& skeleton() const {
+    return base_->skeleton();
+  }
+  /// Frame hook: the base's point of v.
+  template <class B = Base, class = std::enable_if_t<has_signature_frame_v<B>>>
+  Eigen::VectorXd point(Vertex v) const {
+    return base_->point(v);
+  }
+  /// Frame hook: the base's ends of the paths from start to goal.
+  template <class B = Base, class = std::enable_if_t<has_signature_frame_v<B>>>
+  std::pair<Eigen::VectorXd, Eigen::VectorXd> frame_ends(Vertex start, Vertex goal) const {
+    return base_->frame_ends(start, goal);
+  }
+  /// Frame hook: the base's labels of a polyline.
+  template <class B = Base, class = std::enable_if_t<has_signature_frame_v<B>>>
+  SparseSignature polyline_labels(const Eigen::MatrixXd& points) const {
+    return base_->polyline_labels(points);
+  }
+  /// The polyline (D x m, the base's coordinates) from component c's goal to the goal that its paths are labelled
+  /// as continuing along: the frame's reference path between the two goals; empty for the goal's own component and
+  /// for bases without the frame hooks.
+  const Eigen::MatrixXd& component_closure(std::size_t c) const { return closures_.at(c); }
+
   /// Space concept: the goals are one vertex per component of L (the `goal` argument is not needed).
   bool is_goal(Vertex v, Vertex) const { return component_[v] >= 0 && goals_[component_[v]] == v; }
   /// Space concept: a goal's tag entry (kComponentTag + its component).
@@ -245,6 +286,7 @@ class CollapsedSpace {
   std::vector<Vertex> parent_;
   std::vector<std::uint32_t> parent_increment_;  // own ids
   std::vector<std::uint32_t> tags_;
+  std::vector<Eigen::MatrixXd> closures_;  // per component: component_closure()
   CostToGo cost_to_go_;
 };
 

@@ -46,6 +46,10 @@ class EdgeIncrements {
   /// The increment of the segment a -> b (D coordinates each).  Throws kernel::DegenerateDirection when the
   /// segment is in special position for this attempt, kernel::DegenerateGeometry when it meets the skeleton.
   SparseSignature segment(const double* a, const double* b) const;
+  /// The sum of segment() over the polyline through the columns of `points` (D x n; repeated points skipped).
+  SparseSignature polyline(const Eigen::MatrixXd& points) const;
+  /// The skeleton the increments count (the constructor's copy).
+  const kernel::Chain& skeleton() const { return skeleton_; }
   /// segment(centre, targets[i]) into out[i] for i < count (a fan: a grid cell's moves): the same increments, with
   /// Exact from one index query for the whole fan (kernel::ShadowIndex::fan_crossings, which also says which
   /// exception a special pair raises).
@@ -54,8 +58,8 @@ class EdgeIncrements {
  private:
   EdgeSignatureKind kind_;
   std::size_t components_;
+  kernel::Chain skeleton_;
   std::unique_ptr<kernel::ShadowIndex> shadows_;  // Exact
-  kernel::Chain skeleton_;                        // Phi
   Eigen::VectorXd base_;                          // Phi: b
   std::vector<kernel::SegmentSoA> soa_;           // Phi in R^3: each component's segments, laid out once
 };

@@ -13,6 +13,7 @@
 #include <limits>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "hsig/kernel/chain.hpp"
@@ -88,7 +89,8 @@ class GraphSpace {
       }
       first_[v + 1] = arcs_.size();
     }
-    const EdgeIncrements labels(skeleton, kind, attempt);
+    labels_ = std::make_shared<const EdgeIncrements>(skeleton, kind, attempt);
+    const EdgeIncrements& labels = *labels_;
     std::vector<SparseSignature> inc(arcs_.size());
     detail::parallel_for_chunks(n, threads, [&](std::size_t v0, std::size_t v1) {
       for (std::size_t v = v0; v < v1; ++v)
@@ -118,6 +120,16 @@ class GraphSpace {
   typename Traits::vertex_descriptor descriptor(Vertex v) const { return descriptors_[v]; }
   /// The vertex positions the labels were computed from (D x n).
   const Eigen::MatrixXd& positions() const { return coords_; }
+  /// Frame hook (signature_frame.hpp): the skeleton the labels count.
+  const kernel::Chain& skeleton() const { return labels_->skeleton(); }
+  /// Frame hook: vertex v's position.
+  Eigen::VectorXd point(Vertex v) const { return coords_.col(static_cast<Eigen::Index>(v)); }
+  /// Frame hook: paths run between the start's and the goal's positions.
+  std::pair<Eigen::VectorXd, Eigen::VectorXd> frame_ends(Vertex start, Vertex goal) const {
+    return {point(start), point(goal)};
+  }
+  /// Frame hook: this space's labels of the polyline's segments.
+  SparseSignature polyline_labels(const Eigen::MatrixXd& points) const { return labels_->polyline(points); }
   /// Space concept: undirected graphs have symmetric moves.
   bool symmetric_moves() const { return std::is_same_v<typename Traits::directed_category, boost::undirected_tag>; }
 
@@ -155,6 +167,7 @@ class GraphSpace {
   std::vector<std::size_t> first_;
   std::vector<Arc> arcs_;
   mutable SignatureTable table_;
+  std::shared_ptr<const EdgeIncrements> labels_;  // kept for the frame hooks
   double scale_ = 0;
   CostToGo cost_to_go_;
 };

@@ -4,6 +4,7 @@
 // Coordinates: cell i spans [i, i + 1) on each axis; edges join cell centres, the skeleton is in the same units.
 #pragma once
 
+#include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -11,6 +12,7 @@
 #include <optional>
 #include <string>
 #include <unordered_map>
+#include <utility>
 #include <vector>
 
 #include "hsig/kernel/chain.hpp"
@@ -146,6 +148,17 @@ class GridSpaceND {
   /// Exact labels: the cells near the shadow, the only ones whose edges are decided by the predicates (every other
   /// edge is 0 by construction); null for phi labels.
   const ShadowCells* shadow_cells() const { return near_ ? &near_->cells() : nullptr; }
+
+  /// Frame hook (signature_frame.hpp): the skeleton the labels count.
+  const kernel::Chain& skeleton() const { return edges_.skeleton(); }
+  /// Frame hook: the centre of cell v (i + 0.5 on each axis), where its edges are labelled from.
+  Eigen::VectorXd point(Vertex v) const;
+  /// Frame hook: paths run between the centres of the start and goal cells.
+  std::pair<Eigen::VectorXd, Eigen::VectorXd> frame_ends(Vertex start, Vertex goal) const {
+    return {point(start), point(goal)};
+  }
+  /// Frame hook: this space's labels of the polyline's segments (any points, not only cell centres).
+  SparseSignature polyline_labels(const Eigen::MatrixXd& points) const { return edges_.polyline(points); }
 
   /// Space concept: the allowed moves from v, f(u, cost), without signatures.
   template <class F>

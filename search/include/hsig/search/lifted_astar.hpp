@@ -150,7 +150,7 @@ SearchResult<typename Space::Vertex> lifted_astar(const Space& space, typename S
     result.seconds = elapsed();
     return result;
   }
-  insert_state(start, SignatureTable::kZero, 0.0, kNone, 0);
+  insert_state(start, table.intern(normalized(query.start_signature)), 0.0, kNone, 0);
   open.push({w * h0, 0.0f, 0});
   result.generated = 1;
   while (!open.empty()) {
@@ -334,15 +334,16 @@ SearchResult<typename Space::Vertex> lifted_astar(const Space& space, typename S
   return result;
 }
 
-/// The signature of a path (a vertex sequence) in `space`: the sum of its edges' increments, closed like a goal
-/// state at its last vertex.  Throws std::invalid_argument naming the step when consecutive vertices are not
-/// joined by an edge.
+/// The signature of a path (a vertex sequence) in `space`: `start_signature` (a query's, ClassQuery) plus the sum of
+/// its edges' increments, closed like a goal state at its last vertex.  Throws std::invalid_argument naming the step
+/// when consecutive vertices are not joined by an edge.
 template <class Space>
-SparseSignature path_signature(const Space& space, const std::vector<typename Space::Vertex>& path) {
+SparseSignature path_signature(const Space& space, const std::vector<typename Space::Vertex>& path,
+                               const SparseSignature& start_signature = {}) {
   static_assert(check_space<Space>());
   using Vertex = typename Space::Vertex;
   SignatureTable& table = space.table();
-  std::uint32_t sig = SignatureTable::kZero;
+  std::uint32_t sig = table.intern(normalized(start_signature));
   for (std::size_t i = 0; i + 1 < path.size(); ++i) {
     bool found = false;
     std::uint32_t inc = 0;

@@ -24,6 +24,10 @@ struct ClassQuery {
   /// cheaper than a heap on the large open lists of multi-class searches), else a 4-ary heap.  false: always the
   /// heap (kept for comparison in the benchmark).
   bool radix_queue = true;
+  /// The signature the start state carries (default zero): every class signature is the path's label sum plus it.
+  /// lifted_astar_attempts sets it to the signature frame's correction (signature_frame.hpp), so that classes, targets
+  /// and blocked classes are in one frame whichever shadow direction or base point labelled the edges.
+  SparseSignature start_signature;
 };
 
 /// Conditions that end a search, all applied together (the first one met stops it).  The lifted graph is infinite,

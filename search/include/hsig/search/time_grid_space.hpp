@@ -6,10 +6,12 @@
 // in the same units and closes outside the time range (DESIGN.md §3).
 #pragma once
 
+#include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
 #include <optional>
 #include <unordered_map>
+#include <utility>
 #include <vector>
 
 #include "hsig/kernel/chain.hpp"
@@ -56,6 +58,16 @@ class TimeGridSpace {
   /// Exact labels: the space-time cells near the shadow (every other cell's steps are 0 by construction); null for
   /// phi labels.
   const ShadowCells* shadow_cells() const { return near_ ? &near_->cells() : nullptr; }
+
+  /// Frame hook (signature_frame.hpp): the space-time skeleton the labels count.
+  const kernel::Chain& skeleton() const { return edges_.skeleton(); }
+  /// Frame hook: the centre of space-time cell v (i + 0.5 on each axis, time last).
+  Eigen::VectorXd point(Vertex v) const;
+  /// Frame hook: paths run from the start cell's centre to the goal position's centre at the last step, where
+  /// goal_increment closes every goal state to.
+  std::pair<Eigen::VectorXd, Eigen::VectorXd> frame_ends(Vertex start, Vertex goal) const;
+  /// Frame hook: this space's labels of the polyline's segments.
+  SparseSignature polyline_labels(const Eigen::MatrixXd& points) const { return edges_.polyline(points); }
 
   /// Space concept: the allowed steps from v, f(u, cost), without signatures.
   template <class F>

@@ -16,6 +16,7 @@
 #include "hsig/io/svg.hpp"
 #include "hsig/kernel/chain.hpp"
 #include "hsig/kernel/grid.hpp"
+#include "hsig/kernel/path_frame.hpp"
 #include "hsig/kernel/roadmap.hpp"
 #include "hsig/search/edge_increments.hpp"
 #include "hsig/search/problem.hpp"
@@ -74,6 +75,9 @@ struct PlanRequest {
   std::vector<SignatureSpec> block;   ///< never these classes
   std::vector<std::vector<long long>> target_path;  ///< only the class of this path (cells; roadmaps: vertex ids)
   bool phi = false;                                 ///< also the real-valued phi of each class path
+  /// Re-check every returned class from its path's geometry alone (verify.hpp); false skips it (--no-verify), and
+  /// the result says so.
+  bool verify = true;
   double weight = 1.0;                              ///< heuristic weight (weighted A*), >= 1
   std::optional<double> time_cost;                  ///< time grids: cost added to every step (default 0.1)
   search::SearchBounds bounds;                      ///< expansions, states, memory, cost, time
@@ -102,6 +106,18 @@ struct PlanClass {
   search::SparseSignature raw_signature;  ///< with a collapsed region: the path's own signature (`signature` is its
                                           ///< canonical form modulo Q)
   std::vector<bool> in_collapse;          ///< with a collapsed region: per path vertex, whether it lies in L
+  /// The re-check (verify.hpp): true when the path's signature re-computed from its geometry alone equals the
+  /// class's (collapsed regions: equals raw_signature, whose class modulo Q is `signature`); none when not re-checked.
+  std::optional<bool> verified;
+  search::SparseSignature recomputed_signature;  ///< the re-check's signature of the path
+};
+
+/// How a result's classes were re-checked (verify.hpp).
+struct ClassVerification {
+  bool done = false;    ///< every class was re-checked (false: PlanRequest::verify was off)
+  std::string method;   ///< the independent evaluator
+  double seconds = 0;   ///< the re-checks' wall-clock time
+  std::string failure;  ///< the first mismatch (class, both signatures, labelling route); empty when all agree
 };
 
 /// The collapsed region of a quotient-space search and what was computed from it.
@@ -135,6 +151,8 @@ struct ScenarioRow {
   double heuristic_seconds = 0;      ///< the exact heuristic's backward Dijkstra (0 with a geometric one)
   std::string stopped_by;            ///< why the search ended
   std::string blocked;               ///< non-empty: why the scenario could not run (start or goal blocked)
+  std::optional<std::size_t> verified;  ///< classes whose re-check agreed (none: not re-checked)
+  double verify_seconds = 0;            ///< the re-checks' time
 };
 
 /// Totals and percentiles over a batch's rows for one k.
@@ -148,6 +166,9 @@ struct ScenarioSummary {
   double seconds = 0;                        ///< total search seconds
   double heuristic_seconds = 0;              ///< total heuristic seconds
   std::size_t expanded = 0;                  ///< total expansions
+  std::size_t classes = 0;                   ///< classes found in all rows
+  std::optional<std::size_t> verified;       ///< of them, re-checked and agreeing (none: not re-checked)
+  double verify_seconds = 0;                 ///< total time of the re-checks
   std::vector<double> seconds_percentiles;   ///< p50, p90, p99, max of the search seconds
   std::vector<double> expanded_percentiles;  ///< p50, p90, p99, max of the expansions
 };
@@ -212,6 +233,13 @@ struct PlanResult {
   std::shared_ptr<const kernel::Chain> skeleton;            ///< D-dimensional kinds: the skeleton, for the SVG
   std::optional<CollapseSummary> collapse;                  ///< with a collapsed region
   std::optional<ScenarioBatchResult> batch;                 ///< with a scenario batch (no classes then)
+  /// Skeleton-labelled kinds: the frame every signature is in (search/signature_frame.hpp), from the search.
+  std::optional<kernel::PathFrame> frame;
+  /// Collapsed regions over skeleton-labelled kinds: per component of L, the polyline its paths are labelled as
+  /// continuing along to the goal (CollapsedSpace::component_closure).
+  std::vector<Eigen::MatrixXd> component_closures;
+  std::string labels_route;        ///< how the search labelled the edges, for messages ("exact labels on first use, ...")
+  ClassVerification verification;  ///< the classes' re-check
 };
 
 /// Runs the request.  Throws OptionError / kernel::InputError for bad input or options (exit 2),

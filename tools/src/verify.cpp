@@ -1,0 +1,133 @@
+// verify_classes(): each returned class re-checked from its path's geometry (verify.hpp).  May use the kernel and the
+// search's plain types (SparseSignature, IntegerLattice), never a space or its labels.
+#include "hsig/tasks/verify.hpp"
+
+#include <Eigen/Core>
+#include <chrono>
+
+#include "hsig/kernel/errors.hpp"
+#include "hsig/kernel/exact.hpp"
+#include "hsig/kernel/generators.hpp"
+#include "hsig/search/integer_lattice.hpp"
+#include "hsig/tasks/errors.hpp"
+
+namespace hsig::tasks {
+
+namespace {
+
+search::SparseSignature sparse_of(const std::vector<std::int64_t>& dense) {
+  search::SparseSignature s;
+  for (std::size_t k = 0; k < dense.size(); ++k)
+    if (dense[k]) {
+      if (dense[k] > INT32_MAX || dense[k] < INT32_MIN) throw std::overflow_error("signature entry out of range");
+      s.emplace_back(static_cast<std::uint32_t>(k), static_cast<std::int32_t>(dense[k]));
+    }
+  return s;
+}
+
+Eigen::MatrixXd matrix_of(const std::vector<std::vector<double>>& points, int D) {
+  Eigen::MatrixXd m(D, static_cast<Eigen::Index>(points.size()));
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    if (static_cast<int>(points[i].size()) != D) throw std::logic_error("verify: a path point of the wrong dimension");
+    for (int d = 0; d < D; ++d) m(d, static_cast<Eigen::Index>(i)) = points[i][d];
+  }
+  return m;
+}
+
+std::string text_of(const search::SparseSignature& s) {
+  if (s.empty()) return "{}";
+  std::string t = "{";
+  for (std::size_t i = 0; i < s.size(); ++i)
+    t += (i ? ", " : "") + std::to_string(s[i].first) + ": " + std::to_string(s[i].second);
+  return t + "}";
+}
+
+// The class's path as the points the frame's paths run through: a time grid's path goes on along time to the goal
+// position at the last step (where the search closes goal states), a path to another component of a collapsed
+// region along that component's closure.
+std::vector<std::vector<double>> framed_points(const PlanResult& r, const PlanClass& c) {
+  std::vector<std::vector<double>> pts = c.points;
+  if (r.kind == io::MapKind::TimeGrid && !pts.empty()) {
+    std::vector<double> end = pts.back();
+    end.back() = r.shape.back() - 0.5;
+    if (end != pts.back()) pts.push_back(end);
+  }
+  if (c.collapse_component && *c.collapse_component < r.component_closures.size()) {
+    const Eigen::MatrixXd& closure = r.component_closures[*c.collapse_component];
+    for (Eigen::Index i = 1; i < closure.cols(); ++i)
+      pts.emplace_back(closure.col(i).data(), closure.col(i).data() + closure.rows());
+  }
+  return pts;
+}
+
+}  // namespace
+
+search::SparseSignature column_ray_signature(const std::vector<std::vector<double>>& points,
+                                             const std::vector<std::vector<double>>& path) {
+  constexpr double kSlant = 1.0 / 1048576.0;
+  Eigen::MatrixXd pts(2, static_cast<Eigen::Index>(path.size()));
+  for (std::size_t i = 0; i < path.size(); ++i) {
+    pts(0, static_cast<Eigen::Index>(i)) = path[i].at(0) + 0.5;
+    pts(1, static_cast<Eigen::Index>(i)) = -(path[i].at(1) + 0.5);
+  }
+  kernel::Component w = kernel::make_component(2, 1, "the path");
+  w.vertices = pts;
+  for (int i = 0; i + 1 < static_cast<int>(path.size()); ++i) w.add_simplex({i, i + 1});
+  std::vector<std::int64_t> dense(points.size(), 0);
+  const std::vector<double> v{kSlant, 1.0};
+  for (std::size_t k = 0; k < points.size(); ++k) {
+    const kernel::Component s = kernel::point_cycle(Eigen::Vector2d(points[k].at(0) + 0.5, -(points[k].at(1) + 0.5)));
+    // The reflection (x, y) -> (x, -y) reverses orientation: a crossing counted +1 in the map's own frame (x right,
+    // rows down) is -1 in these coordinates.
+    for (const std::int64_t x : kernel::shadow_crossings_along(w, s, v)) dense[k] -= x;
+  }
+  return sparse_of(dense);
+}
+
+search::SparseSignature frame_signature(const kernel::Chain& skeleton, const kernel::PathFrame& frame,
+                                        const std::vector<std::vector<double>>& path) {
+  return sparse_of(kernel::signature_in_frame(skeleton, frame, matrix_of(path, skeleton.dimension)));
+}
+
+void verify_classes(PlanResult& r) {
+  const auto t0 = std::chrono::steady_clock::now();
+  ClassVerification& v = r.verification;
+  const bool rays = r.kind == io::MapKind::Map2D;
+  if (!rays && (!r.frame || !r.skeleton))
+    throw std::logic_error("verify: a " + io::to_string(r.kind) + " result without its signature frame");
+  v.method = rays ? "column-ray crossings, exact" : "exact linking with the frame's reference path";
+  std::optional<search::IntegerLattice> lattice;
+  if (r.collapse) {
+    lattice.emplace();
+    for (const auto& row : r.collapse->lattice) {
+      std::vector<std::int64_t> d(row.begin(), row.end());
+      lattice->add(sparse_of(d));
+    }
+  }
+  for (PlanClass& c : r.classes) {
+    const search::SparseSignature recomputed =
+        rays ? column_ray_signature(r.obstacle_points, c.path) : frame_signature(*r.skeleton, *r.frame, framed_points(r, c));
+    // A collapsed region's class is its path's own signature modulo the lattice Q: the raw one must be the path's,
+    // and the class the raw one's class.
+    bool ok = false;
+    if (r.collapse) {
+      search::SparseSignature diff = c.signature;
+      for (const auto& [k, x] : recomputed) diff.emplace_back(k, -x);
+      ok = recomputed == c.raw_signature && lattice->contains(search::normalized(std::move(diff)));
+    } else {
+      ok = recomputed == c.signature;
+    }
+    c.verified = ok;
+    c.recomputed_signature = recomputed;
+    if (!ok && v.failure.empty()) {
+      v.failure = "class " + std::to_string(c.rank) + " (cost " + std::to_string(c.cost) + ") is labelled " +
+                  text_of(r.collapse ? c.raw_signature : c.signature) + " but its path's signature, re-computed from " +
+                  "its geometry (" + v.method + "), is " + text_of(recomputed) + " (route: " + r.labels_route + ")";
+      r.status = kCheckFailed;
+    }
+  }
+  v.done = true;
+  v.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+}  // namespace hsig::tasks
