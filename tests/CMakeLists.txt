@@ -24,7 +24,8 @@ add_executable(hsig_tests
   test_real_maps.cpp
   test_formats.cpp
   test_shadow_cells.cpp
-  test_grids.cpp)
+  test_grids.cpp
+  test_verified_classes.cpp)
 find_package(assimp REQUIRED)
 target_link_libraries(hsig_tests PRIVATE hsig::tasks GTest::gtest_main assimp::assimp hsig_build_flags)
 target_compile_definitions(hsig_tests PRIVATE
