@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "cli_support.hpp"
 #include "hsig/tasks/plan.hpp"
 #include "hsig/tasks/verify.hpp"
 
@@ -441,4 +442,71 @@ TEST_F(RouteAgreement, TwoDimensionalGridJsonWithPointSkeleta) {
   for (unsigned seed = 1; seed <= 20; ++seed)
     calls += check_scene(grid2d_scene(seed, dir_), all_, true, "2-D grid JSON seed " + std::to_string(seed));
   EXPECT_GT(calls, 20 * 4 * 4);
+}
+
+// A path's class on its own (--classify-path, no search), on every map kind: each class a search lists, given back
+// as a path (cells; roadmap vertex ids; world points on mesh scenes and OctoMaps), has the listed signature and cost.
+TEST(ClassifyPath, EveryListedPathHasItsClassOnEveryMapKind) {
+  const std::string data = std::string(HSIG_SOURCE_DIR) + "/data/", search = data + "search/",
+                    formats = data + "formats/";
+  struct Case {
+    std::string name, plan, path_key;
+  };
+  const std::vector<Case> cases = {
+      {"2-D map", "plan -k 4", "path"},
+      {"MovingAI map", "plan --map " + data + "external/movingai/den312d.map --start 60,12 --goal 63,76 -k 3", "path"},
+      {"grid JSON", "plan --map " + search + "ring_pillar_16.json --skeleton " + search +
+                        "ring_pillar_skeleton.json --start 0,8,8 --goal 15,8,8 -k 3",
+       "path"},
+      {"time grid", "plan --map " + search + "xyt_crossing.time.json --skeleton " + search +
+                        "xyt_crossing_skeleton.json --start 1,5 --goal 10,5 -k 2",
+       "path"},
+      {"roadmap", "plan --map " + search + "roadmap.graphml --skeleton " + search +
+                      "roadmap_points.json --start 0,6 --goal 12,6 -k 3",
+       "vertices"},
+      {"mesh scene", "plan --obstacles " + formats + "torus.obj --workspace -4,-4,-2,4,4,2 --resolution 0.25 " +
+                         "--start -3.5,0,0 --goal 0,0,0 -k 2",
+       "path_world"},
+      {"OctoMap", "plan --map " + formats + "rings.bt --start 0,0,0 --goal 1,1,1 -k 2", "path_world"},
+  };
+  for (const Case& c : cases) {
+    const auto listed = hsig::test::run_cli(c.plan);
+    ASSERT_EQ(listed.status, 0) << c.name << ": " << listed.err;
+    const json list = json::parse(listed.out);
+    ASSERT_GE(list["classes"].size(), 1u) << c.name;
+    for (const auto& cls : list["classes"]) {
+      EXPECT_TRUE(cls["verified"].get<bool>()) << c.name;
+      std::string path;
+      for (const auto& p : cls[c.path_key]) {
+        std::string point;
+        if (p.is_array())
+          for (const auto& x : p) point += (point.empty() ? "" : ",") + x.dump();
+        else
+          point = p.dump();
+        path += (path.empty() ? "" : ";") + point;
+      }
+      // The map and skeleton of the plan, without its search options.
+      std::string args = c.plan.substr(0, c.plan.find(" --start"));
+      if (c.name == "2-D map") args = "plan";
+      const auto run = hsig::test::run_cli(args + " --classify-path '" + path + "'");
+      ASSERT_EQ(run.status, 0) << c.name << ": " << run.err;
+      const json one = json::parse(run.out);
+      EXPECT_TRUE(one["classified_path"].get<bool>()) << c.name;
+      ASSERT_EQ(one["classes"].size(), 1u) << c.name;
+      EXPECT_EQ(one["classes"][0]["signature"], cls["signature"]) << c.name << " class " << cls["rank"];
+      // Grid paths' costs are their lengths; roadmap edges may carry weights, and time grids add the time cost.
+      if (c.name != "roadmap" && c.name != "time grid") {
+        EXPECT_NEAR(one["classes"][0]["cost"].get<double>(), cls["cost"].get<double>(), 1e-6) << c.name;
+      }
+    }
+  }
+  // No search, so no search options: each is refused by name.
+  for (const std::string option : {"--target 0,0", "--block 0,0", "--phi"}) {
+    const auto r = hsig::test::run_cli("plan --classify-path '10,100;190,100' " + option);
+    EXPECT_EQ(r.status, 2) << option;
+    EXPECT_NE(r.err.find(option.substr(0, option.find(' '))), std::string::npos) << r.err;
+  }
+  // A path through an obstacle's point has no class: refused, naming the reason.
+  const auto through = hsig::test::run_cli("plan --classify-path '10,40;110,40'");
+  EXPECT_EQ(through.status, 2) << through.err;
 }

@@ -259,6 +259,10 @@ int main(int argc, char** argv) {
                    "only the class of this path: cells 'x,y;x,y;...' (roadmaps: vertex ids 'i;j;...'; default: none)");
   plan->add_flag("--phi", pq.phi,
                  "also report each class path's real-valued phi (closed forms or quadrature; default: off)");
+  std::string p_classify;
+  plan->add_option("--classify-path", p_classify,
+                   "no search: the class of this path, by the same evaluator as the re-check (cells 'x,y;x,y;...', "
+                   "time last on time grids; roadmaps: vertex ids 'i;j;...'; mesh scenes and OctoMaps: world points)");
   bool no_verify = false;
   plan->add_flag("--no-verify", no_verify,
                  "skip re-checking each returned class's signature from its path's geometry (default: every class "
@@ -442,6 +446,7 @@ int main(int argc, char** argv) {
     if (!p_max_factor.empty()) pq.bounds.max_cost_factor = num(p_max_factor, "--max-cost-factor");
     if (!p_max_seconds.empty()) pq.bounds.max_seconds = num(p_max_seconds, "--max-seconds");
     pq.verify = !no_verify;
+    if (!p_classify.empty()) pq.classify_path = hsig::tasks::parse_point_list(p_classify, "--classify-path");
     progress.prefix = "hsig plan";
     pq.progress = progress.callback();
     const auto r = hsig::tasks::plan(pq);

@@ -116,6 +116,16 @@ std::vector<std::vector<long long>> parse_cells(const std::string& text, const s
   return cells;
 }
 
+std::vector<std::vector<double>> parse_point_list(const std::string& text, const std::string& option) {
+  std::vector<std::vector<double>> points;
+  for (const auto& part : split(text, ';')) {
+    if (trimmed(part).empty()) continue;
+    points.push_back(parse_numbers(part, option));
+  }
+  if (points.empty()) throw OptionError(option, "needs at least one point");
+  return points;
+}
+
 std::vector<SignatureSpec> parse_signatures(const std::string& text, const std::string& option) {
   std::vector<SignatureSpec> out;
   for (const auto& part : split(text, ';')) {

@@ -66,6 +66,17 @@ void refuse_inapplicable(const PlanRequest& r, MapKind kind) {
   refuse(!r.target_path.empty() && kind == MapKind::TimeGrid, "--target-path",
          "a time-grid path's class depends on its arrival time; give the class by --target");
   refuse(r.workspace.has_value() && kind != MapKind::MeshScene, "--workspace", "it is the box of --obstacles");
+  if (!r.classify_path.empty()) {
+    const std::string why = "--classify-path classifies the path it is given and runs no search";
+    refuse(!r.target.empty(), "--target", why);
+    refuse(!r.block.empty(), "--block", why);
+    refuse(!r.target_path.empty(), "--target-path", why);
+    refuse(!r.collapse.empty(), "--collapse", why);
+    refuse(r.threads.has_value(), "--threads", why);
+    refuse(r.signatures.has_value(), "--signatures", why);
+    refuse(r.batch.has_value(), "--scen", why);
+    refuse(r.phi, "--phi", why);
+  }
   refuse(r.resolution.has_value() && !world_grid, "--resolution",
          "it is the voxel size of --obstacles or an OctoMap's grid (maps have their own cells)");
   refuse(!r.target_path.empty() && world_grid, "--target-path",
@@ -581,11 +592,38 @@ Map2DSetup setup_2d(const PlanRequest& r, PlanResult& out) {
   return m;
 }
 
+// --classify-path on a grid of `shape` (2-D maps: width, height; time grids: time last): the user's cells, each
+// inside, as the path and as cell centres, classified with no search (verify.hpp).
+void classify_cells(PlanResult& out, const PlanRequest& r, const std::vector<int>& shape, double unit) {
+  std::vector<std::vector<double>> path, points;
+  const std::string name = r.map.empty() ? "the demo map" : r.map;
+  for (const auto& c : r.classify_path) {
+    if (c.size() != shape.size())
+      throw OptionError("--classify-path", "a cell of " + name + " has " + std::to_string(shape.size()) + " coordinates");
+    std::vector<double> centre;
+    for (std::size_t d = 0; d < shape.size(); ++d) {
+      if (c[d] != std::floor(c[d]) || c[d] < 0 || c[d] >= shape[d])
+        throw OptionError("--classify-path", "the cell " + std::to_string(path.size() + 1) + " is not a cell of " + name);
+      centre.push_back(c[d] + 0.5);
+    }
+    path.push_back(c);
+    points.push_back(std::move(centre));
+  }
+  out.start = path.front();
+  out.goal = path.back();
+  classify_path(out, std::move(path), std::move(points), unit);
+}
+
 PlanResult plan_2d(const PlanRequest& r) {
   const bool demo = r.map.empty();
-  if (!demo && (!r.start || !r.goal)) throw OptionError(r.start ? "--goal" : "--start", "is required with --map");
+  if (!demo && r.classify_path.empty() && (!r.start || !r.goal))
+    throw OptionError(r.start ? "--goal" : "--start", "is required with --map");
   PlanResult out;
   const Map2DSetup setup = setup_2d(r, out);
+  if (!r.classify_path.empty()) {
+    classify_cells(out, r, out.shape, out.resolution);
+    return out;
+  }
   const auto& map = setup.map;
   const auto& points = setup.points;
   const auto& base = setup.space;
@@ -872,6 +910,17 @@ PlanResult plan_nd(const PlanRequest& r) {
   auto grid = std::make_shared<const kernel::GridND>(std::move(read));
   const int D = grid->dims();
   const kernel::Chain skeleton = grid_skeleton_for(r, *grid, "grid", out);
+  if (!r.classify_path.empty()) {
+    out.kind = MapKind::GridND;
+    out.map = r.map;
+    out.shape = grid->shape;
+    out.dimension = D;
+    out.obstacles = skeleton.components.size();
+    out.grid = grid;
+    out.skeleton = std::make_shared<const kernel::Chain>(skeleton);
+    classify_cells(out, r, grid->shape, 1.0);
+    return out;
+  }
   int full = 1;
   for (int d = 0; d < D; ++d) full *= 3;
   --full;
@@ -959,6 +1008,22 @@ PlanResult plan_time(const PlanRequest& r) {
   const int D = grid->dims();
   PlanResult out;
   const kernel::Chain skeleton = grid_skeleton_for(r, *grid, "space-time grid", out);
+  if (!r.classify_path.empty()) {
+    out.kind = MapKind::TimeGrid;
+    out.map = r.map;
+    out.shape = grid->shape;
+    out.dimension = D;
+    out.obstacles = skeleton.components.size();
+    out.grid = grid;
+    out.skeleton = std::make_shared<const kernel::Chain>(skeleton);
+    for (std::size_t i = 0; i + 1 < r.classify_path.size(); ++i)
+      if (r.classify_path[i].size() == static_cast<std::size_t>(D) &&
+          r.classify_path[i + 1].back() != r.classify_path[i].back() + 1)
+        throw OptionError("--classify-path", "cells of a time grid are x,y[,z],t with t rising by one step each");
+    classify_cells(out, r, grid->shape, 1.0);
+    out.classes[0].arrival_step = static_cast<int>(out.classes[0].path.back().back());
+    return out;
+  }
   if (!r.start || !r.goal) throw OptionError(r.start ? "--goal" : "--start", "is required with --map");
   const auto start = integer_cell(*r.start, D - 1, "--start", r.map);
   const auto goal = integer_cell(*r.goal, D - 1, "--goal", r.map);
@@ -1013,6 +1078,31 @@ PlanResult plan_roadmap(const PlanRequest& r) {
   if (r.skeleton.empty())
     throw OptionError("--skeleton", r.map + ": a roadmap carries no obstacles to extract a skeleton from: give one");
   const kernel::Chain skeleton = read_skeleton_file(r, map->dimension, "roadmap");
+  if (!r.classify_path.empty()) {
+    PlanResult out;
+    out.kind = MapKind::Roadmap;
+    out.map = r.map;
+    out.dimension = map->dimension;
+    out.roadmap_vertices = map->vertex_count();
+    out.roadmap_edges = map->edges.size();
+    out.obstacles = skeleton.components.size();
+    out.roadmap = map;
+    out.skeleton = std::make_shared<const kernel::Chain>(skeleton);
+    std::vector<std::vector<double>> points;
+    std::vector<std::uint32_t> ids;
+    for (const auto& c : r.classify_path) {
+      if (c.size() != 1 || c[0] != std::floor(c[0]) || c[0] < 0 || c[0] >= map->vertex_count())
+        throw OptionError("--classify-path", "on roadmaps, a path is vertex ids 'i;j;k;...' of " + r.map);
+      const auto v = static_cast<Eigen::Index>(c[0]);
+      ids.push_back(static_cast<std::uint32_t>(v));
+      points.emplace_back(map->coords.col(v).data(), map->coords.col(v).data() + map->dimension);
+    }
+    out.start = points.front();
+    out.goal = points.back();
+    classify_path(out, points, points, 1.0);
+    out.classes[0].vertices = ids;
+    return out;
+  }
   if (!r.start || !r.goal) throw OptionError(r.start ? "--goal" : "--start", "is required with --map");
   const std::uint32_t s = roadmap_vertex(*r.start, *map, "--start", r.map);
   const std::uint32_t g = roadmap_vertex(*r.goal, *map, "--goal", r.map);
@@ -1104,6 +1194,28 @@ PlanResult world_grid_search(const PlanRequest& r, std::shared_ptr<const kernel:
                              const kernel::Chain& skeleton, const std::array<double, 3>& origin, double resolution,
                              MapKind kind, PlanResult out, const std::function<std::string(std::size_t)>& why_blocked) {
   const std::string what = kind == MapKind::MeshScene ? "the workspace" : "the map " + r.map;
+  if (!r.classify_path.empty()) {
+    out.kind = kind;
+    out.shape = grid->shape;
+    out.dimension = 3;
+    out.resolution = resolution;
+    out.origin = {origin[0], origin[1], origin[2]};
+    out.obstacles = skeleton.components.size();
+    out.grid = grid;
+    out.skeleton = std::make_shared<const kernel::Chain>(skeleton);
+    std::vector<std::vector<double>> points;
+    for (const auto& w : r.classify_path) {
+      if (w.size() != 3) throw OptionError("--classify-path", "points of " + what + " are x,y,z in world coordinates");
+      std::vector<double> c(3);
+      for (int d = 0; d < 3; ++d) c[d] = (w[d] - origin[d]) / resolution;  // the skeleton's cell units
+      points.push_back(std::move(c));
+    }
+    out.start = r.classify_path.front();
+    out.goal = r.classify_path.back();
+    classify_path(out, r.classify_path, points, resolution);
+    out.classes[0].path_world = r.classify_path;
+    return out;
+  }
   auto cell_of = [&](const std::optional<PointSpec>& p, const std::string& option) {
     if (!p) throw OptionError(option, "is required (x,y,z in world coordinates)");
     if (p->vertex || p->coords.size() != 3) throw OptionError(option, "needs x,y,z in world coordinates");
@@ -1222,7 +1334,7 @@ PlanResult plan(const PlanRequest& r) {
   out.heuristic = out.heuristic_note.empty() ? heuristic_name(r.heuristic, kind) : "octile";
   out.signatures = search::to_string(r.signatures.value_or(search::EdgeSignatureKind::Exact));
   if (kind == MapKind::Map2D) out.labels_route = "column-ray labels of the 2-D map";
-  if (r.verify && !out.batch) verify_classes(out);
+  if (r.verify && !out.batch && !out.classified_path) verify_classes(out);
   return out;
 }
 
@@ -1460,6 +1572,7 @@ json plan_json(const PlanResult& r) {
                                 {"reference_crossings", r.frame->reference_crossings}};
   }
   j["verification"] = verification_json(r.verification);
+  if (r.classified_path) j["classified_path"] = true;
   if (r.collapse) {
     const CollapseSummary& c = *r.collapse;
     json comps = json::array();

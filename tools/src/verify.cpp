@@ -4,6 +4,7 @@
 
 #include <Eigen/Core>
 #include <chrono>
+#include <cmath>
 
 #include "hsig/kernel/errors.hpp"
 #include "hsig/kernel/exact.hpp"
@@ -42,9 +43,8 @@ std::string text_of(const search::SparseSignature& s) {
   return t + "}";
 }
 
-// The class's path as the points the frame's paths run through: a time grid's path goes on along time to the goal
-// position at the last step (where the search closes goal states), a path to another component of a collapsed
-// region along that component's closure.
+}  // namespace
+
 std::vector<std::vector<double>> framed_points(const PlanResult& r, const PlanClass& c) {
   std::vector<std::vector<double>> pts = c.points;
   if (r.kind == io::MapKind::TimeGrid && !pts.empty()) {
@@ -60,8 +60,6 @@ std::vector<std::vector<double>> framed_points(const PlanResult& r, const PlanCl
   return pts;
 }
 
-}  // namespace
-
 search::SparseSignature column_ray_signature(const std::vector<std::vector<double>>& points,
                                              const std::vector<std::vector<double>>& path) {
   constexpr double kSlant = 1.0 / 1048576.0;
@@ -76,7 +74,8 @@ search::SparseSignature column_ray_signature(const std::vector<std::vector<doubl
   std::vector<std::int64_t> dense(points.size(), 0);
   const std::vector<double> v{kSlant, 1.0};
   for (std::size_t k = 0; k < points.size(); ++k) {
-    const kernel::Component s = kernel::point_cycle(Eigen::Vector2d(points[k].at(0) + 0.5, -(points[k].at(1) + 0.5)));
+    const kernel::Component s =
+        kernel::point_cycle(Eigen::Vector2d(points[k].at(0) + 0.5, -(points[k].at(1) + 0.5)), "obstacle " + std::to_string(k));
     // The reflection (x, y) -> (x, -y) reverses orientation: a crossing counted +1 in the map's own frame (x right,
     // rows down) is -1 in these coordinates.
     for (const std::int64_t x : kernel::shadow_crossings_along(w, s, v)) dense[k] -= x;
@@ -128,6 +127,45 @@ void verify_classes(PlanResult& r) {
   }
   v.done = true;
   v.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+void classify_path(PlanResult& r, std::vector<std::vector<double>> path, std::vector<std::vector<double>> points,
+                   double unit) {
+  const auto t0 = std::chrono::steady_clock::now();
+  PlanClass c;
+  c.rank = 1;
+  for (std::size_t i = 0; i + 1 < points.size(); ++i) {
+    double d2 = 0;
+    for (std::size_t k = 0; k < points[i].size(); ++k) d2 += (points[i + 1][k] - points[i][k]) * (points[i + 1][k] - points[i][k]);
+    c.cost += std::sqrt(d2) * unit;
+  }
+  c.path = std::move(path);
+  c.points = std::move(points);
+  try {
+    if (r.kind == io::MapKind::Map2D) {
+      c.signature = column_ray_signature(r.obstacle_points, c.path);
+      r.verification.method = "column-ray crossings, exact";
+    } else {
+      if (!r.skeleton) throw std::logic_error("classify_path: no skeleton");
+      const auto ends = framed_points(r, c);
+      const int D = r.skeleton->dimension;
+      r.frame = kernel::path_frame(*r.skeleton, Eigen::Map<const Eigen::VectorXd>(ends.front().data(), D),
+                                   Eigen::Map<const Eigen::VectorXd>(ends.back().data(), D));
+      c.signature = frame_signature(*r.skeleton, *r.frame, ends);
+      r.verification.method = "exact linking with the frame's reference path";
+    }
+  } catch (const kernel::DegenerateGeometry& e) {
+    throw OptionError("--classify-path", std::string("the path has no class: it meets the skeleton (") + e.what() + ")");
+  }
+  c.recomputed_signature = c.signature;
+  c.verified = true;
+  r.classes = {std::move(c)};
+  r.classified_path = true;
+  r.stop = search::StopReason::FoundAll;
+  r.status = kSuccess;
+  r.labels_route = "no search: the path's own geometry";
+  r.verification.done = true;
+  r.verification.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
 }  // namespace hsig::tasks

@@ -26,6 +26,8 @@ std::vector<std::optional<std::size_t>> split_range(const std::string& text, con
 
 /// Integer cells "x,y[,...]" separated by ';' (a path, given cell by cell).
 std::vector<std::vector<long long>> parse_cells(const std::string& text, const std::string& option);
+/// Points "x,y,...;x,y,...": finite numbers, ';' between points (OptionError naming `option` otherwise).
+std::vector<std::vector<double>> parse_point_list(const std::string& text, const std::string& option);
 
 /// A homology signature as given: dense "1,0,-1" (one entry per obstacle, length checked against the map later) or
 /// sparse "3:1,7:-1" (obstacle:value, the others 0).  Entries must be integers within 32 bits.

@@ -78,6 +78,9 @@ struct PlanRequest {
   /// Re-check every returned class from its path's geometry alone (verify.hpp); false skips it (--no-verify), and
   /// the result says so.
   bool verify = true;
+  /// --classify-path: no search; the class of this path (cells; roadmaps: vertex ids; mesh scenes and OctoMaps:
+  /// world points), by the re-check's evaluator in the frame of the path's ends.
+  std::vector<std::vector<double>> classify_path;
   double weight = 1.0;                              ///< heuristic weight (weighted A*), >= 1
   std::optional<double> time_cost;                  ///< time grids: cost added to every step (default 0.1)
   search::SearchBounds bounds;                      ///< expansions, states, memory, cost, time
@@ -240,6 +243,7 @@ struct PlanResult {
   std::vector<Eigen::MatrixXd> component_closures;
   std::string labels_route;        ///< how the search labelled the edges, for messages ("exact labels on first use, ...")
   ClassVerification verification;  ///< the classes' re-check
+  bool classified_path = false;     ///< --classify-path: the one class is the user's path, no search ran
 };
 
 /// Runs the request.  Throws OptionError / kernel::InputError for bad input or options (exit 2),

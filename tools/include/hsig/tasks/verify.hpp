@@ -27,6 +27,18 @@ search::SparseSignature column_ray_signature(const std::vector<std::vector<doubl
 search::SparseSignature frame_signature(const kernel::Chain& skeleton, const kernel::PathFrame& frame,
                                         const std::vector<std::vector<double>>& path);
 
+/// The points a class's path is evaluated through in its result's frame: a time grid's path goes on along time to the
+/// goal position at the last step (where the search closes goal states), a path to another component of a collapsed
+/// region along that component's closure.
+std::vector<std::vector<double>> framed_points(const PlanResult& result, const PlanClass& c);
+
+/// --classify-path: `result` (its map kind, skeleton or obstacle points, shape set) receives the user's path as its
+/// one class — `path` as the user gave it (cells, or vertices' coordinates), `points` where it runs in the
+/// skeleton's coordinates — with its signature by the same evaluator as the re-check, in the frame of the path's ends
+/// (kernel::path_frame; 2-D maps: the column rays), its Euclidean length times `unit` as its cost, and no search.
+void classify_path(PlanResult& result, std::vector<std::vector<double>> path, std::vector<std::vector<double>> points,
+                   double unit);
+
 /// Re-checks every class of `result` (a single problem, not a batch): sets each PlanClass::verified and
 /// result.verification; on the first mismatch, also result.verification.failure (naming the class, both signatures
 /// and the labelling route) and the status kCheckFailed.
