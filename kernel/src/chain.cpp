@@ -168,6 +168,50 @@ bool is_closed(const Component& c) {
   return boundary(c).simplex_count() == 0;
 }
 
+Component welded(const Component& c, std::size_t* merged) {
+  const int D = c.dimension();
+  const auto n = static_cast<std::size_t>(c.vertices.cols());
+  // Vertices sorted by their coordinates (+0 for -0): equal ones are neighbours, each mapped to the first.
+  std::vector<std::size_t> order(n);
+  for (std::size_t i = 0; i < n; ++i) order[i] = i;
+  auto coord = [&](std::size_t i, int d) { return c.vertices(d, static_cast<Eigen::Index>(i)) + 0.0; };
+  auto less = [&](std::size_t a, std::size_t b) {
+    for (int d = 0; d < D; ++d)
+      if (coord(a, d) != coord(b, d)) return coord(a, d) < coord(b, d);
+    return a < b;
+  };
+  std::sort(order.begin(), order.end(), less);
+  std::vector<int> to(n);
+  std::size_t count = 0;
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::size_t i = order[k];
+    bool same = k > 0;
+    for (int d = 0; d < D && same; ++d) same = coord(i, d) == coord(order[k - 1], d);
+    if (same) {
+      to[i] = to[order[k - 1]];
+      ++count;
+    } else {
+      to[i] = static_cast<int>(i);
+    }
+  }
+  if (merged) *merged = count;
+  if (count == 0) return c;
+  Component out = c;
+  out.indices.clear();
+  out.coefficients.clear();
+  const int k = c.simplex_order;
+  std::vector<int> s(static_cast<std::size_t>(k));
+  for (std::size_t j = 0; j < c.simplex_count(); ++j) {
+    for (int l = 0; l < k; ++l) s[static_cast<std::size_t>(l)] = to[static_cast<std::size_t>(c.simplex(j)[l])];
+    std::vector<int> sorted = s;
+    std::sort(sorted.begin(), sorted.end());
+    if (std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end()) continue;  // a repeated vertex: measure 0
+    out.indices.insert(out.indices.end(), s.begin(), s.end());
+    out.coefficients.push_back(c.coefficients[j]);
+  }
+  return out;
+}
+
 Component negated(Component c) {
   for (auto& x : c.coefficients) x = -x;
   return c;

@@ -33,10 +33,23 @@ Method resolve_method(Method requested, int D, int N, bool closed) {
   return has_closed_form(D, N) ? Method::ClosedForm : Method::Quadrature;
 }
 
-SignatureResult signature(const Chain& S, const Chain& W, const SignatureOptions& opt, const std::string& s_name,
-                          const std::string& w_name) {
-  validate(S, s_name);
-  validate(W, w_name);
+SignatureResult signature(const Chain& S_given, const Chain& W_given, const SignatureOptions& opt,
+                          const std::string& s_name, const std::string& w_name) {
+  validate(S_given, s_name);
+  validate(W_given, w_name);
+  // Closed is a property of the geometry: exactly coincident vertices are one point (welded), so boundary simplices
+  // of zero measure cancel before closedness is decided.
+  std::size_t welded_count = 0;
+  auto weld_all = [&](const Chain& in) {
+    Chain out{in.dimension, {}};
+    for (const auto& c : in.components) {
+      std::size_t m = 0;
+      out.components.push_back(welded(c, &m));
+      welded_count += m;
+    }
+    return out;
+  };
+  const Chain S = weld_all(S_given), W = weld_all(W_given);
   if (S.dimension != W.dimension)
     throw InputError(w_name + " is in R^" + std::to_string(W.dimension) + " but " + s_name + " is in R^" +
                      std::to_string(S.dimension));
@@ -114,6 +127,7 @@ SignatureResult signature(const Chain& S, const Chain& W, const SignatureOptions
     }
   }
   r.degenerate_simplices = degenerate_simplices(S) + degenerate_simplices(W);
+  r.welded_vertices = welded_count;
   return r;
 }
 

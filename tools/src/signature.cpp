@@ -108,7 +108,11 @@ SignatureResult linking(const SignatureRequest& q) {
   } else {
     const kernel::Chain W = io::read_chain_any(q.cycle);
     if (W.dimension != 3) throw kernel::InputError(q.cycle + ": linking matrices need loops in R^3");
-    loops = W.components;
+    for (const auto& c : W.components) {
+      std::size_t m = 0;
+      loops.push_back(kernel::welded(c, &m));  // closed is a property of the geometry (kernel::welded)
+      r.welded_vertices += m;
+    }
   }
   if (loops.empty()) throw kernel::InputError(q.cycle + ": no loops to link");
   for (std::size_t i = 0; i < loops.size(); ++i) {
@@ -200,6 +204,7 @@ SignatureResult pairwise(const SignatureRequest& q) {
   r.closed = s.closed;
   r.evaluations = s.evaluations;
   r.degenerate_simplices = s.degenerate_simplices;
+  r.welded_vertices = s.welded_vertices;
   return r;
 }
 
@@ -251,6 +256,7 @@ json signature_json(const SignatureResult& r) {
   }
   if (r.evaluations) j["evaluations"] = r.evaluations;
   j["degenerate_simplices"] = r.degenerate_simplices;
+  j["welded_vertices"] = r.welded_vertices;
   if (r.mode == SignatureResult::Mode::Linking) {
     j["loops"] = r.rows.size();
     j["segments"] = r.segments;

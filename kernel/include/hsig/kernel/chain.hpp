@@ -69,6 +69,12 @@ Component boundary(const Component& c);
 /// True when the boundary is zero: a cycle.
 bool is_closed(const Component& c);
 
+/// The component with exactly coincident vertices (equal coordinates; -0 and +0 alike) welded into one, the first of
+/// them, and the simplices that then repeat a vertex dropped: they have measure zero, so every evaluator gives them
+/// 0, and boundary simplices of zero measure cancel as they should (a latitude-longitude sphere with a separate pole
+/// vertex per meridian is a cycle).  `merged` (optional) receives the number of vertices welded away.
+Component welded(const Component& c, std::size_t* merged = nullptr);
+
 /// Negates all coefficients (orientation reversal of the whole component).
 Component negated(Component c);
 /// Applies x -> R x + t to every vertex (R: D x D, t: D).

@@ -43,6 +43,8 @@ struct SignatureResult {
   std::vector<bool> closed;        ///< per W component: a cycle (phi is then an integer, Theorem 1)
   std::size_t evaluations = 0;     ///< quadrature integrand evaluations
   std::size_t degenerate_simplices = 0;  ///< flat simplices in S and W (valid; they contribute 0)
+  /// Vertices of S and W welded into an earlier one at exactly the same point (kernel::welded) before evaluating.
+  std::size_t welded_vertices = 0;
 };
 
 /// The evaluator `Auto` takes for an (N-1)-component of W in R^D: exact for closed components, a closed form for
@@ -52,7 +54,8 @@ Method resolve_method(Method requested, int D, int N, bool closed);
 /// phi_{S_j}(W_i) for every pair: W an (N-1)-chain and S a closed (D-N)-chain in the same R^D, 2 <= N <= D.
 /// Validates both chains (InputError naming `s_name` / `w_name` and the place: dimensions, simplex orders, an S
 /// component that is not a cycle, the exact method on an open W); throws DegenerateGeometry when W meets S or
-/// passes too close for the tolerance.
+/// passes too close for the tolerance.  Exactly coincident vertices are welded first (welded()), so a component is
+/// closed when its boundary is zero as a geometric chain.
 SignatureResult signature(const Chain& S, const Chain& W, const SignatureOptions& opt = {},
                           const std::string& s_name = "S", const std::string& w_name = "W");
 

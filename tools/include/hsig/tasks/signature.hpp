@@ -60,6 +60,7 @@ struct SignatureResult {
   std::vector<bool> closed;                ///< per row
   std::size_t evaluations = 0;             ///< quadrature integrand evaluations
   std::size_t degenerate_simplices = 0;    ///< flat simplices in the inputs (valid, counted)
+  std::size_t welded_vertices = 0;         ///< vertices at exactly the point of an earlier one, welded into it
   std::size_t segments = 0;                ///< linking matrices: segments over all loops
   std::string bcc_sampling;                ///< BCC input: "certified" (refined until proven) or "fixed" (--bcc-samples)
   std::optional<int> bcc_samples;          ///< BCC input with --bcc-samples: the samples per span used
