@@ -535,3 +535,33 @@ TEST(CliPlan, MovingObstacleXYT) {
   EXPECT_EQ(jp["classes"][1]["signature"][0].get<int>() - jp["classes"][0]["signature"][0].get<int>(),
             j["classes"][1]["signature"][0].get<int>() - j["classes"][0]["signature"][0].get<int>());
 }
+
+// Outputs as a shell user writes them: '-' is standard output; a name without an extension (a device, a pipe) takes
+// its kind's default format (JSON chains, PLY polylines) unless --format names one; /dev/null takes any number of
+// outputs; an unknown extension is refused, naming the file.
+TEST(Cli, OutputsToStandardOutputDevicesAndPipes) {
+  EXPECT_EQ(run("generate circle -n 8 -o /dev/null").status, 0);
+  const CliRun to_stdout = run("generate circle -n 8 -o -");
+  ASSERT_EQ(to_stdout.status, 0) << to_stdout.err;
+  EXPECT_EQ(json::parse(to_stdout.out)["components"][0]["simplices"].size(), 8u);
+  const CliRun ply = run("generate circle -n 8 -o /dev/stdout --format ply");
+  ASSERT_EQ(ply.status, 0) << ply.err;
+  EXPECT_EQ(ply.out.rfind("ply\n", 0), 0u) << ply.out.substr(0, 40);
+  const CliRun obj = run("generate circle -n 8 -o - --format obj");
+  ASSERT_EQ(obj.status, 0) << obj.err;
+  EXPECT_NE(obj.out.find("\nl "), std::string::npos);
+  const CliRun txt = run("generate circle -n 8 -o x.txt");
+  EXPECT_EQ(txt.status, 2);
+  EXPECT_NE(txt.err.find("x.txt"), std::string::npos) << txt.err;
+  EXPECT_FALSE(fs::exists("x.txt"));
+  EXPECT_EQ(run("generate circle -n 8 -o - --format xml").status, 2);
+  // Several outputs of plan to /dev/null, and polylines to standard output as PLY.
+  EXPECT_EQ(run("plan -k 2 --json /dev/null --svg /dev/null --polylines /dev/null").status, 0);
+  const CliRun lines = run("plan -k 2 --json /dev/null --polylines -");
+  ASSERT_EQ(lines.status, 0) << lines.err;
+  EXPECT_EQ(lines.out.rfind("ply\n", 0), 0u);
+  // A regular file named for two outputs is still refused.
+  const fs::path twice = fs::temp_directory_path() / ("hsig_twice_" + std::to_string(::getpid()) + ".json");
+  EXPECT_EQ(run("plan -k 1 --json " + twice.string() + " --svg " + twice.string()).status, 2);
+  EXPECT_FALSE(fs::exists(twice));
+}

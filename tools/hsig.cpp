@@ -128,7 +128,12 @@ int main(int argc, char** argv) {
   std::string kinds;
   for (const auto& k : hsig::tasks::generate_kinds()) kinds += (kinds.empty() ? "" : ", ") + k;
   gen->add_option("kind", gq.kind, kinds)->required();
-  gen->add_option("-o,--output", gq.output, "output chain file: .json (any D), .obj or .ply (D = 3)")->required();
+  gen->add_option("-o,--output", gq.output,
+                  "output chain file: .json (any D), .obj or .ply (D = 3); '-' or a name without an extension (a "
+                  "device, a pipe) is JSON unless --format says otherwise")
+      ->required();
+  gen->add_option("--format", gq.format, "json, obj or ply, whatever the output's name (default: by its extension)")
+      ->check(CLI::IsMember({"json", "obj", "ply"}));
   gen->add_option("-n", g_n, "segments (first grid resolution), 3 .. 4194304")->capture_default_str();
   gen->add_option("-m", g_m, "second grid resolution (surfaces), 3 .. 4194304")->capture_default_str();
   gen->add_option("--radius", g_radius, "radius (circle, sphere, paper5d-sphere R_C)")->capture_default_str();

@@ -487,13 +487,20 @@ Chain read_chain_any(const std::string& path, int bcc_samples_per_span) {
   throw InputError(path + ": unknown chain format (expected .json, .obj, .ply or .bcc)");
 }
 
-std::string chain_file_text(const Chain& chain, const std::string& path) {
-  if (has_extension(path, ".obj")) return chain_obj_text(chain);
-  if (has_extension(path, ".ply")) return chain_ply_text(chain);
-  if (has_extension(path, ".json") || path == "-") return chain_to_json(chain).dump() + "\n";
-  throw InputError(path + ": unknown chain format to write (expected .json, .obj or .ply)");
+std::string chain_file_text(const Chain& chain, const std::string& path, const std::string& format) {
+  if (!format.empty() && format != "json" && format != "obj" && format != "ply")
+    throw InputError(path + ": unknown chain format '" + format + "' (expected json, obj or ply)");
+  const bool by_name = format.empty();
+  if (format == "obj" || (by_name && has_extension(path, ".obj"))) return chain_obj_text(chain);
+  if (format == "ply" || (by_name && has_extension(path, ".ply"))) return chain_ply_text(chain);
+  if (format == "json" || (by_name && (has_extension(path, ".json") || names_no_format(path))))
+    return chain_to_json(chain).dump() + "\n";
+  throw InputError(path + ": unknown chain format to write (expected .json, .obj or .ply, or a name without an "
+                          "extension for JSON)");
 }
 
-void write_chain_any(const std::string& path, const Chain& chain) { write_output(path, chain_file_text(chain, path)); }
+void write_chain_any(const std::string& path, const Chain& chain, const std::string& format) {
+  write_output(path, chain_file_text(chain, path, format));
+}
 
 }  // namespace hsig::io

@@ -6,6 +6,13 @@
 
 namespace hsig::io {
 
+bool names_no_format(const std::string& path) {
+  if (path == "-") return true;
+  const auto slash = path.find_last_of('/');
+  const std::string last = slash == std::string::npos ? path : path.substr(slash + 1);
+  return !last.empty() && last.find('.') == std::string::npos;
+}
+
 bool has_extension(const std::string& path, const std::string& extension) {
   if (path.size() < extension.size()) return false;
   const std::size_t off = path.size() - extension.size();

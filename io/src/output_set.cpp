@@ -63,8 +63,10 @@ std::string resolve_links(const std::string& path) {
 
 void OutputSet::add(const std::string& path, std::string content) {
   if (path.empty()) throw InputError("an output path is empty");
+  // /dev/null may take any number of outputs (a shell user discards several at once); any other file only one.
   for (const auto& f : files_)
-    if (f.first == path) throw InputError(path + ": the same file is given for two outputs");
+    if (f.first == path && path != "/dev/null")
+      throw InputError(path + ": the same file is given for two outputs");
   std::error_code ec;
   if (path != "-" && fs::is_directory(path, ec)) throw InputError(path + ": is a directory, not a file to write");
   files_.emplace_back(path, std::move(content));
@@ -80,11 +82,14 @@ void OutputSet::commit() {
   for (const auto& [path, content] : files_) {
     Job j{path, path, "", &content, path == "-"};
     if (!j.direct) {
-      j.target = resolve_links(path);
+      // stat() follows every link as open() will, the kernel's own too (/dev/stdout -> /proc/self/fd/1 -> a pipe,
+      // whose link text names no file): a device, FIFO or socket is written through the path as given.
       struct stat st {};
-      if (::stat(j.target.c_str(), &st) == 0 && !S_ISREG(st.st_mode)) {
+      if (::stat(path.c_str(), &st) == 0 && !S_ISREG(st.st_mode)) {
         if (S_ISDIR(st.st_mode)) throw InputError(path + ": is a directory, not a file to write");
         j.direct = true;
+      } else {
+        j.target = resolve_links(path);
       }
     }
     jobs.push_back(std::move(j));

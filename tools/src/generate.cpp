@@ -106,7 +106,7 @@ kernel::Chain generate(const GenerateRequest& g) {
 
 void generate_to_file(const GenerateRequest& g) {
   if (g.output.empty()) throw OptionError("--output", "is required");
-  io::write_chain_any(g.output, generate(g));
+  io::write_chain_any(g.output, generate(g), g.format);
 }
 
 }  // namespace hsig::tasks

@@ -121,15 +121,16 @@ void refuse_inapplicable(const PlanRequest& r, MapKind kind) {
 // Output paths checked before any work: a bad one must not cost a whole search.
 void check_outputs(const PlanRequest& r) {
   if (!r.polylines_out.empty() && !io::has_extension(r.polylines_out, ".obj") &&
-      !io::has_extension(r.polylines_out, ".ply"))
-    throw OptionError("--polylines", "the file must end in .obj or .ply");
+      !io::has_extension(r.polylines_out, ".ply") && !io::names_no_format(r.polylines_out))
+    throw OptionError("--polylines", "the file must end in .obj or .ply (PLY without an extension)");
   io::OutputSet probe;  // refuses directories and a path given twice
   if (!r.json_out.empty()) probe.add(r.json_out, "");
   if (!r.svg_out.empty()) probe.add(r.svg_out, "");
   if (!r.polylines_out.empty()) probe.add(r.polylines_out, "");
   if (!r.scene_out.empty()) {
-    if (!io::has_extension(r.scene_out, ".obj") && !io::has_extension(r.scene_out, ".ply"))
-      throw OptionError("--scene", "the file must end in .obj or .ply");
+    if (!io::has_extension(r.scene_out, ".obj") && !io::has_extension(r.scene_out, ".ply") &&
+        !io::names_no_format(r.scene_out))
+      throw OptionError("--scene", "the file must end in .obj or .ply (PLY without an extension)");
     probe.add(r.scene_out, "");
   }
   if (r.batch && !r.batch->csv_out.empty()) probe.add(r.batch->csv_out, "");

@@ -269,8 +269,9 @@ void write_skeleton_outputs(const SkeletonRequest& q, const SkeletonResult& r) {
   if (r.status == kSuccess) {
     if (!q.json_out.empty()) out.add(q.json_out, io::chain_to_json(r.skeleton).dump() + "\n");
     if (!q.polylines_out.empty()) {
-      if (!io::has_extension(q.polylines_out, ".obj") && !io::has_extension(q.polylines_out, ".ply"))
-        throw OptionError("--ply", "the file must end in .ply or .obj");
+      if (!io::has_extension(q.polylines_out, ".obj") && !io::has_extension(q.polylines_out, ".ply") &&
+          !io::names_no_format(q.polylines_out))
+        throw OptionError("--ply", "the file must end in .ply or .obj (PLY without an extension)");
       if (r.skeleton.dimension > 3)
         throw OptionError("--ply", "PLY and OBJ hold skeleta in R^2 and R^3; write this one with --json");
       // OBJ and PLY hold R^3: a 2-D skeleton is lifted to z = 0.
@@ -282,7 +283,8 @@ void write_skeleton_outputs(const SkeletonRequest& q, const SkeletonResult& r) {
           c.vertices.row(2).setZero();
         }
       }
-      out.add(q.polylines_out, io::chain_file_text(lifted, q.polylines_out));
+      out.add(q.polylines_out, io::chain_file_text(lifted, q.polylines_out,
+                                                   io::names_no_format(q.polylines_out) ? "ply" : ""));
     }
   }
   out.commit();

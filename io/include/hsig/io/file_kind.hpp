@@ -7,6 +7,9 @@ namespace hsig::io {
 
 /// True when `path` ends with `extension` (e.g. ".json"), compared without regard to ASCII case.
 bool has_extension(const std::string& path, const std::string& extension);
+/// True when `path` names no format: standard output ("-"), or a last path component without a '.' (a device such as
+/// /dev/null or /dev/stdout, a FIFO).  Such an output takes the default format of its kind.
+bool names_no_format(const std::string& path);
 
 /// The planning maps hsig reads.
 enum class MapKind {

@@ -26,7 +26,8 @@ struct GenerateRequest {
   double shift = 0.0;            ///< paper5d-sphere: x5 offset
   bool parameter_order = false;  ///< surfaces: orient by parameter order instead of outward
   bool reverse = false;          ///< reverse the orientation
-  std::string output;            ///< the chain file to write (.json)
+  std::string output;            ///< the chain file to write ("-": standard output)
+  std::string format;            ///< "json", "obj" or "ply"; empty: by the output's extension (JSON without one)
 };
 
 /// The kinds generate() knows, in the order `hsig generate --help` lists them.
@@ -36,7 +37,7 @@ const std::vector<std::string>& generate_kinds();
 /// chain fits in memory: n x m <= 2^24).
 kernel::Chain generate(const GenerateRequest& request);
 
-/// generate(), then the chain written to request.output (format by extension).
+/// generate(), then the chain written to request.output (io::chain_file_text: request.format, else by extension).
 void generate_to_file(const GenerateRequest& request);
 
 }  // namespace hsig::tasks
