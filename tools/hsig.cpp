@@ -132,8 +132,8 @@ int main(int argc, char** argv) {
                   "output chain file: .json (any D), .obj or .ply (D = 3); '-' or a name without an extension (a "
                   "device, a pipe) is JSON unless --format says otherwise")
       ->required();
-  gen->add_option("--format", gq.format, "json, obj or ply, whatever the output's name (default: by its extension)")
-      ->check(CLI::IsMember({"json", "obj", "ply"}));
+  gen->add_option("--format", gq.format,
+                  "json, obj or ply, whatever the output's name (default: by its extension, JSON without one)");
   gen->add_option("-n", g_n, "segments (first grid resolution), 3 .. 4194304")->capture_default_str();
   gen->add_option("-m", g_m, "second grid resolution (surfaces), 3 .. 4194304")->capture_default_str();
   gen->add_option("--radius", g_radius, "radius (circle, sphere, paper5d-sphere R_C)")->capture_default_str();
@@ -267,7 +267,7 @@ int main(int argc, char** argv) {
   std::string p_classify;
   plan->add_option("--classify-path", p_classify,
                    "no search: the class of this path, by the same evaluator as the re-check (cells 'x,y;x,y;...', "
-                   "time last on time grids; roadmaps: vertex ids 'i;j;...'; mesh scenes and OctoMaps: world points)");
+                   "time last on time grids; roadmaps: vertex ids 'i;j;...'; mesh scenes and OctoMaps: world points; default: none, search)");
   bool no_verify = false;
   plan->add_flag("--no-verify", no_verify,
                  "skip re-checking each returned class's signature from its path's geometry (default: every class "

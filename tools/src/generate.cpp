@@ -106,6 +106,8 @@ kernel::Chain generate(const GenerateRequest& g) {
 
 void generate_to_file(const GenerateRequest& g) {
   if (g.output.empty()) throw OptionError("--output", "is required");
+  if (!g.format.empty() && g.format != "json" && g.format != "obj" && g.format != "ply")
+    throw OptionError("--format", "'" + g.format + "' is not json, obj or ply");
   io::write_chain_any(g.output, generate(g), g.format);
 }
 
