@@ -19,6 +19,7 @@
 #include "hsig/kernel/exact.hpp"
 #include "hsig/kernel/generators.hpp"
 #include "hsig/kernel/large_array.hpp"
+#include "hsig/kernel/path_frame.hpp"
 #include "hsig/search/cost_to_go.hpp"
 #include "hsig/search/detail/open_list.hpp"
 #include "hsig/search/grid_space_nd.hpp"
@@ -250,8 +251,8 @@ void BM_Lifted3D(benchmark::State& state) {
   ClassQuery q;
   q.k = 10;
   SearchResult<std::uint32_t> r;
-  std::size_t near = 0, crossing = 0, valid_paths = 0;
-  double build = 0, label = 0;
+  std::size_t near = 0, crossing = 0, valid_paths = 0, verified = 0;
+  double build = 0, label = 0, verify_seconds = 0;
   int attempt = 0;
   // The paired baseline: plain A* on the same grid with the route's heuristic (exact cost-to-go, or octile).
   GridSpaceND plain_space(sc.grid, sc.skeleton, true, 1.0, 1);
@@ -279,6 +280,23 @@ void BM_Lifted3D(benchmark::State& state) {
         // whose labels add up to the class's signature.
         valid_paths = 0;
         for (const auto& c : r.classes) valid_paths += path_signature(space, c.path) == c.signature;
+        // The re-check hsig plan makes of every class (tasks/verify.hpp), timed: each path's signature from its
+        // geometry alone by the kernel's exact evaluator, in the frame of start and goal (the search's labels put
+        // into that frame by the frame correction).
+        const auto t2 = std::chrono::steady_clock::now();
+        const PathFrame frame =
+            path_frame(sc.skeleton, space.point(space.vertex(sc.start)), space.point(space.vertex(sc.goal)));
+        const SparseSignature correction = frame_correction(frame, space.polyline_labels(frame.reference));
+        verified = 0;
+        for (const auto& c : r.classes) {
+          Eigen::MatrixXd pts(3, static_cast<Eigen::Index>(c.path.size()));
+          for (std::size_t i = 0; i < c.path.size(); ++i) pts.col(static_cast<Eigen::Index>(i)) = space.point(c.path[i]);
+          const auto independent = signature_in_frame(sc.skeleton, frame, pts);
+          SparseSignature framed = c.signature;
+          framed.insert(framed.end(), correction.begin(), correction.end());
+          verified += to_dense(normalized(framed), sc.skeleton.components.size()) == independent;
+        }
+        verify_seconds = seconds_since(t2);
         near = space.shadow_cells() ? space.shadow_cells()->count() : 0;
         crossing = space.crossing_edges();
         break;
@@ -287,6 +305,9 @@ void BM_Lifted3D(benchmark::State& state) {
     }
   }
   state.counters["direction"] = attempt;
+  state.counters["verified"] = static_cast<double>(verified);
+  state.counters["verify_ms"] = 1e3 * verify_seconds;
+  state.counters["verify_over_search"] = verify_seconds / std::max(1e-12, r.seconds);
   const double search_ns = 1e9 * r.seconds / std::max<std::size_t>(1, r.expanded);
   set_paired_ratio(state, search_ns, plain_before,
                    plain_ns_per_expansion(plain, plain_space, plain_s, plain_t, at_goal));

@@ -810,9 +810,13 @@ PlanResult plan_2d_batch(const PlanRequest& r) {
         if (r.verify) {
           const auto t0 = std::chrono::steady_clock::now();
           std::size_t agreed = 0;
+          std::vector<double> cells;
           for (const auto& c : sr.classes) {
-            std::vector<std::vector<double>> cells;
-            for (auto v : c.path) cells.push_back({double(space.x_of(v)), double(space.y_of(v))});
+            cells.clear();
+            for (auto v : c.path) {
+              cells.push_back(space.x_of(v));
+              cells.push_back(space.y_of(v));
+            }
             const auto recomputed = column_ray_signature(out.obstacle_points, cells);
             if (recomputed == c.signature) {
               ++agreed;

@@ -3,6 +3,8 @@
 #include "hsig/tasks/verify.hpp"
 
 #include <Eigen/Core>
+#include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 
@@ -62,23 +64,58 @@ std::vector<std::vector<double>> framed_points(const PlanResult& r, const PlanCl
 
 search::SparseSignature column_ray_signature(const std::vector<std::vector<double>>& points,
                                              const std::vector<std::vector<double>>& path) {
-  constexpr double kSlant = 1.0 / 1048576.0;
-  Eigen::MatrixXd pts(2, static_cast<Eigen::Index>(path.size()));
-  for (std::size_t i = 0; i < path.size(); ++i) {
-    pts(0, static_cast<Eigen::Index>(i)) = path[i].at(0) + 0.5;
-    pts(1, static_cast<Eigen::Index>(i)) = -(path[i].at(1) + 0.5);
+  std::vector<double> xy;
+  xy.reserve(2 * path.size());
+  for (const auto& c : path) {
+    xy.push_back(c.at(0));
+    xy.push_back(c.at(1));
   }
-  kernel::Component w = kernel::make_component(2, 1, "the path");
-  w.vertices = pts;
-  for (int i = 0; i + 1 < static_cast<int>(path.size()); ++i) w.add_simplex({i, i + 1});
-  std::vector<std::int64_t> dense(points.size(), 0);
-  const std::vector<double> v{kSlant, 1.0};
+  return column_ray_signature(points, xy);
+}
+
+search::SparseSignature column_ray_signature(const std::vector<std::vector<double>>& points,
+                                             const std::vector<double>& path_xy) {
+  constexpr double kSlant = 1.0 / 1048576.0;
+  const double v[2] = {kSlant, 1.0};
+  // Coordinates (x + 1/2, -(y + 1/2)): rows upwards, so the rays rise along +y.
+  auto up = [](const std::vector<double>& c) { return std::array<double, 2>{c.at(0) + 0.5, -(c.at(1) + 0.5)}; };
+  // The points by x: a ray from p stays within [p_x, p_x + 2^-20 (height)) < p_x + 1/2 on maps of fewer than 2^19
+  // rows, so a segment can only cross the rays of points with p_x in [x_lo - 1/2, x_hi]; those pairs go to the
+  // kernel's exact predicate, the others cannot cross.
+  std::vector<std::pair<double, std::size_t>> by_x;
+  std::vector<std::array<double, 2>> pts;
   for (std::size_t k = 0; k < points.size(); ++k) {
-    const kernel::Component s =
-        kernel::point_cycle(Eigen::Vector2d(points[k].at(0) + 0.5, -(points[k].at(1) + 0.5)), "obstacle " + std::to_string(k));
-    // The reflection (x, y) -> (x, -y) reverses orientation: a crossing counted +1 in the map's own frame (x right,
-    // rows down) is -1 in these coordinates.
-    for (const std::int64_t x : kernel::shadow_crossings_along(w, s, v)) dense[k] -= x;
+    pts.push_back(up(points[k]));
+    by_x.emplace_back(pts.back()[0], k);
+  }
+  std::sort(by_x.begin(), by_x.end());
+  std::vector<std::int64_t> dense(points.size(), 0);
+  const std::size_t n = path_xy.size() / 2;
+  for (std::size_t i = 0; i + 1 < n; ++i) {
+    const std::array<double, 2> a{path_xy[2 * i] + 0.5, -(path_xy[2 * i + 1] + 0.5)},
+        b{path_xy[2 * i + 2] + 0.5, -(path_xy[2 * i + 3] + 0.5)};
+    if (a == b) continue;
+    const double lo = std::min(a[0], b[0]) - 0.5, hi = std::max(a[0], b[0]), top = std::max(a[1], b[1]);
+    const double* seg[2] = {a.data(), b.data()};
+    for (auto it = std::lower_bound(by_x.begin(), by_x.end(), std::make_pair(lo, std::size_t{0}));
+         it != by_x.end() && it->first <= hi; ++it) {
+      const std::size_t k = it->second;
+      if (pts[k][1] > top) continue;  // the ray starts above the segment
+      const double* point[1] = {pts[k].data()};
+      // The reflection (x, y) -> (x, -y) reverses orientation: a crossing counted +1 in the map's own frame (x right,
+      // rows down) is -1 in these coordinates.
+      switch (kernel::shadow_crossing(seg, 1, point, 0, 2, v)) {
+        case kernel::CrossingKind::None: break;
+        case kernel::CrossingKind::Positive: --dense[k]; break;
+        case kernel::CrossingKind::Negative: ++dense[k]; break;
+        case kernel::CrossingKind::Meets:
+          throw kernel::DegenerateGeometry("segment " + std::to_string(i + 1) + " of the path meets obstacle " +
+                                           std::to_string(k) + "'s point");
+        case kernel::CrossingKind::Degenerate:
+          throw kernel::DegenerateGeometry("segment " + std::to_string(i + 1) + " of the path is in special position " +
+                                           "for obstacle " + std::to_string(k) + "'s ray (a cell off the map's grid?)");
+      }
+    }
   }
   return sparse_of(dense);
 }

@@ -21,6 +21,9 @@ namespace hsig::tasks {
 /// obstacles' cells; `path`: the path's cells, start first.
 search::SparseSignature column_ray_signature(const std::vector<std::vector<double>>& points,
                                              const std::vector<std::vector<double>>& path);
+/// The same with the path's cells flat: x0, y0, x1, y1, ...
+search::SparseSignature column_ray_signature(const std::vector<std::vector<double>>& points,
+                                             const std::vector<double>& path_xy);
 
 /// The signature of the polyline `path` (points in R^D, start first) in `frame` against `skeleton`
 /// (kernel::signature_in_frame: the exact linking numbers of the path closed by the frame's reference path).
