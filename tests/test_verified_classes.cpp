@@ -70,6 +70,17 @@ void expect_verified(const PlanResult& r, const std::string& what) {
   }
 }
 
+// As expect_verified, for a collapsed region: the re-check holds the raw signature (the class is its class modulo Q).
+void expect_verified_collapsed(const PlanResult& r, const std::string& what) {
+  EXPECT_TRUE(r.verification.done) << what;
+  EXPECT_TRUE(r.verification.failure.empty()) << what << ": " << r.verification.failure;
+  for (const auto& c : r.classes) {
+    ASSERT_TRUE(c.verified.has_value()) << what;
+    EXPECT_TRUE(*c.verified) << what << ": class " << c.rank;
+    EXPECT_EQ(c.recomputed_signature, c.raw_signature) << what << ": class " << c.rank;
+  }
+}
+
 bool same_cost(double a, double b) { return std::abs(a - b) <= 1e-9 * std::max(1.0, std::abs(a)); }
 
 // The classes every correct k-best listing must contain: those cheaper than the k-th class (ties at the k-th cost
@@ -310,15 +321,10 @@ PlanRequest time_scene(unsigned seed, const fs::path& dir, bool xyzt) {
   return r;
 }
 
-}  // namespace
-
-// The scene of the defect: a square ring (10 x 10 cells, a 4 x 4 hole, layers 7 and 8) around the straight line
-// from (8, 8, 1) to (8, 8, 14), a floor-to-ceiling pillar beside it, the skeleton given.  Labels on first use met no
-// degenerate edge for --target 0,0 and one for the k-best listing, so the two were in different frames and the
-// straight path through the hole came back for the class that goes around the ring.  Now every query and route
-// agree, and the straight path's class is the frame's reference: 0.
-TEST(VerifiedClasses, TargetAndBlockReadInTheListingsFrameOnARingScene) {
-  const fs::path dir = scratch("ring");
+// The ring scene's grid and skeleton in `dir` (scene.json, skeleton.json), and its plan request: a square ring
+// (10 x 10 cells, a 4 x 4 hole, layers 7 and 8) around the straight line from (8, 8, 1) to (8, 8, 14), a
+// floor-to-ceiling pillar beside it, the skeleton given.
+PlanRequest ring_scene(const fs::path& dir) {
   std::vector<std::vector<int>> occ;
   for (int z : {7, 8})
     for (int y = 3; y < 13; ++y)
@@ -346,6 +352,17 @@ TEST(VerifiedClasses, TargetAndBlockReadInTheListingsFrameOnARingScene) {
   base.goal = hsig::tasks::PointSpec{{8, 8, 14}, {}};
   base.connectivity = 26;
   base.classes = 4;
+  return base;
+}
+
+}  // namespace
+
+// The scene of the defect.  Labels on first use met no degenerate edge for --target 0,0 and one for the k-best
+// listing, so the two were in different frames and the straight path through the hole came back for the class that
+// goes around the ring.  Now every query and route agree, and the straight path's class is the frame's reference: 0.
+TEST(VerifiedClasses, TargetAndBlockReadInTheListingsFrameOnARingScene) {
+  const fs::path dir = scratch("ring");
+  const PlanRequest base = ring_scene(dir);
   const PlanResult listing = hsig::tasks::plan(base);
   ASSERT_EQ(listing.classes.size(), 4u);
   expect_verified(listing, "listing");
@@ -510,3 +527,46 @@ TEST(ClassifyPath, EveryListedPathHasItsClassOnEveryMapKind) {
   const auto through = hsig::test::run_cli("plan --classify-path '10,40;110,40'");
   EXPECT_EQ(through.status, 2) << through.err;
 }
+
+// A collapsed region of two components (two boxes near the ceiling, one holding the goal) on the ring scene: the
+// classes to the other component are labelled as going on along the frame's reference path between the two goals,
+// so every route gives the same classes, and each is re-checked (raw signature from the path and that closure,
+// class modulo Q).
+TEST(VerifiedClasses, CollapsedRegionOfTwoComponentsAgreesOnEveryRoute) {
+  const fs::path dir = scratch("collapse");
+  PlanRequest base = ring_scene(dir);
+  std::vector<std::vector<int>> in;
+  for (int z : {14, 15}) {
+    for (int y = 6; y < 11; ++y)
+      for (int x = 6; x < 11; ++x) in.push_back({x, y, z});
+    for (int y = 0; y < 3; ++y)
+      for (int x = 0; x < 3; ++x) in.push_back({x, y, z});
+  }
+  write_grid(dir / "mask.json", {16, 16, 16}, in);
+  base.collapse = (dir / "mask.json").string();
+  base.classes = 6;
+  std::optional<PlanResult> first;
+  for (const Route& route : kRoutes) {
+    for (const bool connected : {false, true}) {
+      PlanRequest q = with_route(base, route);
+      q.connected = connected;
+      const PlanResult r = hsig::tasks::plan(q);
+      const std::string tag = std::string(route.name) + (connected ? ", connected" : "");
+      expect_verified_collapsed(r, tag);
+      ASSERT_EQ(r.classes.size(), 6u) << tag;
+      std::set<std::size_t> components;
+      for (const auto& c : r.classes) components.insert(*c.collapse_component);
+      EXPECT_EQ(components.size(), 2u) << tag << ": classes to both components";
+      if (!first) {
+        first = r;
+        continue;
+      }
+      for (std::size_t i = 0; i < r.classes.size(); ++i) {
+        EXPECT_TRUE(same_cost(r.classes[i].cost, first->classes[i].cost)) << tag << " class " << i + 1;
+      }
+      EXPECT_EQ(determined(r), determined(*first)) << tag;
+    }
+  }
+  fs::remove_all(dir);
+}
+
