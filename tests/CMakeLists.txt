@@ -25,7 +25,8 @@ add_executable(hsig_tests
   test_formats.cpp
   test_shadow_cells.cpp
   test_grids.cpp
-  test_verified_classes.cpp)
+  test_verified_classes.cpp
+  test_hostile_inputs.cpp)
 find_package(assimp REQUIRED)
 target_link_libraries(hsig_tests PRIVATE hsig::tasks GTest::gtest_main assimp::assimp hsig_build_flags)
 target_compile_definitions(hsig_tests PRIVATE

@@ -62,7 +62,7 @@ TEST(Robustness, SizesAreCheckedWithoutOverflow) {
   write(d / "big.json", R"({"dimension": 2, "components": [{"vertices": [[1e999, 0]], "simplices": [[0]]}]})");
   expect_refused(run_cli("signature -s " + (d / "big.json") + " -w " + (d / "big.json")),
                  {d / "big.json", "out of range"}, "1e999 in a chain file");
-  expect_refused(run_cli("generate sphere -n 4194304 -m 4194304 -o " + (d / "s.json")), {"-n", "16777216"},
+  expect_refused(run_cli("generate sphere -n 4194304 -m 4194304 -o " + (d / "s.json")), {"-n", "4194304"},
                  "n x m beyond the limit");
   EXPECT_FALSE(fs::exists(d / "s.json"));
 }

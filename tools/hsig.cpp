@@ -65,13 +65,6 @@ T choice(const std::string& text, const std::string& option, std::initializer_li
   throw OptionError(option, "must be " + names + ", not '" + text + "'");
 }
 
-std::size_t default_max_memory() {
-  const long pages = ::sysconf(_SC_PHYS_PAGES), page = ::sysconf(_SC_PAGESIZE);
-  const std::size_t physical =
-      pages > 0 && page > 0 ? static_cast<std::size_t>(pages) * static_cast<std::size_t>(page) : std::size_t{8} << 30;
-  return std::min<std::size_t>(std::size_t{4} << 30, physical / 2);
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -135,7 +128,7 @@ int main(int argc, char** argv) {
   gen->add_option("--format", gq.format,
                   "json, obj or ply, whatever the output's name (default: by its extension, JSON without one)");
   gen->add_option("-n", g_n, "segments (first grid resolution), 3 .. 4194304")->capture_default_str();
-  gen->add_option("-m", g_m, "second grid resolution (surfaces), 3 .. 4194304")->capture_default_str();
+  gen->add_option("-m", g_m, "second grid resolution (surfaces), 3 .. 4194304, n x m at most 4194304")->capture_default_str();
   gen->add_option("--radius", g_radius, "radius (circle, sphere, paper5d-sphere R_C)")->capture_default_str();
   auto* o_R = gen->add_option("--R", g_R, "major radius (torus, torus knot: default 2; paper5d-torus R_T: 1.6)");
   auto* o_r = gen->add_option("--r", g_r, "minor radius (default 1; paper5d-torus: 0.8)");
@@ -278,7 +271,8 @@ int main(int argc, char** argv) {
   plan->add_option("--max-expansions", p_max_exp, "bound on expanded states (default: none)");
   plan->add_option("--max-states", p_max_states, "bound on stored states (default 2^31)");
   plan->add_option("--max-memory", p_max_mem,
-                   "bound on the search's memory in MiB (default: half the machine's memory, at most 4096)");
+                   "bound on the search's memory in MiB (default: a quarter of the memory available to the process: the "
+                   "machine's available memory or the address-space limit, the smaller)");
   plan->add_option("--max-cost", p_max_cost, "no class costing more than this (default: none)");
   plan->add_option("--max-cost-factor", p_max_factor,
                    "no class costing more than this factor over the least cost (default: none)");
@@ -445,7 +439,7 @@ int main(int argc, char** argv) {
     if (!p_max_states.empty())
       pq.bounds.max_states = static_cast<std::size_t>(integer(p_max_states, "--max-states", 1, 1LL << 31));
     pq.bounds.max_memory_bytes = p_max_mem.empty()
-                                     ? default_max_memory()
+                                     ? hsig::tasks::default_search_memory()
                                      : static_cast<std::size_t>(integer(p_max_mem, "--max-memory", 1, 1LL << 30)) << 20;
     if (!p_max_cost.empty()) pq.bounds.max_cost = num(p_max_cost, "--max-cost");
     if (!p_max_factor.empty()) pq.bounds.max_cost_factor = num(p_max_factor, "--max-cost-factor");

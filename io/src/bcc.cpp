@@ -20,7 +20,8 @@ CurveSet read_bcc(const std::string& path) {
   detail::InputFile file(path, true);
   std::ifstream& in = file.stream();
   char header[64];
-  if (!in.read(header, 64)) throw InputError(path + ": shorter than the 64-byte BCC header");
+  if (!in.read(header, 64))
+    throw InputError(path + (in.bad() ? ": read error" : ": shorter than the 64-byte BCC header"));
   if (std::memcmp(header, "BCC", 3) != 0) throw InputError(path + ": not a BCC file (no 'BCC' signature)");
   if (static_cast<unsigned char>(header[3]) != 0x44)
     throw InputError(path + ": byte 3: unsupported size byte (only 4-byte integers and floats are supported)");

@@ -494,7 +494,7 @@ std::string chain_file_text(const Chain& chain, const std::string& path, const s
   if (format == "obj" || (by_name && has_extension(path, ".obj"))) return chain_obj_text(chain);
   if (format == "ply" || (by_name && has_extension(path, ".ply"))) return chain_ply_text(chain);
   if (format == "json" || (by_name && (has_extension(path, ".json") || names_no_format(path))))
-    return chain_to_json(chain).dump() + "\n";
+    return chain_json_text(chain) + "\n";
   throw InputError(path + ": unknown chain format to write (expected .json, .obj or .ply, or a name without an "
                           "extension for JSON)");
 }

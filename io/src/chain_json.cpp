@@ -1,5 +1,8 @@
 #include "hsig/io/chain_json.hpp"
 
+#include <charconv>
+#include <string_view>
+
 #include "hsig/io/detail/json_read.hpp"
 
 namespace hsig::io {
@@ -104,6 +107,67 @@ json chain_to_json(const Chain& chain) {
     j["components"].push_back(jc);
   }
   return j;
+}
+
+namespace {
+
+// A double as nlohmann::json dumps it: the shortest form that reads back exactly, with ".0" on integral values.
+void append_number(std::string& out, double x) {
+  char buf[32];
+  const auto r = std::to_chars(buf, buf + sizeof buf, x);
+  std::string_view t(buf, static_cast<std::size_t>(r.ptr - buf));
+  out += t;
+  if (t.find_first_of(".eEn") == std::string_view::npos) out += ".0";
+}
+
+void append_integer(std::string& out, long long x) {
+  char buf[24];
+  const auto r = std::to_chars(buf, buf + sizeof buf, x);
+  out.append(buf, static_cast<std::size_t>(r.ptr - buf));
+}
+
+}  // namespace
+
+std::string chain_json_text(const Chain& chain) {
+  std::string out = "{\"components\":[";
+  for (std::size_t k = 0; k < chain.components.size(); ++k) {
+    const auto& c = chain.components[k];
+    if (k) out += ',';
+    out += '{';
+    bool unit = true;
+    for (std::size_t s = 0; s < c.simplex_count(); ++s) unit = unit && c.coefficients[s] == 1;
+    if (!unit) {
+      out += "\"coefficients\":[";
+      for (std::size_t s = 0; s < c.coefficients.size(); ++s) {
+        if (s) out += ',';
+        append_integer(out, c.coefficients[s]);
+      }
+      out += "],";
+    }
+    out += "\"name\":" + json(c.name).dump() + ",\"simplices\":[";
+    for (std::size_t s = 0; s < c.simplex_count(); ++s) {
+      out += s ? ",[" : "[";
+      for (int i = 0; i < c.simplex_order; ++i) {
+        if (i) out += ',';
+        append_integer(out, c.simplex(s)[i]);
+      }
+      out += ']';
+    }
+    out += "],\"vertices\":[";
+    for (Eigen::Index v = 0; v < c.vertices.cols(); ++v) {
+      out += v ? ",[" : "[";
+      for (Eigen::Index d = 0; d < c.vertices.rows(); ++d) {
+        if (d) out += ',';
+        append_number(out, c.vertices(d, v));
+      }
+      out += ']';
+    }
+    out += "]}";
+  }
+  out += "],\"dimension\":";
+  append_integer(out, chain.dimension);
+  out += '}';
+  return out;
 }
 
 }  // namespace hsig::io

@@ -41,12 +41,15 @@ bool InputFile::next_line(std::string& line) {
   while (true) {
     in_.getline(buf, sizeof buf);
     const std::streamsize got = in_.gcount();
+    // A read error (EIO, a file that cannot be read) sets badbit: it would repeat on every retry, so it ends here.
+    if (in_.bad()) read_error();
     if (in_.eof()) {
       line.append(buf, static_cast<std::size_t>(got));
       any = any || got > 0;
       break;
     }
     if (in_.fail()) {  // the buffer filled before a newline: keep going
+      if (got == 0) read_error();  // failed without reading anything: not a full buffer
       line.append(buf, static_cast<std::size_t>(got));
       in_.clear();
       any = true;
@@ -68,6 +71,12 @@ bool InputFile::next_line(std::string& line) {
   return true;
 }
 
+void InputFile::read_error() const {
+  const int e = errno;
+  throw InputError(path_ + ": line " + std::to_string(line_ + 1) + ": read error" +
+                   (e ? std::string(": ") + std::strerror(e) : std::string()));
+}
+
 std::string InputFile::where() const { return path_ + ": line " + std::to_string(line_) + ": "; }
 
 std::string InputFile::read_all(std::size_t limit) {
@@ -78,7 +87,9 @@ std::string InputFile::read_all(std::size_t limit) {
   if (regular_) s.reserve(static_cast<std::size_t>(size_));
   std::vector<char> buf(1 << 16);
   while (in_) {
+    errno = 0;
     in_.read(buf.data(), static_cast<std::streamsize>(buf.size()));
+    if (in_.bad()) throw InputError(path_ + ": read error" + (errno ? std::string(": ") + std::strerror(errno) : ""));
     s.append(buf.data(), static_cast<std::size_t>(in_.gcount()));
     if (s.size() > limit)
       throw InputError(path_ + ": more than the " + std::to_string(limit) + "-byte limit for this kind of file");

@@ -54,7 +54,13 @@ inline double half_solid_angle(const double* a, const double* b, const double* c
 // Below this ratio of |(det, den)| to the size of den's terms, more than three digits would be lost to rounding.
 constexpr double kWellConditioned = 1e-3;
 
-double segment_pair_rec(const double* p1, const double* p2, const double* q1, const double* q2, int depth) {
+// Pieces one segment pair may be cut into.  Two segments that pass close but do not meet stay ill-conditioned only
+// near their closest points, a few pieces per level (at most a few hundred over 64 levels); segments that overlap
+// are ill-conditioned everywhere and would be cut into 2^64: past the budget they are reported as meeting.
+constexpr int kSegmentPairBudget = 1 << 14;
+
+double segment_pair_rec(const double* p1, const double* p2, const double* q1, const double* q2, int depth,
+                        int& budget) {
   double a[3], b[3], c[3], d[3];
   sub3(q1, p1, a);
   sub3(q1, p2, b);
@@ -65,17 +71,17 @@ double segment_pair_rec(const double* p1, const double* p2, const double* q1, co
   if (k1 >= kWellConditioned && k2 >= kWellConditioned) return v * kInvTwoPi;
   // Still ill-conditioned on pieces 2^-64 of the original: the segments meet to within rounding, where the solid
   // angle jumps by a whole turn.  NaN says so (callers report DegenerateGeometry) rather than a value of either side.
-  if (depth >= 64) return std::numeric_limits<double>::quiet_NaN();
+  if (depth >= 64 || --budget < 0) return std::numeric_limits<double>::quiet_NaN();
   // The solid angle of the parallelogram q_j - p_i is additive when either segment is cut: cut the longer one.
   double e[3], f[3];
   sub3(p2, p1, e);
   sub3(q2, q1, f);
   if (dot3(e, e) >= dot3(f, f)) {
     const double m[3] = {0.5 * (p1[0] + p2[0]), 0.5 * (p1[1] + p2[1]), 0.5 * (p1[2] + p2[2])};
-    return segment_pair_rec(p1, m, q1, q2, depth + 1) + segment_pair_rec(m, p2, q1, q2, depth + 1);
+    return segment_pair_rec(p1, m, q1, q2, depth + 1, budget) + segment_pair_rec(m, p2, q1, q2, depth + 1, budget);
   }
   const double m[3] = {0.5 * (q1[0] + q2[0]), 0.5 * (q1[1] + q2[1]), 0.5 * (q1[2] + q2[2])};
-  return segment_pair_rec(p1, p2, q1, m, depth + 1) + segment_pair_rec(p1, p2, m, q2, depth + 1);
+  return segment_pair_rec(p1, p2, q1, m, depth + 1, budget) + segment_pair_rec(p1, p2, m, q2, depth + 1, budget);
 }
 
 double triangle_rec(const double* A, const double* B, const double* C, const double* P, int depth) {
@@ -100,7 +106,8 @@ double triangle_rec(const double* A, const double* B, const double* C, const dou
 }  // namespace
 
 double segment_pair_3d(const double* p1, const double* p2, const double* q1, const double* q2) {
-  return segment_pair_rec(p1, p2, q1, q2, 0);
+  int budget = kSegmentPairBudget;
+  return segment_pair_rec(p1, p2, q1, q2, 0, budget);
 }
 
 double triangle_solid_angle_3d(const double* A, const double* B, const double* C, const double* P) {

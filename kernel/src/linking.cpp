@@ -42,6 +42,11 @@ std::vector<Segment> segments_of(const std::vector<Component>& loops, int thread
 
 }  // namespace
 
+std::string detail::loop_pair(const std::vector<Component>& loops, std::size_t a, std::size_t b) {
+  return "loops " + std::to_string(a) + " ('" + loops[a].name + "') and " + std::to_string(b) + " ('" +
+         loops[b].name + "')";
+}
+
 void detail::check_loops(const std::vector<Component>& loops, int threads) {
   for (std::size_t l = 0; l < loops.size(); ++l) {
     const Component& c = loops[l];
@@ -99,9 +104,10 @@ LinkingResult linking_matrix_exact(const std::vector<Component>& loops, int thre
               case CrossingKind::Positive: counts[k][key] += 1; break;
               case CrossingKind::Negative: counts[k][key] -= 1; break;
               case CrossingKind::Meets:
-                throw DegenerateGeometry("loops " + std::to_string(segs[i].loop) + " and " +
-                                         std::to_string(segs[j].loop) + " meet");
-              case CrossingKind::Degenerate: throw DegenerateDirection("direction not generic");
+                throw DegenerateGeometry(detail::loop_pair(loops, segs[i].loop, segs[j].loop) + " meet");
+              case CrossingKind::Degenerate:
+                throw DegenerateDirection("the direction is special for " +
+                                          detail::loop_pair(loops, segs[i].loop, segs[j].loop));
             }
           });
         }
@@ -130,7 +136,8 @@ LinkingResult linking_matrix_exact(const std::vector<Component>& loops, int thre
     }
     return r;
   }
-  throw DegenerateGeometry("no generic shadow direction for the loop collection: " + last);
+  throw DegenerateGeometry("no shadow direction is generic for the loop collection (do two loops overlap?); the last " +
+                           std::string("tried: ") + last);
 }
 
 LinkingResult linking_matrix_direct(const std::vector<Component>& loops, int threads) {
@@ -156,8 +163,7 @@ LinkingResult linking_matrix_direct(const std::vector<Component>& loops, int thr
     for (std::size_t b = a + 1; b < L; ++b) {
       if (!boxes[a].intersects(boxes[b])) continue;  // apart: not linked, the entry is exactly 0
       const double v = polyline_pair_sum(line[a], line[b]);
-      if (!std::isfinite(v))
-        throw DegenerateGeometry("loops " + std::to_string(a) + " and " + std::to_string(b) + " meet");
+      if (!std::isfinite(v)) throw DegenerateGeometry(detail::loop_pair(loops, a, b) + " meet");
       r.matrix(static_cast<Eigen::Index>(a), static_cast<Eigen::Index>(b)) = v;
       pairs[a] += loops[a].simplex_count() * loops[b].simplex_count();
     }

@@ -360,8 +360,7 @@ LinkingResult linking_matrix_barnes_hut(const std::vector<Component>& loops, dou
         }
         p = walk(trees[a], trees[b], t);
       }
-      if (!std::isfinite(p.value))
-        throw DegenerateGeometry("loops " + std::to_string(a) + " and " + std::to_string(b) + " meet");
+      if (!std::isfinite(p.value)) throw DegenerateGeometry(detail::loop_pair(loops, a, b) + " meet");
       near[a] += p.near;
       far[a] += p.far;
       r.matrix(static_cast<Eigen::Index>(a), static_cast<Eigen::Index>(b)) = p.value;

@@ -20,9 +20,12 @@ kernel::Chain generate(const GenerateRequest& g) {
   if (g.m < 3 || g.m > (1 << 22)) throw OptionError("-m", "must be in 3 .. 4194304");
   const bool surface =
       g.kind == "sphere" || g.kind == "torus" || g.kind == "paper5d-sphere" || g.kind == "paper5d-torus";
-  if (surface && static_cast<long long>(g.n) * g.m > (1LL << 24))
-    throw OptionError("-n", "n x m must be at most 16777216 for surfaces (it is " +
-                                std::to_string(static_cast<long long>(g.n) * g.m) + ")");
+  // A surface of n x m vertices is 2 n m triangles: at 2^22 vertices its JSON is about 0.5 GB.
+  if (surface && static_cast<long long>(g.n) * g.m > (1LL << 22))
+    throw OptionError("-n", "n x m must be at most 4194304 for surfaces (it is " +
+                                std::to_string(static_cast<long long>(g.n) * g.m) +
+                                "; the chain file would take about " +
+                                std::to_string(static_cast<long long>(g.n) * g.m * 110 >> 20) + " MiB)");
   if (g.dimension < 2 || g.dimension > 16) throw OptionError("--dimension", "must be in 2 .. 16");
   for (double x : {g.radius, g.shift, g.R.value_or(1.0), g.r.value_or(1.0)})
     if (!std::isfinite(x)) throw OptionError("--radius", "radii and shifts must be finite");

@@ -1,4 +1,7 @@
 #include "hsig/tasks/plan.hpp"
+
+#include <sys/resource.h>
+#include <unistd.h>
 #include "hsig/tasks/verify.hpp"
 
 #include <algorithm>
@@ -184,6 +187,13 @@ search::ClassQuery make_query(const PlanRequest& r, std::size_t obstacles) {
   q.heuristic_weight = r.weight;
   for (const auto& t : r.target) q.target.push_back(signature_for(t, obstacles, "--target"));
   for (const auto& b : r.block) q.blocked.push_back(signature_for(b, obstacles, "--block"));
+  // Every target blocked: no class can ever be accepted, and the lifted graph is infinite, so the search would end
+  // only on a bound.  A contradiction in the request, refused before any work.
+  if (!q.target.empty() &&
+      std::all_of(q.target.begin(), q.target.end(), [&](const search::SparseSignature& t) {
+        return std::find(q.blocked.begin(), q.blocked.end(), t) != q.blocked.end();
+      }))
+    throw OptionError("--block", "blocks every class --target asks for: no class could be returned");
   return q;
 }
 
@@ -1318,6 +1328,31 @@ json sparse_json(const search::SparseSignature& s) {
 }
 
 }  // namespace
+
+std::size_t default_search_memory() {
+  std::size_t avail = 0;
+  if (std::FILE* f = std::fopen("/proc/meminfo", "r")) {
+    char line[256];
+    unsigned long long kb = 0;
+    while (std::fgets(line, sizeof line, f))
+      if (std::sscanf(line, "MemAvailable: %llu kB", &kb) == 1) {
+        avail = static_cast<std::size_t>(kb) << 10;
+        break;
+      }
+    std::fclose(f);
+  }
+  if (avail == 0) {
+    const long pages = ::sysconf(_SC_PHYS_PAGES), page = ::sysconf(_SC_PAGESIZE);
+    avail = pages > 0 && page > 0 ? static_cast<std::size_t>(pages) * static_cast<std::size_t>(page) : std::size_t{8}
+                                                                                                        << 30;
+  }
+  for (const int resource : {RLIMIT_AS, RLIMIT_DATA}) {
+    struct rlimit lim {};
+    if (::getrlimit(resource, &lim) == 0 && lim.rlim_cur != RLIM_INFINITY)
+      avail = std::min<std::size_t>(avail, static_cast<std::size_t>(lim.rlim_cur));
+  }
+  return std::max<std::size_t>(avail / 4, std::size_t{64} << 20);
+}
 
 PlanResult plan(const PlanRequest& r) {
   if (!r.obstacles.empty() && !r.map.empty()) throw OptionError("--obstacles", "give either --map or --obstacles");

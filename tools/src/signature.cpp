@@ -122,7 +122,13 @@ SignatureResult linking(const SignatureRequest& q) {
                                "') is not a closed polygonal loop");
   }
   opt.sparse = sparse_for(loops.size());
-  if (!have) lr = kernel::linking_matrix(loops, opt);
+  if (!have) {
+    try {
+      lr = kernel::linking_matrix(loops, opt);
+    } catch (const kernel::DegenerateGeometry& e) {
+      throw kernel::DegenerateGeometry(q.cycle + ": " + e.what());  // the kernel knows the loops, not the file
+    }
+  }
   r.sparse = opt.sparse;
   r.linked = std::move(lr.linked);
   for (const auto& c : loops) {

@@ -13,5 +13,8 @@ namespace hsig::io {
 kernel::Chain chain_from_json(const nlohmann::json& j, const std::string& source);
 kernel::Chain read_chain_json(const std::string& path);
 nlohmann::json chain_to_json(const kernel::Chain& chain);
+/// chain_to_json(chain).dump() written directly, without the DOM (a tenth of its memory on large chains): the same
+/// keys in the same order, numbers in their shortest round-trip form.
+std::string chain_json_text(const kernel::Chain& chain);
 
 }  // namespace hsig::io

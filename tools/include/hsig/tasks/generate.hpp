@@ -34,7 +34,7 @@ struct GenerateRequest {
 const std::vector<std::string>& generate_kinds();
 
 /// The chain of the request.  Throws OptionError naming the option for bad values (sizes are bounded so that the
-/// chain fits in memory: n x m <= 2^24).
+/// chain and its file fit in memory: n x m <= 2^22 for surfaces).
 kernel::Chain generate(const GenerateRequest& request);
 
 /// generate(), then the chain written to request.output (io::chain_file_text: request.format, else by extension).

@@ -37,6 +37,7 @@ class InputFile {
   std::string read_all(std::size_t limit);
 
  private:
+  [[noreturn]] void read_error() const;  // the read failed (badbit): InputError naming the file and the line
   std::string path_;
   std::ifstream in_;
   bool regular_ = false;

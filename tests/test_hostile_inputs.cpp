@@ -1,0 +1,129 @@
+// Inputs that once crashed the command, hung it or ran it out of memory, each now refused at once with a message
+// that names the file (or option) and the reason: generator sizes past what a chain file can hold, read errors that
+// repeat (/proc/self/mem), coincident loops for Barnes-Hut, a --target that every --block forbids, and a search
+// for a class it cannot reach, which ends on its memory bound.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "cli_support.hpp"
+#include "hsig/io/chain_json.hpp"
+#include "hsig/kernel/generators.hpp"
+
+namespace fs = std::filesystem;
+using hsig::test::run_cli;
+using nlohmann::json;
+
+namespace {
+
+fs::path scratch(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("hsig_hostile_" + name + "_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  return dir;
+}
+
+void expect_refused(const hsig::test::CliRun& r, const std::vector<std::string>& words, const std::string& what) {
+  EXPECT_EQ(r.status, 2) << what << ": " << r.err;
+  for (const auto& w : words) EXPECT_NE(r.err.find(w), std::string::npos) << what << ": '" << w << "' in " << r.err;
+  EXPECT_EQ(r.err.find("terminate"), std::string::npos) << what << ": " << r.err;
+}
+
+}  // namespace
+
+// A 4096 x 4096 torus is 33 M triangles: its JSON would be about 1.8 GB.  Refused by size, naming the option, and
+// no file is left.
+TEST(HostileInputs, GeneratorSizesBeyondAChainFileAreRefused) {
+  const fs::path d = scratch("generate");
+  for (const std::string kind : {"torus", "sphere", "paper5d-torus", "paper5d-sphere"}) {
+    expect_refused(run_cli("generate " + kind + " -n 4096 -m 4096 -o " + (d / "o.json").string()), {"-n", "MiB"},
+                   kind);
+    EXPECT_FALSE(fs::exists(d / "o.json")) << kind;
+  }
+  fs::remove_all(d);
+}
+
+// The chain JSON written without a DOM is the DOM's text, character for character: names that need escaping,
+// coefficients, negative zero, integral, tiny and huge coordinates.
+TEST(HostileInputs, StreamedChainJsonIsTheDomsText) {
+  hsig::kernel::Chain c{3, {hsig::kernel::hopf_link(16).components[0]}};
+  c.components[0].name = "quote \" backslash \\ tab \t unicode \xc3\xa9";
+  c.components.push_back(hsig::kernel::negated(hsig::kernel::hopf_link(8).components[1]));
+  c.components[1].vertices(0, 0) = -0.0;
+  c.components[1].vertices(1, 0) = 1e-300;
+  c.components[1].vertices(2, 0) = 1.7976931348623157e308;
+  c.components[1].vertices(0, 1) = 3.0;
+  c.components[1].vertices(1, 1) = 0.1;
+  EXPECT_EQ(hsig::io::chain_json_text(c), hsig::io::chain_to_json(c).dump());
+  const hsig::kernel::Chain sphere{5, {hsig::kernel::paper5d_sphere(1.0)}};
+  EXPECT_EQ(hsig::io::chain_json_text(sphere), hsig::io::chain_to_json(sphere).dump());
+}
+
+// /proc/self/mem stats as a regular file and fails every read with EIO: each reader stops at the first error and
+// names the file, instead of retrying forever.
+TEST(HostileInputs, AReadErrorEndsTheReadNamingTheFile) {
+  const fs::path d = scratch("eio");
+  for (const std::string ext : {"map", "scen", "obj", "ply", "json", "txt", "yaml", "graphml", "dot", "bcc"})
+    fs::create_symlink("/proc/self/mem", d / ("mem." + ext));
+  const std::string m = (d / "mem.").string(), arena = std::string(HSIG_SHARED_DATA) + "/movingai/arena.map",
+                    hopf = std::string(HSIG_SOURCE_DIR) + "/data/formats/hopf.obj";
+  const std::vector<std::pair<std::string, std::string>> runs = {
+      {"plan --map " + m + "map --start 1,1 --goal 2,2", "mem.map"},
+      {"plan --map " + arena + " --scen " + m + "scen", "mem.scen"},
+      {"signature --cycle " + m + "obj", "mem.obj"},
+      {"signature --cycle " + m + "ply", "mem.ply"},
+      {"signature --cycle " + m + "json", "mem.json"},
+      {"signature --cycle " + hopf + " --compare-with " + m + "txt", "mem.txt"},
+      {"plan --map " + m + "yaml --start 1,1 --goal 2,2", "mem.yaml"},
+      {"plan --map " + m + "graphml --start 1,1 --goal 2,2 --skeleton x.json", "mem.graphml"},
+      {"plan --map " + m + "dot --start 1,1 --goal 2,2 --skeleton x.json", "mem.dot"},
+      {"signature --cycle " + m + "bcc", "mem.bcc"}};
+  for (const auto& [args, file] : runs) expect_refused(run_cli(args), {file, "read error"}, args);
+  fs::remove_all(d);
+}
+
+// Two identical 24-segment loops: Barnes-Hut's near-field refinement once recursed 2^64 times; now every method
+// refuses them at once, naming both loops and the file.
+TEST(HostileInputs, CoincidentLoopsAreRefusedByEveryLinkingMethod) {
+  const fs::path d = scratch("coincident");
+  json v = json::array(), s = json::array();
+  for (int i = 0; i < 24; ++i) {
+    v.push_back({std::cos(2 * M_PI * i / 24), std::sin(2 * M_PI * i / 24), 0.0});
+    s.push_back({i, (i + 1) % 24});
+  }
+  std::ofstream(d / "twice.json") << json{{"dimension", 3},
+                                          {"components",
+                                           {json{{"name", "first"}, {"vertices", v}, {"simplices", s}},
+                                            json{{"name", "second"}, {"vertices", v}, {"simplices", s}}}}}
+                                         .dump();
+  for (const std::string method : {"barnes-hut", "closed-form", "exact"}) {
+    const auto r = run_cli("signature --cycle " + (d / "twice.json").string() + " --method " + method);
+    expect_refused(r, {"twice.json", "'first'", "'second'"}, method);
+  }
+  fs::remove_all(d);
+}
+
+// --target X --block X can return nothing: refused before any work, naming --block.
+TEST(HostileInputs, ATargetThatEveryBlockForbidsIsRefused) {
+  expect_refused(run_cli("plan -k 1 --target 0,0 --block 0,0"), {"--block", "--target"}, "target = block");
+  expect_refused(run_cli("plan -k 2 --target '0,0;1,1' --block '1,1;0,0'"), {"--block"}, "targets all blocked");
+  EXPECT_EQ(run_cli("plan -k 1 --target '0,0;1,1' --block 0,0 --json /dev/null").status, 0);
+}
+
+// A class the search cannot reach (it would wind 300 times around the ring) ends on the memory bound, exit 1, and
+// the JSON says which bound stopped it.
+TEST(HostileInputs, AnUnreachableTargetEndsOnTheMemoryBound) {
+  const std::string s = std::string(HSIG_SOURCE_DIR) + "/data/search/";
+  const auto r = run_cli("plan --map " + s + "ring_pillar_16.json --skeleton " + s +
+                         "ring_pillar_skeleton.json --start 0,8,8 --goal 15,8,8 --target 300,0 --max-memory 64");
+  EXPECT_EQ(r.status, 1) << r.err;
+  const json j = json::parse(r.out);
+  EXPECT_EQ(j["stopped_by"], "max-memory");
+  EXPECT_TRUE(j["classes"].empty());
+  EXPECT_NE(r.err.find("max-memory"), std::string::npos) << r.err;
+}
