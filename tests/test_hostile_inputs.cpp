@@ -127,3 +127,34 @@ TEST(HostileInputs, AnUnreachableTargetEndsOnTheMemoryBound) {
   EXPECT_TRUE(j["classes"].empty());
   EXPECT_NE(r.err.find("max-memory"), std::string::npos) << r.err;
 }
+
+// All outputs of a command or none: a device that fails (/dev/full) leaves no file, an immutable target leaves the
+// other files as they were, and an empty output name is refused by name.
+TEST(HostileInputs, OutputsAreAllOrNothing) {
+  const fs::path d = scratch("outputs");
+  const std::string ok = (d / "ok.json").string(), pic = (d / "p.svg").string();
+  expect_refused(run_cli("plan -k 1 --svg /dev/full --json " + ok), {"/dev/full"}, "svg to /dev/full");
+  EXPECT_FALSE(fs::exists(ok));
+  expect_refused(run_cli("plan -k 1 --json /dev/full --svg " + pic), {"/dev/full"}, "json to /dev/full");
+  EXPECT_FALSE(fs::exists(pic));
+  const std::string arena = std::string(HSIG_SHARED_DATA) + "/movingai/arena.map";
+  expect_refused(run_cli("plan --map " + arena + " --scen " + arena + ".scen --scenarios ::50 --csv /dev/full --plot " +
+                         pic + " --json /dev/null"),
+                 {"/dev/full"}, "csv to /dev/full");
+  EXPECT_FALSE(fs::exists(pic));
+  // An immutable target (where the file system has the flag): the other output keeps its old contents.
+  std::ofstream(ok) << "old";
+  std::ofstream(pic) << "old";
+  if (std::system(("chattr +i " + pic + " 2>/dev/null").c_str()) == 0) {
+    expect_refused(run_cli("plan -k 1 --json " + ok + " --svg " + pic), {"p.svg"}, "immutable svg");
+    EXPECT_EQ(hsig::test::slurp(ok), "old");
+    EXPECT_EQ(std::system(("chattr -i " + pic).c_str()), 0);
+  }
+  for (const auto& e : fs::directory_iterator(d))
+    EXPECT_EQ(e.path().filename().string().find(".hsig-"), std::string::npos) << "a temporary file is left: " << e.path();
+  for (const std::string args : {"plan -k 1 --svg ''", "plan -k 1 --polylines ''", "plan -k 1 --scene ''",
+                                 "plan -k 1 --json ''", "signature --cycle x.obj --certificate ''",
+                                 "skeleton x.off --json ''", "skeleton x.off --ply ''", "generate circle -o ''"})
+    expect_refused(run_cli(args), {"names no file"}, args);
+  fs::remove_all(d);
+}

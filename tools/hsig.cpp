@@ -65,6 +65,13 @@ T choice(const std::string& text, const std::string& option, std::initializer_li
   throw OptionError(option, "must be " + names + ", not '" + text + "'");
 }
 
+// Output options: an empty name writes nothing, so it is refused (a path, or '-' for standard output).
+const CLI::Validator kOutputName(
+    [](std::string& name) {
+      return name.empty() ? std::string("names no file (give a path, or '-' for standard output)") : std::string();
+    },
+    "");
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -101,10 +108,10 @@ int main(int argc, char** argv) {
   auto* o_sthreads =
       sig->add_option("--threads", s_threads, "linking matrices: threads (default 0: every core; same result)");
   auto* o_theta = sig->add_option("--theta", s_theta, "Barnes-Hut opening ratio in (0, 1) (default 0.5)");
-  sig->add_option("--json,-o", sq.json_out, "write the JSON result here ('-': standard output, the default)");
+  sig->add_option("--json,-o", sq.json_out, "write the JSON result here ('-': standard output, the default)")->check(kOutputName);
   sig->add_option(
       "--certificate", sq.certificate_out,
-      "linking matrices: also write the certificate (loop count, then i,j,lk per linked pair; default: none)");
+      "linking matrices: also write the certificate (loop count, then i,j,lk per linked pair; default: none)")->check(kOutputName);
   sig->add_option(
       "--compare-with", sq.compare_with,
       "linking matrices: compare with a certificate; the pairs that differ are listed, exit 3 (default: none)");
@@ -124,7 +131,8 @@ int main(int argc, char** argv) {
   gen->add_option("-o,--output", gq.output,
                   "output chain file: .json (any D), .obj or .ply (D = 3); '-' or a name without an extension (a "
                   "device, a pipe) is JSON unless --format says otherwise")
-      ->required();
+      ->required()
+      ->check(kOutputName);
   gen->add_option("--format", gq.format,
                   "json, obj or ply, whatever the output's name (default: by its extension, JSON without one)");
   gen->add_option("-n", g_n, "segments (first grid resolution), 3 .. 4194304")->capture_default_str();
@@ -168,9 +176,9 @@ int main(int argc, char** argv) {
       skel->add_option("--max-skeleton-cells", k_max_cells,
                        "bound on the cells of every cubical complex built (default 2^28; beyond it: exit 2)");
   skel->add_option("--json", kq.json_out,
-                   "write the skeleton as a chain file (.json), for plan --skeleton (default: none)");
-  skel->add_option("--ply", kq.polylines_out, "write the skeleton as .ply or .obj polylines (MeshLab; default: none)");
-  skel->add_option("--report,-o", kq.report_out, "write the report here ('-': standard output, the default)");
+                   "write the skeleton as a chain file (.json), for plan --skeleton (default: none)")->check(kOutputName);
+  skel->add_option("--ply", kq.polylines_out, "write the skeleton as .ply or .obj polylines (MeshLab; default: none)")->check(kOutputName);
+  skel->add_option("--report,-o", kq.report_out, "write the report here ('-': standard output, the default)")->check(kOutputName);
   skel->footer(kExitStatuses);
 
   // ---- plan ----
@@ -209,9 +217,9 @@ int main(int argc, char** argv) {
                                        "with --scen: FROM:TO[:STEP], 0-based, TO exclusive and either end may be "
                                        "empty ('::10': every 10th; default: all)");
   auto* o_csv =
-      plan->add_option("--csv", p_csv, "with --scen: also write one CSV row per scenario and k (default: none)");
+      plan->add_option("--csv", p_csv, "with --scen: also write one CSV row per scenario and k (default: none)")->check(kOutputName);
   auto* o_plot = plan->add_option(
-      "--plot", p_plot, "with --scen: an SVG of search time and expansions against scenario bucket (default: none)");
+      "--plot", p_plot, "with --scen: an SVG of search time and expansions against scenario bucket (default: none)")->check(kOutputName);
   auto* o_inflate = plan->add_option("--inflate", p_inflate,
                                      "2-D maps, grid JSON, OctoMaps: grow obstacles by this radius (metres on ROS maps "
                                      "and OctoMaps, cells elsewhere), as nav2's inflation does for a robot (default 0: "
@@ -277,18 +285,18 @@ int main(int argc, char** argv) {
   plan->add_option("--max-cost-factor", p_max_factor,
                    "no class costing more than this factor over the least cost (default: none)");
   plan->add_option("--max-seconds", p_max_seconds, "wall-clock bound on the search (default: none)");
-  plan->add_option("--json", pq.json_out, "write the JSON result here ('-': standard output, the default)");
+  plan->add_option("--json", pq.json_out, "write the JSON result here ('-': standard output, the default)")->check(kOutputName);
   plan->add_option("--svg", pq.svg_out,
                    "write an SVG picture of the classes with a legend (grids, time grids, meshes: the x-y "
-                   "projection; roadmaps: x-y; default: none)");
+                   "projection; roadmaps: x-y; default: none)")->check(kOutputName);
   plan->add_flag("--crop", pq.svg_options.crop,
                  "with --svg: draw only the region the paths use (default: the whole map)");
   plan->add_flag("--panels", pq.svg_options.panels,
                  "with --svg: also one small panel per class, the first class greyed beneath (default: off)");
-  plan->add_option("--polylines", pq.polylines_out, "write the class paths as .obj or .ply polylines (default: none)");
+  plan->add_option("--polylines", pq.polylines_out, "write the class paths as .obj or .ply polylines (default: none)")->check(kOutputName);
   plan->add_option("--scene", pq.scene_out,
                    "3-D grids, mesh scenes, X-Y-T grids: write the obstacle voxels' surface, the skeleton and one "
-                   "coloured path per class as .ply or .obj (MeshLab; default: none)");
+                   "coloured path per class as .ply or .obj (MeshLab; default: none)")->check(kOutputName);
   plan->footer(kExitStatuses);
 
   try {

@@ -132,28 +132,65 @@ void OutputSet::commit() {
       throw InputError(j.shown + ": write failed: " + (why.empty() ? "close failed" : why));
     }
   }
-  for (auto& j : jobs) {
-    if (j.direct) continue;
-    if (std::rename(j.tmp.c_str(), j.target.c_str()) != 0) {
-      const std::string why = std::strerror(errno);
-      cleanup();
-      throw InputError(j.shown + ": cannot move the finished file into place: " + why);
-    }
-    j.tmp.clear();
-  }
+  // Devices, FIFOs and standard output next, while every file is still a temporary one: a write that fails there
+  // (/dev/full, a closed pipe) leaves no file behind.  Only then are the files moved into place.
   for (const auto& j : jobs) {
     if (!j.direct) continue;
     if (j.target == "-") {
       std::cout << *j.content << std::flush;
-      if (!std::cout) throw InputError("standard output: write failed");
+      if (!std::cout) {
+        cleanup();
+        throw InputError("standard output: write failed");
+      }
       continue;
     }
     const int fd = ::open(j.target.c_str(), O_WRONLY | O_NOCTTY);
-    if (fd < 0) throw InputError(j.shown + ": cannot open for writing: " + std::strerror(errno));
+    if (fd < 0) {
+      const std::string why = std::strerror(errno);
+      cleanup();
+      throw InputError(j.shown + ": cannot open for writing: " + why);
+    }
     const bool ok = detail::write_all(fd, j.content->data(), j.content->size());
+    const std::string why = ok ? "" : std::strerror(errno);
     ::close(fd);
-    if (!ok) throw InputError(j.shown + ": write failed");
+    if (!ok) {
+      cleanup();
+      throw InputError(j.shown + ": write failed: " + why);
+    }
   }
+  // The files into place, all or none: each existing target is first moved aside (an immutable or undeletable one
+  // fails here, before any target changed), then each finished file moved in; a failure puts the old files back.
+  std::vector<std::pair<std::string, std::string>> aside;  // (backup, target)
+  std::vector<std::string> placed;
+  auto restore = [&] {
+    for (const auto& t : placed) ::unlink(t.c_str());
+    for (const auto& [backup, target] : aside) std::rename(backup.c_str(), target.c_str());
+  };
+  for (auto& j : jobs) {
+    if (j.direct) continue;
+    struct stat st {};
+    if (::lstat(j.target.c_str(), &st) != 0) continue;
+    const std::string backup = j.tmp + "-old";
+    if (std::rename(j.target.c_str(), backup.c_str()) != 0) {
+      const std::string why = std::strerror(errno);
+      restore();
+      cleanup();
+      throw InputError(j.shown + ": cannot replace the file: " + why);
+    }
+    aside.emplace_back(backup, j.target);
+  }
+  for (auto& j : jobs) {
+    if (j.direct) continue;
+    if (std::rename(j.tmp.c_str(), j.target.c_str()) != 0) {
+      const std::string why = std::strerror(errno);
+      restore();
+      cleanup();
+      throw InputError(j.shown + ": cannot move the finished file into place: " + why);
+    }
+    placed.push_back(j.target);
+    j.tmp.clear();
+  }
+  for (const auto& a : aside) ::unlink(a.first.c_str());
   files_.clear();
 }
 

@@ -17,8 +17,9 @@ class OutputSet {
   void add(const std::string& path, std::string content);
   /// True when nothing is queued.
   bool empty() const { return files_.empty(); }
-  /// Writes every queued file: first all temporary files (a failure removes them and throws kernel::InputError
-  /// naming the path; no target is touched), then the renames, then devices, FIFOs and standard output.  The
+  /// Writes every queued file: first all temporary files, then devices, FIFOs and standard output, then the renames
+  /// of the temporary files into place — a failure up to the renames removes the temporary files and throws
+  /// kernel::InputError naming the path, with no file touched (/dev/full, a closed pipe, a full disk).  The
   /// temporary files are removed if the process is interrupted (SIGINT, SIGTERM, SIGHUP) meanwhile.
   void commit();
 
