@@ -158,3 +158,73 @@ TEST(HostileInputs, OutputsAreAllOrNothing) {
     expect_refused(run_cli(args), {"names no file"}, args);
   fs::remove_all(d);
 }
+
+// Inputs once read silently wrong (exit 0, a wrong answer), each now refused naming the file and the element.
+TEST(HostileInputs, MisreadingsAreRefusedNamingTheElement) {
+  const fs::path d = scratch("misread");
+  const std::string data = std::string(HSIG_SOURCE_DIR) + "/data/", points = data + "search/roadmap_points.json";
+  const std::string search = " --skeleton " + points + " --start 0,6 --goal 12,6 -k 1";
+  // Graphviz numerals with exponents outside quotes (Boost's reader stopped at the 'e': 2.5e1 read as 2.5).
+  const std::string dot = hsig::test::slurp(data + "formats/roadmap.dot");
+  for (const std::string value : {"2.5e1", "1e999", "-1.797e308"}) {
+    std::string t = dot;
+    t.replace(t.find("x=-0.157221"), 11, "x=" + value);
+    std::ofstream(d / "e.dot") << t;
+    expect_refused(run_cli("plan --map " + (d / "e.dot").string() + search), {"e.dot", "line 2", value}, value);
+    t = dot;
+    t.replace(t.find("x=-0.157221"), 11, "x=\"" + value + "\"");
+    std::ofstream(d / "q.dot") << t;
+    // Quoted, the value is read whole: 1e999 does not fit a double and is refused, the others are numbers.
+    const auto quoted = run_cli("plan --map " + (d / "q.dot").string() + search);
+    EXPECT_EQ(quoted.err.find("numeral"), std::string::npos) << value << ": " << quoted.err;
+    if (value == "1e999") expect_refused(quoted, {"q.dot"}, "quoted 1e999");
+  }
+  EXPECT_EQ(run_cli("plan --map " + data + "formats/roadmap.dot" + search + " --json /dev/null").status, 0);
+  // GraphML: a node id given twice, and an edge given twice.
+  const std::string graphml = hsig::test::slurp(data + "search/roadmap.graphml");
+  std::string dup = graphml;
+  dup.replace(dup.find("<node id=\"n2\""), 13, "<node id=\"n1\"");
+  std::ofstream(d / "dup.graphml") << dup;
+  expect_refused(run_cli("plan --map " + (d / "dup.graphml").string() + search), {"dup.graphml", "'n1'", "twice"},
+                 "a repeated node id");
+  const std::size_t e0 = graphml.find("<edge"), e1 = graphml.find('>', e0) + 1;  // <edge .../>
+  std::string twice = graphml;
+  twice.insert(e1, graphml.substr(e0, e1 - e0));
+  std::ofstream(d / "twice.graphml") << twice;
+  expect_refused(run_cli("plan --map " + (d / "twice.graphml").string() + search), {"twice.graphml", "parallel"},
+                 "a repeated edge");
+  // A standing obstacle outside a time grid's space.
+  std::ofstream(d / "out.time.json") << R"({"space": [6, 6], "steps": 5, "static": [[2, 2], [6, 1]]})";
+  expect_refused(run_cli("plan --map " + (d / "out.time.json").string() + " --start 0,0 --goal 5,5"),
+                 {"out.time.json", "static[1]", "outside"}, "a static cell outside the space");
+  // A scenario selection that selects nothing.
+  const std::string arena = std::string(HSIG_SHARED_DATA) + "/movingai/arena.map";
+  expect_refused(run_cli("plan --map " + arena + " --scen " + arena + ".scen --scenarios 5:1"), {"--scenarios"},
+                 "FROM above TO");
+  expect_refused(run_cli("plan --map " + arena + " --scen " + arena + ".scen --scenarios 100000:"),
+                 {"--scenarios", "arena.map.scen"}, "FROM past the file");
+  fs::remove_all(d);
+}
+
+// A truncated OctoMap .ot file (OctoMap's reader returned the nodes it had) is refused at every length past its
+// header, as a truncated .bt is.
+TEST(HostileInputs, TruncatedOtFilesAreRefused) {
+  const fs::path d = scratch("ot");
+  ASSERT_EQ(std::system((std::string(HSIG_MAKE_OCTOMAP) + " " + (d / "r.ot").string()).c_str()), 0);
+  const std::string full = hsig::test::slurp(d / "r.ot");
+  const std::size_t header = full.find("\ndata\n") + 6;
+  ASSERT_LT(header, full.size());
+  std::size_t refused = 0, tried = 0;
+  for (std::size_t n = header + 1; n < full.size(); n += std::max<std::size_t>(1, (full.size() - header) / 40)) {
+    std::ofstream(d / "cut.ot", std::ios::binary) << full.substr(0, n);
+    const auto r = run_cli("plan --map " + (d / "cut.ot").string() + " --start 0.25,1.6,0.25 --goal 3.0,1.6,0.8");
+    ++tried;
+    refused += r.status == 2 && r.err.find("cut.ot") != std::string::npos;
+  }
+  std::ofstream(d / "cut.ot", std::ios::binary) << full.substr(0, full.size() - 1);
+  const auto one_short = run_cli("plan --map " + (d / "cut.ot").string() + " --start 0.25,1.6,0.25 --goal 3.0,1.6,0.8");
+  expect_refused(one_short, {"cut.ot", "truncated"}, "one byte short");
+  EXPECT_EQ(refused, tried);
+  EXPECT_GE(tried, 20u);
+  fs::remove_all(d);
+}

@@ -108,7 +108,13 @@ kernel::GridND read_moving_obstacles_json(const std::string& path) {
     const json& st = detail::json_array(j, "static", path, "top level");
     if (st.size() > total) throw InputError(path + ": \"static\" lists more cells than the space has");
     for (std::size_t k = 0; k < st.size(); ++k) {
-      const auto c = read_cell(st[k], S, path, "static[" + std::to_string(k) + "]");
+      const std::string where = "static[" + std::to_string(k) + "]";
+      const auto c = read_cell(st[k], S, path, where);
+      // A standing obstacle outside the space is a mistake in the file (a moving one may enter or leave it).
+      for (std::size_t d = 0; d < S; ++d)
+        if (c[d] < 0 || c[d] >= g.shape[d])
+          throw InputError(path + ": " + where + " index " + std::to_string(d) + " is outside 0.." +
+                           std::to_string(g.shape[d] - 1) + " (a standing obstacle must lie in the space)");
       for (int t = 0; t < T; ++t) mark(c, t);
     }
   }

@@ -1,5 +1,7 @@
 #include "hsig/io/roadmap_graph.hpp"
 
+#include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -81,6 +83,92 @@ std::size_t nesting_depth(const std::string& t, bool xml) {
   return deepest;
 }
 
+// The line of offset i in t, for messages.
+std::size_t line_of(const std::string& t, std::size_t i) {
+  return 1 + static_cast<std::size_t>(std::count(t.begin(), t.begin() + static_cast<std::ptrdiff_t>(i), '\n'));
+}
+
+// GraphML: each <node id="..."> once.  Boost's reader binds a repeated id to the later node, silently re-binding the
+// edges that name it (comments and CDATA skipped; the id's quotes may be either kind).
+void check_graphml_node_ids(const std::string& t, const std::string& path) {
+  std::map<std::string, std::size_t> seen;  // id -> line
+  for (std::size_t i = t.find('<'); i != std::string::npos; i = t.find('<', i + 1)) {
+    if (t.compare(i, 4, "<!--") == 0) {
+      i = t.find("-->", i + 4);
+      if (i == std::string::npos) return;
+      continue;
+    }
+    if (t.compare(i, 9, "<![CDATA[") == 0) {
+      i = t.find("]]>", i + 9);
+      if (i == std::string::npos) return;
+      continue;
+    }
+    if (t.compare(i, 5, "<node") != 0 || i + 5 >= t.size() || !std::isspace(static_cast<unsigned char>(t[i + 5])))
+      continue;
+    const std::size_t end = t.find('>', i);
+    if (end == std::string::npos) return;
+    for (std::size_t a = t.find("id", i + 5); a != std::string::npos && a < end; a = t.find("id", a + 2)) {
+      if (!std::isspace(static_cast<unsigned char>(t[a - 1]))) continue;  // "xid", "myid": another attribute
+      std::size_t q = a + 2;
+      while (q < end && std::isspace(static_cast<unsigned char>(t[q]))) ++q;
+      if (q >= end || t[q] != '=') continue;
+      ++q;
+      while (q < end && std::isspace(static_cast<unsigned char>(t[q]))) ++q;
+      if (q >= end || (t[q] != '"' && t[q] != '\'')) continue;
+      const std::size_t close = t.find(t[q], q + 1);
+      if (close == std::string::npos || close > end) continue;
+      const std::string id = t.substr(q + 1, close - q - 1);
+      const std::size_t line = line_of(t, i);
+      const auto [it, fresh] = seen.emplace(id, line);
+      if (!fresh)
+        throw InputError(path + ": line " + std::to_string(line) + ": node id '" + id + "' is defined twice (first " +
+                         "on line " + std::to_string(it->second) + "): every node needs its own id");
+      break;
+    }
+  }
+}
+
+// Graphviz: a numeral outside quotes is [-](.digits | digits[.digits]) — Boost's reader stops an unquoted value at
+// anything else, so x=2.5e1 would be read as 2.5.  An unquoted attribute value that starts like a number but is not
+// such a numeral is refused (quoted, "2.5e1" is read whole).
+void check_graphviz_numerals(const std::string& t, const std::string& path) {
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    const char c = t[i];
+    if (c == '"') {
+      for (++i; i < t.size() && t[i] != '"'; ++i)
+        if (t[i] == '\\') ++i;
+      continue;
+    }
+    if (c == '/' && i + 1 < t.size() && t[i + 1] == '*') {
+      const auto e = t.find("*/", i + 2);
+      if (e == std::string::npos) return;
+      i = e + 1;
+      continue;
+    }
+    if ((c == '/' && i + 1 < t.size() && t[i + 1] == '/') || (c == '#' && (i == 0 || t[i - 1] == '\n'))) {
+      const auto e = t.find('\n', i);
+      if (e == std::string::npos) return;
+      i = e;
+      continue;
+    }
+    if (c != '=') continue;
+    std::size_t j = i + 1;
+    while (j < t.size() && std::isspace(static_cast<unsigned char>(t[j]))) ++j;
+    if (j >= t.size() || !(std::isdigit(static_cast<unsigned char>(t[j])) || t[j] == '-' || t[j] == '.')) continue;
+    std::size_t k = j;
+    while (k < t.size() && !std::isspace(static_cast<unsigned char>(t[k])) && std::string(",;]}\"").find(t[k]) ==
+                                                                                 std::string::npos)
+      ++k;
+    const std::string value = t.substr(j, k - j);
+    static const std::regex numeral(R"(-?(\.[0-9]+|[0-9]+(\.[0-9]*)?))");
+    if (!std::regex_match(value, numeral))
+      throw InputError(path + ": line " + std::to_string(line_of(t, j)) + ": the unquoted value '" + value +
+                       "' is not a Graphviz numeral (digits with an optional '.': write \"" + value +
+                       "\" in quotes to give it whole)");
+    i = k - 1;
+  }
+}
+
 // The value of a property the file does not give: no real coordinate or weight is the most negative double.
 constexpr double kAbsent = detail::kRoadmapAbsent;
 static_assert(kAbsent == -std::numeric_limits<double>::max());
@@ -111,6 +199,10 @@ Roadmap read_roadmap(const std::string& path) {
   if (nesting_depth(text, !dot) > kMaxNesting)
     throw InputError(path + ": " + format + " nested deeper than " + std::to_string(kMaxNesting) +
                      " levels (not a roadmap file)");
+  if (dot)
+    check_graphviz_numerals(text, path);
+  else
+    check_graphml_node_ids(text, path);
   detail::ParsedRoadmap g;
   std::string boost_error;
   if (!detail::graph_module().parse(text, dot, g, boost_error))
@@ -147,10 +239,16 @@ Roadmap read_roadmap(const std::string& path) {
     if (m.collapse.empty()) m.collapse.assign(n, 0);
     m.collapse[i] = static_cast<std::uint8_t>(c);
   }
+  std::map<std::pair<std::uint32_t, std::uint32_t>, std::size_t> pairs;  // {a, b} -> the edge that joins them
   for (std::size_t k = 0; k < g.edges.size(); ++k) {
     const auto& e = g.edges[k];
     const std::uint32_t a = e.a, b = e.b;
     if (a == b) continue;  // a loop edge carries no path
+    const auto [it, fresh] = pairs.emplace(std::minmax(a, b), k);
+    if (!fresh)
+      throw InputError(path + ": edges " + std::to_string(it->second) + " and " + std::to_string(k) + " both join " +
+                       "vertices " + std::to_string(a) + " and " + std::to_string(b) +
+                       " (parallel edges: give each pair of vertices one edge, with the weight meant)");
     const double len = (m.coords.col(a) - m.coords.col(b)).norm();
     const double ws = e.weight;
     const double w = ws == kAbsent ? len : ws;

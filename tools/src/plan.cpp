@@ -109,6 +109,9 @@ void refuse_inapplicable(const PlanRequest& r, MapKind kind) {
     batch_refuse(!r.collapse.empty(), "--collapse", "a collapsed region holds one goal");
     batch_refuse(r.phi, "--phi", "the batch reports costs and statistics, not paths");
     if (r.batch->step < 1) throw OptionError("--scenarios", "the step must be at least 1");
+    if (r.batch->from >= r.batch->to)
+      throw OptionError("--scenarios", "selects no scenario: FROM (" + std::to_string(r.batch->from) +
+                                           ") must be below TO (" + std::to_string(r.batch->to) + ")");
     for (std::size_t k : r.batch->classes)
       if (k < 1) throw OptionError("--classes", "every k must be at least 1");
   }
@@ -764,6 +767,9 @@ PlanResult plan_2d_batch(const PlanRequest& r) {
   std::vector<std::size_t> ks = b.classes.empty() ? std::vector<std::size_t>{r.classes} : b.classes;
   std::vector<std::size_t> selected;
   for (std::size_t i = batch.from; i < batch.to; i += batch.step) selected.push_back(i);
+  if (selected.empty())
+    throw OptionError("--scenarios", "selects none of the " + std::to_string(scenarios.size()) + " scenarios of " +
+                                         b.file);
   const search::ClassQuery base_query = make_query(r, setup.points.size());
   for (std::size_t n = 0; n < selected.size(); ++n) {
     const io::Scenario& sc = scenarios[selected[n]];

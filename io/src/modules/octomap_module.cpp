@@ -127,6 +127,9 @@ OctoMapGrid read_tree(const std::string& path, const std::string& bytes, std::si
   }
   std::unique_ptr<octomap::AbstractOcTree> tree(octomap::AbstractOcTree::read(data));
   if (!tree) throw InputError(path + ": OctoMap could not read the tree (malformed data)");
+  // OctoMap's .ot reader returns the nodes it read before the data ran out, without a word: a read past the end
+  // leaves the stream failed, so a truncated file is refused here, as a truncated .bt is.
+  if (data.fail()) throw InputError(path + ": the tree's data is truncated (the file ends inside a node)");
   if (const auto* t = dynamic_cast<const octomap::OcTree*>(tree.get())) return grid_of(*t, path, opt);
   if (const auto* t = dynamic_cast<const octomap::ColorOcTree*>(tree.get())) return grid_of(*t, path, opt);
   if (const auto* t = dynamic_cast<const octomap::OcTreeStamped*>(tree.get())) return grid_of(*t, path, opt);
