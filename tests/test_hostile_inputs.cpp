@@ -14,6 +14,8 @@
 
 #include "cli_support.hpp"
 #include "hsig/io/chain_json.hpp"
+#include "hsig/kernel/certified_linking.hpp"
+#include "hsig/kernel/errors.hpp"
 #include "hsig/kernel/generators.hpp"
 
 namespace fs = std::filesystem;
@@ -227,4 +229,57 @@ TEST(HostileInputs, TruncatedOtFilesAreRefused) {
   EXPECT_EQ(refused, tried);
   EXPECT_GE(tried, 20u);
   fs::remove_all(d);
+}
+
+// Two coincident spline curves in a BCC file (closed Catmull-Rom, 8 control points each; the second started at another
+// point): the certified refinement once doubled their sub-spans until the memory ran out.  Refused at once, naming
+// the file and both curves.
+TEST(HostileInputs, CoincidentBccCurvesAreRefusedAtOnce) {
+  const fs::path d = scratch("bcc");
+  std::string bcc("BCC\x44" "C0\x03\x01", 8);
+  const std::uint64_t curves = 2, points = 16;
+  bcc.append(reinterpret_cast<const char*>(&curves), 8);
+  bcc.append(reinterpret_cast<const char*>(&points), 8);
+  bcc.append(40, '\0');
+  for (int c = 0; c < 2; ++c) {
+    const std::int32_t n = -8;  // closed
+    bcc.append(reinterpret_cast<const char*>(&n), 4);
+    for (int i = 0; i < 8; ++i) {
+      const double t = 2 * M_PI * ((i + 3 * c) % 8) / 8;
+      const float p[3] = {static_cast<float>(std::cos(t)), static_cast<float>(std::sin(t)), 0.0f};
+      bcc.append(reinterpret_cast<const char*>(p), 12);
+    }
+  }
+  std::ofstream(d / "twice.bcc", std::ios::binary) << bcc;
+  const auto r = run_cli("signature --cycle " + (d / "twice.bcc").string());
+  expect_refused(r, {"twice.bcc", "curves 0 and 1", "coincide"}, "coincident BCC curves");
+  fs::remove_all(d);
+}
+
+// Two curves that run along each other 1e-9 apart over their whole length: the refinement would need about 2^30
+// sub-spans to separate them.  Its memory bound ends it, naming the source and the two curves.
+TEST(HostileInputs, CurvesRunningAlongEachOtherEndOnTheRefinementsMemoryBound) {
+  hsig::kernel::CurveSet set;
+  set.kind = hsig::kernel::SplineKind::CatmullRom;
+  for (int c = 0; c < 2; ++c) {
+    hsig::kernel::SplineCurve curve;
+    curve.closed = true;
+    curve.control.resize(3, 8);
+    for (int i = 0; i < 8; ++i) {
+      const double t = 2 * M_PI * i / 8;
+      curve.control.col(i) << std::cos(t) * (1 + 1e-9 * c), std::sin(t) * (1 + 1e-9 * c), 0.0;
+    }
+    set.curves.push_back(curve);
+  }
+  hsig::kernel::CertifyOptions o;
+  o.max_memory_bytes = std::size_t{16} << 20;
+  try {
+    hsig::kernel::certified_linking(set, "parallel.bcc", o);
+    ADD_FAILURE() << "no bound met";
+  } catch (const hsig::kernel::LimitExceeded& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("parallel.bcc"), std::string::npos) << m;
+    EXPECT_NE(m.find("16 MiB"), std::string::npos) << m;
+    EXPECT_NE(m.find("curves 0 and 1"), std::string::npos) << m;
+  }
 }

@@ -15,6 +15,7 @@
 #include "hsig/io/output_set.hpp"
 #include "hsig/tasks/errors.hpp"
 #include "hsig/tasks/generate.hpp"
+#include "hsig/tasks/limits.hpp"
 #include "hsig/tasks/parse.hpp"
 #include "hsig/tasks/plan.hpp"
 #include "hsig/tasks/signature.hpp"
@@ -447,7 +448,7 @@ int main(int argc, char** argv) {
     if (!p_max_states.empty())
       pq.bounds.max_states = static_cast<std::size_t>(integer(p_max_states, "--max-states", 1, 1LL << 31));
     pq.bounds.max_memory_bytes = p_max_mem.empty()
-                                     ? hsig::tasks::default_search_memory()
+                                     ? hsig::tasks::default_memory_bound()
                                      : static_cast<std::size_t>(integer(p_max_mem, "--max-memory", 1, 1LL << 30)) << 20;
     if (!p_max_cost.empty()) pq.bounds.max_cost = num(p_max_cost, "--max-cost");
     if (!p_max_factor.empty()) pq.bounds.max_cost_factor = num(p_max_factor, "--max-cost-factor");

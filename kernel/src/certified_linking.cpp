@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <map>
 
 #include "hsig/kernel/detail/box_tree.hpp"
 #include "hsig/kernel/detail/threads.hpp"
@@ -140,6 +141,25 @@ CertifiedLinking certified_linking(const CurveSet& set, const std::string& sourc
                                                      source + ": curve " + std::to_string(c)));
     pieces.reserve(spans + spans / 4);  // refinement usually adds a few tenths
   }
+  // Two curves with the same control points coincide: every sub-span of one meets the other at every depth, and
+  // the refinement would double them until the memory ran out.  Refused at once (curves compared by their sorted
+  // control points, so a closed curve started elsewhere or reversed is found too).
+  {
+    std::map<std::vector<double>, std::uint32_t> seen;
+    for (std::uint32_t c = 0; c < set.curves.size(); ++c) {
+      const auto& P = set.curves[c].control;
+      std::vector<std::array<double, 3>> pts;
+      for (Eigen::Index i = 0; i < P.cols(); ++i) pts.push_back({P(0, i) + 0.0, P(1, i) + 0.0, P(2, i) + 0.0});
+      std::sort(pts.begin(), pts.end());
+      std::vector<double> key;
+      for (const auto& p : pts) key.insert(key.end(), p.begin(), p.end());
+      const auto [it, fresh] = seen.emplace(std::move(key), c);
+      if (!fresh)
+        throw DegenerateGeometry(source + ": curves " + std::to_string(it->second) + " and " + std::to_string(c) +
+                                 " have the same control points: they coincide, so their linking number is not "
+                                 "defined");
+    }
+  }
   for (std::uint32_t c = 0; c < set.curves.size(); ++c) bezier_spans(set, c, source, &pieces);
   out.spans = pieces.size();
   if (pieces.empty()) throw InputError(source + ": no curves");
@@ -173,9 +193,23 @@ CertifiedLinking certified_linking(const CurveSet& set, const std::string& sourc
             split_now.push_back(k);
           }
       std::sort(split_now.begin(), split_now.end());  // halves appended in index order: deterministic
-      if (pieces.size() + split_now.size() > options.max_segments)
+      const std::size_t bytes = (pieces.size() + split_now.size()) * (sizeof(Piece) + sizeof(std::uint32_t)) +
+                                4 * pairs.size() * sizeof(pairs[0]);
+      if (pieces.size() + split_now.size() > options.max_segments || bytes > options.max_memory_bytes) {
+        // The two curves with the most sub-spans still meeting: where the refinement goes.
+        std::map<std::pair<std::uint32_t, std::uint32_t>, std::size_t> by_curves;
+        for (const auto& [i, j] : pairs) ++by_curves[std::minmax(pieces[i].curve, pieces[j].curve)];
+        const auto worst = std::max_element(by_curves.begin(), by_curves.end(),
+                                            [](const auto& a, const auto& b) { return a.second < b.second; });
         throw LimitExceeded(source + ": certifying the linking numbers needs more than " +
-                            std::to_string(options.max_segments) + " sub-spans");
+                            (bytes > options.max_memory_bytes
+                                 ? std::to_string(options.max_memory_bytes >> 20) + " MiB"
+                                 : std::to_string(options.max_segments) + " sub-spans") +
+                            " after " + std::to_string(out.rounds) + " rounds; curves " +
+                            std::to_string(worst->first.first) + " and " + std::to_string(worst->first.second) +
+                            " still have " + std::to_string(worst->second) +
+                            " pairs of sub-spans that meet (do they run along each other, or meet?)");
+      }
       for (const std::uint32_t k : split_now) {
         if (pieces[k].depth >= options.max_depth) {
           std::uint32_t other = pieces[k].curve;

@@ -1,3 +1,8 @@
+// The task layer's shared pieces: option parsers, exit statuses and messages, and the default resource bounds.
+#include <sys/resource.h>
+#include <unistd.h>
+
+#include <algorithm>
 #include <cerrno>
 #include <climits>
 #include <cmath>
@@ -5,9 +10,35 @@
 #include <sstream>
 
 #include "hsig/tasks/errors.hpp"
+#include "hsig/tasks/limits.hpp"
 #include "hsig/tasks/parse.hpp"
 
 namespace hsig::tasks {
+
+std::size_t default_memory_bound() {
+  std::size_t avail = 0;
+  if (std::FILE* f = std::fopen("/proc/meminfo", "r")) {
+    char line[256];
+    unsigned long long kb = 0;
+    while (std::fgets(line, sizeof line, f))
+      if (std::sscanf(line, "MemAvailable: %llu kB", &kb) == 1) {
+        avail = static_cast<std::size_t>(kb) << 10;
+        break;
+      }
+    std::fclose(f);
+  }
+  if (avail == 0) {
+    const long pages = ::sysconf(_SC_PHYS_PAGES), page = ::sysconf(_SC_PAGESIZE);
+    avail = pages > 0 && page > 0 ? static_cast<std::size_t>(pages) * static_cast<std::size_t>(page) : std::size_t{8}
+                                                                                                        << 30;
+  }
+  for (const int resource : {RLIMIT_AS, RLIMIT_DATA}) {
+    struct rlimit lim {};
+    if (::getrlimit(resource, &lim) == 0 && lim.rlim_cur != RLIM_INFINITY)
+      avail = std::min<std::size_t>(avail, static_cast<std::size_t>(lim.rlim_cur));
+  }
+  return std::max<std::size_t>(avail / 4, std::size_t{64} << 20);
+}
 
 int exit_status_of(const std::exception& e) {
   if (dynamic_cast<const kernel::CheckFailed*>(&e)) return kCheckFailed;

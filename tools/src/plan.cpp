@@ -1,7 +1,5 @@
 #include "hsig/tasks/plan.hpp"
 
-#include <sys/resource.h>
-#include <unistd.h>
 #include "hsig/tasks/verify.hpp"
 
 #include <algorithm>
@@ -1334,31 +1332,6 @@ json sparse_json(const search::SparseSignature& s) {
 }
 
 }  // namespace
-
-std::size_t default_search_memory() {
-  std::size_t avail = 0;
-  if (std::FILE* f = std::fopen("/proc/meminfo", "r")) {
-    char line[256];
-    unsigned long long kb = 0;
-    while (std::fgets(line, sizeof line, f))
-      if (std::sscanf(line, "MemAvailable: %llu kB", &kb) == 1) {
-        avail = static_cast<std::size_t>(kb) << 10;
-        break;
-      }
-    std::fclose(f);
-  }
-  if (avail == 0) {
-    const long pages = ::sysconf(_SC_PHYS_PAGES), page = ::sysconf(_SC_PAGESIZE);
-    avail = pages > 0 && page > 0 ? static_cast<std::size_t>(pages) * static_cast<std::size_t>(page) : std::size_t{8}
-                                                                                                        << 30;
-  }
-  for (const int resource : {RLIMIT_AS, RLIMIT_DATA}) {
-    struct rlimit lim {};
-    if (::getrlimit(resource, &lim) == 0 && lim.rlim_cur != RLIM_INFINITY)
-      avail = std::min<std::size_t>(avail, static_cast<std::size_t>(lim.rlim_cur));
-  }
-  return std::max<std::size_t>(avail / 4, std::size_t{64} << 20);
-}
 
 PlanResult plan(const PlanRequest& r) {
   if (!r.obstacles.empty() && !r.map.empty()) throw OptionError("--obstacles", "give either --map or --obstacles");

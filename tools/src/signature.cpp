@@ -14,6 +14,7 @@
 #include "hsig/kernel/linking.hpp"
 #include "hsig/kernel/signature.hpp"
 #include "hsig/tasks/errors.hpp"
+#include "hsig/tasks/limits.hpp"
 
 namespace hsig::tasks {
 
@@ -89,6 +90,7 @@ SignatureResult linking(const SignatureRequest& q) {
     if (curves.curves.empty()) throw kernel::InputError(q.cycle + ": the file holds no curves");
     kernel::CertifyOptions co;
     co.threads = opt.threads;
+    co.max_memory_bytes = default_memory_bound();
     co.count = opt.method == kernel::LinkingMethod::Exact;  // another method counts the polygons itself
     co.sparse = sparse_for(curves.curves.size());
     auto cert = kernel::certified_linking(curves, q.cycle, co);

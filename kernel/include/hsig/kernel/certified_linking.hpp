@@ -20,6 +20,9 @@ namespace hsig::kernel {
 struct CertifyOptions {
   int max_depth = 40;                   ///< halvings of one span; deeper means curves (nearly) meet
   std::size_t max_segments = 1u << 26;  ///< sub-spans in all; beyond it LimitExceeded
+  /// The refinement's memory (sub-spans and the pairs of them still meeting); beyond it LimitExceeded naming the two
+  /// curves with the most meeting sub-spans, which run along each other (or meet) over a stretch.
+  std::size_t max_memory_bytes = std::size_t{2} << 30;
   /// Each box is widened by this fraction of the scene's extent before the disjointness test, so that rounding
   /// in the subdivision (about 1e-16 relative per level) cannot make two boxes look apart that are not.
   double margin = 1e-12;
@@ -40,8 +43,9 @@ struct CertifiedLinking {
 
 /// The certified linking matrix of a curve set (see the header comment).  Polyline sets are their own polygons.
 /// Throws InputError for curves that do not fit their kind (naming `source` and the curve), DegenerateGeometry
-/// naming two curves whose sub-spans still overlap at options.max_depth (the curves meet or nearly so), and
-/// LimitExceeded past options.max_segments.
+/// naming two curves with the same control points (they coincide) or whose sub-spans still overlap at
+/// options.max_depth (the curves meet or nearly so), and LimitExceeded past options.max_segments or
+/// options.max_memory_bytes.
 CertifiedLinking certified_linking(const CurveSet& set, const std::string& source, const CertifyOptions& options = {});
 
 }  // namespace hsig::kernel

@@ -246,12 +246,6 @@ struct PlanResult {
   bool classified_path = false;     ///< --classify-path: the one class is the user's path, no search ran
 };
 
-/// The default bound on a search's memory (SearchBounds::max_memory_bytes) for this process: a quarter of what it can
-/// have — the smallest of the memory the machine has available now (/proc/meminfo's MemAvailable, else the physical
-/// memory) and the address-space and data-segment limits (RLIMIT_AS, RLIMIT_DATA) — so that a search whose classes
-/// cannot be found ends on its bound (exit 1 naming it) before the process runs out of memory.
-std::size_t default_search_memory();
-
 /// Runs the request.  Throws OptionError / kernel::InputError for bad input or options (exit 2),
 /// kernel::DegenerateGeometry when paths cannot be labelled, kernel::CheckFailed when a check fails (exit 3).
 PlanResult plan(const PlanRequest& request);

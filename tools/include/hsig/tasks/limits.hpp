@@ -1,0 +1,16 @@
+// The resource bounds the tasks take when the user gives none: fractions of what this process can have, not fixed
+// sizes, so that a request too large for the machine ends on its bound with a message instead of running out of
+// memory.
+#pragma once
+
+#include <cstddef>
+
+namespace hsig::tasks {
+
+/// A quarter of the memory this process can have: the smallest of the memory the machine has available now
+/// (/proc/meminfo's MemAvailable, else the physical memory) and the address-space and data-segment limits
+/// (RLIMIT_AS, RLIMIT_DATA); at least 64 MiB.  The default of plan's --max-memory (the search's states) and of the
+/// certified BCC refinement's memory.
+std::size_t default_memory_bound();
+
+}  // namespace hsig::tasks
