@@ -283,3 +283,40 @@ TEST(HostileInputs, CurvesRunningAlongEachOtherEndOnTheRefinementsMemoryBound) {
     EXPECT_NE(m.find("curves 0 and 1"), std::string::npos) << m;
   }
 }
+
+// Messages in hsig's words, naming the file and the place: a BCC curve that is not closed, a ROS map whose image
+// path holds a NUL, a PNG that libpng cannot read (its reason, without libpng's function names), a workspace wider
+// than a double (once blamed on --resolution, which was not given).
+TEST(HostileInputs, MessagesNameTheFileAndTheReason) {
+  const fs::path d = scratch("messages");
+  std::string bcc("BCC\x44" "C0\x03\x01", 8);
+  const std::uint64_t curves = 2, points = 16;
+  bcc.append(reinterpret_cast<const char*>(&curves), 8);
+  bcc.append(reinterpret_cast<const char*>(&points), 8);
+  bcc.append(40, '\0');
+  for (int c = 0; c < 2; ++c) {
+    const std::int32_t n = c == 1 ? 8 : -8;  // the second is open
+    bcc.append(reinterpret_cast<const char*>(&n), 4);
+    for (int i = 0; i < 8; ++i) {
+      const double t = 2 * M_PI * i / 8;
+      const float p[3] = {static_cast<float>(std::cos(t) + 3 * c), static_cast<float>(std::sin(t)), 0.5f * c};
+      bcc.append(reinterpret_cast<const char*>(p), 12);
+    }
+  }
+  std::ofstream(d / "open.bcc", std::ios::binary) << bcc;
+  expect_refused(run_cli("signature --cycle " + (d / "open.bcc").string()), {"open.bcc", "loop 1", "not closed"},
+                 "an open BCC curve");
+  std::string yaml = "image: \"test\\0map.png\"\nresolution: 0.05\norigin: [0, 0, 0]\n";
+  std::ofstream(d / "nul.yaml") << yaml;
+  expect_refused(run_cli("plan --map " + (d / "nul.yaml").string() + " --start 0,0 --goal 1,1"), {"nul.yaml", "NUL"},
+                 "a NUL in the image path");
+  std::ofstream(d / "bad.png", std::ios::binary) << std::string("\x89PNG\r\n\x1a\n", 8) << std::string(64, 'x');
+  const auto png = run_cli("plan --map " + (d / "bad.png").string() + " --start 0,0 --goal 1,1");
+  expect_refused(png, {"bad.png", "PNG"}, "a broken PNG");
+  EXPECT_EQ(png.err.find("png_image_"), std::string::npos) << png.err;
+  const std::string torus = std::string(HSIG_SOURCE_DIR) + "/data/formats/torus.obj";
+  const auto wide = run_cli("plan --obstacles " + torus + " --workspace -1e308,-1,-1,1e308,1,1 --start 0,0,0 --goal 1,1,1");
+  expect_refused(wide, {"--workspace"}, "a workspace wider than a double");
+  EXPECT_EQ(wide.err.find("--resolution"), std::string::npos) << wide.err;
+  fs::remove_all(d);
+}

@@ -352,6 +352,8 @@ int main(int argc, char** argv) {
       if (v.size() != 6) throw OptionError(name, "needs xmin,ymin,zmin,xmax,ymax,zmax");
       const Eigen::Vector3d lo(v[0], v[1], v[2]), hi(v[3], v[4], v[5]);
       if (!(lo.array() < hi.array()).all()) throw OptionError(name, "needs xmin < xmax, ymin < ymax, zmin < zmax");
+      // Finite corners can still span more than a double holds (-1e308 .. 1e308): the box's sides must be finite.
+      if (!(hi - lo).allFinite()) throw OptionError(name, "the box's sides are larger than a double holds");
       return Eigen::AlignedBox3d(lo, hi);
     };
     if (*skel) {

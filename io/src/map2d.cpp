@@ -193,6 +193,13 @@ void check_png_chunks(const std::string& data, const std::string& path) {
   }
 }
 
+// libpng's simplified API names its own function first ("png_image_begin_read_from_memory: ..."): the reason alone.
+std::string png_reason(std::string m) {
+  if (m.rfind("png_", 0) == 0)
+    if (const auto colon = m.find(": "); colon != std::string::npos) m = m.substr(colon + 2);
+  return m.empty() ? "libpng gave no reason" : m;
+}
+
 GreyImage read_png_image(const std::string& path) {
   detail::InputFile f(path, true);
   const std::string data = f.read_all(std::size_t{1} << 30);
@@ -200,7 +207,7 @@ GreyImage read_png_image(const std::string& path) {
   png_image image{};
   image.version = PNG_IMAGE_VERSION;
   if (!png_image_begin_read_from_memory(&image, data.data(), data.size()))
-    throw InputError(path + ": not a readable PNG (" + std::string(image.message) + ")");
+    throw InputError(path + ": not a readable PNG (" + png_reason(image.message) + ")");
   const long long w = image.width, h = image.height;
   if (w > kMaxMapSide || h > kMaxMapSide) {
     png_image_free(&image);
@@ -220,7 +227,7 @@ GreyImage read_png_image(const std::string& path) {
   if (!png_image_finish_read(&image, nullptr, buf.data(), 0, nullptr)) {
     const std::string why = image.message;
     png_image_free(&image);
-    throw InputError(path + ": cannot decode the PNG (" + why + ")");
+    throw InputError(path + ": cannot decode the PNG (" + png_reason(why) + ")");
   }
   GreyImage img;
   img.width = static_cast<int>(w);
@@ -324,6 +331,10 @@ GridMap2D read_ros_yaml(const std::string& path) {
     throw InputError(path + ": the thresholds must satisfy 0 <= free_thresh <= occupied_thresh <= 1");
   if (mode != "trinary" && mode != "scale" && mode != "raw")
     throw InputError(path + ": unknown mode '" + mode.substr(0, 40) + "' (trinary, scale or raw)");
+  // A path holding a NUL would be cut there by every file API (and name another file): refused whole.
+  if (image.find('\0') != std::string::npos)
+    throw InputError(path + ": 'image' holds a NUL character, so it names no file");
+  if (image.empty()) throw InputError(path + ": 'image' is empty");
   std::filesystem::path img_path(image);
   if (img_path.is_relative()) img_path = std::filesystem::path(path).parent_path() / img_path;
   const GreyImage img = read_grey_image(img_path.string());

@@ -20,6 +20,22 @@ namespace hsig::tasks {
 
 namespace {
 
+// f(), with the kernel's messages about loops prefixed by the file they came from (the kernel knows the loops, not
+// the file).
+template <class F>
+auto naming_file(const std::string& file, F&& f) {
+  auto named = [&](const std::string& m) { return m.rfind(file, 0) == 0 ? m : file + ": " + m; };
+  try {
+    return f();
+  } catch (const kernel::DegenerateGeometry& e) {
+    throw kernel::DegenerateGeometry(named(e.what()));
+  } catch (const kernel::LimitExceeded& e) {
+    throw kernel::LimitExceeded(named(e.what()));
+  } catch (const kernel::InputError& e) {
+    throw kernel::InputError(named(e.what()));
+  }
+}
+
 using nlohmann::json;
 
 // The paper's section 6.1 example: S the 2-torus (r = 0.8, R_T = 1.6), W the spheres omega(1), omega(2), omega'(1).
@@ -93,7 +109,7 @@ SignatureResult linking(const SignatureRequest& q) {
     co.max_memory_bytes = default_memory_bound();
     co.count = opt.method == kernel::LinkingMethod::Exact;  // another method counts the polygons itself
     co.sparse = sparse_for(curves.curves.size());
-    auto cert = kernel::certified_linking(curves, q.cycle, co);
+    auto cert = naming_file(q.cycle, [&] { return kernel::certified_linking(curves, q.cycle, co); });
     loops = std::move(cert.loops);
     r.bcc_sampling = "certified";
     r.bcc_spans = cert.spans;
@@ -125,11 +141,7 @@ SignatureResult linking(const SignatureRequest& q) {
   }
   opt.sparse = sparse_for(loops.size());
   if (!have) {
-    try {
-      lr = kernel::linking_matrix(loops, opt);
-    } catch (const kernel::DegenerateGeometry& e) {
-      throw kernel::DegenerateGeometry(q.cycle + ": " + e.what());  // the kernel knows the loops, not the file
-    }
+    lr = naming_file(q.cycle, [&] { return kernel::linking_matrix(loops, opt); });
   }
   r.sparse = opt.sparse;
   r.linked = std::move(lr.linked);

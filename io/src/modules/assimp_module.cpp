@@ -34,7 +34,12 @@ void import_in_child(const char* path, int fd, std::size_t memory_limit_bytes) {
   aiLogStream log{on_assimp_log, nullptr};
   aiAttachLogStream(&log);
   const aiScene* scene = aiImportFile(path, flags);
-  auto fail = [&](const std::string& why) {
+  auto fail = [&](std::string why) {
+    // In hsig's words: assimp passes the C++ library's own texts through (an AMF index past its array surfaces as
+    // "vector::_M_range_check ..."), and a reason longer than the parent reads would be lost whole.
+    if (why.find("_M_range_check") != std::string::npos || why.find("out_of_range") != std::string::npos)
+      why = "an index in the file is out of range (the file is malformed)";
+    if (why.size() > 1000) why = why.substr(0, 1000) + " ...";
     const std::uint8_t status = 1;
     const std::uint64_t n = why.size();
     write_all(fd, &status, 1);
