@@ -270,14 +270,34 @@ TEST(MeshSkeleton, RealMeshes) {
     std::cout << name << ": method " << s.solids[0].method << (s.solids[0].fallback.empty() ? "" : ", fallback: ")
               << s.solids[0].fallback << "\n";
   }
-  // The curve skeleton alone leaves fertility's solid (DESIGN.md §3): the inside check sees it.
+}
+
+// The mean-curvature-flow route alone (--method mcf) passes every check on the solids of genus >= 1 here: the
+// shipped 128-vertex torus, the genus-2 and genus-3 slabs, the trefoil tube, 3holes and fertility.  CGAL's
+// contracted points leave the coarse torus (into its hole) and fertility; each skeleton vertex is placed at the
+// centroid of the surface vertices that contracted into it and its neighbours, which lies on the tube's core.
+TEST(MeshSkeleton, TheCurveSkeletonAlonePassesOnEverySolidOfPositiveGenus) {
+  TempDir d("hsig_mesh_mcf");
+  std::vector<std::pair<std::string, io::ObstacleModel>> models;
+  models.emplace_back("data/formats/torus.off",
+                      io::read_obstacle_model({std::string(HSIG_SOURCE_DIR) + "/data/formats/torus.off"}));
+  for (int g : {2, 3})
+    models.emplace_back("slab " + std::to_string(g),
+                        roundtrip(slab_with_holes(g), d / ("slab" + std::to_string(g) + ".off")));
+  models.emplace_back("trefoil tube",
+                      roundtrip(tube_mesh(torus_knot(2, 3, 120, 3.0, 1.2), 0.35, 10), d / "trefoil.off"));
+  for (const std::string name : {"3holes.off", "fertility.off"})
+    models.emplace_back(name, io::read_obstacle_model({kMeshes + name}));
   topology::MeshSkeletonOptions flow;
   flow.method = topology::MeshSkeletonMethod::Mcf;
-  const topology::MeshSkeleton f = topology::mesh_skeleton(io::read_obstacle_model({kMeshes + "fertility.off"}), flow);
-  bool outside = false;
-  for (const auto& c : f.solids[0].checks) outside = outside || (c.name == "inside" && !c.passed);
-  EXPECT_TRUE(outside);
-  EXPECT_FALSE(f.passed());
+  for (const auto& [name, m] : models) {
+    ASSERT_EQ(m.solids.size(), 1u) << name;
+    const topology::MeshSkeleton f = topology::mesh_skeleton(m, flow);
+    EXPECT_EQ(f.solids[0].method, "mcf") << name;
+    EXPECT_EQ(f.skeleton.components.size(), static_cast<std::size_t>(m.solids[0].h1_rank())) << name;
+    EXPECT_GE(m.solids[0].h1_rank(), 1) << name;
+    for (const auto& c : f.solids[0].checks) EXPECT_TRUE(c.passed) << name << " " << c.name << ": " << c.detail;
+  }
 }
 
 TEST(MeshSkeleton, VoxelizedSolidsHaveTheSameRankAsTheSolids) {

@@ -1,10 +1,15 @@
 // CGAL's mean-curvature-flow curve skeleton, in a translation unit of its own (it compiles slowly).
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Polygon_mesh_processing/bbox.h>
 #include <CGAL/Polygon_mesh_processing/connected_components.h>
+#include <CGAL/Polygon_mesh_processing/remesh.h>
+#include <CGAL/Side_of_triangle_mesh.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/extract_mean_curvature_flow_skeleton.h>
 
+#include <algorithm>
 #include <boost/graph/adjacency_list.hpp>
+#include <cmath>
 #include <vector>
 
 #include "hsig/topology/mesh_skeleton.hpp"
@@ -27,6 +32,23 @@ std::vector<kernel::Component> mcf_loops(const kernel::TriangleMesh& surface) {
   auto fcc = mesh.add_property_map<Mesh::Face_index, std::size_t>("f:cc", 0).first;
   if (CGAL::Polygon_mesh_processing::connected_components(mesh, fcc) != 1)
     throw kernel::InputError("mcf_loops: the surface has several components");
+  // The flow and its correspondence need a surface sampled finely enough: a coarse mesh (a box-shaped slab of a few
+  // large faces) is remeshed isotropically first, to edges of at most 1/48 of its box's diagonal.
+  {
+    double longest = 0;
+    for (const auto e : mesh.edges())
+      longest = std::max(longest, std::sqrt(CGAL::squared_distance(mesh.point(mesh.source(mesh.halfedge(e))),
+                                                                   mesh.point(mesh.target(mesh.halfedge(e))))));
+    const auto box = CGAL::Polygon_mesh_processing::bbox(mesh);
+    const double diagonal = std::sqrt(CGAL::square(box.xmax() - box.xmin()) + CGAL::square(box.ymax() - box.ymin()) +
+                                      CGAL::square(box.zmax() - box.zmin()));
+    const double target = diagonal / 48;
+    if (longest > 2 * target) {
+      CGAL::Polygon_mesh_processing::split_long_edges(edges(mesh), target, mesh);
+      CGAL::Polygon_mesh_processing::isotropic_remeshing(faces(mesh), target, mesh,
+                                                         CGAL::parameters::number_of_iterations(3));
+    }
+  }
   Skeletonization::Skeleton skeleton;
   CGAL::extract_mean_curvature_flow_skeleton(mesh, skeleton);
   // Fundamental cycles of the skeleton graph: a BFS tree, and each non-tree edge closed through the tree.
@@ -53,6 +75,41 @@ std::vector<kernel::Component> mcf_loops(const kernel::TriangleMesh& surface) {
       }
     }
   }
+  // Where a skeleton vertex lies.  CGAL's contracted point can leave the solid: on a coarse mesh the flow shrinks
+  // the whole surface before it collapses it (on the 128-vertex torus of data/formats all of them end in its hole).
+  // The surface vertices that contracted into a skeleton vertex and its graph neighbours (CGAL's correspondence)
+  // ring the tube's cross-section, and their centroid lies on the tube's core; near a corner of a hole the
+  // vertex's own correspondents may do better, and on some solids the contracted point itself.  The first of these
+  // three candidates strictly inside the surface is taken (the pooled centroid when none is: the checks then say
+  // so).
+  const CGAL::Side_of_triangle_mesh<Mesh, K> side(mesh);
+  auto centroid = [&](std::size_t v, bool with_neighbours, Eigen::Vector3d& out) {
+    Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+    std::size_t count = 0;
+    auto add = [&](std::size_t w) {
+      for (const auto vd : skeleton[w].vertices) {
+        const auto& p = mesh.point(vd);
+        sum += Eigen::Vector3d(p.x(), p.y(), p.z());
+        ++count;
+      }
+    };
+    add(v);
+    if (with_neighbours)
+      for (auto [e, end] = boost::out_edges(v, skeleton); e != end; ++e) add(boost::target(*e, skeleton));
+    if (count) out = sum / static_cast<double>(count);
+    return count > 0;
+  };
+  auto position = [&](std::size_t v) -> Eigen::Vector3d {
+    std::vector<Eigen::Vector3d> candidates;
+    Eigen::Vector3d c;
+    if (centroid(v, true, c)) candidates.push_back(c);
+    if (centroid(v, false, c)) candidates.push_back(c);
+    const auto& p = skeleton[v].point;
+    candidates.emplace_back(p.x(), p.y(), p.z());
+    for (const auto& q : candidates)
+      if (side(K::Point_3(q.x(), q.y(), q.z())) == CGAL::ON_BOUNDED_SIDE) return q;
+    return candidates.front();
+  };
   std::vector<kernel::Component> loops;
   for (const auto& [a0, b0] : non_tree) {
     // The cycle a -> ... -> lca <- ... <- b, closed by the edge b -> a.
@@ -67,10 +124,7 @@ std::vector<kernel::Component> mcf_loops(const kernel::TriangleMesh& surface) {
     std::vector<std::size_t> cycle(up_a.begin(), up_a.end());
     for (auto it = up_b.rbegin() + 1; it != up_b.rend(); ++it) cycle.push_back(*it);
     kernel::Component loop = kernel::make_component(3, 1, "loop" + std::to_string(loops.size()));
-    for (std::size_t v : cycle) {
-      const auto& p = skeleton[v].point;
-      loop.add_vertex(Eigen::Vector3d(p.x(), p.y(), p.z()));
-    }
+    for (std::size_t v : cycle) loop.add_vertex(position(v));
     const int m = static_cast<int>(cycle.size());
     for (int i = 0; i < m; ++i) loop.add_simplex({i, (i + 1) % m});
     loops.push_back(std::move(loop));
