@@ -17,6 +17,8 @@
 #include "hsig/kernel/certified_linking.hpp"
 #include "hsig/kernel/errors.hpp"
 #include "hsig/kernel/generators.hpp"
+#include "hsig/tasks/limits.hpp"
+#include "hsig/tasks/skeleton.hpp"
 
 namespace fs = std::filesystem;
 using hsig::test::run_cli;
@@ -318,5 +320,28 @@ TEST(HostileInputs, MessagesNameTheFileAndTheReason) {
   const auto wide = run_cli("plan --obstacles " + torus + " --workspace -1e308,-1,-1,1e308,1,1 --start 0,0,0 --goal 1,1,1");
   expect_refused(wide, {"--workspace"}, "a workspace wider than a double");
   EXPECT_EQ(wide.err.find("--resolution"), std::string::npos) << wide.err;
+  fs::remove_all(d);
+}
+
+// Memory in proportion to the input: /dev/zero given as a JSON map is refused at its first block (it once read the
+// whole 1 GiB input limit first), and a grid whose cubical complex would not fit half of this process's memory is
+// refused before anything that size is allocated, naming --max-skeleton-cells.
+TEST(HostileInputs, RequestsTooLargeForTheMachineAreRefusedBeforeTheyAllocate) {
+  const fs::path d = scratch("memory");
+  fs::create_symlink("/dev/zero", d / "zero.json");
+  expect_refused(run_cli("plan --map " + (d / "zero.json").string() + " --start 0,0 --goal 1,1"),
+                 {"zero.json", "not JSON"}, "/dev/zero as a map");
+  // The default bound follows this machine: a 6-D grid whose subdivision has at least twice as many cells.
+  const std::size_t bound = hsig::tasks::default_skeleton_cells();
+  EXPECT_LE(bound, hsig::tasks::kDefaultMaxSkeletonCells);
+  EXPECT_LE(bound, 2 * hsig::tasks::default_memory_bound() / 48 + 1);
+  int n = 2;
+  while (std::pow(2.0 * n + 1, 6) < 2.0 * static_cast<double>(bound)) ++n;
+  const long long cells = static_cast<long long>(std::pow(n, 6));
+  std::ofstream(d / "big6.json") << "{\"shape\": [" << n << "," << n << "," << n << "," << n << "," << n << "," << n
+                                 << "], \"runs\": [" << cells / 2 << ", 1, " << cells - cells / 2 - 1 << "]}";
+  for (const std::string& args : {"skeleton " + (d / "big6.json").string(),
+                                 "plan --map " + (d / "big6.json").string() + " --start 0,0,0,0,0,0 --goal 1,1,1,1,1,1"})
+    expect_refused(run_cli(args), {"big6.json", "--max-skeleton-cells"}, args);
   fs::remove_all(d);
 }

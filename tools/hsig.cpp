@@ -175,7 +175,8 @@ int main(int argc, char** argv) {
                                   "2-D maps: smaller obstacles carry no class (default 0: every obstacle does)");
   auto* o_kmax =
       skel->add_option("--max-skeleton-cells", k_max_cells,
-                       "bound on the cells of every cubical complex built (default 2^28; beyond it: exit 2)");
+                       "bound on the cells of every cubical complex built (default: 48 bytes a cell in half the memory "
+                       "the process can have, at most 2^28; beyond it: exit 2)");
   skel->add_option("--json", kq.json_out,
                    "write the skeleton as a chain file (.json), for plan --skeleton (default: none)")->check(kOutputName);
   skel->add_option("--ply", kq.polylines_out, "write the skeleton as .ply or .obj polylines (MeshLab; default: none)")->check(kOutputName);
@@ -248,7 +249,8 @@ int main(int argc, char** argv) {
                        "2-D maps: obstacles of fewer cells block paths but carry no class (speckle; default 0)");
   auto* o_max_cells = plan->add_option("--max-skeleton-cells", p_max_cells,
                                        "grids, time grids, meshes: bound on the cells of the skeleton's cubical "
-                                       "complexes (default 2^28; beyond it: exit 2)");
+                                       "complexes (default: 48 bytes a cell in half the memory the process can have, at "
+                                       "most 2^28; beyond it: exit 2)");
   plan->add_option("--heuristic", p_heur,
                    "exact (the base graph's cost-to-go, one backward Dijkstra) or octile / euclidean (the geometric "
                    "bound)")
@@ -362,8 +364,9 @@ int main(int argc, char** argv) {
       if (o_kN->count()) kq.N = static_cast<int>(integer(k_N, "--N", 2, 8));
       if (o_kmin->count())
         kq.min_obstacle_cells = static_cast<std::size_t>(integer(k_min_cells, "--min-obstacle-cells", 0, 1LL << 31));
-      if (o_kmax->count())
-        kq.max_cells = static_cast<std::size_t>(integer(k_max_cells, "--max-skeleton-cells", 1, 1LL << 40));
+      kq.max_cells = o_kmax->count()
+                         ? static_cast<std::size_t>(integer(k_max_cells, "--max-skeleton-cells", 1, 1LL << 40))
+                         : hsig::tasks::default_skeleton_cells();
       progress.prefix = "hsig skeleton";
       kq.progress = progress.callback();
       const auto r = hsig::tasks::skeleton(kq);

@@ -79,7 +79,7 @@ void InputFile::read_error() const {
 
 std::string InputFile::where() const { return path_ + ": line " + std::to_string(line_) + ": "; }
 
-std::string InputFile::read_all(std::size_t limit) {
+std::string InputFile::read_all(std::size_t limit, const std::function<void(const std::string&)>& first_block) {
   if (regular_ && size_ > limit)
     throw InputError(path_ + ": " + std::to_string(size_) + " bytes, more than the " + std::to_string(limit) +
                      "-byte limit for this kind of file");
@@ -91,6 +91,7 @@ std::string InputFile::read_all(std::size_t limit) {
     in_.read(buf.data(), static_cast<std::streamsize>(buf.size()));
     if (in_.bad()) throw InputError(path_ + ": read error" + (errno ? std::string(": ") + std::strerror(errno) : ""));
     s.append(buf.data(), static_cast<std::size_t>(in_.gcount()));
+    if (first_block && s.size() == static_cast<std::size_t>(in_.gcount())) first_block(s);
     if (s.size() > limit)
       throw InputError(path_ + ": more than the " + std::to_string(limit) + "-byte limit for this kind of file");
   }

@@ -1,5 +1,6 @@
 #include "hsig/io/detail/json_read.hpp"
 
+#include <cctype>
 #include <cmath>
 
 #include "hsig/io/detail/input_file.hpp"
@@ -38,7 +39,19 @@ json parse_json_text(const std::string& text, const std::string& source) {
 
 json parse_json_file(const std::string& path) {
   InputFile f(path, true);
-  return parse_json_text(f.read_all(kMaxJsonBytes), path);
+  // hsig's JSON inputs are objects or arrays: a text that starts otherwise (/dev/zero's NULs) is refused at its first
+  // block, before up to kMaxJsonBytes are read.
+  return parse_json_text(f.read_all(kMaxJsonBytes,
+                                    [&](const std::string& head) {
+                                      const auto at = head.find_first_not_of(" \t\r\n");
+                                      if (at != std::string::npos && head[at] != '{' && head[at] != '[')
+                                        throw InputError(path + ": not JSON of hsig's kinds (the text starts with " +
+                                                         (std::isprint(static_cast<unsigned char>(head[at]))
+                                                              ? "'" + std::string(1, head[at]) + "'"
+                                                              : "byte " + std::to_string(static_cast<unsigned char>(head[at]))) +
+                                                         ", not '{' or '[')");
+                                    }),
+                         path);
 }
 
 long long json_integer(const json& j, const std::string& source, const std::string& where, long long lo, long long hi) {

@@ -12,6 +12,7 @@
 #include "hsig/tasks/errors.hpp"
 #include "hsig/tasks/limits.hpp"
 #include "hsig/tasks/parse.hpp"
+#include "hsig/tasks/skeleton.hpp"
 
 namespace hsig::tasks {
 
@@ -38,6 +39,10 @@ std::size_t default_memory_bound() {
       avail = std::min<std::size_t>(avail, static_cast<std::size_t>(lim.rlim_cur));
   }
   return std::max<std::size_t>(avail / 4, std::size_t{64} << 20);
+}
+
+std::size_t default_skeleton_cells() {
+  return std::min<std::size_t>(kDefaultMaxSkeletonCells, 2 * default_memory_bound() / 48);
 }
 
 int exit_status_of(const std::exception& e) {

@@ -27,6 +27,7 @@
 #include "hsig/search/time_grid_space.hpp"
 #include "hsig/tasks/demo.hpp"
 #include "hsig/tasks/errors.hpp"
+#include "hsig/tasks/limits.hpp"
 #include "hsig/tasks/skeleton.hpp"
 #include "hsig/topology/grid_skeleton.hpp"
 #include "hsig/topology/representative_points.hpp"
@@ -270,7 +271,7 @@ kernel::Chain grid_skeleton_for(const PlanRequest& r, const kernel::GridND& grid
     if (r.progress) r.progress("extracting the skeleton of " + r.map);
     topology::GridSkeletonOptions o;
     o.N = 2;
-    o.checks = bounded_checks(r.max_skeleton_cells.value_or(kDefaultMaxSkeletonCells), r.progress);
+    o.checks = bounded_checks(r.max_skeleton_cells.value_or(default_skeleton_cells()), r.progress);
     auto g = naming_file(r.map, [&] { return topology::grid_skeleton(grid, o); });
     sk = std::move(g.skeleton);
     report = std::move(g.report);
@@ -280,7 +281,7 @@ kernel::Chain grid_skeleton_for(const PlanRequest& r, const kernel::GridND& grid
     if (r.progress) r.progress("checking the skeleton " + r.skeleton);
     report = naming_file(r.map, [&] {
       return topology::check_grid_skeleton(
-          grid, sk, bounded_checks(r.max_skeleton_cells.value_or(kDefaultMaxSkeletonCells), r.progress));
+          grid, sk, bounded_checks(r.max_skeleton_cells.value_or(default_skeleton_cells()), r.progress));
     });
     out.skeleton_source = r.skeleton;
   }
@@ -1283,7 +1284,7 @@ PlanResult plan_meshes(const PlanRequest& r) {
   if (!r.workspace) throw OptionError("--workspace", "is required with --obstacles (xmin,ymin,zmin,xmax,ymax,zmax)");
   const double res = r.resolution.value_or(r.workspace->sizes().maxCoeff() / 64);
   const MeshScene scene = mesh_scene(r.obstacles, *r.workspace, res, "auto", r.progress,
-                                     r.max_skeleton_cells.value_or(kDefaultMaxSkeletonCells));
+                                     r.max_skeleton_cells.value_or(default_skeleton_cells()));
   PlanResult out;
   out.skeleton_source = scene.source == "meshes" ? "extracted from the meshes" : "extracted from the voxels";
   out.skeleton_checks = scene.checks;
@@ -1299,7 +1300,7 @@ PlanResult plan_octomap(const PlanRequest& r) {
   io::OctoMapOptions o;
   o.resolution = r.resolution;
   o.unknown_free = r.unknown.value_or(UnknownCells::Occupied) == UnknownCells::Free;
-  o.max_cells = r.max_skeleton_cells.value_or(kDefaultMaxSkeletonCells);
+  o.max_cells = r.max_skeleton_cells.value_or(default_skeleton_cells());
   if (r.progress) r.progress("reading " + r.map);
   io::OctoMapGrid m = io::read_octomap(r.map, o);
   PlanResult out;

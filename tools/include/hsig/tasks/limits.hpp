@@ -13,4 +13,11 @@ namespace hsig::tasks {
 /// certified BCC refinement's memory.
 std::size_t default_memory_bound();
 
+/// The default bound on the cells of a skeleton's cubical complexes (--max-skeleton-cells): twice
+/// default_memory_bound() (half of what the process can have) at 48 bytes a cell — the extraction with its checks
+/// peaked at 45 bytes a cell of the subdivision on a 6-D grid of 10^6 cells (85.8 M cells, 3.84 GB) — and at most
+/// 2^28 (kDefaultMaxSkeletonCells).  A grid whose complex would not fit is refused before it is built, naming the
+/// bound.
+std::size_t default_skeleton_cells();
+
 }  // namespace hsig::tasks

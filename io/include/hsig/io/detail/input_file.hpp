@@ -6,6 +6,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <fstream>
+#include <functional>
 #include <string>
 
 namespace hsig::io::detail {
@@ -33,8 +34,10 @@ class InputFile {
   std::size_t line_number() const { return line_; }
   /// "path: line N: " for messages about the current line.
   std::string where() const;
-  /// Reads the whole file (at most `limit` bytes, else InputError).
-  std::string read_all(std::size_t limit);
+  /// Reads the whole file (at most `limit` bytes, else InputError).  `first_block`, when given, sees the text read
+  /// so far after the first block (64 KiB) and may throw: a device or FIFO that is not of the kind (/dev/zero as a
+  /// .json) is refused then, not after `limit` bytes.
+  std::string read_all(std::size_t limit, const std::function<void(const std::string&)>& first_block = {});
 
  private:
   [[noreturn]] void read_error() const;  // the read failed (badbit): InputError naming the file and the line
