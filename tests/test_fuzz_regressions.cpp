@@ -50,6 +50,7 @@ TEST_P(FuzzRegressions, EveryInputIsReadOrRefused) {
 INSTANTIATE_TEST_SUITE_P(Readers, FuzzRegressions,
                          ::testing::Values("chain_json", "obj", "ply", "bcc", "certificate", "pgm", "png", "ros_yaml",
                                            "movingai", "scen", "octomap", "octomap_ot", "grid_json", "time_json",
-                                           "graphml", "graphviz", "mesh_off", "mesh_stl", "mesh_soup", "options"));
+                                           "graphml", "graphviz", "mesh_off", "mesh_stl", "mesh_ply", "mesh_soup",
+                                           "options"));
 
 }  // namespace

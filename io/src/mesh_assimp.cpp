@@ -1,5 +1,7 @@
 // Reading mesh files with assimp (its module, modules/assimp_module.cpp) in a child process, and writing OFF / OBJ /
 // PLY / STL.
+#include <sys/stat.h>
+
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
@@ -70,9 +72,12 @@ kernel::TriangleMesh read_triangle_soup(const std::string& path, std::size_t* ot
     if (other_primitives) *other_primitives = static_cast<std::size_t>(other);
     return true;
   };
+  struct stat st {};
+  const double mib = ::stat(path.c_str(), &st) == 0 && S_ISREG(st.st_mode) ? st.st_size / 1048576.0 : 1e9;
+  const double seconds = std::min(opt.time_limit_seconds, 10.0 + mib / 4);
   const std::string why =
       detail::run_in_child([&](int fd) { assimp.import_in_child(path.c_str(), fd, opt.memory_limit_bytes); }, receive,
-                           {opt.memory_limit_bytes, opt.time_limit_seconds});
+                           {opt.memory_limit_bytes, seconds});
   if (!why.empty()) throw InputError(path + ": the mesh reader (assimp) " + why);
   if (status == 1) throw InputError(path + ": " + error);
   for (Eigen::Index v = 0; v < mesh.vertices.cols(); ++v)

@@ -120,7 +120,8 @@ OctoMapGrid read_octomap(const std::string& path, const OctoMapOptions& opt) {
     }
     return true;
   };
-  const std::string why = detail::run_in_child(work, receive, {opt.memory_limit_bytes, opt.time_limit_seconds});
+  const double seconds = std::min(opt.time_limit_seconds, 10.0 + static_cast<double>(bytes.size()) / 4194304.0);
+  const std::string why = detail::run_in_child(work, receive, {opt.memory_limit_bytes, seconds});
   if (!why.empty()) throw InputError(path + ": the OctoMap reader " + why);
   if (status == 1) throw InputError(error);
   return out;

@@ -81,6 +81,10 @@ EdgeIncrements::~EdgeIncrements() = default;
 void EdgeIncrements::fan(const double* centre, const double* const* targets, int count,
                          std::vector<SparseSignature>& out) const {
   out.resize(static_cast<std::size_t>(std::max(0, count)));
+  if (components_ == 0) {
+    for (auto& o : out) o.clear();
+    return;
+  }
   if (kind_ != EdgeSignatureKind::Exact) {
     for (int i = 0; i < count; ++i) out[i] = segment(centre, targets[i]);
     return;
@@ -104,6 +108,7 @@ SparseSignature EdgeIncrements::polyline(const Eigen::MatrixXd& points) const {
 }
 
 SparseSignature EdgeIncrements::segment(const double* a, const double* b) const {
+  if (components_ == 0) return {};  // an empty skeleton (obstacles touching the grid's boundary): nothing to cross
   if (kind_ == EdgeSignatureKind::Exact) {
     const double* ends[2] = {a, b};
     return signed_counts(components_, [&](std::int64_t* counts) { shadows_->crossings(ends, 1, counts); });

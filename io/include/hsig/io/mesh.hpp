@@ -59,7 +59,9 @@ struct ObstacleModel {
 /// Options of read_obstacle_model().
 struct MeshReadOptions {
   bool check_self_intersections = true;  ///< costs an AABB tree per file
-  double time_limit_seconds = 60;        ///< for assimp, per file (the child process is killed beyond it)
+  /// For assimp, per file: the child process is killed after 10 s plus 1 s per 4 MiB of the file (assimp reads tens
+  /// of MiB a second; a small malformed file that keeps it busy ends soon), and at most after this.
+  double time_limit_seconds = 60;
   std::size_t memory_limit_bytes = std::size_t{4} << 30;  ///< for assimp, per file
 };
 

@@ -29,7 +29,8 @@ struct OctoMapOptions {
   std::optional<double> resolution;  ///< the cell side: an integer multiple of the tree's (default: the tree's)
   bool unknown_free = false;         ///< cells no leaf knows are free (default: occupied, as for ROS maps)
   std::size_t max_cells = std::size_t{1} << 28;  ///< bound on the grid's cells, checked before allocating
-  double time_limit_seconds = 60;                 ///< for OctoMap's reader (a child process, killed beyond it)
+  /// For OctoMap's reader (a child process): killed after 10 s plus 1 s per 4 MiB of the file, at most after this.
+  double time_limit_seconds = 60;
   std::size_t memory_limit_bytes = std::size_t{4} << 30;  ///< for OctoMap's reader
 };
 
