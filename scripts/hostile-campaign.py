@@ -289,7 +289,8 @@ def mutations(rng, cache={}):
         args = ["plan", "--map", name, "--start", "0,0", "--goal", "1,1"]
     else:
         return mutations(rng)
-    case = Case(args + ["--json" if args[0] == "plan" else "-o", "out.json"], False, [name], [], {name: bytes(data)})
+    case = Case(args + ["--json" if args[0] == "plan" else "-o", "out.json"], False, [name, "--start", "--goal"], [],
+                {name: bytes(data)})
     return case
 
 

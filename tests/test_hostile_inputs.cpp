@@ -184,6 +184,14 @@ TEST(HostileInputs, MisreadingsAreRefusedNamingTheElement) {
     if (value == "1e999") expect_refused(quoted, {"q.dot"}, "quoted 1e999");
   }
   EXPECT_EQ(run_cli("plan --map " + data + "formats/roadmap.dot" + search + " --json /dev/null").status, 0);
+  // A quoted coordinate of -1.797e308 is a number, but an edge from it has no finite length: refused by the reader.
+  {
+    std::string t = dot;
+    t.replace(t.find("x=-0.157221"), 11, "x=\"-1.797e308\"");
+    std::ofstream(d / "far.dot") << t;
+    expect_refused(run_cli("plan --map " + (d / "far.dot").string() + search), {"far.dot", "edge", "finite"},
+                   "an edge of infinite length");
+  }
   // GraphML: a node id given twice, and an edge given twice.
   const std::string graphml = hsig::test::slurp(data + "search/roadmap.graphml");
   std::string dup = graphml;

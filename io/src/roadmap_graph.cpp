@@ -258,6 +258,9 @@ Roadmap read_roadmap(const std::string& path) {
     if (ws == kAbsent && !(len > 0))
       throw InputError(path + ": edge " + std::to_string(k) +
                        " joins two vertices at the same place and has no weight");
+    if (ws == kAbsent && !std::isfinite(len))
+      throw InputError(path + ": edge " + std::to_string(k) + " (" + std::to_string(a) + " - " + std::to_string(b) +
+                       "): its vertices are too far apart for its length to be a finite number (give a weight)");
     m.edges.push_back({a, b, w});
   }
   return m;
