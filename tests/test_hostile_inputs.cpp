@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -351,5 +352,34 @@ TEST(HostileInputs, RequestsTooLargeForTheMachineAreRefusedBeforeTheyAllocate) {
   for (const std::string& args : {"skeleton " + (d / "big6.json").string(),
                                  "plan --map " + (d / "big6.json").string() + " --start 0,0,0,0,0,0 --goal 1,1,1,1,1,1"})
     expect_refused(run_cli(args), {"big6.json", "--max-skeleton-cells"}, args);
+  fs::remove_all(d);
+}
+
+// Meshes pass through assimp's 32-bit floats: a torus scaled by 1e150 (beyond them), by 1e-150 (below them) or moved
+// by 1e15 (its 7 digits spent on the offset) is refused saying so, not as "non-finite" or "no triangles".
+TEST(HostileInputs, MeshesBeyondAssimpsFloatsSaySo) {
+  const fs::path d = scratch("floats");
+  std::istringstream in(hsig::test::slurp(std::string(HSIG_SOURCE_DIR) + "/data/formats/torus.off"));
+  std::vector<std::string> lines;
+  for (std::string l; std::getline(in, l);) lines.push_back(l);
+  const int nv = std::stoi(lines[1]);
+  auto write = [&](const std::string& name, double scale, double offset) {
+    std::ofstream out(d / name);
+    out.precision(17);
+    out << lines[0] << "\n" << lines[1] << "\n";
+    for (int v = 0; v < nv; ++v) {
+      std::istringstream p(lines[2 + v]);
+      double x, y, z;
+      p >> x >> y >> z;
+      out << x * scale + offset << " " << y * scale + offset << " " << z * scale + offset << "\n";
+    }
+    for (std::size_t i = 2 + nv; i < lines.size(); ++i) out << lines[i] << "\n";
+  };
+  write("big.off", 1e150, 0);
+  write("tiny.off", 1e-150, 0);
+  write("far.off", 1, 1e15);
+  expect_refused(run_cli("skeleton " + (d / "big.off").string()), {"big.off", "32-bit floats", "3.4e38"}, "1e150");
+  for (const std::string name : {"tiny.off", "far.off"})
+    expect_refused(run_cli("skeleton " + (d / name).string()), {name, "32-bit floats"}, name);
   fs::remove_all(d);
 }

@@ -83,7 +83,9 @@ kernel::TriangleMesh read_triangle_soup(const std::string& path, std::size_t* ot
   for (Eigen::Index v = 0; v < mesh.vertices.cols(); ++v)
     for (int d = 0; d < 3; ++d)
       if (!std::isfinite(mesh.vertices(d, v)))
-        throw InputError(path + ": vertex " + std::to_string(v) + " has a non-finite coordinate");
+        throw InputError(path + ": vertex " + std::to_string(v) + " has a coordinate beyond what assimp carries: it "
+                         "reads meshes in 32-bit floats, which hold magnitudes from about 1.2e-38 to 3.4e38 with 7 "
+                         "digits (rescale the model into that range)");
   if (mesh.faces.empty()) throw InputError(path + ": no triangles");
   return mesh;
 }

@@ -88,7 +88,10 @@ Mesh repair(const std::string& path, const kernel::TriangleMesh& soup, MeshDefec
   d->orientable = PMP::orient_polygon_soup(points, polygons) && d->orientable;
   d->non_manifold_vertices += points.size() - points_before;
   Mesh mesh;
-  if (polygons.empty()) throw InputError(path + ": no triangles left after removing degenerate ones");
+  if (polygons.empty())
+    throw InputError(path + ": no triangles left after removing degenerate ones (assimp reads meshes in 32-bit floats, "
+                            "7 digits: a model far smaller than its distance from the origin, or below 1.2e-38, "
+                            "collapses; rescale or recentre it)");
   PMP::polygon_soup_to_polygon_mesh(points, polygons, mesh);
   if (opt.check_self_intersections && d->border_edges == 0 && d->non_manifold_edges == 0 &&
       d->non_manifold_vertices == 0) {
