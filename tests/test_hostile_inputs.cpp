@@ -206,6 +206,12 @@ TEST(HostileInputs, MisreadingsAreRefusedNamingTheElement) {
   std::ofstream(d / "twice.graphml") << twice;
   expect_refused(run_cli("plan --map " + (d / "twice.graphml").string() + search), {"twice.graphml", "parallel"},
                  "a repeated edge");
+  // An edge naming a node the file does not define (Boost's reader created one without coordinates).
+  std::string dangling = graphml;
+  dangling.insert(e1, "<edge id=\"dangling\" source=\"n0\" target=\"nowhere\"/>");
+  std::ofstream(d / "dangling.graphml") << dangling;
+  expect_refused(run_cli("plan --map " + (d / "dangling.graphml").string() + search),
+                 {"dangling.graphml", "'nowhere'", "does not define"}, "an edge to an undefined node");
   // A standing obstacle outside a time grid's space.
   std::ofstream(d / "out.time.json") << R"({"space": [6, 6], "steps": 5, "static": [[2, 2], [6, 1]]})";
   expect_refused(run_cli("plan --map " + (d / "out.time.json").string() + " --start 0,0 --goal 5,5"),

@@ -3,10 +3,13 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <map>
 #include <regex>
 #include <sstream>
+#include <unordered_map>
+#include <vector>
 
 #include "format_modules.hpp"
 #include "hsig/io/detail/input_file.hpp"
@@ -83,33 +86,31 @@ std::size_t nesting_depth(const std::string& t, bool xml) {
   return deepest;
 }
 
-// The line of offset i in t, for messages.
+// The line of offset i in t, for one message.
 std::size_t line_of(const std::string& t, std::size_t i) {
   return 1 + static_cast<std::size_t>(std::count(t.begin(), t.begin() + static_cast<std::ptrdiff_t>(i), '\n'));
 }
 
-// GraphML: each <node id="..."> once.  Boost's reader binds a repeated id to the later node, silently re-binding the
-// edges that name it (comments and CDATA skipped; the id's quotes may be either kind).
-void check_graphml_node_ids(const std::string& t, const std::string& path) {
-  std::map<std::string, std::size_t> seen;  // id -> line
-  for (std::size_t i = t.find('<'); i != std::string::npos; i = t.find('<', i + 1)) {
-    if (t.compare(i, 4, "<!--") == 0) {
-      i = t.find("-->", i + 4);
-      if (i == std::string::npos) return;
-      continue;
-    }
-    if (t.compare(i, 9, "<![CDATA[") == 0) {
-      i = t.find("]]>", i + 9);
-      if (i == std::string::npos) return;
-      continue;
-    }
-    if (t.compare(i, 5, "<node") != 0 || i + 5 >= t.size() || !std::isspace(static_cast<unsigned char>(t[i + 5])))
-      continue;
-    const std::size_t end = t.find('>', i);
-    if (end == std::string::npos) return;
-    for (std::size_t a = t.find("id", i + 5); a != std::string::npos && a < end; a = t.find("id", a + 2)) {
+// GraphML: each <node id="..."> once, and every <edge source="..." target="..."> naming a node the file defines.
+// Boost's reader binds a repeated id to the later node, silently re-binding the edges that name it, and creates a node
+// for an edge's unknown end (comments and CDATA skipped; the attributes' quotes may be either kind).  One pass; lines
+// are counted as the scan goes.
+void check_graphml_ids(const std::string& t, const std::string& path) {
+  std::unordered_map<std::string, std::size_t> nodes;  // id -> line
+  std::vector<std::pair<std::string, std::size_t>> ends;  // edge ends -> line
+  std::size_t line = 1, counted = 0;
+  auto line_at = [&](std::size_t i) {
+    line += static_cast<std::size_t>(
+        std::count(t.begin() + static_cast<std::ptrdiff_t>(counted), t.begin() + static_cast<std::ptrdiff_t>(i), '\n'));
+    counted = i;
+    return line;
+  };
+  // The value of attribute `name` in the tag t[from, end), or npos-marked absence.
+  auto attribute = [&](std::size_t from, std::size_t end, const char* name, std::string& value) {
+    const std::size_t len = std::strlen(name);
+    for (std::size_t a = t.find(name, from); a != std::string::npos && a < end; a = t.find(name, a + len)) {
       if (!std::isspace(static_cast<unsigned char>(t[a - 1]))) continue;  // "xid", "myid": another attribute
-      std::size_t q = a + 2;
+      std::size_t q = a + len;
       while (q < end && std::isspace(static_cast<unsigned char>(t[q]))) ++q;
       if (q >= end || t[q] != '=') continue;
       ++q;
@@ -117,15 +118,44 @@ void check_graphml_node_ids(const std::string& t, const std::string& path) {
       if (q >= end || (t[q] != '"' && t[q] != '\'')) continue;
       const std::size_t close = t.find(t[q], q + 1);
       if (close == std::string::npos || close > end) continue;
-      const std::string id = t.substr(q + 1, close - q - 1);
-      const std::size_t line = line_of(t, i);
-      const auto [it, fresh] = seen.emplace(id, line);
-      if (!fresh)
-        throw InputError(path + ": line " + std::to_string(line) + ": node id '" + id + "' is defined twice (first " +
-                         "on line " + std::to_string(it->second) + "): every node needs its own id");
-      break;
+      value = t.substr(q + 1, close - q - 1);
+      return true;
     }
+    return false;
+  };
+  for (std::size_t i = t.find('<'); i != std::string::npos; i = t.find('<', i + 1)) {
+    if (t.compare(i, 4, "<!--") == 0) {
+      i = t.find("-->", i + 4);
+      if (i == std::string::npos) break;
+      continue;
+    }
+    if (t.compare(i, 9, "<![CDATA[") == 0) {
+      i = t.find("]]>", i + 9);
+      if (i == std::string::npos) break;
+      continue;
+    }
+    const bool node = t.compare(i, 5, "<node") == 0, edge = t.compare(i, 5, "<edge") == 0;
+    if ((!node && !edge) || i + 5 >= t.size() || !std::isspace(static_cast<unsigned char>(t[i + 5]))) continue;
+    const std::size_t end = t.find('>', i);
+    if (end == std::string::npos) break;
+    std::string value;
+    if (node) {
+      if (!attribute(i + 5, end, "id", value)) continue;
+      const auto [it, fresh] = nodes.emplace(value, line_at(i));
+      if (!fresh)
+        throw InputError(path + ": line " + std::to_string(line) + ": node id '" + value +
+                         "' is defined twice (first on line " + std::to_string(it->second) +
+                         "): every node needs its own id");
+    } else {
+      for (const char* end_name : {"source", "target"})
+        if (attribute(i + 5, end, end_name, value)) ends.emplace_back(value, line_at(i));
+    }
+    i = end;
   }
+  for (const auto& [id, at] : ends)
+    if (!nodes.count(id))
+      throw InputError(path + ": line " + std::to_string(at) + ": an edge names node '" + id +
+                       "', which the file does not define");
 }
 
 // Graphviz: a numeral outside quotes is [-](.digits | digits[.digits]) — Boost's reader stops an unquoted value at
@@ -160,8 +190,19 @@ void check_graphviz_numerals(const std::string& t, const std::string& path) {
                                                                                  std::string::npos)
       ++k;
     const std::string value = t.substr(j, k - j);
-    static const std::regex numeral(R"(-?(\.[0-9]+|[0-9]+(\.[0-9]*)?))");
-    if (!std::regex_match(value, numeral))
+    // -?(\.[0-9]+ | [0-9]+(\.[0-9]*)?), by hand: a regex per value would dominate the read of a large file.
+    std::size_t p = value[0] == '-' ? 1 : 0;
+    const std::size_t int_begin = p;
+    while (p < value.size() && std::isdigit(static_cast<unsigned char>(value[p]))) ++p;
+    const bool int_digits = p > int_begin;
+    bool frac_digits = false;
+    if (p < value.size() && value[p] == '.') {
+      ++p;
+      const std::size_t frac_begin = p;
+      while (p < value.size() && std::isdigit(static_cast<unsigned char>(value[p]))) ++p;
+      frac_digits = p > frac_begin;
+    }
+    if (p != value.size() || !(int_digits || frac_digits))
       throw InputError(path + ": line " + std::to_string(line_of(t, j)) + ": the unquoted value '" + value +
                        "' is not a Graphviz numeral (digits with an optional '.': write \"" + value +
                        "\" in quotes to give it whole)");
@@ -202,7 +243,7 @@ Roadmap read_roadmap(const std::string& path) {
   if (dot)
     check_graphviz_numerals(text, path);
   else
-    check_graphml_node_ids(text, path);
+    check_graphml_ids(text, path);
   detail::ParsedRoadmap g;
   std::string boost_error;
   if (!detail::graph_module().parse(text, dot, g, boost_error))
