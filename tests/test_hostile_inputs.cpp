@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <array>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -27,10 +28,21 @@ using nlohmann::json;
 
 namespace {
 
-fs::path scratch(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("hsig_hostile_" + name + "_" + std::to_string(::getpid()));
-  fs::create_directories(dir);
-  return dir;
+// A BCC file of Catmull-Rom curves (closed ones stored with a negative point count), as the format lays it out.
+std::string bcc_file(const std::vector<std::pair<bool, std::vector<std::array<float, 3>>>>& curves) {
+  std::string bcc("BCC\x44" "C0\x03\x01", 8);
+  std::uint64_t points = 0;
+  for (const auto& c : curves) points += c.second.size();
+  const std::uint64_t count = curves.size();
+  bcc.append(reinterpret_cast<const char*>(&count), 8);
+  bcc.append(reinterpret_cast<const char*>(&points), 8);
+  bcc.append(40, '\0');
+  for (const auto& [closed, pts] : curves) {
+    const auto n = static_cast<std::int32_t>(closed ? -static_cast<long>(pts.size()) : static_cast<long>(pts.size()));
+    bcc.append(reinterpret_cast<const char*>(&n), 4);
+    for (const auto& p : pts) bcc.append(reinterpret_cast<const char*>(p.data()), 12);
+  }
+  return bcc;
 }
 
 void expect_refused(const hsig::test::CliRun& r, const std::vector<std::string>& words, const std::string& what) {
@@ -44,13 +56,13 @@ void expect_refused(const hsig::test::CliRun& r, const std::vector<std::string>&
 // A 4096 x 4096 torus is 33 M triangles: its JSON would be about 1.8 GB.  Refused by size, naming the option, and
 // no file is left.
 TEST(HostileInputs, GeneratorSizesBeyondAChainFileAreRefused) {
-  const fs::path d = scratch("generate");
+  const hsig::test::TempDir scratch("hsig_hostile_generate");
+  const fs::path& d = scratch.path;
   for (const std::string kind : {"torus", "sphere", "paper5d-torus", "paper5d-sphere"}) {
     expect_refused(run_cli("generate " + kind + " -n 4096 -m 4096 -o " + (d / "o.json").string()), {"-n", "MiB"},
                    kind);
     EXPECT_FALSE(fs::exists(d / "o.json")) << kind;
   }
-  fs::remove_all(d);
 }
 
 // The chain JSON written without a DOM is the DOM's text, character for character: names that need escaping,
@@ -72,7 +84,8 @@ TEST(HostileInputs, StreamedChainJsonIsTheDomsText) {
 // /proc/self/mem stats as a regular file and fails every read with EIO: each reader stops at the first error and
 // names the file, instead of retrying forever.
 TEST(HostileInputs, AReadErrorEndsTheReadNamingTheFile) {
-  const fs::path d = scratch("eio");
+  const hsig::test::TempDir scratch("hsig_hostile_eio");
+  const fs::path& d = scratch.path;
   for (const std::string ext : {"map", "scen", "obj", "ply", "json", "txt", "yaml", "graphml", "dot", "bcc"})
     fs::create_symlink("/proc/self/mem", d / ("mem." + ext));
   const std::string m = (d / "mem.").string(), arena = std::string(HSIG_SHARED_DATA) + "/movingai/arena.map",
@@ -89,13 +102,13 @@ TEST(HostileInputs, AReadErrorEndsTheReadNamingTheFile) {
       {"plan --map " + m + "dot --start 1,1 --goal 2,2 --skeleton x.json", "mem.dot"},
       {"signature --cycle " + m + "bcc", "mem.bcc"}};
   for (const auto& [args, file] : runs) expect_refused(run_cli(args), {file, "read error"}, args);
-  fs::remove_all(d);
 }
 
 // Two identical 24-segment loops: Barnes-Hut's near-field refinement once recursed 2^64 times; now every method
 // refuses them at once, naming both loops and the file.
 TEST(HostileInputs, CoincidentLoopsAreRefusedByEveryLinkingMethod) {
-  const fs::path d = scratch("coincident");
+  const hsig::test::TempDir scratch("hsig_hostile_coincident");
+  const fs::path& d = scratch.path;
   json v = json::array(), s = json::array();
   for (int i = 0; i < 24; ++i) {
     v.push_back({std::cos(2 * M_PI * i / 24), std::sin(2 * M_PI * i / 24), 0.0});
@@ -110,7 +123,6 @@ TEST(HostileInputs, CoincidentLoopsAreRefusedByEveryLinkingMethod) {
     const auto r = run_cli("signature --cycle " + (d / "twice.json").string() + " --method " + method);
     expect_refused(r, {"twice.json", "'first'", "'second'"}, method);
   }
-  fs::remove_all(d);
 }
 
 // --target X --block X can return nothing: refused before any work, naming --block.
@@ -136,7 +148,8 @@ TEST(HostileInputs, AnUnreachableTargetEndsOnTheMemoryBound) {
 // All outputs of a command or none: a device that fails (/dev/full) leaves no file, an immutable target leaves the
 // other files as they were, and an empty output name is refused by name.
 TEST(HostileInputs, OutputsAreAllOrNothing) {
-  const fs::path d = scratch("outputs");
+  const hsig::test::TempDir scratch("hsig_hostile_outputs");
+  const fs::path& d = scratch.path;
   const std::string ok = (d / "ok.json").string(), pic = (d / "p.svg").string();
   expect_refused(run_cli("plan -k 1 --svg /dev/full --json " + ok), {"/dev/full"}, "svg to /dev/full");
   EXPECT_FALSE(fs::exists(ok));
@@ -161,12 +174,12 @@ TEST(HostileInputs, OutputsAreAllOrNothing) {
                                  "plan -k 1 --json ''", "signature --cycle x.obj --certificate ''",
                                  "skeleton x.off --json ''", "skeleton x.off --ply ''", "generate circle -o ''"})
     expect_refused(run_cli(args), {"names no file"}, args);
-  fs::remove_all(d);
 }
 
 // Inputs once read silently wrong (exit 0, a wrong answer), each now refused naming the file and the element.
 TEST(HostileInputs, MisreadingsAreRefusedNamingTheElement) {
-  const fs::path d = scratch("misread");
+  const hsig::test::TempDir scratch("hsig_hostile_misread");
+  const fs::path& d = scratch.path;
   const std::string data = std::string(HSIG_SOURCE_DIR) + "/data/", points = data + "search/roadmap_points.json";
   const std::string search = " --skeleton " + points + " --start 0,6 --goal 12,6 -k 1";
   // Graphviz numerals with exponents outside quotes (Boost's reader stopped at the 'e': 2.5e1 read as 2.5).
@@ -222,13 +235,13 @@ TEST(HostileInputs, MisreadingsAreRefusedNamingTheElement) {
                  "FROM above TO");
   expect_refused(run_cli("plan --map " + arena + " --scen " + arena + ".scen --scenarios 100000:"),
                  {"--scenarios", "arena.map.scen"}, "FROM past the file");
-  fs::remove_all(d);
 }
 
 // A truncated OctoMap .ot file (OctoMap's reader returned the nodes it had) is refused at every length past its
 // header, as a truncated .bt is.
 TEST(HostileInputs, TruncatedOtFilesAreRefused) {
-  const fs::path d = scratch("ot");
+  const hsig::test::TempDir scratch("hsig_hostile_ot");
+  const fs::path& d = scratch.path;
   ASSERT_EQ(std::system((std::string(HSIG_MAKE_OCTOMAP) + " " + (d / "r.ot").string()).c_str()), 0);
   const std::string full = hsig::test::slurp(d / "r.ot");
   const std::size_t header = full.find("\ndata\n") + 6;
@@ -245,32 +258,25 @@ TEST(HostileInputs, TruncatedOtFilesAreRefused) {
   expect_refused(one_short, {"cut.ot", "truncated"}, "one byte short");
   EXPECT_EQ(refused, tried);
   EXPECT_GE(tried, 20u);
-  fs::remove_all(d);
 }
 
 // Two coincident spline curves in a BCC file (closed Catmull-Rom, 8 control points each; the second started at another
 // point): the certified refinement once doubled their sub-spans until the memory ran out.  Refused at once, naming
 // the file and both curves.
 TEST(HostileInputs, CoincidentBccCurvesAreRefusedAtOnce) {
-  const fs::path d = scratch("bcc");
-  std::string bcc("BCC\x44" "C0\x03\x01", 8);
-  const std::uint64_t curves = 2, points = 16;
-  bcc.append(reinterpret_cast<const char*>(&curves), 8);
-  bcc.append(reinterpret_cast<const char*>(&points), 8);
-  bcc.append(40, '\0');
+  const hsig::test::TempDir scratch("hsig_hostile_bcc");
+  const fs::path& d = scratch.path;
+  std::vector<std::pair<bool, std::vector<std::array<float, 3>>>> curves(2);
   for (int c = 0; c < 2; ++c) {
-    const std::int32_t n = -8;  // closed
-    bcc.append(reinterpret_cast<const char*>(&n), 4);
+    curves[c].first = true;
     for (int i = 0; i < 8; ++i) {
       const double t = 2 * M_PI * ((i + 3 * c) % 8) / 8;
-      const float p[3] = {static_cast<float>(std::cos(t)), static_cast<float>(std::sin(t)), 0.0f};
-      bcc.append(reinterpret_cast<const char*>(p), 12);
+      curves[c].second.push_back({static_cast<float>(std::cos(t)), static_cast<float>(std::sin(t)), 0.0f});
     }
   }
-  std::ofstream(d / "twice.bcc", std::ios::binary) << bcc;
+  std::ofstream(d / "twice.bcc", std::ios::binary) << bcc_file(curves);
   const auto r = run_cli("signature --cycle " + (d / "twice.bcc").string());
   expect_refused(r, {"twice.bcc", "curves 0 and 1", "coincide"}, "coincident BCC curves");
-  fs::remove_all(d);
 }
 
 // Two curves that run along each other 1e-9 apart over their whole length: the refinement would need about 2^30
@@ -305,22 +311,17 @@ TEST(HostileInputs, CurvesRunningAlongEachOtherEndOnTheRefinementsMemoryBound) {
 // path holds a NUL, a PNG that libpng cannot read (its reason, without libpng's function names), a workspace wider
 // than a double (once blamed on --resolution, which was not given).
 TEST(HostileInputs, MessagesNameTheFileAndTheReason) {
-  const fs::path d = scratch("messages");
-  std::string bcc("BCC\x44" "C0\x03\x01", 8);
-  const std::uint64_t curves = 2, points = 16;
-  bcc.append(reinterpret_cast<const char*>(&curves), 8);
-  bcc.append(reinterpret_cast<const char*>(&points), 8);
-  bcc.append(40, '\0');
+  const hsig::test::TempDir scratch("hsig_hostile_messages");
+  const fs::path& d = scratch.path;
+  std::vector<std::pair<bool, std::vector<std::array<float, 3>>>> curves(2);
   for (int c = 0; c < 2; ++c) {
-    const std::int32_t n = c == 1 ? 8 : -8;  // the second is open
-    bcc.append(reinterpret_cast<const char*>(&n), 4);
+    curves[c].first = c == 0;  // the second is open
     for (int i = 0; i < 8; ++i) {
       const double t = 2 * M_PI * i / 8;
-      const float p[3] = {static_cast<float>(std::cos(t) + 3 * c), static_cast<float>(std::sin(t)), 0.5f * c};
-      bcc.append(reinterpret_cast<const char*>(p), 12);
+      curves[c].second.push_back({static_cast<float>(std::cos(t) + 3 * c), static_cast<float>(std::sin(t)), 0.5f * c});
     }
   }
-  std::ofstream(d / "open.bcc", std::ios::binary) << bcc;
+  std::ofstream(d / "open.bcc", std::ios::binary) << bcc_file(curves);
   expect_refused(run_cli("signature --cycle " + (d / "open.bcc").string()), {"open.bcc", "loop 1", "not closed"},
                  "an open BCC curve");
   std::string yaml = "image: \"test\\0map.png\"\nresolution: 0.05\norigin: [0, 0, 0]\n";
@@ -335,14 +336,14 @@ TEST(HostileInputs, MessagesNameTheFileAndTheReason) {
   const auto wide = run_cli("plan --obstacles " + torus + " --workspace -1e308,-1,-1,1e308,1,1 --start 0,0,0 --goal 1,1,1");
   expect_refused(wide, {"--workspace"}, "a workspace wider than a double");
   EXPECT_EQ(wide.err.find("--resolution"), std::string::npos) << wide.err;
-  fs::remove_all(d);
 }
 
 // Memory in proportion to the input: /dev/zero given as a JSON map is refused at its first block (it once read the
 // whole 1 GiB input limit first), and a grid whose cubical complex would not fit half of this process's memory is
 // refused before anything that size is allocated, naming --max-skeleton-cells.
 TEST(HostileInputs, RequestsTooLargeForTheMachineAreRefusedBeforeTheyAllocate) {
-  const fs::path d = scratch("memory");
+  const hsig::test::TempDir scratch("hsig_hostile_memory");
+  const fs::path& d = scratch.path;
   fs::create_symlink("/dev/zero", d / "zero.json");
   expect_refused(run_cli("plan --map " + (d / "zero.json").string() + " --start 0,0 --goal 1,1"),
                  {"zero.json", "not JSON"}, "/dev/zero as a map");
@@ -358,13 +359,13 @@ TEST(HostileInputs, RequestsTooLargeForTheMachineAreRefusedBeforeTheyAllocate) {
   for (const std::string& args : {"skeleton " + (d / "big6.json").string(),
                                  "plan --map " + (d / "big6.json").string() + " --start 0,0,0,0,0,0 --goal 1,1,1,1,1,1"})
     expect_refused(run_cli(args), {"big6.json", "--max-skeleton-cells"}, args);
-  fs::remove_all(d);
 }
 
 // Meshes pass through assimp's 32-bit floats: a torus scaled by 1e150 (beyond them), by 1e-150 (below them) or moved
 // by 1e15 (its 7 digits spent on the offset) is refused saying so, not as "non-finite" or "no triangles".
 TEST(HostileInputs, MeshesBeyondAssimpsFloatsSaySo) {
-  const fs::path d = scratch("floats");
+  const hsig::test::TempDir scratch("hsig_hostile_floats");
+  const fs::path& d = scratch.path;
   std::istringstream in(hsig::test::slurp(std::string(HSIG_SOURCE_DIR) + "/data/formats/torus.off"));
   std::vector<std::string> lines;
   for (std::string l; std::getline(in, l);) lines.push_back(l);
@@ -387,5 +388,4 @@ TEST(HostileInputs, MeshesBeyondAssimpsFloatsSaySo) {
   expect_refused(run_cli("skeleton " + (d / "big.off").string()), {"big.off", "32-bit floats", "3.4e38"}, "1e150");
   for (const std::string name : {"tiny.off", "far.off"})
     expect_refused(run_cli("skeleton " + (d / name).string()), {name, "32-bit floats"}, name);
-  fs::remove_all(d);
 }

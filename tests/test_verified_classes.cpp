@@ -29,13 +29,6 @@ using nlohmann::json;
 
 namespace {
 
-// A scratch folder of the test's own.
-fs::path scratch(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("hsig_verified_" + name + "_" + std::to_string(::getpid()));
-  fs::create_directories(dir);
-  return dir;
-}
-
 hsig::tasks::SignatureSpec spec_of(const SparseSignature& s) {
   hsig::tasks::SignatureSpec sp;
   sp.entries = s;
@@ -361,7 +354,8 @@ PlanRequest ring_scene(const fs::path& dir) {
 // listing, so the two were in different frames and the straight path through the hole came back for the class that
 // goes around the ring.  Now every query and route agree, and the straight path's class is the frame's reference: 0.
 TEST(VerifiedClasses, TargetAndBlockReadInTheListingsFrameOnARingScene) {
-  const fs::path dir = scratch("ring");
+  const hsig::test::TempDir scratch("hsig_verified_ring");
+  const fs::path& dir = scratch.path;
   const PlanRequest base = ring_scene(dir);
   const PlanResult listing = hsig::tasks::plan(base);
   ASSERT_EQ(listing.classes.size(), 4u);
@@ -389,7 +383,6 @@ TEST(VerifiedClasses, TargetAndBlockReadInTheListingsFrameOnARingScene) {
   }
   // And the same on every route, with every query kind.
   EXPECT_GT(check_scene(base, {std::begin(kRoutes), std::end(kRoutes)}, true, "ring scene"), 0);
-  fs::remove_all(dir);
 }
 
 // A wrong label exits 3: the re-check compares with the path's geometry, so a class whose label is altered after the
@@ -418,8 +411,9 @@ TEST(VerifiedClasses, AWrongLabelIsACheckFailureNamingTheClassAndTheRoute) {
 // the only target; the first class blocked; a listed path as --target-path where the kind takes one).
 class RouteAgreement : public ::testing::Test {
  protected:
-  void TearDown() override { fs::remove_all(dir_); }
-  const fs::path dir_ = scratch(::testing::UnitTest::GetInstance()->current_test_info()->name());
+  const hsig::test::TempDir scratch_{std::string("hsig_verified_") +
+                                     ::testing::UnitTest::GetInstance()->current_test_info()->name()};
+  const fs::path& dir_ = scratch_.path;
   const std::vector<Route> all_{std::begin(kRoutes), std::end(kRoutes)};
 };
 
@@ -533,7 +527,8 @@ TEST(ClassifyPath, EveryListedPathHasItsClassOnEveryMapKind) {
 // so every route gives the same classes, and each is re-checked (raw signature from the path and that closure,
 // class modulo Q).
 TEST(VerifiedClasses, CollapsedRegionOfTwoComponentsAgreesOnEveryRoute) {
-  const fs::path dir = scratch("collapse");
+  const hsig::test::TempDir scratch("hsig_verified_collapse");
+  const fs::path& dir = scratch.path;
   PlanRequest base = ring_scene(dir);
   std::vector<std::vector<int>> in;
   for (int z : {14, 15}) {
@@ -567,6 +562,5 @@ TEST(VerifiedClasses, CollapsedRegionOfTwoComponentsAgreesOnEveryRoute) {
       EXPECT_EQ(determined(r), determined(*first)) << tag;
     }
   }
-  fs::remove_all(dir);
 }
 

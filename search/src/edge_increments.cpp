@@ -98,7 +98,6 @@ void EdgeIncrements::fan(const double* centre, const double* const* targets, int
 
 SparseSignature EdgeIncrements::polyline(const Eigen::MatrixXd& points) const {
   SparseSignature sum;
-  if (components_ == 0) return sum;  // nothing to cross
   for (Eigen::Index i = 0; i + 1 < points.cols(); ++i) {
     const Eigen::VectorXd a = points.col(i), b = points.col(i + 1);
     if (a == b) continue;

@@ -922,6 +922,18 @@ void grid_classes(PlanResult& out, const search::SearchResult<std::uint32_t>& sr
   }
 }
 
+// What a grid-like result says of its map, whatever runs on it (a search, or --classify-path).
+void describe_grid(PlanResult& out, MapKind kind, const PlanRequest& r, std::shared_ptr<const kernel::GridND> grid,
+                   const kernel::Chain& skeleton) {
+  out.kind = kind;
+  out.map = r.map;
+  out.shape = grid->shape;
+  out.dimension = grid->dims();
+  out.obstacles = skeleton.components.size();
+  out.grid = std::move(grid);
+  out.skeleton = std::make_shared<const kernel::Chain>(skeleton);
+}
+
 PlanResult plan_nd(const PlanRequest& r) {
   kernel::GridND read = io::read_grid_json(r.map);
   PlanResult out;
@@ -930,14 +942,8 @@ PlanResult plan_nd(const PlanRequest& r) {
   auto grid = std::make_shared<const kernel::GridND>(std::move(read));
   const int D = grid->dims();
   const kernel::Chain skeleton = grid_skeleton_for(r, *grid, "grid", out);
+  describe_grid(out, MapKind::GridND, r, grid, skeleton);
   if (!r.classify_path.empty()) {
-    out.kind = MapKind::GridND;
-    out.map = r.map;
-    out.shape = grid->shape;
-    out.dimension = D;
-    out.obstacles = skeleton.components.size();
-    out.grid = grid;
-    out.skeleton = std::make_shared<const kernel::Chain>(skeleton);
     classify_cells(out, r, grid->shape, 1.0);
     return out;
   }
@@ -964,16 +970,9 @@ PlanResult plan_nd(const PlanRequest& r) {
   if (!r.target_path.empty() &&
       (target_path.size() < 2 || target_path.front() != grid->index(start) || target_path.back() != grid->index(goal)))
     throw OptionError("--target-path", "must run from --start to --goal");
-  out.kind = MapKind::GridND;
-  out.map = r.map;
-  out.shape = grid->shape;
-  out.dimension = D;
   out.connectivity = chebyshev ? full : 2 * D;
   out.start.assign(start.begin(), start.end());
   out.goal.assign(goal.begin(), goal.end());
-  out.obstacles = skeleton.components.size();
-  out.grid = grid;
-  out.skeleton = std::make_shared<const kernel::Chain>(skeleton);
   if (!r.collapse.empty()) {
     const kernel::GridND mask = io::read_grid_json(r.collapse);
     if (mask.shape != grid->shape)
@@ -1028,14 +1027,8 @@ PlanResult plan_time(const PlanRequest& r) {
   const int D = grid->dims();
   PlanResult out;
   const kernel::Chain skeleton = grid_skeleton_for(r, *grid, "space-time grid", out);
+  describe_grid(out, MapKind::TimeGrid, r, grid, skeleton);
   if (!r.classify_path.empty()) {
-    out.kind = MapKind::TimeGrid;
-    out.map = r.map;
-    out.shape = grid->shape;
-    out.dimension = D;
-    out.obstacles = skeleton.components.size();
-    out.grid = grid;
-    out.skeleton = std::make_shared<const kernel::Chain>(skeleton);
     for (std::size_t i = 0; i + 1 < r.classify_path.size(); ++i)
       if (r.classify_path[i].size() == static_cast<std::size_t>(D) &&
           r.classify_path[i + 1].back() != r.classify_path[i].back() + 1)
@@ -1056,16 +1049,9 @@ PlanResult plan_time(const PlanRequest& r) {
   const auto ss =
       search::lifted_astar_time(grid, skeleton, time_cost, start, goal, make_query(r, skeleton.components.size()),
                                 r.bounds, base_options(r), progress_visitor(r));
-  out.kind = MapKind::TimeGrid;
-  out.map = r.map;
-  out.shape = grid->shape;
-  out.dimension = D;
   out.time_cost = time_cost;
   out.start.assign(start.begin(), start.end());
   out.goal.assign(goal.begin(), goal.end());
-  out.obstacles = skeleton.components.size();
-  out.grid = grid;
-  out.skeleton = std::make_shared<const kernel::Chain>(skeleton);
   grid_classes(out, ss.result, *ss.space, skeleton, r.phi);
   copy_frame(out, r, ss);
   for (auto& c : out.classes) c.arrival_step = static_cast<int>(c.path.back().back());
@@ -1098,16 +1084,16 @@ PlanResult plan_roadmap(const PlanRequest& r) {
   if (r.skeleton.empty())
     throw OptionError("--skeleton", r.map + ": a roadmap carries no obstacles to extract a skeleton from: give one");
   const kernel::Chain skeleton = read_skeleton_file(r, map->dimension, "roadmap");
+  PlanResult out;
+  out.kind = MapKind::Roadmap;
+  out.map = r.map;
+  out.dimension = map->dimension;
+  out.roadmap_vertices = map->vertex_count();
+  out.roadmap_edges = map->edges.size();
+  out.obstacles = skeleton.components.size();
+  out.roadmap = map;
+  out.skeleton = std::make_shared<const kernel::Chain>(skeleton);
   if (!r.classify_path.empty()) {
-    PlanResult out;
-    out.kind = MapKind::Roadmap;
-    out.map = r.map;
-    out.dimension = map->dimension;
-    out.roadmap_vertices = map->vertex_count();
-    out.roadmap_edges = map->edges.size();
-    out.obstacles = skeleton.components.size();
-    out.roadmap = map;
-    out.skeleton = std::make_shared<const kernel::Chain>(skeleton);
     std::vector<std::vector<double>> points;
     std::vector<std::uint32_t> ids;
     for (const auto& c : r.classify_path) {
@@ -1170,19 +1156,10 @@ PlanResult plan_roadmap(const PlanRequest& r) {
     ss = search::lifted_astar_roadmap(map, skeleton, s, g, make_query(r, skeleton.components.size()), r.bounds,
                                       base_options(r), progress_visitor(r), prepare);
   }
-  PlanResult out;
-  out.kind = MapKind::Roadmap;
-  out.map = r.map;
-  out.dimension = map->dimension;
   out.start_vertex = s;
   out.goal_vertex = g;
   out.start = std::vector<double>(map->coords.col(s).data(), map->coords.col(s).data() + map->dimension);
   out.goal = std::vector<double>(map->coords.col(g).data(), map->coords.col(g).data() + map->dimension);
-  out.roadmap_vertices = map->vertex_count();
-  out.roadmap_edges = map->edges.size();
-  out.obstacles = skeleton.components.size();
-  out.roadmap = map;
-  out.skeleton = std::make_shared<const kernel::Chain>(skeleton);
   for (const auto& c : ss.result.classes) {
     PlanClass pc;
     pc.rank = c.rank;
@@ -1214,15 +1191,15 @@ PlanResult world_grid_search(const PlanRequest& r, std::shared_ptr<const kernel:
                              const kernel::Chain& skeleton, const std::array<double, 3>& origin, double resolution,
                              MapKind kind, PlanResult out, const std::function<std::string(std::size_t)>& why_blocked) {
   const std::string what = kind == MapKind::MeshScene ? "the workspace" : "the map " + r.map;
+  out.kind = kind;
+  out.shape = grid->shape;
+  out.dimension = 3;
+  out.resolution = resolution;
+  out.origin = {origin[0], origin[1], origin[2]};
+  out.obstacles = skeleton.components.size();
+  out.grid = grid;
+  out.skeleton = std::make_shared<const kernel::Chain>(skeleton);
   if (!r.classify_path.empty()) {
-    out.kind = kind;
-    out.shape = grid->shape;
-    out.dimension = 3;
-    out.resolution = resolution;
-    out.origin = {origin[0], origin[1], origin[2]};
-    out.obstacles = skeleton.components.size();
-    out.grid = grid;
-    out.skeleton = std::make_shared<const kernel::Chain>(skeleton);
     std::vector<std::vector<double>> points;
     for (const auto& w : r.classify_path) {
       if (w.size() != 3) throw OptionError("--classify-path", "points of " + what + " are x,y,z in world coordinates");
@@ -1256,17 +1233,9 @@ PlanResult world_grid_search(const PlanRequest& r, std::shared_ptr<const kernel:
   const auto ss = search::lifted_astar_grid(grid, skeleton, chebyshev, resolution, start, goal,
                                             make_query(r, skeleton.components.size()), r.bounds,
                                             grid_options(r, grid->size(), out), progress_visitor(r));
-  out.kind = kind;
-  out.shape = grid->shape;
-  out.dimension = 3;
-  out.resolution = resolution;
-  out.origin = {origin[0], origin[1], origin[2]};
   out.connectivity = chebyshev ? full : 6;
   out.start.assign(start.begin(), start.end());
   out.goal.assign(goal.begin(), goal.end());
-  out.obstacles = skeleton.components.size();
-  out.grid = grid;
-  out.skeleton = std::make_shared<const kernel::Chain>(skeleton);
   grid_classes(out, ss.result, *ss.space, skeleton, r.phi);
   copy_frame(out, r, ss);
   for (auto& c : out.classes)
