@@ -3,6 +3,7 @@
 // repeat (/proc/self/mem), coincident loops for Barnes-Hut, a --target that every --block forbids, and a search
 // for a class it cannot reach, which ends on its memory bound.
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <array>
@@ -12,6 +13,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "cli_support.hpp"
@@ -388,4 +390,37 @@ TEST(HostileInputs, MeshesBeyondAssimpsFloatsSaySo) {
   expect_refused(run_cli("skeleton " + (d / "big.off").string()), {"big.off", "32-bit floats", "3.4e38"}, "1e150");
   for (const std::string name : {"tiny.off", "far.off"})
     expect_refused(run_cli("skeleton " + (d / name).string()), {name, "32-bit floats"}, name);
+}
+
+// A mesh is read once, by the command, and handed to assimp as bytes: a valid OFF through a FIFO (as a process
+// substitution gives it) reads like the file, and a side file that is not a regular file (an OBJ's mtllib, a glTF
+// buffer that is a FIFO nobody writes) is refused at once, naming it, instead of blocking the import.
+TEST(HostileInputs, MeshesThroughFifosAreReadOnceAndSideFilesMustBeRegular) {
+  const hsig::test::TempDir scratch("hsig_hostile_fifo");
+  const std::string formats = std::string(HSIG_SOURCE_DIR) + "/data/formats/";
+  const auto direct = run_cli("skeleton " + formats + "torus.off --json " + scratch / "direct.json");
+  ASSERT_EQ(direct.status, 0) << direct.err;
+  ASSERT_EQ(::mkfifo((scratch / "torus.off").c_str(), 0600), 0);
+  std::thread writer([&] {
+    std::ofstream(scratch / "torus.off", std::ios::binary) << hsig::test::slurp(formats + "torus.off");
+  });
+  const auto piped = run_cli("skeleton " + scratch / "torus.off" + " --json " + scratch / "piped.json");
+  writer.join();
+  EXPECT_EQ(piped.status, 0) << piped.err;
+  const json a = json::parse(hsig::test::slurp(scratch / "direct.json"));
+  const json b = json::parse(hsig::test::slurp(scratch / "piped.json"));
+  EXPECT_EQ(a["components"].size(), b["components"].size());
+  EXPECT_EQ(a, b) << "the skeleton of the FIFO's bytes is the file's";
+
+  ASSERT_EQ(::mkfifo((scratch / "side.mtl").c_str(), 0600), 0);
+  std::ofstream(scratch / "m.obj") << "mtllib side.mtl\n" << hsig::test::slurp(formats + "torus.obj");
+  expect_refused(run_cli("skeleton " + scratch / "m.obj"), {"m.obj", "side.mtl", "not a regular file"}, "mtllib");
+  ASSERT_EQ(::mkfifo((scratch / "buf.bin").c_str(), 0600), 0);
+  std::string gltf = hsig::test::slurp(formats + "torus.gltf");
+  const auto uri = gltf.find("\"data:application/octet-stream;base64,");
+  ASSERT_NE(uri, std::string::npos);
+  gltf.replace(uri, gltf.find('"', uri + 1) + 1 - uri, "\"buf.bin\"");
+  std::ofstream(scratch / "side.gltf") << gltf;
+  expect_refused(run_cli("skeleton " + scratch / "side.gltf"), {"side.gltf", "buf.bin", "not a regular file"},
+                 "glTF buffer");
 }

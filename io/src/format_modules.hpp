@@ -15,7 +15,7 @@
 namespace hsig::io::detail {
 
 /// Bumped whenever a table below changes, so that a module of another build is refused instead of misread.
-constexpr int kFormatModuleAbi = 1;
+constexpr int kFormatModuleAbi = 2;
 
 /// The most vertices and triangles a mesh file may hold (checked by the child and again by the parent).
 constexpr std::uint64_t kMaxMeshVertices = std::uint64_t{1} << 28;
@@ -26,8 +26,9 @@ struct MeshModule {
   int abi;
   /// True when assimp has an importer for the extension ".obj", ".stl", ...
   bool (*extension_supported)(const char* extension);
-  /// In the child: imports `path` and writes status, counts, coordinates and indices to `fd`; does not return.
-  void (*import_in_child)(const char* path, int fd, std::size_t memory_limit_bytes);
+  /// In the child: imports the mesh `path`, whose bytes the parent read (`bytes`), and writes status, counts,
+  /// coordinates and indices to `fd`.
+  void (*import_in_child)(const char* path, const std::string& bytes, int fd, std::size_t memory_limit_bytes);
 };
 
 /// What the OctoMap reader's child is given: the file's bytes, the header hsig checked, and the options.

@@ -1,7 +1,5 @@
 // Reading mesh files with assimp (its module, modules/assimp_module.cpp) in a child process, and writing OFF / OBJ /
 // PLY / STL.
-#include <sys/stat.h>
-
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
@@ -24,14 +22,28 @@ using kernel::InputError;
 
 kernel::TriangleMesh read_triangle_soup(const std::string& path, std::size_t* other_primitives,
                                         const MeshReadOptions& opt) {
-  {
-    detail::InputFile check(path, true);  // exists, is not a directory, not beyond the size limit
-    if (check.regular() && check.size() == 0) throw InputError(path + ": the file is empty");
-  }
-  const auto dot = path.rfind('.');
   const detail::MeshModule& assimp = detail::mesh_module();
-  if (dot == std::string::npos || !assimp.extension_supported(path.substr(dot).c_str()))
-    throw InputError(path + ": not a mesh format assimp reads (by its extension)");
+  // Read once, here: the child imports these bytes, so that a FIFO or a process substitution is not opened twice.
+  std::string bytes, import_name = path;
+  {
+    detail::InputFile in(path, true);  // exists, is not a directory, not beyond the size limit
+    // A file is read by its extension's importer; a stream (a pipe, /dev/fd/N) has none and is recognised by
+    // its first bytes, as assimp's importers check them.
+    const auto dot = path.rfind('.');
+    const bool known = dot != std::string::npos && path.find('/', dot) == std::string::npos &&
+                       assimp.extension_supported(path.substr(dot).c_str());
+    if (in.regular() && !known) throw InputError(path + ": not a mesh format assimp reads (by its extension)");
+    const auto limit = static_cast<std::size_t>(std::min<std::uint64_t>(detail::kMaxFileBytes, opt.memory_limit_bytes));
+    bytes = in.read_all(limit, [&](const std::string& first) {
+      // A device that gives only NUL bytes (/dev/zero) is no mesh: refused at its first block, not at the limit.
+      if (!in.regular() && first.find_first_not_of('\0') == std::string::npos)
+        throw InputError(path + ": not a mesh (its first " + std::to_string(first.size()) + " bytes are all zero)");
+    });
+    // assimp's binary glTF importer recognises no content without the extension: a stream that starts with the
+    // GLB magic is imported under the name "<path>.glb".
+    if (!known && bytes.compare(0, 4, "glTF") == 0) import_name = path + ".glb";
+    if (bytes.empty()) throw InputError(path + ": the file is empty");
+  }
   kernel::TriangleMesh mesh;
   std::string error;
   std::uint8_t status = 2;
@@ -72,12 +84,11 @@ kernel::TriangleMesh read_triangle_soup(const std::string& path, std::size_t* ot
     if (other_primitives) *other_primitives = static_cast<std::size_t>(other);
     return true;
   };
-  struct stat st {};
-  const double mib = ::stat(path.c_str(), &st) == 0 && S_ISREG(st.st_mode) ? st.st_size / 1048576.0 : 1e9;
+  const double mib = static_cast<double>(bytes.size()) / 1048576.0;
   const double seconds = std::min(opt.time_limit_seconds, 10.0 + mib / 4);
-  const std::string why =
-      detail::run_in_child([&](int fd) { assimp.import_in_child(path.c_str(), fd, opt.memory_limit_bytes); }, receive,
-                           {opt.memory_limit_bytes, seconds});
+  const std::string why = detail::run_in_child(
+      [&](int fd) { assimp.import_in_child(import_name.c_str(), bytes, fd, opt.memory_limit_bytes); }, receive,
+      {opt.memory_limit_bytes, seconds});
   if (!why.empty()) throw InputError(path + ": the mesh reader (assimp) " + why);
   if (status == 1) throw InputError(path + ": " + error);
   for (Eigen::Index v = 0; v < mesh.vertices.cols(); ++v)

@@ -1,8 +1,12 @@
 // The assimp module (format_modules.hpp): assimp's importer, run in the mesh reader's child process.  Only this
 // file links assimp, so that programs load it when they first read a mesh file, not at start.
+#include <assimp/DefaultIOSystem.h>
+#include <assimp/Importer.hpp>
+#include <assimp/MemoryIOWrapper.h>
 #include <assimp/cimport.h>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cstring>
@@ -27,14 +31,47 @@ void on_assimp_log(const char* message, char*) {
   }
 }
 
+// The files assimp may open: the mesh itself from the bytes the parent read (so that a FIFO or a process
+// substitution is read once, by the parent), and side files (an OBJ's mtllib, a glTF's buffers and images) only
+// when they are regular files — a FIFO or a device named by a model would block the import or read without end.
+class MeshFiles : public Assimp::DefaultIOSystem {
+ public:
+  MeshFiles(const char* path, const std::string& bytes) : path_(path), bytes_(bytes) {}
+  bool Exists(const char* file) const override { return file == path_ || regular(file); }
+  Assimp::IOStream* Open(const char* file, const char* mode) override {
+    if (file == path_)
+      return new Assimp::MemoryIOStream(reinterpret_cast<const std::uint8_t*>(bytes_.data()), bytes_.size());
+    if (!regular(file)) {
+      struct stat st {};
+      if (::stat(file, &st) == 0 && refused.empty()) refused = file;
+      return nullptr;
+    }
+    return Assimp::DefaultIOSystem::Open(file, mode);
+  }
+  std::string refused;  ///< the first side file that exists but was not opened, for the message
+
+ private:
+  static bool regular(const char* file) {
+    struct stat st {};
+    return ::stat(file, &st) == 0 && S_ISREG(st.st_mode);
+  }
+  std::string path_;
+  const std::string& bytes_;
+};
+
 // The child (detail::run_in_child): import, then send status, counts, coordinates and indices down the pipe.
-void import_in_child(const char* path, int fd, std::size_t memory_limit_bytes) {
+void import_in_child(const char* path, const std::string& bytes, int fd, std::size_t memory_limit_bytes) {
   const unsigned flags = aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_PreTransformVertices |
                          aiProcess_SortByPType | aiProcess_ValidateDataStructure;
   aiLogStream log{on_assimp_log, nullptr};
   aiAttachLogStream(&log);
-  const aiScene* scene = aiImportFile(path, flags);
+  Assimp::Importer importer;
+  auto* files = new MeshFiles(path, bytes);
+  importer.SetIOHandler(files);  // the importer owns it
+  const aiScene* scene = importer.ReadFile(path, flags);
   auto fail = [&](std::string why) {
+    if (!files->refused.empty())
+      why += " (" + files->refused + " is not a regular file: side files are read only when they are)";
     // In hsig's words: assimp passes the C++ library's own texts through (an AMF index past its array surfaces as
     // "vector::_M_range_check ..."), and a reason longer than the parent reads would be lost whole.
     if (why.find("_M_range_check") != std::string::npos || why.find("out_of_range") != std::string::npos)
@@ -48,7 +85,7 @@ void import_in_child(const char* path, int fd, std::size_t memory_limit_bytes) {
     ::_exit(0);  // the child ends here (the parent reads the reason)
   };
   if (!scene) {
-    const std::string why = aiGetErrorString();
+    const std::string why = importer.GetErrorString();
     if (why.find("bad_alloc") != std::string::npos)
       fail("the importer ran out of its memory limit (" + std::to_string(memory_limit_bytes >> 20) +
            " MiB): the file declares more than it holds, or is too large");
@@ -86,7 +123,6 @@ void import_in_child(const char* path, int fd, std::size_t memory_limit_bytes) {
     }
     base += mesh->mNumVertices;
   }
-  aiReleaseImport(scene);
 }
 
 bool extension_supported(const char* extension) { return aiIsExtensionSupported(extension) == AI_TRUE; }
