@@ -5,16 +5,19 @@ Each case runs `hsig` once, in a scratch folder, under a time limit and an addre
   crash      killed by a signal, an exit status outside 0-3, or sanitizer / std::terminate text
   hang       still running at the time limit
   bad-exit-0 exit 0 on input the case knows is invalid
+  refused-valid  a failed run on input the case knows is valid (a mesh through a FIFO)
   partial    a failed run (exit != 0) that left one of the outputs it named
   raw        a message in a library's words (std:: / boost:: / libpng function names, what():)
   unnamed    exit 2 whose message names neither the input file nor the option the case is about
   ok         everything else
 Shapes: generator sizes; read errors (/proc/self/mem); coincident loops and curves; contradictory --target and
 --block; Graphviz numerals; GraphML ids and parallel edges; truncated OctoMaps; time grids; scenario selections;
-outputs to failing devices and empty names; oversized grids; /dev/zero as input; byte mutations of every example
-file in data/formats and of the search data.
+outputs to failing devices and empty names; oversized grids; /dev/zero as input; large maps (PNGs up to 16384^2)
+and GraphML roadmaps (up to 1.5 M nodes); meshes through FIFOs and side files that are FIFOs; byte mutations of
+every example file in data/formats and of the search data.
 
 Usage: scripts/hostile-campaign.py [--hsig build/hsig] [--cases 2000] [--seed 1] [--timeout 20] [--cap-gib 4]
+       [--only SHAPE,...] [--keep DIR]
 Prints one line per failing case and a summary; exits 1 when any case is not ok.
 """
 import argparse
@@ -44,14 +47,46 @@ class Case:
         self.files = files or {}  # name -> bytes, written into the scratch folder first
 
 
-def write_files(folder, files):
+def feed_fifo(path, data, deadline):
+    """Writes `data` into the FIFO at `path` once a reader opens it (gives up at `deadline`)."""
+    import errno
+    import time
+    while time.time() < deadline:
+        try:
+            fd = os.open(path, os.O_WRONLY | os.O_NONBLOCK)
+        except OSError as e:
+            if e.errno != errno.ENXIO:
+                return
+            time.sleep(0.01)
+            continue
+        os.set_blocking(fd, True)
+        try:
+            os.write(fd, data)
+        except OSError:
+            pass
+        os.close(fd)
+        return
+
+
+def write_files(folder, files, deadline=None):
+    import threading
+    import time
+    writers = []
     for name, data in files.items():
         path = os.path.join(folder, name)
         if isinstance(data, tuple) and data[0] == "symlink":
             os.symlink(data[1], path)
+        elif isinstance(data, tuple) and data[0] == "fifo":
+            # ("fifo", bytes): fed once a reader opens it; ("fifo", None): nobody writes, opening it to read blocks.
+            os.mkfifo(path)
+            if data[1] is not None:
+                t = threading.Thread(target=feed_fifo, args=(path, data[1], deadline or time.time() + 20), daemon=True)
+                t.start()
+                writers.append(t)
         else:
             with open(path, "wb") as f:
                 f.write(data)
+    return writers
 
 
 # ---- shapes ------------------------------------------------------------------------------------------------------
@@ -253,6 +288,84 @@ def dev_zero(rng):
     return Case(args, True, [name], files={name: ("symlink", "/dev/zero")})
 
 
+def png_bytes(width, height, rows):
+    import zlib
+
+    def chunk(kind, data):
+        return struct.pack(">I", len(data)) + kind + data + struct.pack(">I", zlib.crc32(kind + data) & 0xFFFFFFFF)
+    raw = zlib.compress(b"".join(b"\0" + r for r in rows), 6)
+    return (b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", struct.pack(">IIBBBBB", width, height, 8, 0, 0, 0, 0)) +
+            chunk(b"IDAT", raw) + chunk(b"IEND", b""))
+
+
+def large_maps(rng, cache={}):
+    side = rng.choice([2048, 4096, 8192, 16384])
+    if side not in cache:
+        free = b"\xff" * side
+        block = bytearray(free)
+        a, b = side // 4, side // 4 + side // 64
+        block[a:b] = b"\0" * (b - a)
+        block[3 * a:3 * a + b - a] = b"\0" * (b - a)
+        rows = [bytes(block) if (a <= y < b or 3 * a <= y < 3 * a + b - a) else free for y in range(side)]
+        cache[side] = png_bytes(side, side, rows)
+    g = "%d,%d" % (side - 1, side - 1)
+    args = rng.choice([["plan", "--map", "big.png", "--start", "0,0", "--goal", g, "--json", "out.json"],
+                       ["plan", "--map", "big.png", "--start", "0,0", "--goal", g, "-k", "3", "--heuristic", "octile",
+                        "--json", "out.json"],
+                       ["skeleton", "big.png", "--json", "out.json"]])
+    case = Case(args, False, ["big.png", "--max-memory", "--max-skeleton-cells"], [], {"big.png": cache[side]})
+    return case
+
+
+def graphml_text(n, rng):
+    side = max(2, int(math.sqrt(n)))
+    out = ['<?xml version="1.0"?>\n<graphml><key id="x" for="node" attr.name="x"/><key id="y" for="node" '
+           'attr.name="y"/>\n<graph edgedefault="undirected">\n']
+    for j in range(side):
+        out.append("".join('<node id="n%d"><data key="x">%d.25</data><data key="y">%d.5</data></node>\n' %
+                           (j * side + i, i, j) for i in range(side)))
+    for j in range(side):
+        out.append("".join('<edge source="n%d" target="n%d"/>\n' % (j * side + i, j * side + i + 1)
+                           for i in range(side - 1)))
+    out.append("</graph></graphml>\n")
+    return "".join(out).encode()
+
+
+def large_graphml(rng, cache={}):
+    n = rng.choice([10000, 200000, 1500000])
+    if n not in cache:
+        cache[n] = graphml_text(n, rng)
+    data = cache[n]
+    invalid = False
+    if rng.random() < 0.3:  # a defect near the end of a large file
+        cut = data.rfind(b"<edge ")
+        data = data[:cut] + b'<edge source="n0" target="nowhere"/>' + data[cut:]
+        invalid = True
+    pts = b'{"dimension": 2, "components": [{"name": "p", "vertices": [[3.7, 3.1]], "simplices": [[0]]}]}'
+    return Case(["plan", "--map", "r.graphml", "--skeleton", "p.json", "--start", "0.25,0.5", "--goal", "10.25,0.5",
+                 "--json", "out.json"], invalid, ["r.graphml"], ["out.json"] if invalid else [],
+                {"r.graphml": data, "p.json": pts})
+
+
+def fifo_meshes(rng):
+    name = rng.choice(["torus.off", "torus.obj", "torus.ply", "torus.stl", "torus.glb", "torus.gltf"])
+    data = open(os.path.join(DATA, "formats", name), "rb").read()
+    kind = rng.choice(["mesh", "mtllib", "buffer"])
+    if kind == "mesh":
+        stream = rng.choice([name, "stream"])  # a FIFO with its extension, or a nameless stream as <(...) gives
+        case = Case(["skeleton", stream, "--json", "out.json"], False, [stream], [], {stream: ("fifo", data)})
+        case.must_succeed = True  # the file's own mesh, only through a FIFO
+        return case
+    if kind == "mtllib":
+        text = b"mtllib side.mtl\n" + open(os.path.join(DATA, "formats", "torus.obj"), "rb").read()
+        return Case(["skeleton", "m.obj", "--json", "out.json"], True, ["side.mtl"], ["out.json"],
+                    {"m.obj": text, "side.mtl": ("fifo", None)})
+    text = open(os.path.join(DATA, "formats", "torus.gltf"), "rb").read()
+    text = re.sub(rb'"uri": "data:[^"]*"', b'"uri": "buf.bin"', text)
+    return Case(["skeleton", "side.gltf", "--json", "out.json"], True, ["buf.bin"], ["out.json"],
+                {"side.gltf": text, "buf.bin": ("fifo", None)})
+
+
 def mutations(rng, cache={}):
     if "files" not in cache:
         files = []
@@ -297,14 +410,15 @@ def mutations(rng, cache={}):
 SHAPES = [(generator_sizes, 100), (read_errors, 150), (coincident_loops, 120), (coincident_curves, 60),
           (target_block, 100), (graphviz_numerals, 150), (graphml_defects, 120), (truncated_octomap, 150),
           (time_grids, 150), (scenario_ranges, 100), (outputs, 150), (oversized_grids, 100), (dev_zero, 80),
-          (mutations, 800)]
+          (large_maps, 40), (large_graphml, 30), (fifo_meshes, 80), (mutations, 800)]
 
 
 def run_case(hsig, case, timeout, cap, keep=None):
     folder = tempfile.mkdtemp(prefix="hsig-campaign-")
     verdict = "ok"
     try:
-        write_files(folder, case.files)
+        import time
+        write_files(folder, case.files, time.time() + timeout)
 
         def limits():
             resource.setrlimit(resource.RLIMIT_AS, (cap, cap))
@@ -319,6 +433,8 @@ def run_case(hsig, case, timeout, cap, keep=None):
             return "crash", err, p.returncode
         if p.returncode == 0 and case.invalid:
             return "bad-exit-0", err, 0
+        if p.returncode != 0 and getattr(case, "must_succeed", False):
+            return "refused-valid", err, p.returncode
         if p.returncode != 0:
             left = [o for o in case.outputs if o and os.path.exists(os.path.join(folder, o))]
             if left:
@@ -346,13 +462,21 @@ def main():
     ap.add_argument("--timeout", type=float, default=20)
     ap.add_argument("--cap-gib", type=float, default=4)
     ap.add_argument("--keep", help="copy each failing case's folder (its files and command.txt) into this folder")
+    ap.add_argument("--only", help="comma-separated shape names (e.g. large_maps,fifo_meshes): run only these")
     a = ap.parse_args()
     rng = random.Random(a.seed)
-    total_weight = sum(w for _, w in SHAPES)
+    shapes = SHAPES
+    if a.only:
+        wanted = set(a.only.split(","))
+        unknown = wanted - {f.__name__ for f, _ in SHAPES}
+        if unknown:
+            ap.error("unknown shapes: " + ", ".join(sorted(unknown)))
+        shapes = [(f, w) for f, w in SHAPES if f.__name__ in wanted]
+    total_weight = sum(w for _, w in shapes)
     counts, failures = {}, []
     for i in range(a.cases):
         r = rng.uniform(0, total_weight)
-        for shape, w in SHAPES:
+        for shape, w in shapes:
             r -= w
             if r <= 0:
                 break

@@ -4,7 +4,7 @@
 set -euo pipefail
 packages=(build-essential cmake
           libcgal-dev libgmp-dev libmpfr-dev libeigen3-dev libboost-graph-dev libgsl-dev
-          nlohmann-json3-dev libpng-dev libyaml-cpp-dev libphat-dev libgudhi-dev libassimp-dev
+          nlohmann-json3-dev libpng-dev libexpat1-dev libyaml-cpp-dev libphat-dev libgudhi-dev libassimp-dev
           libcli11-dev libgtest-dev libbenchmark-dev liboctomap-dev
           python3 python3-jsonschema doxygen)
 missing=()

@@ -28,7 +28,7 @@ add_executable(hsig_tests
   test_verified_classes.cpp
   test_hostile_inputs.cpp)
 find_package(assimp REQUIRED)
-target_link_libraries(hsig_tests PRIVATE hsig::tasks GTest::gtest_main assimp::assimp hsig_build_flags)
+target_link_libraries(hsig_tests PRIVATE hsig::tasks GTest::gtest_main assimp::assimp Boost::graph hsig_build_flags)
 target_compile_definitions(hsig_tests PRIVATE
   HSIG_BINARY="$<TARGET_FILE:hsig>"
   HSIG_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

@@ -11,8 +11,16 @@
 #include <nlohmann/json.hpp>
 #include <set>
 
+#include <boost/graph/adjacency_list.hpp>
+#include <boost/graph/graphml.hpp>
+#include <regex>
+#include <sstream>
+#include <tuple>
+
 #include "cli_support.hpp"
 #include "hsig/io/octomap.hpp"
+#include "hsig/io/roadmap_graph.hpp"
+#include "hsig/kernel/errors.hpp"
 
 namespace {
 
@@ -272,3 +280,103 @@ TEST(Formats, EveryExampleIsUsedAndListed) {
 }
 
 }  // namespace
+
+// The streaming GraphML reader against Boost's document reader (an independent parser): the shipped roadmaps and a
+// file that uses what GraphML allows — key defaults, for="all" keys, a namespace prefix, an edge that names a node
+// defined after it, a comment — give the same vertices, coordinates and edges.  What a roadmap cannot be is
+// refused, naming the file and the line.
+TEST(Formats, StreamedGraphmlIsBoostsReading) {
+  struct V {
+    double x = -1, y = -1, collapse = -1;
+  };
+  struct E {
+    double weight = -1;
+  };
+  using G = boost::adjacency_list<boost::vecS, boost::vecS, boost::undirectedS, V, E>;
+  auto boost_read = [](const std::string& text) {
+    G g;
+    boost::dynamic_properties dp(boost::ignore_other_properties);
+    dp.property("x", boost::get(&V::x, g));
+    dp.property("y", boost::get(&V::y, g));
+    dp.property("collapse", boost::get(&V::collapse, g));
+    dp.property("weight", boost::get(&E::weight, g));
+    std::istringstream in(text);
+    boost::read_graphml(in, g, dp);
+    return g;
+  };
+  const hsig::test::TempDir d("hsig_graphml_stream");
+  const std::string general = R"(<?xml version="1.0"?>
+<g:graphml xmlns:g="http://graphml.graphdrawing.org/xmlns">
+<g:key id="kx" for="all" attr.name="x" attr.type="double"/>
+<g:key id="ky" for="node" attr.name="y" attr.type="double"><g:default>7.5</g:default></g:key>
+<g:key id="kw" for="edge" attr.name="weight" attr.type="double"><g:default>2</g:default></g:key>
+<g:key id="kc" for="node" attr.name="label" attr.type="string"/>
+<g:graph edgedefault="undirected">
+<!-- <g:node id="commented"/> -->
+<g:node id="a"><g:data key="kx">0</g:data><g:data key="ky">1</g:data><g:data key="kc">start</g:data></g:node>
+<g:edge source="a" target="c"><g:data key="kw">+3.25</g:data></g:edge>
+<g:node id="b"><g:data key="kx">1e0</g:data></g:node>
+<g:edge source="a" target="b"/>
+<g:node id="c"><g:data key="kx"> 2.5 </g:data><g:data key="ky">-4</g:data></g:node>
+</g:graph></g:graphml>
+)";
+  std::ofstream(d / "general.graphml") << general;
+  for (const std::string& path : {kData + "search/roadmap.graphml", kData + "fuzz/graphml/seed-collapse.graphml",
+                                  d / "general.graphml"}) {
+    SCOPED_TRACE(path);
+    std::string text = hsig::test::slurp(path);
+    ASSERT_FALSE(text.empty());
+    const hsig::kernel::Roadmap ours = hsig::io::read_roadmap(path);
+    // Boost reads the prefixed file only without the prefix, and the edge to a later node only after it.
+    if (path == d / "general.graphml") {
+      text = std::regex_replace(text, std::regex("g:"), "");
+      text = std::regex_replace(text, std::regex(R"(\+3\.25)"), "3.25");
+      text = std::regex_replace(text, std::regex(R"( 2\.5 )"), "2.5");
+    }
+    const G g = boost_read(text);
+    ASSERT_EQ(static_cast<std::size_t>(ours.coords.cols()), boost::num_vertices(g));
+    for (std::size_t v = 0; v < boost::num_vertices(g); ++v) {
+      EXPECT_EQ(ours.coords(0, static_cast<Eigen::Index>(v)), g[v].x) << v;
+      EXPECT_EQ(ours.coords(1, static_cast<Eigen::Index>(v)), g[v].y) << v;
+      if (!ours.collapse.empty()) EXPECT_EQ(ours.collapse[v], g[v].collapse < 0 ? 0 : g[v].collapse) << v;
+    }
+    std::set<std::tuple<std::uint32_t, std::uint32_t, double>> a, b;
+    for (const auto& e : ours.edges) a.insert({std::min(e.a, e.b), std::max(e.a, e.b), e.cost});
+    for (auto [it, end] = boost::edges(g); it != end; ++it) {
+      const auto s = static_cast<std::uint32_t>(boost::source(*it, g)), t = static_cast<std::uint32_t>(boost::target(*it, g));
+      const double len = (ours.coords.col(s) - ours.coords.col(t)).norm();
+      b.insert({std::min(s, t), std::max(s, t), g[*it].weight < 0 ? len : g[*it].weight});
+    }
+    EXPECT_EQ(a, b);
+  }
+  const auto general_map = hsig::io::read_roadmap(d / "general.graphml");
+  EXPECT_EQ(general_map.coords(1, 1), 7.5) << "the key's default";
+  EXPECT_EQ(general_map.edges.size(), 2u);
+
+  const std::string head = R"(<?xml version="1.0"?><graphml><key id="x" for="node" attr.name="x"/>)"
+                           R"(<key id="y" for="node" attr.name="y"/>)";
+  const std::string nodes = R"(<node id="a"><data key="x">0</data><data key="y">0</data></node>)"
+                            R"(<node id="b"><data key="x">1</data><data key="y">0</data></node>)";
+  for (const auto& [body, words] : std::vector<std::pair<std::string, std::vector<std::string>>>{
+           {"<graph edgedefault=\"directed\">" + nodes + "</graph>", {"directed"}},
+           {"<graph>" + nodes + "<edge source=\"a\" target=\"b\" directed=\"true\"/></graph>", {"directed"}},
+           {"<graph>" + nodes + "</graph><graph/>", {"second <graph>"}},
+           {"<graph>" + nodes + "<hyperedge/></graph>", {"hyperedge"}},
+           {"<graph>" + nodes + "<edge source=\"a\" target=\"z\"/></graph>", {"'z'", "does not define"}},
+           {"<graph>" + nodes + "<node id=\"a\"/></graph>", {"'a'", "defined twice"}},
+           {"<graph><node id=\"a\"><data key=\"x\">1.5.2</data></node></graph>", {"'1.5.2'", "not a number"}},
+           {"<graph><node id=\"a\"><data key=\"q\">1</data></node></graph>", {"'q'", "no <key>"}},
+           {"<graph>" + nodes + "<edge source=\"a\" target=\"b\">", {"malformed GraphML"}},
+       }) {
+    // The last case ends inside an open edge: the file stops there.
+    std::ofstream(d / "bad.graphml") << head << body << (body.find("</graph>") == std::string::npos ? "" : "</graphml>");
+    try {
+      hsig::io::read_roadmap(d / "bad.graphml");
+      ADD_FAILURE() << body << ": accepted";
+    } catch (const hsig::kernel::InputError& e) {
+      const std::string m = e.what();
+      EXPECT_NE(m.find("bad.graphml: line "), std::string::npos) << m;
+      for (const auto& w : words) EXPECT_NE(m.find(w), std::string::npos) << body << ": '" << w << "' in " << m;
+    }
+  }
+}

@@ -424,3 +424,29 @@ TEST(HostileInputs, MeshesThroughFifosAreReadOnceAndSideFilesMustBeRegular) {
   expect_refused(run_cli("skeleton " + scratch / "side.gltf"), {"side.gltf", "buf.bin", "not a regular file"},
                  "glTF buffer");
 }
+
+// Memory checked before it is allocated, on 2-D maps: a search whose per-cell tables alone (4 bytes a cell, 12 with
+// the exact heuristic) would not fit --max-memory is refused naming the map and the bound, and the skeleton's cubical
+// check is bounded by --max-skeleton-cells before the map's obstacles are labelled.  The same map within the bounds
+// plans and reduces.
+TEST(HostileInputs, TwoDimensionalMapsCheckTheirPerCellMemoryFirst) {
+  const hsig::test::TempDir scratch("hsig_hostile_percell");
+  const int n = 600;  // 360,000 cells: 1.4 MB of chain heads, 4.3 MB with the exact heuristic
+  std::string pgm = "P5\n" + std::to_string(n) + " " + std::to_string(n) + "\n255\n";
+  for (int y = 0; y < n; ++y)
+    for (int x = 0; x < n; ++x) pgm += (std::abs(x - 300) < 20 && std::abs(y - 300) < 20) ? '\0' : '\xff';
+  std::ofstream(scratch / "big.pgm", std::ios::binary) << pgm;
+  const std::string plan = "plan --map " + scratch / "big.pgm" + " --start 10,10 --goal 590,590 ";
+  expect_refused(run_cli(plan + "--max-memory 1 --heuristic octile"), {"big.pgm", "--max-memory", "4 bytes a cell"},
+                 "octile, 1 MiB");
+  expect_refused(run_cli(plan + "--max-memory 4"), {"big.pgm", "--max-memory", "12 bytes a cell"}, "exact, 4 MiB");
+  const auto octile = run_cli(plan + "--max-memory 4 --heuristic octile -k 2");
+  EXPECT_EQ(octile.status, 0) << octile.err;
+  const auto exact = run_cli(plan + "--max-memory 64 -k 2");
+  EXPECT_EQ(exact.status, 0) << exact.err;
+  EXPECT_EQ(json::parse(octile.out)["classes"].size(), 2u);
+  expect_refused(run_cli("skeleton " + scratch / "big.pgm" + " --max-skeleton-cells 1000000"),
+                 {"big.pgm", "1442401 cells", "--max-skeleton-cells"}, "skeleton bound");
+  const auto reduced = run_cli("skeleton " + scratch / "big.pgm");
+  EXPECT_EQ(reduced.status, 0) << reduced.err;
+}

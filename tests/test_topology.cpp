@@ -221,3 +221,61 @@ TEST(CubicalHomology, IntegerDeterminantIsExact) {
   s << 1, 2, 2, 4;
   EXPECT_EQ(integer_determinant(s), 0);
 }
+
+// Obstacle components by runs against a flood fill written here (8-adjacency, labels in the row-major order of the
+// components' first cells): the same label on every cell of random grids of every density, speckle and all, and
+// label_at agrees with the cell labels; the component table (size, border, first cell) follows from them.
+TEST(RepresentativePoints, RunLabelsAreTheFloodFillsOnRandomGrids) {
+  std::mt19937 rng(7);
+  for (int trial = 0; trial < 300; ++trial) {
+    Grid2D g;
+    g.width = 1 + static_cast<int>(rng() % 40);
+    g.height = 1 + static_cast<int>(rng() % 40);
+    const double density = (trial % 10) / 10.0 + 0.05;
+    g.occupied.resize(static_cast<std::size_t>(g.width) * g.height);
+    for (auto& c : g.occupied) c = std::uniform_real_distribution<double>(0, 1)(rng) < density;
+    std::vector<int> flood(g.occupied.size(), -1);
+    int n = 0;
+    for (int y = 0; y < g.height; ++y)
+      for (int x = 0; x < g.width; ++x) {
+        if (!g.at(x, y) || flood[static_cast<std::size_t>(y) * g.width + x] >= 0) continue;
+        std::vector<std::pair<int, int>> stack{{x, y}};
+        flood[static_cast<std::size_t>(y) * g.width + x] = n;
+        while (!stack.empty()) {
+          const auto [cx, cy] = stack.back();
+          stack.pop_back();
+          for (int dy = -1; dy <= 1; ++dy)
+            for (int dx = -1; dx <= 1; ++dx)
+              if (g.inside(cx + dx, cy + dy) && g.at(cx + dx, cy + dy) &&
+                  flood[static_cast<std::size_t>(cy + dy) * g.width + cx + dx] < 0) {
+                flood[static_cast<std::size_t>(cy + dy) * g.width + cx + dx] = n;
+                stack.push_back({cx + dx, cy + dy});
+              }
+        }
+        ++n;
+      }
+    int count = -1;
+    EXPECT_EQ(label_obstacles(g, &count), flood) << "trial " << trial;
+    EXPECT_EQ(count, n);
+    const ObstacleRuns runs = obstacle_runs(g);
+    for (int y = 0; y < g.height; ++y)
+      for (int x = 0; x < g.width; ++x)
+        ASSERT_EQ(runs.label_at(x, y), flood[static_cast<std::size_t>(y) * g.width + x]) << x << "," << y;
+    const Obstacles2D obs = obstacles_2d(g, 3);
+    ASSERT_EQ(obs.components.size(), static_cast<std::size_t>(n));
+    std::vector<std::size_t> cells(n, 0);
+    std::vector<bool> border(n, false);
+    for (int y = 0; y < g.height; ++y)
+      for (int x = 0; x < g.width; ++x)
+        if (const int l = flood[static_cast<std::size_t>(y) * g.width + x]; l >= 0) {
+          ++cells[l];
+          if (x == 0 || y == 0 || x == g.width - 1 || y == g.height - 1) border[l] = true;
+        }
+    for (int l = 0; l < n; ++l) {
+      EXPECT_EQ(obs.components[l].cells, cells[l]);
+      EXPECT_EQ(obs.components[l].touches_border, border[l]);
+      EXPECT_EQ(flood[static_cast<std::size_t>(obs.components[l].y) * g.width + obs.components[l].x], l);
+      EXPECT_EQ(obs.components[l].has_point, !border[l] && cells[l] >= 3);
+    }
+  }
+}

@@ -143,24 +143,31 @@ GreyImage read_pgm_image(const std::string& path) {
     if (f.regular() && need > f.remaining())
       throw InputError(path + ": the header claims " + std::to_string(w) + " x " + std::to_string(h) + " pixels (" +
                        std::to_string(need) + " bytes) but only " + std::to_string(f.remaining()) + " bytes follow it");
-    std::string raw;
-    // Read in chunks: from a stream (a FIFO, a device) the buffer grows only with the data that really arrives.
-    std::vector<char> chunk(1 << 16);
-    while (raw.size() < need) {
-      const std::size_t want = static_cast<std::size_t>(std::min<std::uint64_t>(chunk.size(), need - raw.size()));
-      f.stream().read(chunk.data(), static_cast<std::streamsize>(want));
-      const auto got = static_cast<std::size_t>(f.stream().gcount());
-      if (got == 0)
-        throw InputError(path + ": pixel data ends after " + std::to_string(raw.size()) + " of " +
+    // Read and convert in chunks, straight into the pixels: from a stream (a FIFO, a device) the image grows only
+    // with the data that really arrives, and no copy of the raw bytes is held beside it.
+    if (f.regular()) img.pixels.reserve(n);
+    std::vector<char> chunk(std::size_t{1} << 16);
+    while (img.pixels.size() < n) {
+      const std::size_t want =
+          std::min<std::size_t>(chunk.size() / static_cast<std::size_t>(bytes), n - img.pixels.size()) *
+          static_cast<std::size_t>(bytes);
+      std::size_t got = 0;
+      while (got < want) {
+        f.stream().read(chunk.data() + got, static_cast<std::streamsize>(want - got));
+        const auto g = static_cast<std::size_t>(f.stream().gcount());
+        if (g == 0) break;
+        got += g;
+      }
+      if (got < want)
+        throw InputError(path + ": pixel data ends after " +
+                         std::to_string(img.pixels.size() * static_cast<std::size_t>(bytes) + got) + " of " +
                          std::to_string(need) + " bytes");
-      raw.append(chunk.data(), got);
-    }
-    img.pixels.resize(n);
-    for (std::size_t i = 0; i < n; ++i) {
-      const auto* u = reinterpret_cast<const unsigned char*>(raw.data());
-      const int v = bytes == 2 ? (u[2 * i] << 8 | u[2 * i + 1]) : u[i];
-      if (v > maxval) throw InputError(path + ": pixel " + std::to_string(i) + " exceeds maxval");
-      img.pixels[i] = static_cast<std::uint8_t>(std::lround(255.0 * v / maxval));
+      const auto* u = reinterpret_cast<const unsigned char*>(chunk.data());
+      for (std::size_t j = 0; j < want / static_cast<std::size_t>(bytes); ++j) {
+        const int v = bytes == 2 ? (u[2 * j] << 8 | u[2 * j + 1]) : u[j];
+        if (v > maxval) throw InputError(path + ": pixel " + std::to_string(img.pixels.size()) + " exceeds maxval");
+        img.pixels.push_back(static_cast<std::uint8_t>(std::lround(255.0 * v / maxval)));
+      }
     }
   } else {
     if (f.regular() && static_cast<std::uint64_t>(n) * 2 > f.remaining() + 1)
@@ -222,36 +229,43 @@ GreyImage read_png_image(const std::string& path) {
     throw InputError(path + ": claims " + std::to_string(w) + " x " + std::to_string(h) + " pixels, more than its " +
                      std::to_string(data.size()) + " bytes can hold");
   }
-  image.format = PNG_FORMAT_GA;
-  std::vector<std::uint8_t> buf(2 * n);
-  if (!png_image_finish_read(&image, nullptr, buf.data(), 0, nullptr)) {
+  // Grey levels alone when the file has no alpha channel (a byte a pixel); grey and alpha interleaved otherwise,
+  // then split in place.
+  const bool alpha = (image.format & PNG_FORMAT_FLAG_ALPHA) != 0;
+  image.format = alpha ? PNG_FORMAT_GA : PNG_FORMAT_GRAY;
+  GreyImage img;
+  img.width = static_cast<int>(w);
+  img.height = static_cast<int>(h);
+  img.pixels.resize(alpha ? 2 * n : n);
+  if (!png_image_finish_read(&image, nullptr, img.pixels.data(), 0, nullptr)) {
     const std::string why = image.message;
     png_image_free(&image);
     throw InputError(path + ": cannot decode the PNG (" + png_reason(why) + ")");
   }
-  GreyImage img;
-  img.width = static_cast<int>(w);
-  img.height = static_cast<int>(h);
-  img.pixels.resize(n);
-  img.alpha.resize(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    img.pixels[i] = buf[2 * i];
-    img.alpha[i] = buf[2 * i + 1];
+  if (alpha) {
+    img.alpha.resize(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      img.alpha[i] = img.pixels[2 * i + 1];
+      img.pixels[i] = img.pixels[2 * i];  // i <= 2i: reads stay ahead of writes
+    }
+    img.pixels.resize(n);
+    img.pixels.shrink_to_fit();
   }
   return img;
 }
 
-GridMap2D from_image(const GreyImage& img, const std::string& path) {
+// The image's own pixel buffer becomes the occupancy, so that reading a map holds one byte a cell.
+GridMap2D from_image(GreyImage&& img, const std::string& path) {
   GridMap2D m;
   m.source = path;
   m.grid.width = img.width;
   m.grid.height = img.height;
-  m.grid.occupied.resize(img.pixels.size());
   for (std::size_t i = 0; i < img.pixels.size(); ++i) {
     const int a = img.alpha.empty() ? 255 : img.alpha[i];
     const int v = (img.pixels[i] * a + 255 * (255 - a)) / 255;  // transparent counts as white
-    m.grid.occupied[i] = v < 128;
+    img.pixels[i] = v < 128;
   }
+  m.grid.occupied = std::move(img.pixels);
   return m;
 }
 

@@ -312,12 +312,11 @@ std::vector<topology::SkeletonCheck> check_points_2d(const PlanRequest& r, const
                                                      const kernel::Chain& skeleton,
                                                      const std::vector<std::pair<int, int>>& points,
                                                      const topology::Obstacles2D& obstacles) {
-  int n = 0;
-  const auto label = topology::label_obstacles(grid, &n);
-  std::vector<int> used(n, -1);
+  const topology::ObstacleRuns runs = topology::obstacle_runs(grid);
+  std::vector<int> used(static_cast<std::size_t>(runs.count), -1);
   topology::SkeletonCheck inside{"inside", true, false, ""}, distinct{"one-per-obstacle", true, false, ""};
   for (std::size_t k = 0; k < points.size(); ++k) {
-    const int l = label[static_cast<std::size_t>(points[k].second) * grid.width + points[k].first];
+    const int l = runs.label_at(points[k].first, points[k].second);
     if (obstacles.components[l].touches_border && inside.passed) {
       inside.passed = false;
       inside.detail = "point '" + skeleton.components[k].name +
@@ -392,13 +391,33 @@ search::BaseGraphOptions base_options(const PlanRequest& r) {
   return o;
 }
 
+// The search's tables of one entry per vertex, allocated before its first state: the heads of the state chains
+// (4 bytes a vertex) and, with the exact heuristic, the cost-to-go (8 bytes).  Checked against --max-memory first,
+// so that a map whose tables alone would not fit is refused naming it and the bound, before they are allocated.
+void check_vertex_tables(const PlanRequest& r, std::size_t vertices, bool exact_heuristic, const std::string& map) {
+  const double bytes = static_cast<double>(vertices) * (exact_heuristic ? 12.0 : 4.0);
+  if (bytes < static_cast<double>(r.bounds.max_memory_bytes)) return;
+  const auto mib = [](double b) { return std::to_string(static_cast<long long>(std::ceil(b / 1048576.0))); };
+  throw OptionError("--max-memory",
+                    map + ": a search over its " + std::to_string(vertices) + " cells needs " + mib(bytes) +
+                        " MiB for its per-cell tables alone (" + (exact_heuristic ? "12" : "4") +
+                        " bytes a cell), not less than the bound of " +
+                        mib(static_cast<double>(r.bounds.max_memory_bytes)) + " MiB (give more, or a smaller map)");
+}
+
+// True when the exact heuristic is asked for and the map is small enough for it (else the note says why not).
+bool exact_heuristic_for(const PlanRequest& r, std::size_t cells, PlanResult& out) {
+  if (r.heuristic != Heuristic::Exact) return false;
+  if (cells <= kMaxExactHeuristicCells) return true;
+  out.heuristic_note = "octile instead of exact: the grid has " + std::to_string(cells) + " cells, more than 2^" +
+                       std::to_string(kMaxExactHeuristicCellsLog2);
+  return false;
+}
+
 search::BaseGraphOptions grid_options(const PlanRequest& r, std::size_t cells, PlanResult& out) {
   search::BaseGraphOptions o = base_options(r);
-  if (o.exact_heuristic && cells > kMaxExactHeuristicCells) {
-    o.exact_heuristic = false;
-    out.heuristic_note = "octile instead of exact: the grid has " + std::to_string(cells) + " cells, more than 2^" +
-                         std::to_string(kMaxExactHeuristicCellsLog2);
-  }
+  o.exact_heuristic = exact_heuristic_for(r, cells, out);
+  check_vertex_tables(r, cells, o.exact_heuristic, option_map_name(r));
   return o;
 }
 
@@ -667,12 +686,15 @@ PlanResult plan_2d(const PlanRequest& r) {
         r, mask.grid.occupied, [&](std::size_t v) { return map->grid.occupied[v] == 0; },
         [&](std::size_t v) { return "cell " + std::to_string(v % w) + "," + std::to_string(v / w); });
     check_collapse_ends(r, co, vs, vg);
+    check_vertex_tables(r, space.vertex_count(), false, option_map_name(r));
     auto ss = collapsed_search<search::GridSpace2D>(
         r, [&](int) { return base; }, co, vs, vg, query, path, "map");
     sr = std::move(ss.result);
     collapsed = std::move(ss.space);
   } else {
-    if (r.heuristic == Heuristic::Exact) space.use_exact_heuristic(vg);
+    const bool exact = exact_heuristic_for(r, space.vertex_count(), out);
+    check_vertex_tables(r, space.vertex_count(), exact, option_map_name(r));
+    if (exact) space.use_exact_heuristic(vg);
     if (!path.empty()) {
       try {
         query.target.push_back(search::path_signature(space, path));
@@ -755,6 +777,8 @@ PlanResult plan_2d_batch(const PlanRequest& r) {
   const Map2DSetup setup = setup_2d(r, out);
   const auto& map = *setup.map;
   search::GridSpace2D& space = *setup.space;
+  const bool exact = exact_heuristic_for(r, space.vertex_count(), out);
+  check_vertex_tables(r, space.vertex_count(), exact, option_map_name(r));
   ScenarioBatchResult batch;
   batch.file = b.file;
   batch.total = scenarios.size();
@@ -790,7 +814,7 @@ PlanResult plan_2d_batch(const PlanRequest& r) {
                        : "an obstacle cell");
     const auto vs = space.vertex(sc.start_x, sc.start_y), vg = space.vertex(sc.goal_x, sc.goal_y);
     double heuristic_seconds = 0;
-    if (blocked.empty() && r.heuristic == Heuristic::Exact) {
+    if (blocked.empty() && exact) {
       const auto t0 = std::chrono::steady_clock::now();
       space.use_exact_heuristic(vg);
       heuristic_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

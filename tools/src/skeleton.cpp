@@ -194,16 +194,26 @@ SkeletonResult skeleton(const SkeletonRequest& q) {
     if (kind == io::MapKind::Map2D) {
       refuse(q.N.has_value() && *q.N != 2, "--N", "2-D maps have point skeleta (N = 2)");
       const kernel::GridMap2D map = io::read_map_any(path);
+      // The checks' cubical complex has (2w + 1)(2h + 1) cells: refused by its bound before anything per cell.
+      const double subdivision = (2.0 * map.grid.width + 1) * (2.0 * map.grid.height + 1);
+      if (subdivision > static_cast<double>(q.max_cells))
+        throw kernel::LimitExceeded(path + ": the cubical subdivision of this " + std::to_string(map.grid.width) +
+                                    " x " + std::to_string(map.grid.height) + " map has " +
+                                    std::to_string(static_cast<long long>(subdivision)) +
+                                    " cells, more than --max-skeleton-cells = " + std::to_string(q.max_cells));
       const topology::Obstacles2D obs = topology::obstacles_2d(map.grid, q.min_obstacle_cells.value_or(0));
       r.skeleton = obs.points;
       // The checks run on the grid without the speckle, which blocks paths but is not meant to carry classes.
       grid = kernel::to_grid_nd(map.grid);
-      int n = 0;
-      const auto label = topology::label_obstacles(map.grid, &n);
-      for (std::size_t i = 0; i < label.size(); ++i)
-        if (label[i] >= 0 && !obs.components[static_cast<std::size_t>(label[i])].touches_border &&
-            !obs.components[static_cast<std::size_t>(label[i])].has_point)
-          grid.occupied[i] = 0;
+      const topology::ObstacleRuns runs = topology::obstacle_runs(map.grid);
+      for (int y = 0; y < map.grid.height; ++y)
+        for (std::size_t i = runs.row_begin[static_cast<std::size_t>(y)];
+             i < runs.row_begin[static_cast<std::size_t>(y) + 1]; ++i) {
+          const auto& run = runs.runs[i];
+          const auto& o = obs.components[static_cast<std::size_t>(run.label)];
+          if (o.touches_border || o.has_point) continue;
+          for (int x = run.x0; x < run.x1; ++x) grid.occupied[static_cast<std::size_t>(y) * map.grid.width + x] = 0;
+        }
       r.dimension = 2;
       r.N = 2;
       const topology::SkeletonReport report = naming_file(path, [&] {

@@ -12,7 +12,26 @@
 
 namespace hsig::topology {
 
-/// Labels obstacle components (8-adjacency); returns one label per cell (-1 free) and the component count.
+/// The obstacle cells of a 2-D grid as maximal runs along its rows, each with its component's label (components by
+/// 8-adjacency, labelled 0, 1, ... in the row-major order of their first cells).  Memory follows the runs, not the
+/// cells: a 16384^2 map with a few obstacles takes kilobytes, where a label per cell would take 1 GiB.
+struct ObstacleRuns {
+  /// One run: cells [x0, x1) of a row, all of one component.
+  struct Run {
+    int x0;     ///< its first cell's column
+    int x1;     ///< one past its last cell's column
+    int label;  ///< its component
+  };
+  std::vector<std::size_t> row_begin;  ///< runs of row y: runs[row_begin[y] .. row_begin[y + 1])
+  std::vector<Run> runs;               ///< row by row, top to bottom, each row left to right
+  int count = 0;                       ///< number of components
+  /// The component of cell (x, y), or -1 when it is free ((x, y) must be inside).
+  int label_at(int x, int y) const;
+};
+ObstacleRuns obstacle_runs(const kernel::Grid2D& g);
+
+/// Labels obstacle components (8-adjacency); returns one label per cell (-1 free) and the component count.  The
+/// labels of obstacle_runs, spread over the cells.
 std::vector<int> label_obstacles(const kernel::Grid2D& g, int* count);
 
 /// One obstacle component of a 2-D grid.
