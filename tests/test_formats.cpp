@@ -338,7 +338,9 @@ TEST(Formats, StreamedGraphmlIsBoostsReading) {
     for (std::size_t v = 0; v < boost::num_vertices(g); ++v) {
       EXPECT_EQ(ours.coords(0, static_cast<Eigen::Index>(v)), g[v].x) << v;
       EXPECT_EQ(ours.coords(1, static_cast<Eigen::Index>(v)), g[v].y) << v;
-      if (!ours.collapse.empty()) EXPECT_EQ(ours.collapse[v], g[v].collapse < 0 ? 0 : g[v].collapse) << v;
+      if (!ours.collapse.empty()) {
+        EXPECT_EQ(ours.collapse[v], g[v].collapse < 0 ? 0 : g[v].collapse) << v;
+      }
     }
     std::set<std::tuple<std::uint32_t, std::uint32_t, double>> a, b;
     for (const auto& e : ours.edges) a.insert({std::min(e.a, e.b), std::max(e.a, e.b), e.cost});

@@ -23,8 +23,7 @@ constexpr std::size_t kMaxRoadmapBytes = std::size_t{256} << 20;
 constexpr std::size_t kMaxValueBytes = 4096;  // the text of one <data> or <default>
 constexpr std::size_t kBlockBytes = std::size_t{1} << 20;
 
-// The slots of ParsedRoadmap's vertex array, then the edge's weight.
-constexpr int kWeight = 5;
+// The slots of ParsedRoadmap's vertex array: x, y, z, t, collapse.
 int node_slot(const std::string& name) {
   static const char* names[] = {"x", "y", "z", "t", "collapse"};
   for (int i = 0; i < 5; ++i)
