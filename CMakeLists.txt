@@ -50,8 +50,10 @@ endforeach()
 
 if(HSIG_BUILD_TOOLS AND "tasks" IN_LIST HSIG_LIBRARIES)
   find_package(CLI11 REQUIRED)
-  add_executable(hsig tools/hsig.cpp tools/large_blocks.cpp)
+  add_executable(hsig tools/cli/hsig.cpp tools/cli/signature_command.cpp tools/cli/generate_command.cpp
+                      tools/cli/skeleton_command.cpp tools/cli/plan_command.cpp tools/cli/large_blocks.cpp)
   target_link_libraries(hsig PRIVATE hsig::tasks CLI11::CLI11 hsig_build_flags)
+  target_compile_definitions(hsig PRIVATE HSIG_VERSION="${PROJECT_VERSION}")
   install(TARGETS hsig RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 endif()
 

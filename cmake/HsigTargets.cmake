@@ -1,6 +1,7 @@
-# hsig_library(NAME SOURCES ...): one hsig library target, hsig_<NAME>, with its alias hsig::<NAME>, include paths
-# for the build and install trees, the project's warnings (not propagated), and install + export rules in its own
-# export set, so that find_package(hsig COMPONENTS <NAME>) loads only what <NAME> needs.
+# hsig_library(NAME DIR <folder> SOURCES ...): one hsig library target, hsig_<NAME>, with its alias hsig::<NAME>,
+# its public headers in <folder>/include (for the build and install trees), the project's warnings (not
+# propagated), and install + export rules in its own export set, so that find_package(hsig COMPONENTS <NAME>)
+# loads only what <NAME> needs.
 
 # Warnings and sanitizers for hsig's own targets only; linked as $<BUILD_INTERFACE:...> so it is not exported.
 add_library(hsig_build_flags INTERFACE)
@@ -19,15 +20,12 @@ elseif(HSIG_SANITIZE)
 endif()
 
 function(hsig_library name)
-  cmake_parse_arguments(ARG "" "" "SOURCES" ${ARGN})
+  cmake_parse_arguments(ARG "" "DIR" "SOURCES" ${ARGN})
   add_library(hsig_${name} ${ARG_SOURCES})
   add_library(hsig::${name} ALIAS hsig_${name})
   set_target_properties(hsig_${name} PROPERTIES EXPORT_NAME ${name} POSITION_INDEPENDENT_CODE ON)
   target_compile_features(hsig_${name} PUBLIC cxx_std_17)
-  set(dir ${PROJECT_SOURCE_DIR}/${name})
-  if(name STREQUAL "tasks")
-    set(dir ${PROJECT_SOURCE_DIR}/tools)
-  endif()
+  set(dir ${PROJECT_SOURCE_DIR}/${ARG_DIR})
   target_include_directories(hsig_${name} PUBLIC $<BUILD_INTERFACE:${dir}/include>
                                                  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
   target_link_libraries(hsig_${name} PRIVATE $<BUILD_INTERFACE:hsig_build_flags>)

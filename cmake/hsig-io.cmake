@@ -10,7 +10,7 @@ find_package(Boost 1.74 REQUIRED COMPONENTS graph)
 find_package(assimp REQUIRED)
 find_package(CGAL REQUIRED)
 find_package(octomap REQUIRED)
-hsig_library(io SOURCES
+hsig_library(io DIR io SOURCES
   io/src/file_kind.cpp io/src/input_file.cpp io/src/json_read.cpp io/src/chain_json.cpp io/src/chain_files.cpp
   io/src/bcc.cpp io/src/output_set.cpp io/src/map2d.cpp io/src/svg.cpp io/src/grid_json.cpp io/src/roadmap_graph.cpp io/src/graphml_reader.cpp
   io/src/polylines.cpp io/src/scenarios.cpp io/src/mesh_assimp.cpp io/src/mesh_repair.cpp io/src/linking_certificate.cpp io/src/child_process.cpp io/src/fd_io.cpp

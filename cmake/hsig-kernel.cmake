@@ -4,7 +4,7 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(CGAL REQUIRED)
 find_package(GSL REQUIRED)
 find_package(Threads REQUIRED)
-hsig_library(kernel SOURCES
+hsig_library(kernel DIR kernel SOURCES
   kernel/src/bit_vector.cpp kernel/src/chain.cpp kernel/src/grid.cpp kernel/src/curves.cpp kernel/src/mesh.cpp kernel/src/closed_forms.cpp
   kernel/src/quadrature.cpp kernel/src/exact.cpp kernel/src/partition_sum.cpp kernel/src/signature.cpp
   kernel/src/generators.cpp kernel/src/path_frame.cpp kernel/src/linking.cpp kernel/src/linking_barnes_hut.cpp kernel/src/box_tree.cpp kernel/src/certified_linking.cpp)

@@ -3,7 +3,7 @@
 # YAML or mesh library.
 find_package(Boost 1.74 REQUIRED)
 find_package(Threads REQUIRED)
-hsig_library(search SOURCES
+hsig_library(search DIR search SOURCES
   search/src/problem.cpp search/src/parallel.cpp search/src/integer_lattice.cpp search/src/edge_increments.cpp search/src/signature_table.cpp
   search/src/grid_space_2d.cpp search/src/grid_space_nd.cpp search/src/roadmap_space.cpp
   search/src/time_grid_space.cpp search/src/shadow_cells.cpp)

@@ -6,7 +6,7 @@ find_path(HSIG_PHAT_INCLUDE phat/compute_persistence_pairs.h REQUIRED)
 find_path(HSIG_GUDHI_INCLUDE gudhi/Bitmap_cubical_complex.h REQUIRED)
 find_package(Boost 1.74 REQUIRED)
 find_package(CGAL REQUIRED)
-hsig_library(topology SOURCES topology/src/representative_points.cpp topology/src/cubical_homology.cpp
+hsig_library(topology DIR topology SOURCES topology/src/representative_points.cpp topology/src/cubical_homology.cpp
   topology/src/betti_gudhi.cpp topology/src/skeleton_checks.cpp topology/src/grid_skeleton.cpp
   topology/src/mesh_skeleton.cpp topology/src/mesh_skeleton_mcf.cpp topology/src/mesh_voxels.cpp)
 target_include_directories(hsig_topology SYSTEM PRIVATE ${HSIG_PHAT_INCLUDE} ${HSIG_GUDHI_INCLUDE})

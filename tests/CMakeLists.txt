@@ -42,7 +42,7 @@ target_link_libraries(make_octomap_example PRIVATE octomap octomath)
 target_compile_definitions(hsig_tests PRIVATE HSIG_MAKE_OCTOMAP="$<TARGET_FILE:make_octomap_example>")
 # The hsig program's large-block operator new, in a test program of its own (it replaces operator new wherever it
 # is linked).
-add_executable(hsig_large_blocks_tests test_large_blocks.cpp ${PROJECT_SOURCE_DIR}/tools/large_blocks.cpp)
+add_executable(hsig_large_blocks_tests test_large_blocks.cpp ${PROJECT_SOURCE_DIR}/tools/cli/large_blocks.cpp)
 target_link_libraries(hsig_large_blocks_tests PRIVATE GTest::gtest_main Threads::Threads hsig_build_flags)
 gtest_discover_tests(hsig_large_blocks_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
 

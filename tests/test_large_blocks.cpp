@@ -1,4 +1,4 @@
-// The hsig program's large-block operator new (tools/large_blocks.cpp), linked into this test program alone: blocks
+// The hsig program's large-block operator new (tools/cli/large_blocks.cpp), linked into this test program alone: blocks
 // of every size keep their contents, alignment and independence across threads; large ones start 64 bytes into a
 // huge-page-aligned mapping; freeing returns them; and a full registry falls back to malloc.
 #include <gtest/gtest.h>

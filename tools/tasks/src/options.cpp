@@ -93,7 +93,8 @@ double parse_double(const std::string& tok, const std::string& option) {
   return v;
 }
 
-long long parse_integer(const std::string& tok, const std::string& option, long long lo, long long hi) {
+// An integer entry of a list (cells, signature entries): digits only, within lo .. hi.
+long long parse_integer_entry(const std::string& tok, const std::string& option, long long lo, long long hi) {
   const std::string t = trimmed(tok);
   if (t.empty()) throw OptionError(option, "an entry is empty");
   errno = 0;
@@ -107,6 +108,29 @@ long long parse_integer(const std::string& tok, const std::string& option, long 
 
 }  // namespace
 
+double parse_number(const std::string& text, const std::string& option) {
+  const auto v = parse_numbers(text, option);
+  if (v.size() != 1) throw OptionError(option, "expects one number");
+  return v[0];
+}
+
+long long parse_integer(const std::string& text, const std::string& option, long long lo, long long hi) {
+  const double v = parse_number(text, option);
+  if (v != std::floor(v) || v < static_cast<double>(lo) || v > static_cast<double>(hi))
+    throw OptionError(option, "must be an integer in " + std::to_string(lo) + " .. " + std::to_string(hi));
+  return static_cast<long long>(v);
+}
+
+Eigen::AlignedBox3d parse_box(const std::string& text, const std::string& option) {
+  const auto v = parse_numbers(text, option);
+  if (v.size() != 6) throw OptionError(option, "needs xmin,ymin,zmin,xmax,ymax,zmax");
+  const Eigen::Vector3d lo(v[0], v[1], v[2]), hi(v[3], v[4], v[5]);
+  if (!(lo.array() < hi.array()).all()) throw OptionError(option, "needs xmin < xmax, ymin < ymax, zmin < zmax");
+  // Finite corners can still span more than a double holds (-1e308 .. 1e308): the box's sides must be finite.
+  if (!(hi - lo).allFinite()) throw OptionError(option, "the box's sides are larger than a double holds");
+  return Eigen::AlignedBox3d(lo, hi);
+}
+
 std::vector<double> parse_numbers(const std::string& text, const std::string& option) {
   if (trimmed(text).empty()) throw OptionError(option, "needs a value");
   std::vector<double> v;
@@ -118,7 +142,7 @@ PointSpec parse_point(const std::string& text, const std::string& option) {
   PointSpec p;
   const std::string t = trimmed(text);
   if (!t.empty() && t[0] == '#') {
-    p.vertex = static_cast<std::uint32_t>(parse_integer(t.substr(1), option, 0, 0xFFFFFFFEll));
+    p.vertex = static_cast<std::uint32_t>(parse_integer_entry(t.substr(1), option, 0, 0xFFFFFFFEll));
     return p;
   }
   p.coords = parse_numbers(t, option);
@@ -145,7 +169,7 @@ std::vector<std::vector<long long>> parse_cells(const std::string& text, const s
   for (const auto& part : split(text, ';')) {
     if (trimmed(part).empty()) continue;
     std::vector<long long> c;
-    for (const auto& tok : split(part, ',')) c.push_back(parse_integer(tok, option, INT_MIN, INT_MAX));
+    for (const auto& tok : split(part, ',')) c.push_back(parse_integer_entry(tok, option, INT_MIN, INT_MAX));
     cells.push_back(std::move(c));
   }
   if (cells.empty()) throw OptionError(option, "needs at least one cell");
@@ -174,15 +198,15 @@ std::vector<SignatureSpec> parse_signatures(const std::string& text, const std::
       if (sparse) {
         const auto kv = split(toks[i], ':');
         if (kv.size() != 2) throw OptionError(option, "'" + trimmed(toks[i]) + "' is not obstacle:value");
-        const auto k = parse_integer(kv[0], option, 0, INT32_MAX);
-        const auto v = parse_integer(kv[1], option, INT32_MIN, INT32_MAX);
+        const auto k = parse_integer_entry(kv[0], option, 0, INT32_MAX);
+        const auto v = parse_integer_entry(kv[1], option, INT32_MIN, INT32_MAX);
         for (const auto& [k0, v0] : e)
           if (k0 == static_cast<std::uint32_t>(k))
             throw OptionError(option, "obstacle " + std::to_string(k) + " is given twice");
         e.emplace_back(static_cast<std::uint32_t>(k), static_cast<std::int32_t>(v));
         s.max_obstacle = std::max<std::size_t>(s.max_obstacle, static_cast<std::size_t>(k));
       } else {
-        const auto v = parse_integer(toks[i], option, INT32_MIN, INT32_MAX);
+        const auto v = parse_integer_entry(toks[i], option, INT32_MIN, INT32_MAX);
         if (v) e.emplace_back(static_cast<std::uint32_t>(i), static_cast<std::int32_t>(v));
       }
     }

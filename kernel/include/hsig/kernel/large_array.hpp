@@ -2,7 +2,7 @@
 // 4 MiB and more are mapped 2 MiB-aligned and advised for transparent huge pages on Linux, so that filling a fresh
 // array of hundreds of MB takes 512 times fewer page faults and reading it scattered fewer TLB misses; smaller ones
 // go to operator new.  The hsig program does the same for every large block by replacing operator new
-// (tools/large_blocks.cpp), which a library must not do: this allocator gives the libraries' own large arrays those
+// (tools/cli/large_blocks.cpp), which a library must not do: this allocator gives the libraries' own large arrays those
 // pages in any program that links them (users' experiments, the benchmarks).  Also: a prefetch hint for reads
 // scattered over such arrays.
 #pragma once

@@ -7,12 +7,20 @@
 #include <string>
 #include <vector>
 
+#include <Eigen/Geometry>
+
 #include "hsig/search/signature_table.hpp"
 
 namespace hsig::tasks {
 
 /// "x,y,..." as finite doubles (no empty entries, no NaN or infinity).
 std::vector<double> parse_numbers(const std::string& text, const std::string& option);
+/// One finite number.
+double parse_number(const std::string& text, const std::string& option);
+/// One number that is a whole number in lo .. hi ("12", "1e3" and "12.0" are; "1.5" is not).
+long long parse_integer(const std::string& text, const std::string& option, long long lo, long long hi);
+/// A box "xmin,ymin,zmin,xmax,ymax,zmax" with each min below its max and finite sides.
+Eigen::AlignedBox3d parse_box(const std::string& text, const std::string& option);
 
 /// A start or goal: coordinates (cells, metres or roadmap coordinates, by map kind) or, for roadmaps, "#i", a vertex.
 struct PointSpec {
