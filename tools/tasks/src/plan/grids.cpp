@@ -86,15 +86,7 @@ PlanResult plan_nd(const PlanRequest& r) {
     copy_stats(out, cs.result);
     return out;
   }
-  search::QueryPreparation<search::GridSpaceND> prepare;
-  if (!target_path.empty())
-    prepare = [&](const search::GridSpaceND& s, search::ClassQuery& q) {
-      try {
-        q.target.push_back(search::path_signature(s, target_path, q.start_signature));
-      } catch (const std::invalid_argument& e) {
-        throw OptionError("--target-path", std::string(e.what()) + " (not a legal move on the grid)");
-      }
-    };
+  const auto prepare = target_path_preparation<search::GridSpaceND>(target_path, "not a legal move on the grid");
   const auto ss =
       search::lifted_astar_grid(grid, skeleton, chebyshev, 1.0, start, goal, make_query(r, skeleton.components.size()),
                                 r.bounds, grid_options(r, grid->size(), out), progress_visitor(r), prepare);

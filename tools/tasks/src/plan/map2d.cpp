@@ -139,6 +139,94 @@ Map2DSetup setup_2d(const PlanRequest& r, PlanResult& out) {
   return m;
 }
 
+namespace {
+
+// --target-path on a 2-D map: its cells as vertices, each inside, running from start to goal.
+std::vector<std::uint32_t> target_path_2d(const PlanRequest& r, const kernel::Grid2D& grid,
+                                          const search::GridSpace2D& space, std::uint32_t vs, std::uint32_t vg) {
+  std::vector<std::uint32_t> path;
+  for (const auto& c : r.target_path) {
+    if (c.size() != 2) throw OptionError("--target-path", "cells are X,Y");
+    if (!grid.inside(static_cast<int>(c[0]), static_cast<int>(c[1])))
+      throw OptionError("--target-path", "a cell is outside the map");
+    path.push_back(space.vertex(static_cast<int>(c[0]), static_cast<int>(c[1])));
+  }
+  if (!r.target_path.empty() && (path.size() < 2 || path.front() != vs || path.back() != vg))
+    throw OptionError("--target-path", "must run from --start to --goal");
+  return path;
+}
+
+// The search with --collapse: the mask read and checked against the map, the region's options, the search.
+search::SpaceSearch<search::CollapsedSpace<search::GridSpace2D>> collapsed_2d(
+    const PlanRequest& r, const Map2DSetup& setup, std::uint32_t vs, std::uint32_t vg,
+    const search::ClassQuery& query, const std::vector<std::uint32_t>& path) {
+  const kernel::GridMap2D& map = *setup.map;
+  const kernel::GridMap2D mask = io::read_map_any(r.collapse);
+  if (mask.grid.width != map.grid.width || mask.grid.height != map.grid.height)
+    throw InputError(r.collapse + ": the mask is " + std::to_string(mask.grid.width) + " x " +
+                     std::to_string(mask.grid.height) + " but the map is " + std::to_string(map.grid.width) + " x " +
+                     std::to_string(map.grid.height));
+  const int w = map.grid.width;
+  const auto co = collapse_options(
+      r, mask.grid.occupied, [&](std::size_t v) { return map.grid.occupied[v] == 0; },
+      [&](std::size_t v) { return "cell " + std::to_string(v % w) + "," + std::to_string(v / w); });
+  check_collapse_ends(r, co, vs, vg);
+  check_vertex_tables(r, setup.space->vertex_count(), false, option_map_name(r));
+  return collapsed_search<search::GridSpace2D>(
+      r, [&](int) { return setup.space; }, co, vs, vg, query, path, "map");
+}
+
+// The search without --collapse: the heuristic chosen and its memory checked, --target-path's class added.
+search::SearchResult<std::uint32_t> search_2d(const PlanRequest& r, search::GridSpace2D& space, std::uint32_t vs,
+                                              std::uint32_t vg, search::ClassQuery query,
+                                              const std::vector<std::uint32_t>& path, PlanResult& out) {
+  const bool exact = exact_heuristic_for(r, space.vertex_count(), out);
+  check_vertex_tables(r, space.vertex_count(), exact, option_map_name(r));
+  if (exact) space.use_exact_heuristic(vg);
+  if (!path.empty()) {
+    try {
+      query.target.push_back(search::path_signature(space, path));
+    } catch (const std::invalid_argument& e) {
+      throw OptionError("--target-path", std::string(e.what()) + " (not a legal move on the map)");
+    }
+  }
+  auto visitor = progress_visitor(r);
+  return search::lifted_astar(space, vs, vg, query, r.bounds, visitor);
+}
+
+// The classes found, as cells, cell centres and (ROS maps) world points, with phi when asked.
+void classes_2d(PlanResult& out, const PlanRequest& r, const Map2DSetup& setup,
+                const search::SearchResult<std::uint32_t>& sr) {
+  const kernel::GridMap2D& map = *setup.map;
+  const search::GridSpace2D& space = *setup.space;
+  for (const auto& c : sr.classes) {
+    PlanClass pc;
+    pc.rank = c.rank;
+    pc.cost = c.cost;
+    pc.signature = c.signature;
+    for (auto v : c.path) {
+      const int x = space.x_of(v), y = space.y_of(v);
+      pc.path.push_back({double(x), double(y)});
+      pc.points.push_back({x + 0.5, y + 0.5});
+      if (map.world_coordinates) {
+        double wx, wy;
+        map.cell_to_world(x, y, &wx, &wy);
+        pc.path_world.push_back({wx, wy});
+      }
+    }
+    if (r.phi) {
+      kernel::Chain centres;  // the skeleton points in the cell-centre frame of the path points
+      centres.dimension = 2;
+      for (const auto& [px, py] : setup.points)
+        centres.components.push_back(kernel::point_cycle(Eigen::Vector2d(px + 0.5, py + 0.5)));
+      pc.phi = path_phi(pc.points, centres);
+    }
+    out.classes.push_back(std::move(pc));
+  }
+}
+
+}  // namespace
+
 PlanResult plan_2d(const PlanRequest& r) {
   const bool demo = r.map.empty();
   if (!demo && r.classify_path.empty() && (!r.start || !r.goal))
@@ -149,89 +237,28 @@ PlanResult plan_2d(const PlanRequest& r) {
     classify_cells(out, r, out.shape, out.resolution);
     return out;
   }
-  const auto& map = setup.map;
-  const auto& points = setup.points;
-  const auto& base = setup.space;
-  const auto start = map_cell(r.start ? *r.start : PointSpec{{10, 100}, {}}, *map, "--start", out.inflated_cells);
-  const auto goal = map_cell(r.goal ? *r.goal : PointSpec{{190, 100}, {}}, *map, "--goal", out.inflated_cells);
-  search::GridSpace2D& space = *base;
+  const auto& map = *setup.map;
+  search::GridSpace2D& space = *setup.space;
+  const auto start = map_cell(r.start ? *r.start : PointSpec{{10, 100}, {}}, map, "--start", out.inflated_cells);
+  const auto goal = map_cell(r.goal ? *r.goal : PointSpec{{190, 100}, {}}, map, "--goal", out.inflated_cells);
   const auto vs = space.vertex(start.first, start.second), vg = space.vertex(goal.first, goal.second);
-  search::ClassQuery query = make_query(r, points.size());
-  std::vector<std::uint32_t> path;
-  for (const auto& c : r.target_path) {
-    if (c.size() != 2) throw OptionError("--target-path", "cells are X,Y");
-    if (!map->grid.inside(static_cast<int>(c[0]), static_cast<int>(c[1])))
-      throw OptionError("--target-path", "a cell is outside the map");
-    path.push_back(space.vertex(static_cast<int>(c[0]), static_cast<int>(c[1])));
-  }
-  if (!r.target_path.empty() && (path.size() < 2 || path.front() != vs || path.back() != vg))
-    throw OptionError("--target-path", "must run from --start to --goal");
-  search::SearchResult<std::uint32_t> sr;
-  std::unique_ptr<search::CollapsedSpace<search::GridSpace2D>> collapsed;
-  if (!r.collapse.empty()) {
-    const kernel::GridMap2D mask = io::read_map_any(r.collapse);
-    if (mask.grid.width != map->grid.width || mask.grid.height != map->grid.height)
-      throw InputError(r.collapse + ": the mask is " + std::to_string(mask.grid.width) + " x " +
-                       std::to_string(mask.grid.height) + " but the map is " + std::to_string(map->grid.width) + " x " +
-                       std::to_string(map->grid.height));
-    const int w = map->grid.width;
-    const auto co = collapse_options(
-        r, mask.grid.occupied, [&](std::size_t v) { return map->grid.occupied[v] == 0; },
-        [&](std::size_t v) { return "cell " + std::to_string(v % w) + "," + std::to_string(v / w); });
-    check_collapse_ends(r, co, vs, vg);
-    check_vertex_tables(r, space.vertex_count(), false, option_map_name(r));
-    auto ss = collapsed_search<search::GridSpace2D>(
-        r, [&](int) { return base; }, co, vs, vg, query, path, "map");
-    sr = std::move(ss.result);
-    collapsed = std::move(ss.space);
-  } else {
-    const bool exact = exact_heuristic_for(r, space.vertex_count(), out);
-    check_vertex_tables(r, space.vertex_count(), exact, option_map_name(r));
-    if (exact) space.use_exact_heuristic(vg);
-    if (!path.empty()) {
-      try {
-        query.target.push_back(search::path_signature(space, path));
-      } catch (const std::invalid_argument& e) {
-        throw OptionError("--target-path", std::string(e.what()) + " (not a legal move on the map)");
-      }
-    }
-    auto visitor = progress_visitor(r);
-    sr = search::lifted_astar(space, vs, vg, query, r.bounds, visitor);
-  }
-
+  const search::ClassQuery query = make_query(r, setup.points.size());
+  const std::vector<std::uint32_t> path = target_path_2d(r, map.grid, space, vs, vg);
   out.start = {double(start.first), double(start.second)};
   out.goal = {double(goal.first), double(goal.second)};
-  for (const auto& c : sr.classes) {
-    PlanClass pc;
-    pc.rank = c.rank;
-    pc.cost = c.cost;
-    pc.signature = c.signature;
-    for (auto v : c.path) {
-      const int x = space.x_of(v), y = space.y_of(v);
-      pc.path.push_back({double(x), double(y)});
-      pc.points.push_back({x + 0.5, y + 0.5});
-      if (map->world_coordinates) {
-        double wx, wy;
-        map->cell_to_world(x, y, &wx, &wy);
-        pc.path_world.push_back({wx, wy});
-      }
-    }
-    if (r.phi) {
-      kernel::Chain centres;  // the skeleton points in the cell-centre frame of the path points
-      centres.dimension = 2;
-      for (const auto& [px, py] : points)
-        centres.components.push_back(kernel::point_cycle(Eigen::Vector2d(px + 0.5, py + 0.5)));
-      pc.phi = path_phi(pc.points, centres);
-    }
-    out.classes.push_back(std::move(pc));
+  if (r.collapse.empty()) {
+    const auto sr = search_2d(r, space, vs, vg, query, path, out);
+    classes_2d(out, r, setup, sr);
+    copy_stats(out, sr);
+    return out;
   }
-  if (collapsed) {
-    add_collapse(out, r, *collapsed, sr, {}, [&](std::uint32_t v) {
-      return std::vector<double>{double(space.x_of(v)), double(space.y_of(v))};
-    });
-    out.collapse->cells = collapsed->options().in_region;
-  }
-  copy_stats(out, sr);
+  const auto ss = collapsed_2d(r, setup, vs, vg, query, path);
+  classes_2d(out, r, setup, ss.result);
+  add_collapse(out, r, *ss.space, ss.result, {}, [&](std::uint32_t v) {
+    return std::vector<double>{double(space.x_of(v)), double(space.y_of(v))};
+  });
+  out.collapse->cells = ss.space->options().in_region;
+  copy_stats(out, ss.result);
   return out;
 }
 

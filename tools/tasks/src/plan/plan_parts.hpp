@@ -225,6 +225,33 @@ void copy_frame(PlanResult& out, const PlanRequest& r, const search::SpaceSearch
                      std::to_string(ss.attempt);
 }
 
+// --target-path as a query preparation (search::QueryPreparation): the class of `path` in the frame of the
+// attempt the search runs, made by `signature` from the space; a path that is not a chain of moves is refused,
+// naming the option and `not_a_move` ("not a legal move on the grid").
+template <class Space, class Signature>
+search::QueryPreparation<Space> target_path_preparation(const std::vector<std::uint32_t>& path,
+                                                        std::string not_a_move, Signature signature) {
+  if (path.empty()) return {};
+  return [&path, not_a_move, signature](const Space& sp, search::ClassQuery& q) {
+    try {
+      q.target.push_back(signature(sp, path, q.start_signature));
+    } catch (const std::invalid_argument& e) {
+      throw OptionError("--target-path", std::string(e.what()) + " (" + not_a_move + ")");
+    }
+  };
+}
+
+// The class of a path on a space's own moves.
+template <class Space>
+search::QueryPreparation<Space> target_path_preparation(const std::vector<std::uint32_t>& path,
+                                                        const std::string& not_a_move) {
+  return target_path_preparation<Space>(path, not_a_move,
+                                        [](const Space& sp, const std::vector<std::uint32_t>& p,
+                                           const search::SparseSignature& start) {
+                                          return search::path_signature(sp, p, start);
+                                        });
+}
+
 // The lifted search on a collapsed space over a base built afresh for each attempt (as lifted_astar_attempts);
 // a --target-path's class is the base signature of the path, tagged with the goal's component.
 template <class Base, class MakeBase>
@@ -235,17 +262,14 @@ search::SpaceSearch<search::CollapsedSpace<Base>> collapsed_search(const PlanReq
                                                                    const std::vector<std::uint32_t>& target_path,
                                                                    const std::string& what) {
   using Space = search::CollapsedSpace<Base>;
-  search::QueryPreparation<Space> prepare;
-  if (!target_path.empty())
-    prepare = [&](const Space& sp, search::ClassQuery& q) {
-      try {
-        auto raw = search::path_signature(sp.base(), target_path, q.start_signature);
+  // The path's base signature, tagged with the goal's component.
+  const auto prepare = target_path_preparation<Space>(
+      target_path, "not a move of the " + what,
+      [](const Space& sp, const std::vector<std::uint32_t>& p, const search::SparseSignature& start) {
+        auto raw = search::path_signature(sp.base(), p, start);
         raw.emplace_back(search::kComponentTag, 1);
-        q.target.push_back(std::move(raw));
-      } catch (const std::invalid_argument& e) {
-        throw OptionError("--target-path", std::string(e.what()) + " (not a move of the " + what + ")");
-      }
-    };
+        return raw;
+      });
   return search::lifted_astar_attempts<Space>(
       [&](int attempt) { return std::make_unique<Space>(make_base(attempt), co, goal); }, start, goal,
       tagged_query(query), r.bounds, base_options(r), what, progress_visitor(r), prepare);
