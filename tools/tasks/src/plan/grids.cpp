@@ -16,6 +16,54 @@ void describe_grid(PlanResult& out, MapKind kind, const PlanRequest& r, std::sha
   out.skeleton = std::make_shared<const kernel::Chain>(skeleton);
 }
 
+namespace {
+
+// --target-path on a D-dimensional grid: its cells as indices, each inside, running from start to goal.
+std::vector<std::uint32_t> grid_target_path(const PlanRequest& r, const kernel::GridND& grid, std::uint32_t vs,
+                                            std::uint32_t vg) {
+  std::vector<std::uint32_t> path;
+  for (const auto& c : r.target_path) {
+    std::vector<int> cell(c.begin(), c.end());
+    if (!grid.inside(cell)) throw OptionError("--target-path", "a cell is outside the grid");
+    path.push_back(grid.index(cell));
+  }
+  if (!r.target_path.empty() && (path.size() < 2 || path.front() != vs || path.back() != vg))
+    throw OptionError("--target-path", "must run from --start to --goal");
+  return path;
+}
+
+// The search with --collapse on a grid JSON: the mask (a grid JSON of the same shape) and the lifted search over it.
+void collapsed_grid(PlanResult& out, const PlanRequest& r, const std::shared_ptr<const kernel::GridND>& grid,
+                    const kernel::Chain& skeleton, bool chebyshev, std::uint32_t vs, std::uint32_t vg,
+                    const std::vector<std::uint32_t>& target_path) {
+  const kernel::GridND mask = io::read_grid_json(r.collapse);
+  if (mask.shape != grid->shape) throw InputError(r.collapse + ": the mask's shape differs from the shape of " + r.map);
+  const auto co = collapse_options(
+      r, mask.occupied.to_bytes(), [&](std::size_t v) { return !grid->occupied[v]; },
+      [&](std::size_t v) {
+        std::string c;
+        for (int x : grid->cell(static_cast<std::uint32_t>(v))) c += (c.empty() ? "cell " : ",") + std::to_string(x);
+        return c;
+      });
+  check_collapse_ends(r, co, vs, vg);
+  const auto kind = base_options(r).signatures;
+  auto cs = collapsed_search<search::GridSpaceND>(
+      r,
+      [&](int attempt) { return std::make_shared<search::GridSpaceND>(grid, skeleton, chebyshev, 1.0, attempt, kind); },
+      co, vs, vg, make_query(r, skeleton.components.size()), target_path, "grid");
+  grid_classes(out, cs.result, cs.space->base(), skeleton, r.phi);
+  copy_frame(out, r, cs);
+  for (std::size_t c = 0; c < cs.space->component_count(); ++c)
+    out.component_closures.push_back(cs.space->component_closure(c));
+  add_collapse(out, r, *cs.space, cs.result, cs.start_signature, [&](std::uint32_t v) {
+    const auto c = grid->cell(v);
+    return std::vector<double>(c.begin(), c.end());
+  });
+  copy_stats(out, cs.result);
+}
+
+}  // namespace
+
 PlanResult plan_nd(const PlanRequest& r) {
   kernel::GridND read = io::read_grid_json(r.map);
   PlanResult out;
@@ -43,47 +91,13 @@ PlanResult plan_nd(const PlanRequest& r) {
       throw OptionError(option, "lies within the --inflate radius of an obstacle of " + r.map);
     if (!grid->free(*cell)) throw OptionError(option, "is outside the grid or inside an obstacle of " + r.map);
   }
-  std::vector<std::uint32_t> target_path;
-  for (const auto& c : r.target_path) {
-    std::vector<int> cell(c.begin(), c.end());
-    if (!grid->inside(cell)) throw OptionError("--target-path", "a cell is outside the grid");
-    target_path.push_back(grid->index(cell));
-  }
-  if (!r.target_path.empty() &&
-      (target_path.size() < 2 || target_path.front() != grid->index(start) || target_path.back() != grid->index(goal)))
-    throw OptionError("--target-path", "must run from --start to --goal");
+  const std::uint32_t vs = grid->index(start), vg = grid->index(goal);
+  const std::vector<std::uint32_t> target_path = grid_target_path(r, *grid, vs, vg);
   out.connectivity = chebyshev ? full : 2 * D;
   out.start.assign(start.begin(), start.end());
   out.goal.assign(goal.begin(), goal.end());
   if (!r.collapse.empty()) {
-    const kernel::GridND mask = io::read_grid_json(r.collapse);
-    if (mask.shape != grid->shape)
-      throw InputError(r.collapse + ": the mask's shape differs from the shape of " + r.map);
-    const auto co = collapse_options(
-        r, mask.occupied.to_bytes(), [&](std::size_t v) { return !grid->occupied[v]; },
-        [&](std::size_t v) {
-          std::string c;
-          for (int x : grid->cell(static_cast<std::uint32_t>(v))) c += (c.empty() ? "cell " : ",") + std::to_string(x);
-          return c;
-        });
-    const std::uint32_t vs = grid->index(start), vg = grid->index(goal);
-    check_collapse_ends(r, co, vs, vg);
-    const auto kind = base_options(r).signatures;
-    auto cs = collapsed_search<search::GridSpaceND>(
-        r,
-        [&](int attempt) {
-          return std::make_shared<search::GridSpaceND>(grid, skeleton, chebyshev, 1.0, attempt, kind);
-        },
-        co, vs, vg, make_query(r, skeleton.components.size()), target_path, "grid");
-    grid_classes(out, cs.result, cs.space->base(), skeleton, r.phi);
-    copy_frame(out, r, cs);
-    for (std::size_t c = 0; c < cs.space->component_count(); ++c)
-      out.component_closures.push_back(cs.space->component_closure(c));
-    add_collapse(out, r, *cs.space, cs.result, cs.start_signature, [&](std::uint32_t v) {
-      const auto c = grid->cell(v);
-      return std::vector<double>(c.begin(), c.end());
-    });
-    copy_stats(out, cs.result);
+    collapsed_grid(out, r, grid, skeleton, chebyshev, vs, vg, target_path);
     return out;
   }
   const auto prepare = target_path_preparation<search::GridSpaceND>(target_path, "not a legal move on the grid");

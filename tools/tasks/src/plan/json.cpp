@@ -134,15 +134,22 @@ std::string scenario_csv(const ScenarioBatchResult& b) {
   return s;
 }
 
-json plan_json(const PlanResult& r) {
-  if (r.batch) return batch_json(r);
-  json j;
-  j["map"] = r.map;
-  j["kind"] = io::to_string(r.kind);
-  j["dimension"] = r.dimension;
-  j["heuristic"] = r.heuristic;
-  if (!r.heuristic_note.empty()) j["heuristic_note"] = r.heuristic_note;
-  j["signatures"] = r.signatures;
+namespace {
+
+// Coordinates as the map kind gives them: integers for cells, reals for roadmaps.
+json coordinates(const PlanResult& r, const std::vector<double>& v) {
+  json a = json::array();
+  for (double x : v) {
+    if (r.kind == MapKind::Roadmap)
+      a.push_back(x);
+    else
+      a.push_back(static_cast<long long>(x));
+  }
+  return a;
+}
+
+// What the map kind adds: its size (and resolution and origin where it has a world frame), a roadmap's ends.
+void add_map_json(json& j, const PlanResult& r) {
   switch (r.kind) {
     case MapKind::Map2D:
       j["width"] = r.shape[0];
@@ -164,87 +171,98 @@ json plan_json(const PlanResult& r) {
       j["goal_vertex"] = *r.goal_vertex;
       break;
   }
+}
+
+json skeleton_json(const PlanResult& r) {
+  json sk;
+  sk["source"] = r.skeleton_source;
+  json checks = json::array();
+  for (const auto& c : r.skeleton_checks)
+    checks.push_back(json{{"name", c.name}, {"passed", c.passed}, {"skipped", c.skipped}, {"detail", c.detail}});
+  sk["checks"] = checks;
+  if (r.kind == MapKind::Map2D) sk["speckle"] = r.speckle;
+  return sk;
+}
+
+json class_json(const PlanResult& r, const PlanClass& c) {
+  json jc;
+  jc["rank"] = c.rank;
+  jc["cost"] = c.cost;
+  jc["signature"] = search::to_dense(c.signature, r.obstacles);
+  jc["signature_sparse"] = sparse_json(c.signature);
+  json path = json::array();
+  for (const auto& p : c.path) path.push_back(coordinates(r, p));
+  jc["path"] = path;
+  if (!c.path_world.empty()) jc["path_world"] = c.path_world;
+  if (!c.vertices.empty()) jc["vertices"] = c.vertices;
+  if (c.arrival_step) jc["arrival_step"] = *c.arrival_step;
+  if (c.rank > 1)
+    jc["relative_to_first"] = relative_to_first(c.signature, r.classes.front().signature, r.obstacles,
+                                                r.dimension == 2, r.kind != MapKind::Roadmap);
+  if (!c.phi.empty()) jc["phi"] = c.phi;
+  if (c.collapse_component) {
+    jc["collapse_component"] = *c.collapse_component;
+    jc["raw_signature"] = search::to_dense(c.raw_signature, r.obstacles);
+    jc["raw_signature_sparse"] = sparse_json(c.raw_signature);
+  }
+  if (c.verified) {
+    jc["verified"] = *c.verified;
+    if (!*c.verified) jc["recomputed_signature_sparse"] = sparse_json(c.recomputed_signature);
+  }
+  return jc;
+}
+
+json frame_json(const PlanResult& r) {
+  json ref = json::array();
+  for (Eigen::Index i = 0; i < r.frame->reference.cols(); ++i)
+    ref.push_back(std::vector<double>(r.frame->reference.col(i).data(),
+                                      r.frame->reference.col(i).data() + r.frame->reference.rows()));
+  return json{{"reference_path", ref},
+              {"shadow_direction", kernel::shadow_direction(r.dimension, r.frame->direction)},
+              {"reference_crossings", r.frame->reference_crossings}};
+}
+
+json collapse_json(const PlanResult& r) {
+  const CollapseSummary& c = *r.collapse;
+  json comps = json::array();
+  for (std::size_t k = 0; k < c.component_goals.size(); ++k)
+    comps.push_back(json{{"goal", coordinates(r, c.component_goals[k])}, {"vertices", c.component_sizes[k]}});
+  return json{{"region", c.source},  {"mode", c.mode},       {"cost", c.cost},          {"vertices", c.vertices},
+              {"components", comps}, {"lattice", c.lattice}, {"rank", c.lattice.size()}};
+}
+
+}  // namespace
+
+json plan_json(const PlanResult& r) {
+  if (r.batch) return batch_json(r);
+  json j;
+  j["map"] = r.map;
+  j["kind"] = io::to_string(r.kind);
+  j["dimension"] = r.dimension;
+  j["heuristic"] = r.heuristic;
+  if (!r.heuristic_note.empty()) j["heuristic_note"] = r.heuristic_note;
+  j["signatures"] = r.signatures;
+  add_map_json(j, r);
   if (r.connectivity) j["connectivity"] = *r.connectivity;
   add_inflate_json(j, r);
   if (r.unknown) j["unknown"] = json{{"treated_as", *r.unknown}, {"cells", r.unknown_count}};
   if (r.time_cost) j["time_cost"] = *r.time_cost;
-  auto numbers = [&](const std::vector<double>& v) {
-    json a = json::array();
-    for (double x : v) {
-      if (r.kind == MapKind::Roadmap)
-        a.push_back(x);
-      else
-        a.push_back(static_cast<long long>(x));
-    }
-    return a;
-  };
-  j["start"] = numbers(r.start);
-  j["goal"] = numbers(r.goal);
+  j["start"] = coordinates(r, r.start);
+  j["goal"] = coordinates(r, r.goal);
   j["obstacles"] = r.obstacles;
-  {
-    json sk;
-    sk["source"] = r.skeleton_source;
-    json checks = json::array();
-    for (const auto& c : r.skeleton_checks)
-      checks.push_back(json{{"name", c.name}, {"passed", c.passed}, {"skipped", c.skipped}, {"detail", c.detail}});
-    sk["checks"] = checks;
-    if (r.kind == MapKind::Map2D) sk["speckle"] = r.speckle;
-    j["skeleton"] = sk;
-  }
+  j["skeleton"] = skeleton_json(r);
   if (r.kind == MapKind::Map2D) {
     json pts = json::array();
-    for (const auto& p : r.obstacle_points) pts.push_back(numbers(p));
+    for (const auto& p : r.obstacle_points) pts.push_back(coordinates(r, p));
     j["representative_points"] = pts;
   }
   json classes = json::array();
-  for (const auto& c : r.classes) {
-    json jc;
-    jc["rank"] = c.rank;
-    jc["cost"] = c.cost;
-    jc["signature"] = search::to_dense(c.signature, r.obstacles);
-    jc["signature_sparse"] = sparse_json(c.signature);
-    json path = json::array();
-    for (const auto& p : c.path) path.push_back(numbers(p));
-    jc["path"] = path;
-    if (!c.path_world.empty()) jc["path_world"] = c.path_world;
-    if (!c.vertices.empty()) jc["vertices"] = c.vertices;
-    if (c.arrival_step) jc["arrival_step"] = *c.arrival_step;
-    if (c.rank > 1)
-      jc["relative_to_first"] = relative_to_first(c.signature, r.classes.front().signature, r.obstacles,
-                                                  r.dimension == 2, r.kind != MapKind::Roadmap);
-    if (!c.phi.empty()) jc["phi"] = c.phi;
-    if (c.collapse_component) {
-      jc["collapse_component"] = *c.collapse_component;
-      jc["raw_signature"] = search::to_dense(c.raw_signature, r.obstacles);
-      jc["raw_signature_sparse"] = sparse_json(c.raw_signature);
-    }
-    if (c.verified) {
-      jc["verified"] = *c.verified;
-      if (!*c.verified) jc["recomputed_signature_sparse"] = sparse_json(c.recomputed_signature);
-    }
-    classes.push_back(jc);
-  }
+  for (const auto& c : r.classes) classes.push_back(class_json(r, c));
   j["classes"] = classes;
-  if (r.frame) {
-    json ref = json::array();
-    for (Eigen::Index i = 0; i < r.frame->reference.cols(); ++i)
-      ref.push_back(std::vector<double>(r.frame->reference.col(i).data(),
-                                        r.frame->reference.col(i).data() + r.frame->reference.rows()));
-    j["signature_frame"] = json{{"reference_path", ref},
-                                {"shadow_direction", kernel::shadow_direction(r.dimension, r.frame->direction)},
-                                {"reference_crossings", r.frame->reference_crossings}};
-  }
+  if (r.frame) j["signature_frame"] = frame_json(r);
   j["verification"] = verification_json(r.verification);
   if (r.classified_path) j["classified_path"] = true;
-  if (r.collapse) {
-    const CollapseSummary& c = *r.collapse;
-    json comps = json::array();
-    for (std::size_t k = 0; k < c.component_goals.size(); ++k)
-      comps.push_back(json{{"goal", numbers(c.component_goals[k])}, {"vertices", c.component_sizes[k]}});
-    j["collapse"] =
-        json{{"region", c.source},  {"mode", c.mode},       {"cost", c.cost},          {"vertices", c.vertices},
-             {"components", comps}, {"lattice", c.lattice}, {"rank", c.lattice.size()}};
-  }
+  if (r.collapse) j["collapse"] = collapse_json(r);
   if (r.classes.empty()) j["unreachable"] = r.unreachable;
   j["expanded"] = r.expanded;
   j["generated"] = r.generated;

@@ -11,137 +11,114 @@ std::string sparse_text(const search::SparseSignature& sig) {
   return t + "}";
 }
 
-// The picture of a result: cells (or a roadmap's edges) in picture units, the skeleton, numbered obstacles and the
-// classes' paths.  2-D maps as they are; D-dimensional grids, time grids and mesh scenes projected onto their first
-// two axes; roadmaps by their first two coordinates, scaled into an 800-unit box with y up.
-io::SvgScene plan_scene(const PlanResult& r) {
-  io::SvgScene sc;
-  std::string name = r.map.empty() ? "demo" : r.map;
-  if (const auto slash = name.find_last_of('/'); slash != std::string::npos && r.kind != MapKind::MeshScene)
-    name = name.substr(slash + 1);
-  sc.title = name + ": " + std::to_string(r.classes.size()) + " classes, " + std::to_string(r.obstacles) + " obstacles";
-  // Picture units from the result's coordinates: cells + 0.5, or the roadmap's scaled frame.
-  double rx0 = 0, ry1 = 0, rscale = 1;
-  if (r.kind == MapKind::Roadmap) {
-    const auto& c = r.roadmap->coords;
-    rx0 = c.row(0).minCoeff();
-    ry1 = c.row(1).maxCoeff();
-    const double span = std::max(c.row(0).maxCoeff() - rx0, ry1 - c.row(1).minCoeff());
-    rscale = span > 0 ? 760.0 / span : 1.0;
-    sc.width = static_cast<int>(std::ceil((c.row(0).maxCoeff() - rx0) * rscale)) + 40;
-    sc.height = static_cast<int>(std::ceil((ry1 - c.row(1).minCoeff()) * rscale)) + 40;
-  }
-  auto at = [&](const std::vector<double>& p) -> std::pair<double, double> {
-    if (r.kind == MapKind::Roadmap) return {20 + (p[0] - rx0) * rscale, 20 + (ry1 - p[1]) * rscale};
+// Picture units from a result's coordinates: cells + 0.5, or a roadmap's first two coordinates scaled into an
+// 800-unit box with y up.
+struct PictureFrame {
+  bool roadmap = false;
+  double x0 = 0, y1 = 0, scale = 1;
+  std::pair<double, double> operator()(const std::vector<double>& p) const {
+    if (roadmap) return {20 + (p[0] - x0) * scale, 20 + (y1 - p[1]) * scale};
     return {p[0] + 0.5, p[1] + 0.5};
-  };
-  const std::size_t W = r.kind == MapKind::Roadmap ? 0 : static_cast<std::size_t>(r.shape[0]);
-  const std::size_t H = r.kind == MapKind::Roadmap ? 0 : static_cast<std::size_t>(r.shape[1]);
-  if (r.kind != MapKind::Roadmap) {
-    sc.width = static_cast<int>(W);
-    sc.height = static_cast<int>(H);
   }
-  if (r.kind == MapKind::Map2D) {
-    const auto& m = *r.map2d;
-    const std::size_t n = m.grid.occupied.size();
-    io::SvgCellLayer region{"collapsed region L (--collapse)", "#f7e08a", 1, {}},
-        unknown{
-            r.unknown == std::optional<std::string>("free") ? "unknown (free: --unknown free)" : "unknown (occupied)",
-            "#aab6cf",
-            1,
-            {}},
-        inflated{"", "#bdbdbd", 1, {}}, occupied{"occupied", "#444", 1, {}};
-    if (r.collapse) region.cells = r.collapse->cells;
-    if (!m.unknown.empty() && r.unknown_count) unknown.cells = m.unknown;
-    if (!r.inflated_cells.empty()) {
-      inflated.cells = r.inflated_cells;
-      char t[96];
-      std::snprintf(t, sizeof t, "closed by --inflate (%.3g cells)", *r.inflate_cells);
-      inflated.name = t;
+};
+
+// A 2-D map's cells as layers (collapsed region, unknown, inflated, occupied) and its obstacles' numbered points.
+void add_map2d_layers(io::SvgScene& sc, const PlanResult& r, std::size_t W, std::size_t H) {
+  const auto& m = *r.map2d;
+  const std::size_t n = m.grid.occupied.size();
+  io::SvgCellLayer region{"collapsed region L (--collapse)", "#f7e08a", 1, {}},
+      unknown{r.unknown == std::optional<std::string>("free") ? "unknown (free: --unknown free)" : "unknown (occupied)",
+              "#aab6cf",
+              1,
+              {}},
+      inflated{"", "#bdbdbd", 1, {}}, occupied{"occupied", "#444", 1, {}};
+  if (r.collapse) region.cells = r.collapse->cells;
+  if (!m.unknown.empty() && r.unknown_count) unknown.cells = m.unknown;
+  if (!r.inflated_cells.empty()) {
+    inflated.cells = r.inflated_cells;
+    char t[96];
+    std::snprintf(t, sizeof t, "closed by --inflate (%.3g cells)", *r.inflate_cells);
+    inflated.name = t;
+  }
+  occupied.cells.assign(n, 0);
+  for (std::size_t i = 0; i < n; ++i)
+    occupied.cells[i] = m.grid.occupied[i] && (m.unknown.empty() || !m.unknown[i]) &&
+                        (r.inflated_cells.empty() || !r.inflated_cells[i]);
+  for (auto* l : {&region, &unknown, &inflated, &occupied})
+    if (!l->cells.empty()) sc.layers.push_back(std::move(*l));
+  for (std::size_t k = 0; k < r.obstacle_points.size(); ++k)
+    sc.markers.push_back({r.obstacle_points[k][0] + 0.5, r.obstacle_points[k][1] + 0.5, k});
+  char note[160];
+  std::snprintf(note, sizeof note, "%zu x %zu cells%s", W, H,
+                m.world_coordinates ? (", " + std::to_string(m.resolution) + " m each").c_str() : "");
+  sc.notes.push_back(note);
+}
+
+// A grid's obstacles projected onto its first two axes: time grids coloured by the time step, the other grids
+// darker where the obstacle fills more of the column over the other axes.
+void add_grid_projection(io::SvgScene& sc, const PlanResult& r, std::size_t W, std::size_t H) {
+  const auto& g = *r.grid;
+  const bool time = r.kind == MapKind::TimeGrid;
+  const int T = time ? g.shape.back() : 1;
+  const std::size_t depth = g.size() / (W * H);
+  constexpr int kBands = 6;
+  std::vector<io::SvgCellLayer> bands(kBands);
+  if (time) {
+    // Time as colour: the obstacle cells of steps in each band of time, translucent, early light to late dark.
+    const char* colours[kBands] = {"#fdd49e", "#fdbb84", "#fc8d59", "#e34a33", "#b30000", "#7f0000"};
+    for (int b = 0; b < kBands; ++b) {
+      const int t0 = b * T / kBands, t1 = (b + 1) * T / kBands - 1;
+      bands[b] = {t1 >= t0 ? "obstacles at steps " + std::to_string(t0) + (t1 > t0 ? "-" + std::to_string(t1) : "") : "",
+                  colours[b], 0.55, std::vector<std::uint8_t>(W * H, 0)};
     }
-    occupied.cells.assign(n, 0);
-    for (std::size_t i = 0; i < n; ++i)
-      occupied.cells[i] = m.grid.occupied[i] && (m.unknown.empty() || !m.unknown[i]) &&
-                          (r.inflated_cells.empty() || !r.inflated_cells[i]);
-    for (auto* l : {&region, &unknown, &inflated, &occupied})
-      if (!l->cells.empty()) sc.layers.push_back(std::move(*l));
-    for (std::size_t k = 0; k < r.obstacle_points.size(); ++k)
-      sc.markers.push_back({r.obstacle_points[k][0] + 0.5, r.obstacle_points[k][1] + 0.5, k});
-    char note[160];
-    std::snprintf(note, sizeof note, "%zu x %zu cells%s", W, H,
-                  m.world_coordinates ? (", " + std::to_string(m.resolution) + " m each").c_str() : "");
-    sc.notes.push_back(note);
-  } else if (r.kind != MapKind::Roadmap) {
-    // Projections onto the first two axes.
-    const auto& g = *r.grid;
-    const bool time = r.kind == MapKind::TimeGrid;
-    const int T = time ? g.shape.back() : 1;
-    const std::size_t depth = g.size() / (W * H);
-    constexpr int kBands = 6;
-    std::vector<io::SvgCellLayer> bands(kBands);
-    if (time) {
-      // Time as colour: the obstacle cells of steps in each band of time, translucent, early light to late dark.
-      const char* colours[kBands] = {"#fdd49e", "#fdbb84", "#fc8d59", "#e34a33", "#b30000", "#7f0000"};
-      for (int b = 0; b < kBands; ++b) {
-        const int t0 = b * T / kBands, t1 = (b + 1) * T / kBands - 1;
-        bands[b] = {
-            t1 >= t0 ? "obstacles at steps " + std::to_string(t0) + (t1 > t0 ? "-" + std::to_string(t1) : "") : "",
-            colours[b], 0.55, std::vector<std::uint8_t>(W * H, 0)};
+    const std::size_t per_step = g.size() / static_cast<std::size_t>(T);
+    for (std::size_t i = 0; i < g.size(); ++i)
+      if (g.occupied[i]) {
+        const int t = static_cast<int>(i / per_step);
+        bands[std::min(kBands - 1, t * kBands / T)].cells[(i % per_step) % (W * H)] = 1;
       }
-      const std::size_t per_step = g.size() / static_cast<std::size_t>(T);
-      for (std::size_t i = 0; i < g.size(); ++i)
-        if (g.occupied[i]) {
-          const int t = static_cast<int>(i / per_step);
-          bands[std::min(kBands - 1, t * kBands / T)].cells[(i % per_step) % (W * H)] = 1;
-        }
-      sc.notes.push_back("x-y projection; colour: the time step of the obstacle cells");
-    } else {
-      // Darker where the obstacle fills more of the column over the other axes.
-      std::vector<std::uint32_t> count(W * H, 0);
-      for (std::size_t i = 0; i < g.size(); ++i) count[i % (W * H)] += g.occupied[i];
-      for (int b = 0; b < kBands; ++b)
-        bands[b] = {"obstacles over " + (b ? std::to_string(100 * b / kBands + 1) : std::string("1")) + "-" +
-                        std::to_string(100 * (b + 1) / kBands) + " % of the column",
-                    "#333", (b + 1.0) / kBands, std::vector<std::uint8_t>(W * H, 0)};
-      for (std::size_t c = 0; c < W * H; ++c)
-        if (count[c]) bands[std::min<std::size_t>(kBands - 1, (count[c] * kBands - 1) / depth)].cells[c] = 1;
-      sc.notes.push_back("projection of the " + std::to_string(g.dims()) + "-D grid onto its axes 0 (x) and 1 (y)");
-    }
-    for (auto& b : bands)
-      if (!b.name.empty()) sc.layers.push_back(std::move(b));
+    sc.notes.push_back("x-y projection; colour: the time step of the obstacle cells");
   } else {
-    const auto& m = *r.roadmap;
-    for (const auto& e : m.edges) {
-      const auto a = at({m.coords(0, e.a), m.coords(1, e.a)}), b = at({m.coords(0, e.b), m.coords(1, e.b)});
-      sc.segments.push_back({a.first, a.second, b.first, b.second});
-    }
-    sc.notes.push_back(std::to_string(m.vertex_count()) + " vertices, " + std::to_string(m.edges.size()) +
-                       " edges (grey)" + (m.dimension > 2 ? ", projected onto x-y" : ""));
+    std::vector<std::uint32_t> count(W * H, 0);
+    for (std::size_t i = 0; i < g.size(); ++i) count[i % (W * H)] += g.occupied[i];
+    for (int b = 0; b < kBands; ++b)
+      bands[b] = {"obstacles over " + (b ? std::to_string(100 * b / kBands + 1) : std::string("1")) + "-" +
+                      std::to_string(100 * (b + 1) / kBands) + " % of the column",
+                  "#333", (b + 1.0) / kBands, std::vector<std::uint8_t>(W * H, 0)};
+    for (std::size_t c = 0; c < W * H; ++c)
+      if (count[c]) bands[std::min<std::size_t>(kBands - 1, (count[c] * kBands - 1) / depth)].cells[c] = 1;
+    sc.notes.push_back("projection of the " + std::to_string(g.dims()) + "-D grid onto its axes 0 (x) and 1 (y)");
   }
-  // The skeleton of D-dimensional kinds: its edges projected (points where it is 0-dimensional), numbered at its
-  // first vertex.  Skeleton coordinates are cell units (grids) or the roadmap's.
-  if (r.skeleton && r.kind != MapKind::Map2D) {
-    std::size_t k = 0;
-    for (const auto& c : r.skeleton->components) {
-      auto vp = [&](int i) {
-        std::vector<double> p{c.vertices(0, i), c.vertices(1, i)};
-        if (r.kind == MapKind::Roadmap) return at(p);
-        return std::pair<double, double>{p[0], p[1]};  // cell units already (cell i spans [i, i + 1))
-      };
-      if (c.vertices.cols() > 0) {
-        const auto p0 = vp(0);
-        sc.markers.push_back({p0.first, p0.second, k});
-      }
-      const std::size_t order = static_cast<std::size_t>(c.simplex_order);
-      for (std::size_t s = 0; s < c.simplex_count() && sc.skeleton.size() < 200000; ++s)
-        for (std::size_t a = 0; a < order; ++a)
-          for (std::size_t b = a + 1; b < order; ++b) {
-            const auto p = vp(c.simplex(s)[a]), q = vp(c.simplex(s)[b]);
-            sc.skeleton.push_back({p.first, p.second, q.first, q.second});
-          }
-      ++k;
+  for (auto& b : bands)
+    if (!b.name.empty()) sc.layers.push_back(std::move(b));
+}
+
+// The skeleton of D-dimensional kinds: its edges projected (points where it is 0-dimensional), numbered at its
+// first vertex.  Skeleton coordinates are cell units (grids) or the roadmap's.
+void add_skeleton(io::SvgScene& sc, const PlanResult& r, const PictureFrame& at) {
+  std::size_t k = 0;
+  for (const auto& c : r.skeleton->components) {
+    auto vp = [&](int i) {
+      std::vector<double> p{c.vertices(0, i), c.vertices(1, i)};
+      if (r.kind == MapKind::Roadmap) return at(p);
+      return std::pair<double, double>{p[0], p[1]};  // cell units already (cell i spans [i, i + 1))
+    };
+    if (c.vertices.cols() > 0) {
+      const auto p0 = vp(0);
+      sc.markers.push_back({p0.first, p0.second, k});
     }
+    const std::size_t order = static_cast<std::size_t>(c.simplex_order);
+    for (std::size_t s = 0; s < c.simplex_count() && sc.skeleton.size() < 200000; ++s)
+      for (std::size_t a = 0; a < order; ++a)
+        for (std::size_t b = a + 1; b < order; ++b) {
+          const auto p = vp(c.simplex(s)[a]), q = vp(c.simplex(s)[b]);
+          sc.skeleton.push_back({p.first, p.second, q.first, q.second});
+        }
+    ++k;
   }
+}
+
+void add_class_paths(io::SvgScene& sc, const PlanResult& r, const PictureFrame& at) {
   for (const auto& c : r.classes) {
     io::SvgPath p;
     for (const auto& q : c.path) p.points.push_back(at(q));
@@ -153,6 +130,45 @@ io::SvgScene plan_scene(const PlanResult& r) {
     p.in_region = c.in_collapse;
     sc.paths.push_back(std::move(p));
   }
+}
+
+// The picture of a result: cells (or a roadmap's edges) in picture units, the skeleton, numbered obstacles and the
+// classes' paths.  2-D maps as they are; D-dimensional grids, time grids and mesh scenes projected onto their first
+// two axes; roadmaps by their first two coordinates, scaled into an 800-unit box with y up.
+io::SvgScene plan_scene(const PlanResult& r) {
+  io::SvgScene sc;
+  std::string name = r.map.empty() ? "demo" : r.map;
+  if (const auto slash = name.find_last_of('/'); slash != std::string::npos && r.kind != MapKind::MeshScene)
+    name = name.substr(slash + 1);
+  sc.title = name + ": " + std::to_string(r.classes.size()) + " classes, " + std::to_string(r.obstacles) + " obstacles";
+  PictureFrame at;
+  if (r.kind == MapKind::Roadmap) {
+    const auto& c = r.roadmap->coords;
+    at.roadmap = true;
+    at.x0 = c.row(0).minCoeff();
+    at.y1 = c.row(1).maxCoeff();
+    const double span = std::max(c.row(0).maxCoeff() - at.x0, at.y1 - c.row(1).minCoeff());
+    at.scale = span > 0 ? 760.0 / span : 1.0;
+    sc.width = static_cast<int>(std::ceil((c.row(0).maxCoeff() - at.x0) * at.scale)) + 40;
+    sc.height = static_cast<int>(std::ceil((at.y1 - c.row(1).minCoeff()) * at.scale)) + 40;
+    const auto& m = *r.roadmap;
+    for (const auto& e : m.edges) {
+      const auto a = at({m.coords(0, e.a), m.coords(1, e.a)}), b = at({m.coords(0, e.b), m.coords(1, e.b)});
+      sc.segments.push_back({a.first, a.second, b.first, b.second});
+    }
+    sc.notes.push_back(std::to_string(m.vertex_count()) + " vertices, " + std::to_string(m.edges.size()) +
+                       " edges (grey)" + (m.dimension > 2 ? ", projected onto x-y" : ""));
+  } else {
+    const auto W = static_cast<std::size_t>(r.shape[0]), H = static_cast<std::size_t>(r.shape[1]);
+    sc.width = static_cast<int>(W);
+    sc.height = static_cast<int>(H);
+    if (r.kind == MapKind::Map2D)
+      add_map2d_layers(sc, r, W, H);
+    else
+      add_grid_projection(sc, r, W, H);
+  }
+  if (r.skeleton && r.kind != MapKind::Map2D) add_skeleton(sc, r, at);
+  add_class_paths(sc, r, at);
   sc.start = at(r.start);
   sc.goal = at(r.goal);
   return sc;
