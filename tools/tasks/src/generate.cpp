@@ -15,7 +15,10 @@ const std::vector<std::string>& generate_kinds() {
   return kinds;
 }
 
-kernel::Chain generate(const GenerateRequest& g) {
+namespace {
+
+// The sizes and radii of a request, each in its range (OptionError naming the option otherwise).
+void check_generate_request(const GenerateRequest& g) {
   if (g.n < 3 || g.n > (1 << 22)) throw OptionError("-n", "must be in 3 .. 4194304");
   if (g.m < 3 || g.m > (1 << 22)) throw OptionError("-m", "must be in 3 .. 4194304");
   const bool surface =
@@ -32,6 +35,12 @@ kernel::Chain generate(const GenerateRequest& g) {
   if (!(g.radius > 0)) throw OptionError("--radius", "must be positive");
   if (g.R && !(*g.R > 0)) throw OptionError("--R", "must be positive");
   if (g.r && !(*g.r > 0)) throw OptionError("--r", "must be positive");
+}
+
+}  // namespace
+
+kernel::Chain generate(const GenerateRequest& g) {
+  check_generate_request(g);
   kernel::Chain ch;
   Eigen::VectorXd center;
   auto need_center = [&](int dim) {

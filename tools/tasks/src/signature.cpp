@@ -59,11 +59,8 @@ json matrix_json(const Eigen::MatrixXd& m) {
   return rows;
 }
 
-SignatureResult linking(const SignatureRequest& q) {
-  if (q.max_pieces) throw OptionError("--max-pieces", "does not apply to linking matrices (no quadrature)");
-  // The certificate is read first: a bad one must not cost a whole computation.
-  std::optional<io::LinkingCertificate> certificate;
-  if (!q.compare_with.empty()) certificate = io::read_linking_certificate(q.compare_with);
+// The linking method and its options as the request gives them; an option another method does not take is refused.
+kernel::LinkingOptions linking_options(const SignatureRequest& q) {
   kernel::LinkingOptions opt;
   const std::string m = q.method == "auto" ? "exact" : q.method;
   if (m == "exact")
@@ -87,19 +84,15 @@ SignatureResult linking(const SignatureRequest& q) {
   if (!(opt.tolerance >= 0) || !std::isfinite(opt.tolerance)) throw OptionError("--tolerance", "must be a number >= 0");
   if (q.sparse && opt.method != kernel::LinkingMethod::Exact)
     throw OptionError("--sparse", "applies to exact linking matrices only (the other methods give every entry)");
+  return opt;
+}
+
+// The loops of the cycle file: BCC splines certified (their linking counted there when the method is exact: then
+// `counted` holds it) or sampled, or a chain file's components welded into loops.
+std::vector<kernel::Component> linking_loops(const SignatureRequest& q, const kernel::LinkingOptions& opt,
+                                             SignatureResult& r, std::optional<kernel::LinkingResult>& counted) {
   const bool bcc = io::has_extension(q.cycle, ".bcc");
-  if (q.bcc_samples && !bcc) throw OptionError("--bcc-samples", "applies to BCC curve files only");
-  auto sparse_for = [&](std::size_t loops) {
-    return opt.method == kernel::LinkingMethod::Exact && (q.sparse || loops > kDenseLinkingLoops);
-  };
-  SignatureResult r;
-  r.mode = SignatureResult::Mode::Linking;
-  r.dimension = 3;
-  r.N = 2;
-  r.method = kernel::to_string(opt.method);
   std::vector<kernel::Component> loops;
-  kernel::LinkingResult lr;
-  bool have = false;
   if (bcc && q.bcc_samples.value_or(0) == 0) {
     // The splines' own linking numbers: spans refined until no two curves' control hulls meet (certified_linking).
     const kernel::CurveSet curves = io::read_bcc(q.cycle);
@@ -108,16 +101,13 @@ SignatureResult linking(const SignatureRequest& q) {
     co.threads = opt.threads;
     co.max_memory_bytes = default_memory_bound();
     co.count = opt.method == kernel::LinkingMethod::Exact;  // another method counts the polygons itself
-    co.sparse = sparse_for(curves.curves.size());
+    co.sparse = co.count && (q.sparse || curves.curves.size() > kDenseLinkingLoops);
     auto cert = naming_file(q.cycle, [&] { return kernel::certified_linking(curves, q.cycle, co); });
     loops = std::move(cert.loops);
     r.bcc_sampling = "certified";
     r.bcc_spans = cert.spans;
     r.bcc_rounds = cert.rounds;
-    if (opt.method == kernel::LinkingMethod::Exact) {
-      lr = std::move(cert.linking);
-      have = true;
-    }
+    if (opt.method == kernel::LinkingMethod::Exact) counted = std::move(cert.linking);
   } else if (bcc) {
     if (*q.bcc_samples < 1 || *q.bcc_samples > 4096) throw OptionError("--bcc-samples", "must be in 0 .. 4096");
     loops = io::read_bcc_loops(q.cycle, *q.bcc_samples);
@@ -139,10 +129,27 @@ SignatureResult linking(const SignatureRequest& q) {
       throw kernel::InputError(q.cycle + ": component " + std::to_string(i) + " ('" + c.name +
                                "') is not a closed polygonal loop");
   }
-  opt.sparse = sparse_for(loops.size());
-  if (!have) {
-    lr = naming_file(q.cycle, [&] { return kernel::linking_matrix(loops, opt); });
-  }
+  return loops;
+}
+
+SignatureResult linking(const SignatureRequest& q) {
+  if (q.max_pieces) throw OptionError("--max-pieces", "does not apply to linking matrices (no quadrature)");
+  // The certificate is read first: a bad one must not cost a whole computation.
+  std::optional<io::LinkingCertificate> certificate;
+  if (!q.compare_with.empty()) certificate = io::read_linking_certificate(q.compare_with);
+  kernel::LinkingOptions opt = linking_options(q);
+  if (q.bcc_samples && !io::has_extension(q.cycle, ".bcc"))
+    throw OptionError("--bcc-samples", "applies to BCC curve files only");
+  SignatureResult r;
+  r.mode = SignatureResult::Mode::Linking;
+  r.dimension = 3;
+  r.N = 2;
+  r.method = kernel::to_string(opt.method);
+  std::optional<kernel::LinkingResult> counted;
+  const std::vector<kernel::Component> loops = linking_loops(q, opt, r, counted);
+  opt.sparse = opt.method == kernel::LinkingMethod::Exact && (q.sparse || loops.size() > kDenseLinkingLoops);
+  kernel::LinkingResult lr =
+      counted ? std::move(*counted) : naming_file(q.cycle, [&] { return kernel::linking_matrix(loops, opt); });
   r.sparse = opt.sparse;
   r.linked = std::move(lr.linked);
   for (const auto& c : loops) {

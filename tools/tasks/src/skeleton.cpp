@@ -140,6 +140,95 @@ MeshScene mesh_scene(const std::vector<std::string>& files, const Eigen::Aligned
   return scene;
 }
 
+namespace {
+
+void refuse(bool given, const std::string& option, const std::string& why) {
+  if (given) throw OptionError(option, why);
+}
+
+// Meshes: each solid's loops (exact voxel route or curve skeleton), or with --workspace the skeleton of the
+// planning box's voxel grid, closing through the outside.
+void mesh_skeleton_route(const SkeletonRequest& q, SkeletonResult& r) {
+  refuse(q.N.has_value() && *q.N != 2, "--N", "meshes in R^3 have loop skeleta (N = 2)");
+  refuse(q.min_obstacle_cells.has_value(), "--min-obstacle-cells", "applies to 2-D maps only");
+  refuse(q.resolution.has_value() && !q.workspace, "--resolution", "needs --workspace (the voxels of the planning box)");
+  r.kind = "meshes";
+  r.dimension = 3;
+  r.N = 2;
+  if (q.workspace) {
+    const double res = q.resolution.value_or(q.workspace->sizes().maxCoeff() / 64);
+    const MeshScene scene = mesh_scene(q.inputs, *q.workspace, res, q.method, q.progress, q.max_cells);
+    r.skeleton = cells_to_world(scene.skeleton, scene.origin, scene.resolution);
+    r.checks = scene.checks;
+    r.source = scene.source;
+    return;
+  }
+  if (q.progress) q.progress("reading " + std::to_string(q.inputs.size()) + " mesh file(s)");
+  const io::ObstacleModel model = io::read_obstacle_model(q.inputs);
+  r.mesh_defects_merged = model.defects.merged_vertices;
+  r.mesh_faces_removed = model.defects.removed_faces;
+  topology::MeshSkeletonOptions mo;
+  mo.method = mesh_method(q.method);
+  mo.progress = q.progress;
+  mo.cubical = bounded_checks(q.max_cells, q.progress).cubical;
+  const topology::MeshSkeleton ms = naming_file(joined(q.inputs), [&] { return topology::mesh_skeleton(model, mo); });
+  r.skeleton = ms.skeleton;
+  for (const auto& s : ms.solids) r.obstacles.push_back(obstacle_report(s));
+  r.status = ms.passed() ? kSuccess : kCheckFailed;
+}
+
+// 2-D maps: one point per interior obstacle, checked on the grid without the speckle (which blocks paths but is
+// not meant to carry classes).
+void map2d_skeleton_route(const SkeletonRequest& q, const std::string& path, SkeletonResult& r) {
+  refuse(q.N.has_value() && *q.N != 2, "--N", "2-D maps have point skeleta (N = 2)");
+  const kernel::GridMap2D map = io::read_map_any(path);
+  // The checks' cubical complex has (2w + 1)(2h + 1) cells: refused by its bound before anything per cell.
+  const double subdivision = (2.0 * map.grid.width + 1) * (2.0 * map.grid.height + 1);
+  if (subdivision > static_cast<double>(q.max_cells))
+    throw kernel::LimitExceeded(path + ": the cubical subdivision of this " + std::to_string(map.grid.width) + " x " +
+                                std::to_string(map.grid.height) + " map has " +
+                                std::to_string(static_cast<long long>(subdivision)) +
+                                " cells, more than --max-skeleton-cells = " + std::to_string(q.max_cells));
+  const topology::Obstacles2D obs = topology::obstacles_2d(map.grid, q.min_obstacle_cells.value_or(0));
+  r.skeleton = obs.points;
+  kernel::GridND grid = kernel::to_grid_nd(map.grid);
+  const topology::ObstacleRuns runs = topology::obstacle_runs(map.grid);
+  for (int y = 0; y < map.grid.height; ++y)
+    for (std::size_t i = runs.row_begin[static_cast<std::size_t>(y)]; i < runs.row_begin[static_cast<std::size_t>(y) + 1];
+         ++i) {
+      const auto& run = runs.runs[i];
+      const auto& o = obs.components[static_cast<std::size_t>(run.label)];
+      if (o.touches_border || o.has_point) continue;
+      for (int x = run.x0; x < run.x1; ++x) grid.occupied[static_cast<std::size_t>(y) * map.grid.width + x] = 0;
+    }
+  r.dimension = 2;
+  r.N = 2;
+  const topology::SkeletonReport report = naming_file(path, [&] {
+    return topology::check_grid_skeleton(grid, r.skeleton, bounded_checks(q.max_cells, q.progress));
+  });
+  r.checks = report.checks;
+  r.betti = report.betti;
+}
+
+// Grid JSON and time grids: the (D - N)-cycles of the cubical complex.
+void grid_skeleton_route(const SkeletonRequest& q, const std::string& path, io::MapKind kind, SkeletonResult& r) {
+  const kernel::GridND grid =
+      kind == io::MapKind::GridND ? io::read_grid_json(path) : io::read_moving_obstacles_json(path);
+  r.dimension = grid.dims();
+  r.N = q.N.value_or(2);
+  if (r.N < 2 || r.N > r.dimension)
+    throw OptionError("--N", "must lie in 2 .. " + std::to_string(r.dimension) + " for this grid");
+  topology::GridSkeletonOptions go;
+  go.N = r.N;
+  go.checks = bounded_checks(q.max_cells, q.progress);
+  topology::GridSkeleton gs = naming_file(path, [&] { return topology::grid_skeleton(grid, go); });
+  r.skeleton = std::move(gs.skeleton);
+  r.checks = gs.report.checks;
+  r.betti = gs.report.betti;
+}
+
+}  // namespace
+
 SkeletonResult skeleton(const SkeletonRequest& q) {
   const auto t0 = std::chrono::steady_clock::now();
   if (q.inputs.empty()) throw OptionError("INPUT", "give at least one input file");
@@ -148,38 +237,8 @@ SkeletonResult skeleton(const SkeletonRequest& q) {
   for (const auto& p : q.inputs) meshes = meshes && !is_map_path(p);
   if (!meshes && q.inputs.size() > 1)
     throw OptionError("INPUT", "one map, grid JSON or .time.json at a time (several files are meshes only)");
-  auto refuse = [&](bool given, const std::string& option, const std::string& why) {
-    if (given) throw OptionError(option, why);
-  };
   if (meshes) {
-    refuse(q.N.has_value() && *q.N != 2, "--N", "meshes in R^3 have loop skeleta (N = 2)");
-    refuse(q.min_obstacle_cells.has_value(), "--min-obstacle-cells", "applies to 2-D maps only");
-    refuse(q.resolution.has_value() && !q.workspace, "--resolution",
-           "needs --workspace (the voxels of the planning box)");
-    r.kind = "meshes";
-    r.dimension = 3;
-    r.N = 2;
-    if (q.workspace) {
-      const double res = q.resolution.value_or(q.workspace->sizes().maxCoeff() / 64);
-      const MeshScene scene = mesh_scene(q.inputs, *q.workspace, res, q.method, q.progress, q.max_cells);
-      r.skeleton = cells_to_world(scene.skeleton, scene.origin, scene.resolution);
-      r.checks = scene.checks;
-      r.source = scene.source;
-    } else {
-      if (q.progress) q.progress("reading " + std::to_string(q.inputs.size()) + " mesh file(s)");
-      const io::ObstacleModel model = io::read_obstacle_model(q.inputs);
-      r.mesh_defects_merged = model.defects.merged_vertices;
-      r.mesh_faces_removed = model.defects.removed_faces;
-      topology::MeshSkeletonOptions mo;
-      mo.method = mesh_method(q.method);
-      mo.progress = q.progress;
-      mo.cubical = bounded_checks(q.max_cells, q.progress).cubical;
-      const topology::MeshSkeleton ms =
-          naming_file(joined(q.inputs), [&] { return topology::mesh_skeleton(model, mo); });
-      r.skeleton = ms.skeleton;
-      for (const auto& s : ms.solids) r.obstacles.push_back(obstacle_report(s));
-      r.status = ms.passed() ? kSuccess : kCheckFailed;
-    }
+    mesh_skeleton_route(q, r);
   } else {
     const std::string& path = q.inputs[0];
     refuse(q.workspace.has_value(), "--workspace", "applies to meshes (maps and grids are their own workspace)");
@@ -190,51 +249,10 @@ SkeletonResult skeleton(const SkeletonRequest& q) {
     refuse(q.min_obstacle_cells.has_value() && kind != io::MapKind::Map2D, "--min-obstacle-cells",
            "applies to 2-D maps only");
     r.kind = io::to_string(kind);
-    kernel::GridND grid;
-    if (kind == io::MapKind::Map2D) {
-      refuse(q.N.has_value() && *q.N != 2, "--N", "2-D maps have point skeleta (N = 2)");
-      const kernel::GridMap2D map = io::read_map_any(path);
-      // The checks' cubical complex has (2w + 1)(2h + 1) cells: refused by its bound before anything per cell.
-      const double subdivision = (2.0 * map.grid.width + 1) * (2.0 * map.grid.height + 1);
-      if (subdivision > static_cast<double>(q.max_cells))
-        throw kernel::LimitExceeded(path + ": the cubical subdivision of this " + std::to_string(map.grid.width) +
-                                    " x " + std::to_string(map.grid.height) + " map has " +
-                                    std::to_string(static_cast<long long>(subdivision)) +
-                                    " cells, more than --max-skeleton-cells = " + std::to_string(q.max_cells));
-      const topology::Obstacles2D obs = topology::obstacles_2d(map.grid, q.min_obstacle_cells.value_or(0));
-      r.skeleton = obs.points;
-      // The checks run on the grid without the speckle, which blocks paths but is not meant to carry classes.
-      grid = kernel::to_grid_nd(map.grid);
-      const topology::ObstacleRuns runs = topology::obstacle_runs(map.grid);
-      for (int y = 0; y < map.grid.height; ++y)
-        for (std::size_t i = runs.row_begin[static_cast<std::size_t>(y)];
-             i < runs.row_begin[static_cast<std::size_t>(y) + 1]; ++i) {
-          const auto& run = runs.runs[i];
-          const auto& o = obs.components[static_cast<std::size_t>(run.label)];
-          if (o.touches_border || o.has_point) continue;
-          for (int x = run.x0; x < run.x1; ++x) grid.occupied[static_cast<std::size_t>(y) * map.grid.width + x] = 0;
-        }
-      r.dimension = 2;
-      r.N = 2;
-      const topology::SkeletonReport report = naming_file(path, [&] {
-        return topology::check_grid_skeleton(grid, r.skeleton, bounded_checks(q.max_cells, q.progress));
-      });
-      r.checks = report.checks;
-      r.betti = report.betti;
-    } else {
-      grid = kind == io::MapKind::GridND ? io::read_grid_json(path) : io::read_moving_obstacles_json(path);
-      r.dimension = grid.dims();
-      r.N = q.N.value_or(2);
-      if (r.N < 2 || r.N > r.dimension)
-        throw OptionError("--N", "must lie in 2 .. " + std::to_string(r.dimension) + " for this grid");
-      topology::GridSkeletonOptions go;
-      go.N = r.N;
-      go.checks = bounded_checks(q.max_cells, q.progress);
-      topology::GridSkeleton gs = naming_file(path, [&] { return topology::grid_skeleton(grid, go); });
-      r.skeleton = std::move(gs.skeleton);
-      r.checks = gs.report.checks;
-      r.betti = gs.report.betti;
-    }
+    if (kind == io::MapKind::Map2D)
+      map2d_skeleton_route(q, path, r);
+    else
+      grid_skeleton_route(q, path, kind, r);
     r.status = all_passed(r.checks) ? kSuccess : kCheckFailed;
   }
   if (q.workspace && !all_passed(r.checks)) r.status = kCheckFailed;
