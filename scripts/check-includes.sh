@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Fails when an include runs up the layers, or into another library's internals.  Layers (docs/design.md, "Layers"):
+# Fails when an include runs up the layers, or into another library's internals.  Layers (docs/design.md §8):
 #   kernel <- io <- topology;   kernel <- search;   tasks (tools/tasks) on all four;   the hsig command (tools/cli)
 #   on tasks.  Each folder may include its own library's headers and those of the libraries listed for it;
 #   `detail/` headers are internal to their library.  Usage: scripts/check-includes.sh [ROOT]

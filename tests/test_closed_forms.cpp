@@ -1,5 +1,5 @@
 // Closed forms against the determinant-form quadrature on open simplices (sign and value, 1e-10 relative), and the
-// DESIGN.md sign conventions.
+// docs/design.md sign conventions.
 #include <gtest/gtest.h>
 
 #include <algorithm>

@@ -1,5 +1,5 @@
 // Bit-packed occupancy (kernel::BitVector) and the grid spaces' moves read from it: every bit operation against a
-// byte per bit, and every cell's moves against the box rule (DESIGN.md §4) enumerated from coordinates alone; the
+// byte per bit, and every cell's moves against the box rule (docs/design.md §4) enumerated from coordinates alone; the
 // grids' heuristics against the exact cost-to-go.
 #include <gtest/gtest.h>
 

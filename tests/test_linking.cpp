@@ -1,4 +1,4 @@
-// Linking matrices of real yarn loops (shared/data/curves, with their certificates) and of generated links:
+// Linking matrices of real yarn loops (data/external/curves, with their certificates) and of generated links:
 // exact counts, the direct closed-form sum and Barnes–Hut within its stated bound.
 #include <gtest/gtest.h>
 

@@ -180,7 +180,7 @@ Component paper5d_torus(double r, double R_T, int n_theta, int n_phi) {
     for (int j = 0; j < n_phi; ++j) {
       const double th = 2 * M_PI * i / n_theta, ph = 2 * M_PI * j / n_phi;
       Eigen::VectorXd p(5);
-      // DESIGN.md §2: the paper's x5 = r sin(phi) is a typo for r sin(phi').
+      // docs/design.md §2: the paper's x5 = r sin(phi) is a typo for r sin(phi').
       p << 0, 0, (R_T + r * std::cos(ph)) * std::cos(th) - (R_T + r), (R_T + r * std::cos(ph)) * std::sin(th),
           r * std::sin(ph);
       c.add_vertex(p);

@@ -1,4 +1,4 @@
-// Chain files in JSON (DESIGN.md §5): {"dimension", "components": [{"name", "vertices", "simplices",
+// Chain files in JSON (docs/design.md §5): {"dimension", "components": [{"name", "vertices", "simplices",
 // "coefficients"}]} to and from kernel::Chain, with errors that name the file and the JSON path.
 #pragma once
 

@@ -14,7 +14,7 @@ namespace hsig::kernel {
 
 /// One component of a chain: oriented k-simplices over a vertex array, with integer coefficients.  A skeleton
 /// S_j (paper section 2) or one cycle of W is one component.  The orientation of a simplex is the order of its
-/// vertex indices (DESIGN.md §2).
+/// vertex indices (docs/design.md §2).
 struct Component {
   std::string name;                        ///< for messages and outputs
   Eigen::MatrixXd vertices;                ///< D x (number of vertices), one column per vertex

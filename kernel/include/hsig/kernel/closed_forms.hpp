@@ -14,7 +14,7 @@ bool has_closed_form(int D, int N);
 /// D = 2: w edge a -> b against point p, normalized (Delta theta / 2 pi); +1 for a counter-clockwise turn.
 double winding_angle_2d(const double* a, const double* b, const double* p);
 /// D = 3, N = 2: w segment p1 -> p2 against S segment q1 -> q2, normalized: the signed solid angle of the
-/// quadrilateral q_j - p_i over 4 pi (DESIGN.md §2; the paper's Biot–Savart form, its section 4).  NaN when the
+/// quadrilateral q_j - p_i over 4 pi (docs/design.md §2; the paper's Biot–Savart form, its section 4).  NaN when the
 /// segments meet (to within rounding), where the solid angle is undefined.
 double segment_pair_3d(const double* p1, const double* p2, const double* q1, const double* q2);
 /// D = 3, N = 3: w triangle [A, B, C] against point P, normalized (Van Oosterom–Strackee solid angle / 4 pi).

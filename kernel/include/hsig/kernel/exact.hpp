@@ -1,4 +1,4 @@
-// Exact integer evaluation of phi_S(w): signed crossings of w with the shadow S + R_{>0} v of S (DESIGN.md §2),
+// Exact integer evaluation of phi_S(w): signed crossings of w with the shadow S + R_{>0} v of S (docs/design.md §2),
 // decided by exact determinant signs (CGAL interval filter, GMP rationals when the filter cannot decide).
 #pragma once
 

@@ -1,6 +1,6 @@
 // The paper's own formula for phi_S (its eqs. for U^k_rho and psi_S: partition sums over ordered 2-partitions),
 // taken literally, and its evaluation by nested 1-D GSL quadrature.  Kept as an independent reference: the project
-// evaluates the determinant form, and tests show the two agree up to (-1)^{(D-N)(N-1)} (DESIGN.md §2).
+// evaluates the determinant form, and tests show the two agree up to (-1)^{(D-N)(N-1)} (docs/design.md §2).
 #pragma once
 
 #include <Eigen/Core>

@@ -1,4 +1,4 @@
-// Globally adaptive quadrature of the determinant form of phi_S(w) (DESIGN.md §2) for any D and N:
+// Globally adaptive quadrature of the determinant form of phi_S(w) (docs/design.md §2) for any D and N:
 // product simplex rules on each simplex pair, error estimates from nested rules, bisection of close pairs.
 #pragma once
 
@@ -44,7 +44,7 @@ struct QuadratureResult {
   std::size_t elements = 0;            ///< simplex pairs integrated (initial + subdivided)
 };
 
-/// phi_s(w) by adaptive quadrature of the determinant form (DESIGN.md §2; the paper's pulled-back integral, its
+/// phi_s(w) by adaptive quadrature of the determinant form (docs/design.md §2; the paper's pulled-back integral, its
 /// section 3) over every simplex pair, open or closed w, any D and N.  Throws DegenerateGeometry when the tolerance
 /// cannot be met within max_elements (W meets S or passes closer than the tolerance allows).
 QuadratureResult quadrature_phi(const Component& w, const Component& s, const QuadratureOptions& opt = {});

@@ -1,5 +1,5 @@
 // The signature matrix phi_{S_j}(W_i) of every component pair (the paper's phi_S, section 3, in the determinant
-// form of DESIGN.md §2), by a chosen or automatically picked evaluator.
+// form of docs/design.md §2), by a chosen or automatically picked evaluator.
 #pragma once
 
 #include <Eigen/Core>

@@ -1,5 +1,5 @@
 // The 2-D occupancy grid as a base graph for the lifted search: 4- or 8-connected moves under the box rule
-// (DESIGN.md §4), cost = Euclidean length x resolution, octile/Manhattan heuristic, and exact integer edge
+// (docs/design.md §4), cost = Euclidean length x resolution, octile/Manhattan heuristic, and exact integer edge
 // signatures against one representative point per interior obstacle.
 //
 // Signatures: the shadow of obstacle k's point p_k (cell centre) is the ray p_k + t (q, -1), t > 0, going up

@@ -1,5 +1,5 @@
 // D-dimensional occupancy grids (any D >= 2) as base graphs for the lifted search: the 2D axis neighbours or all
-// 3^D - 1 Chebyshev neighbours under the box rule (DESIGN.md §4), cost = Euclidean length x resolution, octile
+// 3^D - 1 Chebyshev neighbours under the box rule (docs/design.md §4), cost = Euclidean length x resolution, octile
 // heuristic, and exact integer edge signatures against a (D-2)-cycle skeleton from the kernel's ShadowIndex.
 // Coordinates: cell i spans [i, i + 1) on each axis; edges join cell centres, the skeleton is in the same units.
 #pragma once

@@ -3,7 +3,7 @@
 // both its times.  The goal is a position reached at any time: goal states are closed along time to the last step
 // at the goal position, so signatures of paths arriving at different times compare as homology classes.
 // Coordinates: cell centres (i + 0.5) on every axis, time last; the skeleton (a (D-2)-cycle in R^D, D = S + 1) is
-// in the same units and closes outside the time range (DESIGN.md §3).
+// in the same units and closes outside the time range (docs/design.md §3).
 #pragma once
 
 #include <Eigen/Core>

@@ -1,6 +1,6 @@
 // Homology generators of voxel sets as integer cycles: the cubical complex of the closed obstacle voxels (with an
 // optional shell of voxels around the grid, so that obstacles touching the workspace's boundary close through the
-// outside, DESIGN.md §3), or the complex of the free voxels' centres (the open free space).  Shrunk by elementary
+// outside, docs/design.md §3), or the complex of the free voxels' centres (the open free space).  Shrunk by elementary
 // collapses (the same homology, a fraction of the cells), then paired by PHAT's boundary-matrix reduction;
 // representatives as fundamental cycles of the pairing's spanning forest (degree 1) or by an integer reduction that
 // tracks its column operations (degree >= 2).

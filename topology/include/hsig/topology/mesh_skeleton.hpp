@@ -1,4 +1,4 @@
-// Skeleta of mesh obstacles in R^3 (paper section 2, Corollary 2; DESIGN.md §3): loops inside each solid that
+// Skeleta of mesh obstacles in R^3 (paper section 2, Corollary 2; docs/design.md §3): loops inside each solid that
 // generate its H_1.  Two routes: CGAL's mean-curvature-flow curve skeleton of the outer surface with the
 // fundamental cycles of its graph (smooth, but wrong for shells and not always inside), and the exact route
 // — the cubical H_1 generators of an inner voxelization of the solid, refined until the voxels have the solid's

@@ -1,5 +1,5 @@
 // 2-D skeleta: one representative point per obstacle component of an occupancy grid that does not touch the
-// border (components by full Chebyshev adjacency, DESIGN.md §4), as a 0-chain per component.  Components smaller
+// border (components by full Chebyshev adjacency, docs/design.md §4), as a 0-chain per component.  Components smaller
 // than a given number of cells (speckle in real maps) can be left without a point: they still block paths, but
 // paths around them are not told apart.
 #pragma once

@@ -1,4 +1,4 @@
-// Checks that prove a skeleton right for a voxel scene (paper section 2, Corollary 2; DESIGN.md §3): its cycles
+// Checks that prove a skeleton right for a voxel scene (paper section 2, Corollary 2; docs/design.md §3): its cycles
 // lie inside the obstacles, their number is the rank of H_{D-N}(obstacles + shell) computed independently (voxel
 // components and the Euler characteristic where that suffices, GUDHI, and by Alexander duality b_{N-1} of the
 // free space), and their linking matrix against generators of the free

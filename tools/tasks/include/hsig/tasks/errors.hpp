@@ -1,4 +1,4 @@
-// Errors of the task layer, and the exit status the command line gives each kind of failure (DESIGN.md §7):
+// Errors of the task layer, and the exit status the command line gives each kind of failure (docs/design.md §8):
 // 0 success, 1 no path or class within the bounds, 2 bad input or option, 3 a failed correctness check.
 #pragma once
 
