@@ -1,4 +1,4 @@
-// The acceptance cases: every evaluator gives the same integers (sign included) on closed cycles,
+// The evaluators against one another: every evaluator gives the same integers (sign included) on closed cycles,
 // quadrature within 1e-9 of them, in D = 2 .. 5; linearity, orientation, rigid-motion invariance.
 #include <gtest/gtest.h>
 

@@ -23,17 +23,11 @@ using kernel::Chain;
 using kernel::Component;
 using kernel::InputError;
 
+using detail::words;
+
 namespace {
 
 constexpr std::size_t kMaxPolygonVertices = 1 << 16;
-
-std::vector<std::string> words(const std::string& line) {
-  std::vector<std::string> w;
-  std::istringstream ss(line);
-  std::string t;
-  while (ss >> t) w.push_back(t);
-  return w;
-}
 
 double parse_coordinate(const std::string& tok, const std::string& where) {
   errno = 0;

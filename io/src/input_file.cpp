@@ -4,6 +4,7 @@
 
 #include <cerrno>
 #include <cstring>
+#include <sstream>
 #include <vector>
 
 #include "hsig/kernel/errors.hpp"
@@ -78,6 +79,14 @@ void InputFile::read_error() const {
 }
 
 std::string InputFile::where() const { return path_ + ": line " + std::to_string(line_) + ": "; }
+
+std::vector<std::string> words(const std::string& line) {
+  std::vector<std::string> w;
+  std::istringstream ss(line);
+  std::string t;
+  while (ss >> t) w.push_back(t);
+  return w;
+}
 
 std::string InputFile::read_all(std::size_t limit, const std::function<void(const std::string&)>& first_block) {
   if (regular_ && size_ > limit)

@@ -17,6 +17,8 @@ namespace hsig::io {
 using kernel::GridMap2D;
 using kernel::InputError;
 
+using detail::words;
+
 namespace {
 
 // Largest side of a 2-D map any reader accepts (the cell count is bounded by kernel::kMaxGridCells as well).
@@ -29,14 +31,6 @@ long long parse_header_int(const std::string& tok, const std::string& where, lon
   if (tok.empty() || end != tok.c_str() + tok.size() || errno == ERANGE || v < lo || v > hi)
     throw InputError(where + "'" + tok + "' is not an integer in " + std::to_string(lo) + " .. " + std::to_string(hi));
   return v;
-}
-
-std::vector<std::string> words(const std::string& line) {
-  std::vector<std::string> w;
-  std::istringstream ss(line);
-  std::string t;
-  while (ss >> t) w.push_back(t);
-  return w;
 }
 
 }  // namespace

@@ -1,5 +1,7 @@
 #include "hsig/search/signature_table.hpp"
 
+#include "hsig/kernel/sparse_merge.hpp"
+
 #include <algorithm>
 #include <climits>
 #include <cstdint>
@@ -50,25 +52,16 @@ std::uint32_t SignatureTable::apply(std::uint32_t sig, std::uint32_t inc) {
   const std::uint64_t key = (static_cast<std::uint64_t>(sig) << 32) | inc;
   auto it = transitions_.find(key);
   if (it != transitions_.end()) return it->second;
-  // Merge two sorted sparse vectors, dropping zeros.
-  const SparseSignature& a = sigs_[sig];
-  const SparseSignature& b = increments_[inc];
+  // The sum of two sorted sparse vectors, zeros dropped, each entry within 32 bits.
   SparseSignature out;
-  out.reserve(a.size() + b.size());
-  std::size_t i = 0, j = 0;
-  while (i < a.size() || j < b.size()) {
-    if (j == b.size() || (i < a.size() && a[i].first < b[j].first)) {
-      out.push_back(a[i++]);
-    } else if (i == a.size() || b[j].first < a[i].first) {
-      out.push_back(b[j++]);
-    } else {
-      const std::int64_t v = std::int64_t{a[i].second} + b[j].second;
-      if (v > INT32_MAX || v < INT32_MIN) throw std::overflow_error("signature entry out of 32-bit range");
-      if (v) out.emplace_back(a[i].first, static_cast<std::int32_t>(v));
-      ++i;
-      ++j;
-    }
-  }
+  kernel::merge_sparse(
+      sigs_[sig], increments_[inc], out,
+      [](std::int32_t x, std::int32_t y) {
+        const std::int64_t v = std::int64_t{x} + y;
+        if (v > INT32_MAX || v < INT32_MIN) throw std::overflow_error("signature entry out of 32-bit range");
+        return static_cast<std::int32_t>(v);
+      },
+      [](std::int32_t y) { return y; });
   const std::uint32_t id = intern(out);
   transitions_.emplace(key, id);
   return id;

@@ -12,6 +12,7 @@
 #include <unordered_map>
 
 #include "hsig/kernel/large_array.hpp"
+#include "hsig/kernel/sparse_merge.hpp"
 
 namespace hsig::topology {
 
@@ -343,23 +344,15 @@ using SparseColumn = std::vector<std::pair<std::uint32_t, std::int64_t>>;  // so
 // a -= r * b (sorted sparse vectors); coefficients checked against overflow.
 void subtract(SparseColumn& a, const SparseColumn& b, std::int64_t r) {
   SparseColumn out;
-  out.reserve(a.size() + b.size());
-  std::size_t i = 0, j = 0;
-  while (i < a.size() || j < b.size()) {
-    if (j == b.size() || (i < a.size() && a[i].first < b[j].first)) {
-      out.push_back(a[i++]);
-    } else if (i == a.size() || b[j].first < a[i].first) {
-      out.emplace_back(b[j].first, -r * b[j].second);
-      ++j;
-    } else {
-      const std::int64_t v = a[i].second - r * b[j].second;
-      if (v > (std::int64_t{1} << 40) || v < -(std::int64_t{1} << 40))
-        throw CheckFailed("cubical homology: integer coefficients grow beyond 2^40");
-      if (v) out.emplace_back(a[i].first, v);
-      ++i;
-      ++j;
-    }
-  }
+  kernel::merge_sparse(
+      a, b, out,
+      [r](std::int64_t x, std::int64_t y) {
+        const std::int64_t v = x - r * y;
+        if (v > (std::int64_t{1} << 40) || v < -(std::int64_t{1} << 40))
+          throw CheckFailed("cubical homology: integer coefficients grow beyond 2^40");
+        return v;
+      },
+      [r](std::int64_t y) { return -r * y; });
   a.swap(out);
 }
 

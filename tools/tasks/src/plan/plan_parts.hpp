@@ -45,7 +45,7 @@ using nlohmann::json;
 
 // Grids above this many cells get the octile heuristic instead of the exact cost-to-go when the exact one is asked
 // for: its backward Dijkstra costs 0.2-0.3 us a cell on 3-D grids with its distances fetched ahead (3.5-4.9 s on
-// 256^3 = 2^24 cells over stop 24's runs of hsig_grid_bench CostToGo3D and Prepare3D) and 8 bytes a cell, so 512^3
+// 256^3 = 2^24 cells in hsig_grid_bench CostToGo3D and Prepare3D) and 8 bytes a cell, so 512^3
 // would take half a minute and 1 GB before the search starts; on the scenes of hsig_grid_bench the octile distance
 // leads the search through as few states (9.36 M against 9.35 M on 256^3).
 constexpr int kMaxExactHeuristicCellsLog2 = 24;

@@ -8,6 +8,7 @@
 #include <fstream>
 #include <functional>
 #include <string>
+#include <vector>
 
 namespace hsig::io::detail {
 
@@ -16,6 +17,9 @@ constexpr std::size_t kMaxLineBytes = std::size_t{1} << 20;      ///< 1 MiB per 
 constexpr std::uint64_t kMaxFileBytes = std::uint64_t{4} << 30;  ///< 4 GiB per input file
 constexpr std::size_t kMaxJsonBytes = std::size_t{1} << 30;      ///< 1 GiB per JSON document
 constexpr std::size_t kMaxJsonDepth = 64;                        ///< nesting of JSON arrays and objects
+
+/// The whitespace-separated words of a line of text.
+std::vector<std::string> words(const std::string& line);
 
 /// An input file opened for reading: refuses directories; knows the size of regular files (0 for streams such as
 /// FIFOs and devices, which are read up to the same limits).
