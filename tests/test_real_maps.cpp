@@ -456,17 +456,17 @@ TEST(Pictures, SceneIsTheObstaclesClosedSurface) {
 
 namespace {
 
-// The README's command-line synopsis and `hsig SUB --help` name the same long options, so that the two cannot
-// drift; and every option that takes a value says its default (or that it is required) in --help.
-TEST(CommandLine, ReadmeSynopsisMatchesHelp) {
-  const std::string readme = slurp(std::string(HSIG_SOURCE_DIR) + "/README.md");
-  const std::size_t section = readme.find("## Command line");
-  ASSERT_NE(section, std::string::npos);
-  const std::size_t open = readme.find("```", section), close = readme.find("```", open + 3);
-  ASSERT_NE(close, std::string::npos);
-  std::istringstream block(readme.substr(open + 3, close - open - 3));
-  // Per subcommand, every option name the synopsis uses (long and short forms).
-  std::map<std::string, std::set<std::string>> synopsis;
+// Per subcommand, every option name (long and short forms) the first code block after `heading` in a Markdown file
+// uses: a line "hsig SUB ..." starts subcommand SUB.
+std::map<std::string, std::set<std::string>> options_in_block(const std::string& file, const std::string& heading) {
+  const std::string text = slurp(std::string(HSIG_SOURCE_DIR) + "/" + file);
+  const std::size_t section = text.find(heading);
+  EXPECT_NE(section, std::string::npos) << file << ": " << heading;
+  const std::size_t open = text.find("```", section), close = text.find("```", open + 3);
+  EXPECT_NE(close, std::string::npos) << file;
+  std::map<std::string, std::set<std::string>> options;
+  if (section == std::string::npos || close == std::string::npos) return options;
+  std::istringstream block(text.substr(open + 3, close - open - 3));
   const std::regex option_name("(^|[\\s\\[|])(--?[A-Za-z][A-Za-z0-9-]*)");
   std::string current, line;
   while (std::getline(block, line)) {
@@ -477,8 +477,18 @@ TEST(CommandLine, ReadmeSynopsisMatchesHelp) {
     }
     const std::string code = line.substr(0, line.find('#'));
     for (auto it = std::sregex_iterator(code.begin(), code.end(), option_name); it != std::sregex_iterator(); ++it)
-      synopsis[current].insert((*it)[2].str());
+      options[current].insert((*it)[2].str());
   }
+  return options;
+}
+
+// The command-line reference's synopsis (docs/cli.md) and `hsig SUB --help` name the same long options, so that
+// the two cannot drift, and the README's examples use only options that exist; every option that takes a value
+// says its default (or that it is required) in --help.
+TEST(CommandLine, ReferenceSynopsisMatchesHelp) {
+  auto synopsis = options_in_block("docs/cli.md", "# The hsig command line");
+  auto examples = options_in_block("README.md", "## Command line");
+  std::string line;
   for (const std::string sub : {"signature", "skeleton", "plan", "generate"}) {
     const auto h = run_cli(sub + " --help");
     ASSERT_EQ(h.status, 0) << sub;
@@ -502,7 +512,7 @@ TEST(CommandLine, ReadmeSynopsisMatchesHelp) {
         in_readme = in_readme || synopsis[sub].count(a);
         if (a.rfind("--", 0) == 0) help_long.insert(a);
       }
-      EXPECT_TRUE(in_readme) << "hsig " << sub << " " << names << " is not in the README's synopsis";
+      EXPECT_TRUE(in_readme) << "hsig " << sub << " " << names << " is not in docs/cli.md's synopsis";
       // A value option says its default or that it is required.
       if (type.rfind("TEXT", 0) == 0 || type.rfind("INT", 0) == 0) {
         const bool said = line.find("default") != std::string::npos || line.find("required") != std::string::npos ||
@@ -512,7 +522,12 @@ TEST(CommandLine, ReadmeSynopsisMatchesHelp) {
     }
     for (const auto& o : synopsis[sub]) {
       if (o.rfind("--", 0) == 0) {
-        EXPECT_TRUE(help_long.count(o)) << "the README's hsig " << sub << " " << o << " does not exist";
+        EXPECT_TRUE(help_long.count(o)) << "docs/cli.md's hsig " << sub << " " << o << " does not exist";
+      }
+    }
+    for (const auto& o : examples[sub]) {
+      if (o.rfind("--", 0) == 0) {
+        EXPECT_TRUE(help_long.count(o)) << "the README's example hsig " << sub << " " << o << " does not exist";
       }
     }
   }

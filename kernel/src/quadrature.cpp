@@ -11,13 +11,7 @@
 #include <queue>
 #include <string>
 
-// An AVX2 clone beside the default build, picked at load time (GCC; clang 14 cannot clone templates, and the
-// fuzzing build with clang needs no speed).
-#if defined(__GNUC__) && !defined(__clang__)
-#define HSIG_AVX2_CLONES __attribute__((target_clones("avx2", "default")))
-#else
-#define HSIG_AVX2_CLONES
-#endif
+#include "hsig/kernel/detail/avx2_clones.hpp"
 
 namespace hsig::kernel {
 

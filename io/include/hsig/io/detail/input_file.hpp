@@ -12,7 +12,7 @@
 
 namespace hsig::io::detail {
 
-/// Limits shared by the readers (documented in the README's Robustness section).
+/// Limits shared by the readers (documented in docs/robustness.md).
 constexpr std::size_t kMaxLineBytes = std::size_t{1} << 20;      ///< 1 MiB per text line
 constexpr std::uint64_t kMaxFileBytes = std::uint64_t{4} << 30;  ///< 4 GiB per input file
 constexpr std::size_t kMaxJsonBytes = std::size_t{1} << 30;      ///< 1 GiB per JSON document
