@@ -21,6 +21,7 @@
 #include "hsig/kernel/large_array.hpp"
 #include "hsig/search/attempts.hpp"
 #include "hsig/search/cost_to_go.hpp"
+#include "hsig/search/detail/box_rule_moves.hpp"
 #include "hsig/search/detail/edge_label_store.hpp"
 #include "hsig/search/lifted_astar.hpp"
 #include "hsig/search/shadow_cells.hpp"
@@ -234,35 +235,13 @@ class GridSpaceND {
       }
     }
     const kernel::BitVector& occ = grid_->occupied;
-    const std::size_t M = moves_.offsets.size();
-    if (interior && !box_mask_.empty()) {
-      // The move targets' occupancy as one mask (every box cell is a move target), read three cells of a row at a
-      // time: move o is allowed when its box mask meets no occupied target.
-      std::uint64_t blocked = 0;
-      for (std::size_t r = 0; r < row_offset_.size(); ++r)
-        blocked |= row_masks_[8 * r + (occ.bits_from(static_cast<std::size_t>(v + row_offset_[r] - 1)) & 7u)];
-      for (std::size_t o = 0; o < M; ++o)
-        if ((blocked & box_mask_[o]) == 0)
+    const detail::BoxRuleTables tables{moves_.boxes, box_offsets_, box_begin_, box_mask_, row_offset_, row_masks_};
+    detail::for_each_box_rule_move(
+        v, c, D, grid_->shape, interior, tables, [&](std::size_t w) { return occ.bits_from(w); },
+        [&](std::size_t w) { return static_cast<bool>(occ[w]); },
+        [&](std::size_t o) {
           f(static_cast<Vertex>(static_cast<std::int64_t>(v) + move_offset_[o]), moves_.lengths[o] * resolution_, o);
-      return;
-    }
-    for (std::size_t o = 0; o < M; ++o) {
-      const std::int64_t* box = box_offsets_.data() + box_begin_[o];
-      const std::size_t box_size = box_begin_[o + 1] - box_begin_[o];
-      bool ok = true;
-      if (interior) {
-        for (std::size_t b = 0; b < box_size && ok; ++b) ok = !occ[static_cast<std::size_t>(v + box[b])];
-      } else {
-        // Box rule with bounds: every cell of the box spanned by c and c + offset is inside and free.
-        for (const auto& sub : moves_.boxes[o]) {
-          for (int d = 0; d < D && ok; ++d) ok = c[d] + sub[d] >= 0 && c[d] + sub[d] < grid_->shape[d];
-          if (!ok) break;
-        }
-        for (std::size_t b = 0; b < box_size && ok; ++b) ok = !occ[static_cast<std::size_t>(v + box[b])];
-      }
-      if (!ok) continue;
-      f(static_cast<Vertex>(static_cast<std::int64_t>(v) + move_offset_[o]), moves_.lengths[o] * resolution_, o);
-    }
+        });
   }
 
   std::uint32_t increment(Vertex v, std::size_t o, Vertex u) const;

@@ -19,6 +19,7 @@
 #include "hsig/kernel/index_divider.hpp"
 #include "hsig/search/attempts.hpp"
 #include "hsig/search/cost_to_go.hpp"
+#include "hsig/search/detail/box_rule_moves.hpp"
 #include "hsig/search/detail/edge_label_store.hpp"
 #include "hsig/search/grid_space_nd.hpp"
 #include "hsig/search/shadow_cells.hpp"
@@ -133,34 +134,15 @@ class TimeGridSpace {
     }
     if (c[S] + 1 >= grid_->shape[S]) return;
     const kernel::BitVector& occ = grid_->occupied;
-    const std::size_t M = moves_.offsets.size();
-    if (interior && !box_mask_.empty()) {
-      // The targets' occupancy at t or t + 1 as one mask (every box cell is a target), read three cells of a spatial
-      // row at a time: move o is allowed when its box mask meets no blocked target.
-      std::uint64_t blocked = 0;
-      for (std::size_t r = 0; r < row_offset_.size(); ++r) {
-        const auto w = static_cast<std::size_t>(static_cast<std::int64_t>(v) + row_offset_[r] - 1);
-        blocked |= row_masks_[8 * r + ((occ.bits_from(w) | occ.bits_from(w + layer_)) & 7u)];
-      }
-      for (std::size_t o = 0; o < M; ++o)
-        if ((blocked & box_mask_[o]) == 0)
+    // A box cell blocks the step when it is occupied at t or at t + 1 (one spatial layer on).
+    const detail::BoxRuleTables tables{moves_.boxes, box_offsets_, box_begin_, box_mask_, row_offset_, row_masks_};
+    detail::for_each_box_rule_move(
+        v, c, S, grid_->shape, interior, tables,
+        [&](std::size_t w) { return occ.bits_from(w) | occ.bits_from(w + layer_); },
+        [&](std::size_t w) { return occ[w] || occ[w + layer_]; },
+        [&](std::size_t o) {
           f(static_cast<Vertex>(static_cast<std::int64_t>(v) + move_offset_[o]), moves_.lengths[o] + time_cost_, o);
-      return;
-    }
-    for (std::size_t o = 0; o < M; ++o) {
-      bool ok = true;
-      if (!interior)
-        for (const auto& sub : moves_.boxes[o]) {
-          for (int d = 0; d < S && ok; ++d) ok = c[d] + sub[d] >= 0 && c[d] + sub[d] < grid_->shape[d];
-          if (!ok) break;
-        }
-      for (std::size_t b = box_begin_[o]; b < box_begin_[o + 1] && ok; ++b) {
-        const auto w = static_cast<std::size_t>(static_cast<std::int64_t>(v) + box_offsets_[b]);
-        ok = !occ[w] && !occ[w + layer_];
-      }
-      if (!ok) continue;
-      f(static_cast<Vertex>(static_cast<std::int64_t>(v) + move_offset_[o]), moves_.lengths[o] + time_cost_, o);
-    }
+        });
   }
   std::uint32_t segment_increment(Vertex a, Vertex b) const;  // the id of the segment between cell centres
   std::uint32_t increment(Vertex v, std::size_t o, Vertex u) const;
