@@ -34,7 +34,7 @@ include(HsigTargets)  # hsig_library(): the common settings of every library tar
 # Each library with the ones it needs; a library can be configured alone with them (-DHSIG_LIBRARIES=kernel
 # builds the kernel and requires only Eigen, CGAL, GMP and GSL; -DHSIG_LIBRARIES="kernel;search" adds Boost).
 set(HSIG_NEEDS_io kernel)
-set(HSIG_NEEDS_topology kernel io)
+set(HSIG_NEEDS_topology kernel)
 set(HSIG_NEEDS_search kernel)
 set(HSIG_NEEDS_tasks kernel io topology search)
 foreach(lib IN LISTS HSIG_ALL_LIBRARIES)

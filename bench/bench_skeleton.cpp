@@ -47,16 +47,16 @@ kernel::TriangleMesh trefoil_tube(int faces) {
   return kernel::tube_mesh(kernel::torus_knot(2, 3, n, 3.0, 1.2), 0.45, m);
 }
 
-const io::ObstacleModel& mesh_instance(int which) {
-  static std::map<int, io::ObstacleModel> cache;
+const kernel::ObstacleModel& mesh_instance(int which) {
+  static std::map<int, kernel::ObstacleModel> cache;
   auto it = cache.find(which);
   if (it != cache.end()) return it->second;
-  io::ObstacleModel m;
+  kernel::ObstacleModel m;
   const std::string meshes = std::string(HSIG_SHARED_DATA) + "/meshes/";
   switch (which) {
-    case 0: m = io::obstacle_model_of(trefoil_tube(1000), "trefoil-1k"); break;
-    case 1: m = io::obstacle_model_of(trefoil_tube(10000), "trefoil-10k"); break;
-    case 2: m = io::obstacle_model_of(trefoil_tube(100000), "trefoil-100k"); break;
+    case 0: m = kernel::obstacle_model_of(trefoil_tube(1000), "trefoil-1k"); break;
+    case 1: m = kernel::obstacle_model_of(trefoil_tube(10000), "trefoil-10k"); break;
+    case 2: m = kernel::obstacle_model_of(trefoil_tube(100000), "trefoil-100k"); break;
     case 3: m = io::read_obstacle_model({meshes + "fertility.off"}); break;
     default: m = io::read_obstacle_model({meshes + "decimated-knight.off"}); break;
   }
@@ -68,7 +68,7 @@ const char* mesh_methods[] = {"mcf_alone", "auto", "exact"};
 
 // range(0): the instance; range(1): 0 MCF alone (baseline), 1 hsig auto, 2 hsig exact.
 void BM_MeshSkeleton(benchmark::State& state) {
-  const io::ObstacleModel& model = mesh_instance(static_cast<int>(state.range(0)));
+  const kernel::ObstacleModel& model = mesh_instance(static_cast<int>(state.range(0)));
   const int method = static_cast<int>(state.range(1));
   std::size_t loops = 0, faces = 0;
   bool passed = true;

@@ -1,5 +1,5 @@
 # io: readers and writers of chains, curves, maps, grids, roadmaps and meshes, into and out of the kernel's values.
-# Needs nlohmann-json (public), libpng, expat (GraphML), yaml-cpp and CGAL's mesh repair (private).  The readers that need a large
+# Needs nlohmann-json (public), libpng, expat (GraphML) and yaml-cpp (private); the mesh repair is the kernel's.  The readers that need a large
 # library are loadable modules, opened on the first file of their kind (io/src/format_modules.hpp): assimp
 # (meshes), OctoMap and Boost.Graph's Graphviz parser are linked by the modules only, not by programs that link io.
 find_package(nlohmann_json 3 REQUIRED)
@@ -8,15 +8,14 @@ find_package(yaml-cpp REQUIRED)
 find_package(EXPAT REQUIRED)
 find_package(Boost 1.74 REQUIRED COMPONENTS graph)
 find_package(assimp REQUIRED)
-find_package(CGAL REQUIRED)
 find_package(octomap REQUIRED)
 hsig_library(io DIR io SOURCES
   io/src/file_kind.cpp io/src/input_file.cpp io/src/json_read.cpp io/src/chain_json.cpp io/src/chain_files.cpp
   io/src/bcc.cpp io/src/output_set.cpp io/src/map2d.cpp io/src/svg.cpp io/src/grid_json.cpp io/src/roadmap_graph.cpp io/src/graphml_reader.cpp
-  io/src/polylines.cpp io/src/scenarios.cpp io/src/mesh_assimp.cpp io/src/mesh_repair.cpp io/src/linking_certificate.cpp io/src/child_process.cpp io/src/fd_io.cpp
+  io/src/polylines.cpp io/src/scenarios.cpp io/src/mesh_assimp.cpp io/src/linking_certificate.cpp io/src/child_process.cpp io/src/fd_io.cpp
   io/src/octomap.cpp io/src/format_modules.cpp)
 target_link_libraries(hsig_io PUBLIC hsig::kernel nlohmann_json::nlohmann_json
-  PRIVATE PNG::PNG EXPAT::EXPAT yaml-cpp CGAL::CGAL ${CMAKE_DL_LIBS})
+  PRIVATE PNG::PNG EXPAT::EXPAT yaml-cpp ${CMAKE_DL_LIBS})
 
 # The format modules: lib<name>.so in <build>/hsig-modules and <libdir>/hsig; symbols hidden but the entry point.
 set(HSIG_MODULE_BUILD_DIR ${PROJECT_BINARY_DIR}/hsig-modules)

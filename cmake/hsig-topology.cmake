@@ -12,4 +12,4 @@ hsig_library(topology DIR topology SOURCES topology/src/representative_points.cp
 target_include_directories(hsig_topology SYSTEM PRIVATE ${HSIG_PHAT_INCLUDE} ${HSIG_GUDHI_INCLUDE})
 # MCF solves its sparse systems with Eigen.
 set_source_files_properties(topology/src/mesh_skeleton_mcf.cpp PROPERTIES COMPILE_DEFINITIONS CGAL_EIGEN3_ENABLED)
-target_link_libraries(hsig_topology PUBLIC hsig::kernel hsig::io PRIVATE Boost::boost CGAL::CGAL)
+target_link_libraries(hsig_topology PUBLIC hsig::kernel PRIVATE Boost::boost CGAL::CGAL)

@@ -26,7 +26,7 @@ int main(int argc, char** argv) {
             << id(i + 1, j + 1) << " " << id(i, j + 1) << "\n";
   }
   try {
-    const hsig::io::ObstacleModel model = hsig::io::read_obstacle_model({path});
+    const hsig::kernel::ObstacleModel model = hsig::io::read_obstacle_model({path});
     int rank = 0;
     for (const auto& solid : model.solids) rank += solid.h1_rank();
     std::printf("%s: %zu solid(s), %zu triangles, rank H_1 = %d\n", path.c_str(), model.solids.size(),

@@ -123,7 +123,7 @@ inline const std::map<std::string, ReaderTarget>& reader_targets() {
       {"mesh_stl", {".stl", [](const std::string& p) { io::read_obstacle_model({p}, fuzz_mesh_options()); }}},
       {"mesh_ply", {".ply", [](const std::string& p) { io::read_obstacle_model({p}, fuzz_mesh_options()); }}},
       // The CGAL repair, orientation, splitting and nesting of hostile triangle soups, in process (mesh_soup()).
-      {"mesh_soup", {".soup", [](const std::string& p) { io::obstacle_model_of(mesh_soup(p), p); }}},
+      {"mesh_soup", {".soup", [](const std::string& p) { kernel::obstacle_model_of(mesh_soup(p), p); }}},
   };
   return targets;
 }

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Fails when an include runs up the layers, or into another library's internals.  Layers (docs/design.md §8):
-#   kernel <- io <- topology;   kernel <- search;   tasks (tools/tasks) on all four;   the hsig command (tools/cli)
+#   kernel <- io;   kernel <- topology;   kernel <- search;   tasks (tools/tasks) on all four;   the hsig command (tools/cli)
 #   on tasks.  Each folder may include its own library's headers and those of the libraries listed for it;
 #   `detail/` headers are internal to their library.  Usage: scripts/check-includes.sh [ROOT]
 set -euo pipefail
@@ -11,7 +11,7 @@ declare -A own=([kernel]=kernel [io]=io [topology]=topology [search]=search [too
 declare -A allowed=(
   [kernel]="kernel"
   [io]="kernel io"
-  [topology]="kernel io topology"
+  [topology]="kernel topology"
   [search]="kernel search"
   [tools/tasks]="kernel io topology search tasks"
   [tools/cli]="tasks"

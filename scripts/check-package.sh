@@ -29,7 +29,7 @@ alone() {
 alone "kernel" PNG yaml-cpp nlohmann_json CLI11 GTest benchmark assimp octomap
 alone "kernel;search" PNG yaml-cpp nlohmann_json CLI11 GTest benchmark assimp octomap
 alone "kernel;io" CLI11 GTest benchmark
-alone "kernel;io;topology" CLI11 GTest benchmark
+alone "kernel;topology" PNG yaml-cpp nlohmann_json CLI11 GTest benchmark assimp octomap
 
 cmake --install "$build" --prefix "$work/prefix" > /dev/null
 # shellcheck disable=SC2046

@@ -35,7 +35,7 @@ void write(const std::string& path, const std::string& content) {
 }
 
 // A model read back from a mesh written to `path`.
-io::ObstacleModel roundtrip(const TriangleMesh& mesh, const std::string& path, bool binary = false) {
+kernel::ObstacleModel roundtrip(const TriangleMesh& mesh, const std::string& path, bool binary = false) {
   write(path, io::mesh_file_text(mesh, path, binary));
   return io::read_obstacle_model({path});
 }
@@ -65,15 +65,15 @@ void expect_passed(const topology::SolidSkeleton& s) {
 
 TEST(MeshRead, GeneratedSolidsHaveTheirGenusAndOrientation) {
   TempDir d("hsig_mesh_read");
-  const io::ObstacleModel t = roundtrip(solid_torus(), d / "torus.off");
+  const kernel::ObstacleModel t = roundtrip(solid_torus(), d / "torus.off");
   ASSERT_EQ(t.solids.size(), 1u);
   EXPECT_EQ(t.solids[0].h1_rank(), 1);
   EXPECT_NEAR(t.solids[0].shells[0].volume, 2 * M_PI * M_PI * 3 * 1, 2.0);  // polygonal: a little less than exact
   EXPECT_GT(t.solids[0].shells[0].volume, 0);
-  const io::ObstacleModel s = roundtrip(slab_with_holes(3), d / "slab.obj");
+  const kernel::ObstacleModel s = roundtrip(slab_with_holes(3), d / "slab.obj");
   ASSERT_EQ(s.solids.size(), 1u);
   EXPECT_EQ(s.solids[0].h1_rank(), 3);
-  const io::ObstacleModel b = roundtrip(sphere_mesh(Eigen::Vector3d(1, 2, 3), 2, 12, 24), d / "ball.ply");
+  const kernel::ObstacleModel b = roundtrip(sphere_mesh(Eigen::Vector3d(1, 2, 3), 2, 12, 24), d / "ball.ply");
   EXPECT_EQ(b.solids[0].h1_rank(), 0);
   // A torus given inside-out is turned outward.
   TriangleMesh inverted = solid_torus();
@@ -93,25 +93,25 @@ TEST(MeshRead, SoupsInMemoryAreCheckedAndRepairedLikeFiles) {
     soup.vertices.rightCols(part->vertices.cols()) = part->vertices;
     for (auto f : part->faces) soup.faces.push_back({base + f[0], base + f[1], base + f[2]});
   }
-  const io::ObstacleModel m = io::obstacle_model_of(soup, "scene");
+  const kernel::ObstacleModel m = kernel::obstacle_model_of(soup, "scene");
   ASSERT_EQ(m.solids.size(), 2u);
   EXPECT_EQ(m.solids[0].h1_rank() + m.solids[1].h1_rank(), 2);
-  const io::Solid& ball = m.solids[0].shells.size() == 2 ? m.solids[0] : m.solids[1];
+  const kernel::Solid& ball = m.solids[0].shells.size() == 2 ? m.solids[0] : m.solids[1];
   ASSERT_EQ(ball.shells.size(), 2u);
   EXPECT_TRUE(ball.shells[1].cavity);
   EXPECT_NEAR(ball.shells[0].volume + ball.shells[1].volume, 4 * M_PI / 3 * (27 - 1), 4.0);
   TriangleMesh bad = outer;
   bad.faces[5][1] = 100000;
-  EXPECT_THROW(io::obstacle_model_of(bad, "bad"), InputError);
+  EXPECT_THROW(kernel::obstacle_model_of(bad, "bad"), InputError);
   bad = outer;
   bad.vertices(2, 7) = std::nan("");
-  EXPECT_THROW(io::obstacle_model_of(bad, "bad"), InputError);
+  EXPECT_THROW(kernel::obstacle_model_of(bad, "bad"), InputError);
 }
 
 TEST(MeshRead, OneSolidInEveryFormatLoadsToTheSameSolid) {
   TempDir d("hsig_mesh_formats");
   const TriangleMesh mesh = solid_torus(2.5, 0.8, 36, 12);
-  const io::ObstacleModel ref = roundtrip(mesh, d / "ref.off");
+  const kernel::ObstacleModel ref = roundtrip(mesh, d / "ref.off");
   std::vector<std::pair<std::string, bool>> files = {{"t.off", false}, {"t.obj", false}, {"t.ply", false},
                                                      {"tb.ply", true}, {"t.stl", false}, {"tb.stl", true}};
   for (const auto& [name, binary] : files) write(d / name, io::mesh_file_text(mesh, d / name, binary));
@@ -127,7 +127,7 @@ TEST(MeshRead, OneSolidInEveryFormatLoadsToTheSameSolid) {
     files.push_back({"t.glb", false});
   }
   for (const auto& [name, binary] : files) {
-    const io::ObstacleModel m = io::read_obstacle_model({d / name});
+    const kernel::ObstacleModel m = io::read_obstacle_model({d / name});
     ASSERT_EQ(m.solids.size(), 1u) << name;
     EXPECT_EQ(m.solids[0].h1_rank(), 1) << name;
     EXPECT_EQ(m.solids[0].shells[0].mesh.faces.size(), ref.solids[0].shells[0].mesh.faces.size()) << name;
@@ -172,7 +172,7 @@ TEST(MeshRead, BrokenFilesAreRefusedWithTheirDefects) {
 
 TEST(MeshSkeleton, SolidTorusHasOneLoopLinkingItsMeridianOnce) {
   TempDir d("hsig_mesh_torus");
-  const io::ObstacleModel m = roundtrip(solid_torus(), d / "torus.off");
+  const kernel::ObstacleModel m = roundtrip(solid_torus(), d / "torus.off");
   for (auto method :
        {topology::MeshSkeletonMethod::Auto, topology::MeshSkeletonMethod::Exact, topology::MeshSkeletonMethod::Mcf}) {
     topology::MeshSkeletonOptions o;
@@ -191,7 +191,7 @@ TEST(MeshSkeleton, ThinRingTheVoxelsCannotResolveTakesTheCurveSkeleton) {
   // A ring of radius 40 with a tube of radius 0.3: the finest voxels of the exact route (the solid's side / 192,
   // 0.42) fit no connected loop inside the tube, so auto falls back to the mean-curvature flow, whose loop passes.
   TempDir d("hsig_mesh_thin");
-  const io::ObstacleModel m = roundtrip(solid_torus(40, 0.3, 400, 8), d / "thin.off");
+  const kernel::ObstacleModel m = roundtrip(solid_torus(40, 0.3, 400, 8), d / "thin.off");
   const topology::MeshSkeleton s = topology::mesh_skeleton(m);
   ASSERT_EQ(s.skeleton.components.size(), 1u);
   EXPECT_EQ(s.solids[0].method, "mcf");
@@ -204,7 +204,7 @@ TEST(MeshSkeleton, ThinRingTheVoxelsCannotResolveTakesTheCurveSkeleton) {
 TEST(MeshSkeleton, GenusTwoAndThreeSlabsHaveUnimodularLoops) {
   TempDir d("hsig_mesh_slabs");
   for (int g : {2, 3}) {
-    const io::ObstacleModel m = roundtrip(slab_with_holes(g), d / ("slab" + std::to_string(g) + ".off"));
+    const kernel::ObstacleModel m = roundtrip(slab_with_holes(g), d / ("slab" + std::to_string(g) + ".off"));
     const topology::MeshSkeleton s = topology::mesh_skeleton(m);
     EXPECT_EQ(s.skeleton.components.size(), static_cast<std::size_t>(g));
     expect_passed(s.solids[0]);
@@ -218,7 +218,7 @@ TEST(MeshSkeleton, KnottedTubeBallAndSeveralSolidsInOneFile) {
   TriangleMesh slab = slab_with_holes(2);
   for (Eigen::Index v = 0; v < slab.vertices.cols(); ++v) slab.vertices.col(v) += Eigen::Vector3d(0, 8, 0);
   append(all, slab);
-  const io::ObstacleModel m = roundtrip(all, d / "scene.off");
+  const kernel::ObstacleModel m = roundtrip(all, d / "scene.off");
   ASSERT_EQ(m.solids.size(), 3u);
   const topology::MeshSkeleton s = topology::mesh_skeleton(m);
   std::vector<int> ranks;
@@ -239,7 +239,7 @@ TEST(MeshSkeleton, ThickenedTorusShellDefeatsTheCurveSkeletonNotTheExactRoute) {
   TriangleMesh shell = solid_torus(4, 1.6, 64, 20);
   TriangleMesh inner = solid_torus(4, 0.8, 64, 20);
   append(shell, inner);  // read_obstacle_model nests and orients it as a cavity
-  const io::ObstacleModel m = roundtrip(shell, d / "shell.off");
+  const kernel::ObstacleModel m = roundtrip(shell, d / "shell.off");
   ASSERT_EQ(m.solids.size(), 1u);
   ASSERT_EQ(m.solids[0].shells.size(), 2u);
   EXPECT_TRUE(m.solids[0].shells[1].cavity);
@@ -261,7 +261,7 @@ TEST(MeshSkeleton, ThickenedTorusShellDefeatsTheCurveSkeletonNotTheExactRoute) {
 TEST(MeshSkeleton, RealMeshes) {
   for (const auto& [name, genus] :
        std::vector<std::pair<std::string, int>>{{"3holes.off", 3}, {"fertility.off", 4}, {"decimated-knight.off", 0}}) {
-    const io::ObstacleModel m = io::read_obstacle_model({kMeshes + name});
+    const kernel::ObstacleModel m = io::read_obstacle_model({kMeshes + name});
     ASSERT_EQ(m.solids.size(), 1u) << name;
     EXPECT_EQ(m.solids[0].h1_rank(), genus) << name;
     const topology::MeshSkeleton s = topology::mesh_skeleton(m);
@@ -278,7 +278,7 @@ TEST(MeshSkeleton, RealMeshes) {
 // centroid of the surface vertices that contracted into it and its neighbours, which lies on the tube's core.
 TEST(MeshSkeleton, TheCurveSkeletonAlonePassesOnEverySolidOfPositiveGenus) {
   TempDir d("hsig_mesh_mcf");
-  std::vector<std::pair<std::string, io::ObstacleModel>> models;
+  std::vector<std::pair<std::string, kernel::ObstacleModel>> models;
   models.emplace_back("data/formats/torus.off",
                       io::read_obstacle_model({std::string(HSIG_SOURCE_DIR) + "/data/formats/torus.off"}));
   for (int g : {2, 3})
@@ -314,7 +314,7 @@ TEST(MeshSkeleton, VoxelizedSolidsHaveTheSameRankAsTheSolids) {
       {"ball", sphere_mesh(Eigen::Vector3d(1, 2, 3), 2, 12, 24)},
       {"shell", shell}};
   for (const auto& [name, mesh] : solids) {
-    const io::ObstacleModel m = roundtrip(mesh, d / (name + ".off"));
+    const kernel::ObstacleModel m = roundtrip(mesh, d / (name + ".off"));
     ASSERT_EQ(m.solids.size(), 1u) << name;
     Eigen::AlignedBox3d box = m.bounds;
     const double h = box.sizes().maxCoeff() / 40;

@@ -101,6 +101,18 @@ kernel::TriangleMesh read_triangle_soup(const std::string& path, std::size_t* ot
   return mesh;
 }
 
+kernel::ObstacleModel read_obstacle_model(const std::vector<std::string>& paths, const MeshReadOptions& opt) {
+  if (paths.empty()) throw InputError("no mesh files given");
+  kernel::ObstacleModel model;
+  model.sources = paths;
+  for (const auto& path : paths) {
+    std::size_t other = 0;
+    const kernel::TriangleMesh soup = read_triangle_soup(path, &other, opt);
+    kernel::add_soup(model, path, soup, other, {opt.check_self_intersections});
+  }
+  return model;
+}
+
 std::string mesh_file_text(const kernel::TriangleMesh& mesh, const std::string& path, bool binary) {
   std::ostringstream s;
   s << std::setprecision(17);

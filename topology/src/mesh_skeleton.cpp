@@ -19,7 +19,7 @@ kernel::Component to_world(kernel::Component c, const Voxelization& vx) {
 // Loops around a solid in the free space of its outer voxelization (none of their points meets the solid), at the
 // coarsest voxel size from `size` down (halving, `refinements` times at most) where the voxelized free space has
 // the solid's rank: a coarse outer voxelization can close thin gaps and add loops that the solid does not have.
-std::vector<kernel::Component> free_test_loops(const io::ObstacleModel& solid,
+std::vector<kernel::Component> free_test_loops(const kernel::ObstacleModel& solid,
                                                const std::function<Eigen::AlignedBox3d(double)>& box_at, double size,
                                                int rank, int refinements, const CubicalOptions& cubical) {
   std::vector<kernel::Component> loops;
@@ -36,7 +36,7 @@ std::vector<kernel::Component> free_test_loops(const io::ObstacleModel& solid,
 
 // The three checks of one solid's loops: their number, that they lie inside, and a unimodular linking matrix
 // against loops of the free space around it.
-std::vector<SkeletonCheck> check_loops(const io::ObstacleModel& solid, int rank, const kernel::Chain& loops,
+std::vector<SkeletonCheck> check_loops(const kernel::ObstacleModel& solid, int rank, const kernel::Chain& loops,
                                        const std::vector<kernel::Component>& tests) {
   std::vector<SkeletonCheck> checks;
   checks.push_back(
@@ -106,12 +106,12 @@ bool MeshSkeleton::passed() const {
   return true;
 }
 
-MeshSkeleton mesh_skeleton(const io::ObstacleModel& model, const MeshSkeletonOptions& opt) {
+MeshSkeleton mesh_skeleton(const kernel::ObstacleModel& model, const MeshSkeletonOptions& opt) {
   MeshSkeleton out;
   out.skeleton.dimension = 3;
   for (std::size_t i = 0; i < model.solids.size(); ++i) {
-    const io::Solid& solid = model.solids[i];
-    io::ObstacleModel alone;
+    const kernel::Solid& solid = model.solids[i];
+    kernel::ObstacleModel alone;
     alone.sources = model.sources;
     alone.solids = {solid};
     for (const auto& sh : solid.shells)

@@ -17,7 +17,7 @@ using K = CGAL::Exact_predicates_inexact_constructions_kernel;
 using Mesh = CGAL::Surface_mesh<K::Point_3>;
 
 // All shells of the model as one closed mesh (cavities reversed already): ray parity tells inside the material.
-Mesh model_mesh(const io::ObstacleModel& model) {
+Mesh model_mesh(const kernel::ObstacleModel& model) {
   Mesh mesh;
   for (const auto& solid : model.solids)
     for (const auto& shell : solid.shells) {
@@ -32,7 +32,7 @@ Mesh model_mesh(const io::ObstacleModel& model) {
 
 }  // namespace
 
-std::vector<bool> inside_solids(const io::ObstacleModel& model, const std::vector<Eigen::Vector3d>& points) {
+std::vector<bool> inside_solids(const kernel::ObstacleModel& model, const std::vector<Eigen::Vector3d>& points) {
   const Mesh mesh = model_mesh(model);
   const CGAL::Side_of_triangle_mesh<Mesh, K> side(mesh);
   std::vector<bool> out;
@@ -41,7 +41,7 @@ std::vector<bool> inside_solids(const io::ObstacleModel& model, const std::vecto
   return out;
 }
 
-Voxelization voxelize(const io::ObstacleModel& model, const Eigen::AlignedBox3d& box, double size, VoxelRule rule) {
+Voxelization voxelize(const kernel::ObstacleModel& model, const Eigen::AlignedBox3d& box, double size, VoxelRule rule) {
   if (!(size > 0) || !std::isfinite(size)) throw kernel::InputError("voxelize: the voxel size must be positive");
   Voxelization vx;
   vx.origin = box.min();

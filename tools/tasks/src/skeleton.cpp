@@ -100,7 +100,7 @@ MeshScene mesh_scene(const std::vector<std::string>& files, const Eigen::Aligned
                                                     " cells, more than the bound " + std::to_string(max_cells));
   }
   if (progress) progress("reading " + std::to_string(files.size()) + " mesh file(s)");
-  const io::ObstacleModel model = io::read_obstacle_model(files);
+  const kernel::ObstacleModel model = io::read_obstacle_model(files);
   MeshScene scene;
   if (progress) progress("voxelizing the workspace");
   const topology::Voxelization vx = topology::voxelize(model, workspace, resolution, topology::VoxelRule::Outer);
@@ -164,7 +164,7 @@ void mesh_skeleton_route(const SkeletonRequest& q, SkeletonResult& r) {
     return;
   }
   if (q.progress) q.progress("reading " + std::to_string(q.inputs.size()) + " mesh file(s)");
-  const io::ObstacleModel model = io::read_obstacle_model(q.inputs);
+  const kernel::ObstacleModel model = io::read_obstacle_model(q.inputs);
   r.mesh_defects_merged = model.defects.merged_vertices;
   r.mesh_faces_removed = model.defects.removed_faces;
   topology::MeshSkeletonOptions mo;

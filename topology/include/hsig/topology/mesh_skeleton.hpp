@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-#include "hsig/io/mesh.hpp"
+#include "hsig/kernel/obstacle_model.hpp"
 #include "hsig/kernel/chain.hpp"
 #include "hsig/kernel/grid.hpp"
 #include "hsig/topology/skeleton_checks.hpp"
@@ -35,7 +35,7 @@ enum class VoxelRule {
 
 /// The voxelization of the model's solids over `box` at voxel side `size`.  Throws kernel::LimitExceeded past
 /// kernel::kMaxGridCells voxels.
-Voxelization voxelize(const io::ObstacleModel& model, const Eigen::AlignedBox3d& box, double size, VoxelRule rule);
+Voxelization voxelize(const kernel::ObstacleModel& model, const Eigen::AlignedBox3d& box, double size, VoxelRule rule);
 
 /// How mesh_skeleton() works.
 enum class MeshSkeletonMethod {
@@ -73,13 +73,13 @@ struct MeshSkeleton {
 };
 
 /// The skeleton of every solid of the model.
-MeshSkeleton mesh_skeleton(const io::ObstacleModel& model, const MeshSkeletonOptions& options = {});
+MeshSkeleton mesh_skeleton(const kernel::ObstacleModel& model, const MeshSkeletonOptions& options = {});
 
 /// The curve-skeleton loops of one closed surface by CGAL's mean-curvature flow (the fundamental cycles of the
 /// skeleton graph), as polylines.  Throws kernel::InputError when the surface is not one closed triangle mesh.
 std::vector<kernel::Component> mcf_loops(const kernel::TriangleMesh& surface);
 
 /// Which of `points` lie strictly inside the model's solids (inside an outer surface and outside its cavities).
-std::vector<bool> inside_solids(const io::ObstacleModel& model, const std::vector<Eigen::Vector3d>& points);
+std::vector<bool> inside_solids(const kernel::ObstacleModel& model, const std::vector<Eigen::Vector3d>& points);
 
 }  // namespace hsig::topology

@@ -15,9 +15,9 @@
 #include <map>
 #include <numeric>
 
-#include "hsig/io/mesh.hpp"
+#include "hsig/kernel/obstacle_model.hpp"
 
-namespace hsig::io {
+namespace hsig::kernel {
 
 namespace {
 
@@ -25,10 +25,9 @@ using K = CGAL::Exact_predicates_inexact_constructions_kernel;
 using Point = K::Point_3;
 using Mesh = CGAL::Surface_mesh<Point>;
 namespace PMP = CGAL::Polygon_mesh_processing;
-using kernel::InputError;
 
-kernel::TriangleMesh to_triangle_mesh(const Mesh& m) {
-  kernel::TriangleMesh out;
+TriangleMesh to_triangle_mesh(const Mesh& m) {
+  TriangleMesh out;
   std::map<Mesh::Vertex_index, std::uint32_t> id;
   out.vertices.resize(3, static_cast<Eigen::Index>(m.number_of_vertices()));
   std::uint32_t n = 0;
@@ -47,7 +46,7 @@ kernel::TriangleMesh to_triangle_mesh(const Mesh& m) {
 }
 
 // The repaired, oriented soup of one file as one surface mesh; the defects counted into *d.
-Mesh repair(const std::string& path, const kernel::TriangleMesh& soup, MeshDefects* d, const MeshReadOptions& opt) {
+Mesh repair(const std::string& path, const TriangleMesh& soup, MeshDefects* d, const MeshRepairOptions& opt) {
   d->vertices_read += soup.vertex_count();
   d->faces_read += soup.faces.size();
   // Weld: coordinates rounded to 1e-9 of the model's size, so that vertices assimp kept apart by float noise (STL
@@ -196,45 +195,25 @@ int Solid::h1_rank() const {
   return g;
 }
 
-namespace {
-
-// One soup's solids added to the model (its defects summed in); throws when the soup bounds no solid.
-void add_soup(ObstacleModel* model, const std::string& name, const kernel::TriangleMesh& soup, std::size_t other,
-              const MeshReadOptions& opt) {
+void add_soup(ObstacleModel& model, const std::string& name, const TriangleMesh& soup, std::size_t other,
+              const MeshRepairOptions& opt) {
   MeshDefects d;
   d.other_primitives = other;
   const Mesh mesh = repair(name, soup, &d, opt);
   if (!d.usable()) throw InputError(name + ": not a closed solid: " + d.summary());
-  for (auto& s : solids_of(mesh)) model->solids.push_back(std::move(s));
-  model->defects.vertices_read += d.vertices_read;
-  model->defects.faces_read += d.faces_read;
-  model->defects.other_primitives += d.other_primitives;
-  model->defects.merged_vertices += d.merged_vertices;
-  model->defects.removed_faces += d.removed_faces;
-}
-
-void finish(ObstacleModel* model) {
-  for (const auto& solid : model->solids)
-    for (const auto& shell : solid.shells)
-      for (Eigen::Index v = 0; v < shell.mesh.vertices.cols(); ++v) model->bounds.extend(shell.mesh.vertices.col(v));
-}
-
-}  // namespace
-
-ObstacleModel read_obstacle_model(const std::vector<std::string>& paths, const MeshReadOptions& opt) {
-  if (paths.empty()) throw InputError("no mesh files given");
-  ObstacleModel model;
-  model.sources = paths;
-  for (const auto& path : paths) {
-    std::size_t other = 0;
-    const kernel::TriangleMesh soup = read_triangle_soup(path, &other, opt);
-    add_soup(&model, path, soup, other, opt);
+  for (auto& s : solids_of(mesh)) {
+    for (const auto& shell : s.shells)
+      for (Eigen::Index v = 0; v < shell.mesh.vertices.cols(); ++v) model.bounds.extend(shell.mesh.vertices.col(v));
+    model.solids.push_back(std::move(s));
   }
-  finish(&model);
-  return model;
+  model.defects.vertices_read += d.vertices_read;
+  model.defects.faces_read += d.faces_read;
+  model.defects.other_primitives += d.other_primitives;
+  model.defects.merged_vertices += d.merged_vertices;
+  model.defects.removed_faces += d.removed_faces;
 }
 
-ObstacleModel obstacle_model_of(const kernel::TriangleMesh& soup, const std::string& name, const MeshReadOptions& opt) {
+ObstacleModel obstacle_model_of(const TriangleMesh& soup, const std::string& name, const MeshRepairOptions& opt) {
   if (soup.faces.empty()) throw InputError(name + ": no triangles");
   for (Eigen::Index v = 0; v < soup.vertices.cols(); ++v)
     for (int c = 0; c < 3; ++c)
@@ -247,9 +226,8 @@ ObstacleModel obstacle_model_of(const kernel::TriangleMesh& soup, const std::str
                          std::to_string(soup.vertex_count()));
   ObstacleModel model;
   model.sources = {name};
-  add_soup(&model, name, soup, 0, opt);
-  finish(&model);
+  add_soup(model, name, soup, 0, opt);
   return model;
 }
 
-}  // namespace hsig::io
+}  // namespace hsig::kernel
