@@ -244,22 +244,10 @@ SignatureResult signature(const SignatureRequest& q) {
   return r;
 }
 
-json signature_json(const SignatureResult& r) {
-  json j;
-  if (!r.example.empty()) j["example"] = r.example;
-  j["mode"] = r.mode == SignatureResult::Mode::Linking ? "linking-matrix" : "signature";
-  j["dimension"] = r.dimension;
-  j["N"] = r.N;
-  j["method"] = r.method;
-  if (!r.row_methods.empty()) j["row_methods"] = r.row_methods;
-  j["rows"] = r.rows;
-  j["columns"] = r.columns;
-  if (!r.sparse) j["phi"] = matrix_json(r.phi);
-  if (r.mode != SignatureResult::Mode::Linking) j["error_estimate"] = matrix_json(r.error_estimate);
-  json closed = json::array();
-  for (bool c : r.closed) closed.push_back(c);
-  j["closed"] = closed;
-  // Closed rows are integers up to the evaluator's error: printed as integers, with the largest deviation.
+namespace {
+
+// Closed rows are integers up to the evaluator's error: printed as integers, with the largest deviation.
+void add_integer_rows(json& j, const SignatureResult& r) {
   json integer = json::array();
   double max_dev = 0;
   bool any_closed = false;
@@ -281,50 +269,74 @@ json signature_json(const SignatureResult& r) {
     j["integer"] = integer;
     j["max_deviation"] = max_dev;
   }
+}
+
+// What a linking matrix adds: its loops and segments, the spline sampling, Barnes–Hut's estimates, the linked pairs
+// and the comparison with a certificate.
+void add_linking_fields(json& j, const SignatureResult& r) {
+  j["loops"] = r.rows.size();
+  j["segments"] = r.segments;
+  if (!r.bcc_sampling.empty()) j["bcc_sampling"] = r.bcc_sampling;
+  if (r.bcc_samples) j["bcc_samples"] = *r.bcc_samples;
+  if (r.bcc_spans) j["bcc_spans"] = *r.bcc_spans;
+  if (r.bcc_rounds) j["bcc_refinement_rounds"] = *r.bcc_rounds;
+  if (r.max_error_estimate) {
+    // Barnes–Hut: each entry's estimated error, and whether every entry's estimate keeps it nearer its integer
+    // than any other (deviation + estimate < 1/2): an estimate, not a proof (the exact method is).
+    j["error_estimate"] = matrix_json(r.error_estimate);
+    j["max_error_estimate"] = *r.max_error_estimate;
+    if (r.bh_tolerance) j["tolerance"] = *r.bh_tolerance;
+    bool safe = true;
+    for (Eigen::Index a = 0; a < r.phi.rows(); ++a)
+      for (Eigen::Index b = 0; b < r.phi.cols(); ++b)
+        safe = safe && std::abs(r.phi(a, b) - std::round(r.phi(a, b))) + r.error_estimate(a, b) < 0.5;
+    j["rounding_within_estimate"] = safe;
+    j["refined_pairs"] = r.refined_pairs;
+    j["near_pairs"] = r.near_pairs;
+    j["far_pairs"] = r.far_pairs;
+  }
+  json nz = json::array();
+  if (r.sparse) {
+    for (const auto& p : r.linked) nz.push_back({p.a, p.b, p.lk});
+  } else {
+    for (Eigen::Index a = 0; a < r.phi.rows(); ++a)
+      for (Eigen::Index b = a + 1; b < r.phi.cols(); ++b) {
+        const long long v = std::llround(r.phi(a, b));
+        if (v != 0) nz.push_back({a, b, v});
+      }
+  }
+  j["nonzero"] = nz;
+  j["sparse"] = r.sparse;
+  if (!r.compared_with.empty()) {
+    json diff = json::array();
+    for (const auto& d : r.differences) diff.push_back({d.i, d.j, d.computed, d.certified});
+    j["comparison"] =
+        json{{"certificate", r.compared_with}, {"matches", r.differences.empty()}, {"differences", diff}};
+  }
+}
+
+}  // namespace
+
+json signature_json(const SignatureResult& r) {
+  json j;
+  if (!r.example.empty()) j["example"] = r.example;
+  j["mode"] = r.mode == SignatureResult::Mode::Linking ? "linking-matrix" : "signature";
+  j["dimension"] = r.dimension;
+  j["N"] = r.N;
+  j["method"] = r.method;
+  if (!r.row_methods.empty()) j["row_methods"] = r.row_methods;
+  j["rows"] = r.rows;
+  j["columns"] = r.columns;
+  if (!r.sparse) j["phi"] = matrix_json(r.phi);
+  if (r.mode != SignatureResult::Mode::Linking) j["error_estimate"] = matrix_json(r.error_estimate);
+  json closed = json::array();
+  for (bool c : r.closed) closed.push_back(c);
+  j["closed"] = closed;
+  add_integer_rows(j, r);
   if (r.evaluations) j["evaluations"] = r.evaluations;
   j["degenerate_simplices"] = r.degenerate_simplices;
   j["welded_vertices"] = r.welded_vertices;
-  if (r.mode == SignatureResult::Mode::Linking) {
-    j["loops"] = r.rows.size();
-    j["segments"] = r.segments;
-    if (!r.bcc_sampling.empty()) j["bcc_sampling"] = r.bcc_sampling;
-    if (r.bcc_samples) j["bcc_samples"] = *r.bcc_samples;
-    if (r.bcc_spans) j["bcc_spans"] = *r.bcc_spans;
-    if (r.bcc_rounds) j["bcc_refinement_rounds"] = *r.bcc_rounds;
-    if (r.max_error_estimate) {
-      // Barnes–Hut: each entry's estimated error, and whether every entry's estimate keeps it nearer its integer
-      // than any other (deviation + estimate < 1/2): an estimate, not a proof (the exact method is).
-      j["error_estimate"] = matrix_json(r.error_estimate);
-      j["max_error_estimate"] = *r.max_error_estimate;
-      if (r.bh_tolerance) j["tolerance"] = *r.bh_tolerance;
-      bool safe = true;
-      for (Eigen::Index a = 0; a < r.phi.rows(); ++a)
-        for (Eigen::Index b = 0; b < r.phi.cols(); ++b)
-          safe = safe && std::abs(r.phi(a, b) - std::round(r.phi(a, b))) + r.error_estimate(a, b) < 0.5;
-      j["rounding_within_estimate"] = safe;
-      j["refined_pairs"] = r.refined_pairs;
-      j["near_pairs"] = r.near_pairs;
-      j["far_pairs"] = r.far_pairs;
-    }
-    json nz = json::array();
-    if (r.sparse) {
-      for (const auto& p : r.linked) nz.push_back({p.a, p.b, p.lk});
-    } else {
-      for (Eigen::Index a = 0; a < r.phi.rows(); ++a)
-        for (Eigen::Index b = a + 1; b < r.phi.cols(); ++b) {
-          const long long v = std::llround(r.phi(a, b));
-          if (v != 0) nz.push_back({a, b, v});
-        }
-    }
-    j["nonzero"] = nz;
-    j["sparse"] = r.sparse;
-    if (!r.compared_with.empty()) {
-      json diff = json::array();
-      for (const auto& d : r.differences) diff.push_back({d.i, d.j, d.computed, d.certified});
-      j["comparison"] =
-          json{{"certificate", r.compared_with}, {"matches", r.differences.empty()}, {"differences", diff}};
-    }
-  }
+  if (r.mode == SignatureResult::Mode::Linking) add_linking_fields(j, r);
   j["seconds"] = r.seconds;
   return j;
 }
