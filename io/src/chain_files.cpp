@@ -51,40 +51,48 @@ struct Pieces {
 
 // Splits `simplices` (order `order`, indices into `verts`) into connected components (shared vertices), each with
 // its own vertex array, named `name` (with "#k" appended when there are several).  Points are one component each.
+// Work and memory follow the group's own simplices and the vertices they use, not the whole file's vertices, so that
+// a file of many objects reads in time linear in its size.
 void add_pieces(Chain& ch, const std::string& name, int order, const std::vector<int>& simplices,
                 const std::vector<Eigen::Vector3d>& verts) {
   if (simplices.empty()) return;
   const std::size_t count = simplices.size() / order;
+  // The vertices this group uses, in increasing order: local index = position in `used`.
+  std::vector<int> used(simplices);
+  std::sort(used.begin(), used.end());
+  used.erase(std::unique(used.begin(), used.end()), used.end());
+  std::vector<int> local_index(simplices.size());
+  for (std::size_t i = 0; i < simplices.size(); ++i)
+    local_index[i] = static_cast<int>(std::lower_bound(used.begin(), used.end(), simplices[i]) - used.begin());
   std::vector<int> piece_of(count);
   int pieces = 0;
   if (order == 1) {
     std::iota(piece_of.begin(), piece_of.end(), 0);
     pieces = static_cast<int>(count);
   } else {
-    Pieces uf(verts.size());
+    Pieces uf(used.size());
     for (std::size_t s = 0; s < count; ++s)
-      for (int i = 1; i < order; ++i) uf.join(simplices[s * order], simplices[s * order + i]);
-    std::map<int, int> number;
+      for (int i = 1; i < order; ++i) uf.join(local_index[s * order], local_index[s * order + i]);
+    std::vector<int> number(used.size(), -1);  // root -> piece, in order of first use
     for (std::size_t s = 0; s < count; ++s) {
-      const int root = uf.find(simplices[s * order]);
-      auto it = number.emplace(root, static_cast<int>(number.size())).first;
-      piece_of[s] = it->second;
+      int& n = number[static_cast<std::size_t>(uf.find(local_index[s * order]))];
+      if (n < 0) n = pieces++;
+      piece_of[s] = n;
     }
-    pieces = static_cast<int>(number.size());
   }
   std::vector<Component> comps(pieces);
-  std::vector<std::map<int, int>> local(pieces);
-  for (int p = 0; p < pieces; ++p) {
+  for (int p = 0; p < pieces; ++p)
     comps[p] = kernel::make_component(3, order - 1, pieces == 1 ? name : name + "#" + std::to_string(p + 1));
-  }
+  // Each used vertex gets its index in its piece when the piece first meets it (-1: not yet).
+  std::vector<int> in_piece(used.size(), -1);
+  std::vector<int> idx(order);
   for (std::size_t s = 0; s < count; ++s) {
     const int p = piece_of[s];
-    std::vector<int> idx(order);
     for (int i = 0; i < order; ++i) {
-      const int g = simplices[s * order + i];
-      auto [it, fresh] = local[p].emplace(g, static_cast<int>(local[p].size()));
-      if (fresh) comps[p].add_vertex(verts[g]);
-      idx[i] = it->second;
+      const int l = local_index[s * order + i];
+      // A vertex lies in one piece, except that points (order 1) are a piece each even when they repeat a vertex.
+      if (in_piece[l] < 0 || order == 1) in_piece[l] = comps[p].add_vertex(verts[static_cast<std::size_t>(used[l])]);
+      idx[i] = in_piece[l];
     }
     comps[p].add_simplex(idx);
   }
