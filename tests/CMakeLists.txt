@@ -26,7 +26,8 @@ add_executable(hsig_tests
   test_shadow_cells.cpp
   test_grids.cpp
   test_verified_classes.cpp
-  test_hostile_inputs.cpp)
+  test_hostile_inputs.cpp
+  allocation_counter.cpp)
 find_package(assimp REQUIRED)
 target_link_libraries(hsig_tests PRIVATE hsig::tasks GTest::gtest_main assimp::assimp Boost::graph hsig_build_flags)
 target_compile_definitions(hsig_tests PRIVATE

@@ -1,11 +1,13 @@
 // Chain JSON and BCC readers: round trips and errors that name the file and the place.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
 
+#include "allocation_counter.hpp"
 #include "hsig/io/bcc.hpp"
 #include "hsig/io/chain_files.hpp"
 #include "hsig/io/chain_json.hpp"
@@ -108,3 +110,45 @@ TEST(Bcc, SampledLoopsAreClosedAndInterpolateCatmullRom) {
   EXPECT_EQ(loops[0].simplex_count(), 12u);
   for (int i = 0; i < 4; ++i) EXPECT_LT((loops[0].vertices.col(3 * i) - c.control.col(i)).norm(), 1e-15);
 }
+
+// Reading an OBJ of many objects is linear in the file: doubling the objects (rings of 50 segments, one `o` and
+// one `l` polyline each) at most doubles the bytes the reader allocates.  A union-find over every vertex of the
+// file per object once made the work quadratic (2,000 rings allocated four times what 1,000 did).
+TEST(ChainObj, ReadingManyObjectsAllocatesInProportionToTheFile) {
+  if (!hsig::test::allocation_counting_available()) GTEST_SKIP() << "sanitizer builds keep their own operator new";
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "hsig_obj_linear";
+  std::filesystem::create_directories(dir);
+  auto write_rings = [&](int rings) {
+    const std::string path = (dir / ("rings" + std::to_string(rings) + ".obj")).string();
+    std::ofstream out(path);
+    int first = 1;
+    for (int k = 0; k < rings; ++k) {
+      out << "o ring" << k << "\n";
+      for (int i = 0; i < 50; ++i) {
+        const double t = 2 * 3.14159265358979 * i / 50;
+        out << "v " << 1.5 * k + std::cos(t) << " " << (k % 2 ? 0.0 : std::sin(t)) << " "
+            << (k % 2 ? std::sin(t) : 0.0) << "\n";
+      }
+      out << "l";
+      for (int i = 0; i < 50; ++i) out << " " << first + i;
+      out << " " << first << "\n";
+      first += 50;
+    }
+    return path;
+  };
+  auto bytes_to_read = [](const std::string& path, std::size_t* components) {
+    const std::size_t before = hsig::test::allocated_bytes();
+    const auto chain = hsig::io::read_chain_any(path);
+    *components = chain.components.size();
+    return static_cast<double>(hsig::test::allocated_bytes() - before);
+  };
+  std::size_t c1 = 0, c2 = 0;
+  const double one = bytes_to_read(write_rings(1000), &c1);
+  const double two = bytes_to_read(write_rings(2000), &c2);
+  std::filesystem::remove_all(dir);
+  EXPECT_EQ(c1, 1000u);
+  EXPECT_EQ(c2, 2000u);
+  EXPECT_GT(one, 0);
+  EXPECT_LE(two / one, 2.3) << one << " bytes for 1,000 rings, " << two << " for 2,000";
+}
+
