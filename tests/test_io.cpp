@@ -152,3 +152,42 @@ TEST(ChainObj, ReadingManyObjectsAllocatesInProportionToTheFile) {
   EXPECT_LE(two / one, 2.3) << one << " bytes for 1,000 rings, " << two << " for 2,000";
 }
 
+
+// Every chain format reads the same chain from the same model: 300 interlocked rings (a chain of loops, 40
+// segments each) written as JSON, OBJ and PLY read back to the same components, vertices (exactly: every writer
+// prints 17 digits) and segments, in the same order.
+TEST(ChainFormats, EveryReaderGivesTheSameChainOfTheSameModel) {
+  hsig::kernel::Chain model;
+  model.dimension = 3;
+  for (int k = 0; k < 300; ++k) {
+    auto ring = hsig::kernel::make_component(3, 1, "ring" + std::to_string(k));
+    for (int i = 0; i < 40; ++i) {
+      const double t = 2 * 3.14159265358979 * i / 40;
+      const Eigen::Vector3d p = k % 2 ? Eigen::Vector3d(1.5 * k + std::cos(t), 0, std::sin(t))
+                                      : Eigen::Vector3d(1.5 * k + std::cos(t), std::sin(t), 0);
+      ring.add_vertex(p);
+    }
+    for (int i = 0; i < 40; ++i) ring.add_simplex({i, (i + 1) % 40});
+    model.components.push_back(ring);
+  }
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "hsig_chain_formats";
+  std::filesystem::create_directories(dir);
+  for (const char* ext : {".json", ".obj", ".ply"}) {
+    SCOPED_TRACE(ext);
+    const std::string path = (dir / (std::string("rings") + ext)).string();
+    hsig::io::write_chain_any(path, model);
+    const hsig::kernel::Chain read = hsig::io::read_chain_any(path);
+    ASSERT_EQ(read.dimension, 3);
+    ASSERT_EQ(read.components.size(), model.components.size());
+    for (std::size_t c = 0; c < model.components.size(); ++c) {
+      const auto& a = model.components[c];
+      const auto& b = read.components[c];
+      ASSERT_EQ(b.vertices.cols(), a.vertices.cols()) << "component " << c;
+      EXPECT_TRUE(b.vertices == a.vertices) << "component " << c;
+      ASSERT_EQ(b.simplex_count(), a.simplex_count()) << "component " << c;
+      for (std::size_t s = 0; s < a.simplex_count(); ++s)
+        for (int i = 0; i < 2; ++i) ASSERT_EQ(b.simplex(s)[i], a.simplex(s)[i]) << "component " << c << " simplex " << s;
+    }
+  }
+  std::filesystem::remove_all(dir);
+}
