@@ -4,6 +4,7 @@
 
 #include <expat.h>
 
+#include <algorithm>
 #include <array>
 #include <charconv>
 #include <cerrno>
@@ -225,6 +226,9 @@ void read_graphml(InputFile& in, const std::string& path, ParsedRoadmap& out, st
   XML_SetUserData(r.parser, &r);
   XML_SetElementHandler(r.parser, on_start, on_end);
   XML_SetCharacterDataHandler(r.parser, on_text);
+  // A node takes at least about 40 bytes of GraphML (`<node id="n"><data key="x">..</data>...</node>`): the id table
+  // is sized once from a regular file's length instead of rehashing as it grows.
+  if (in.regular()) r.nodes.reserve(static_cast<std::size_t>(std::min<std::uint64_t>(in.size(), kMaxRoadmapBytes) / 64));
   std::vector<char> block(kBlockBytes);
   std::size_t total = 0;
   bool done = false;
