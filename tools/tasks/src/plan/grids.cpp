@@ -134,7 +134,7 @@ PlanResult plan_time(const PlanRequest& r) {
   if (!grid->free(s0)) throw OptionError("--start", "is outside the space or inside an obstacle at step 0 of " + r.map);
   if (!grid->inside(g0)) throw OptionError("--goal", "is outside the space of " + r.map);
   const double time_cost = r.time_cost.value_or(0.1);
-  check_vertex_tables(r, grid->size(), false, option_map_name(r));
+  check_vertex_tables(r, grid->size(), false);
   const auto ss =
       search::lifted_astar_time(grid, skeleton, time_cost, start, goal, make_query(r, skeleton.components.size()),
                                 r.bounds, base_options(r), progress_visitor(r));

@@ -8,11 +8,10 @@ namespace hsig::tasks::plan_detail {
 // The checks of a user's 2-D skeleton of points: each lies in an interior obstacle (inside), no two in the same one,
 // and every interior obstacle (of at least --min-obstacle-cells cells) has one (rank): then the winding numbers
 // around the points are a complete invariant.  A failure is a kernel::CheckFailed (exit 3).
-std::vector<topology::SkeletonCheck> check_points_2d(const PlanRequest& r, const kernel::Grid2D& grid,
+std::vector<topology::SkeletonCheck> check_points_2d(const PlanRequest& r, const topology::ObstacleRuns& runs,
                                                      const kernel::Chain& skeleton,
                                                      const std::vector<std::pair<int, int>>& points,
                                                      const topology::Obstacles2D& obstacles) {
-  const topology::ObstacleRuns runs = topology::obstacle_runs(grid);
   std::vector<int> used(static_cast<std::size_t>(runs.count), -1);
   topology::SkeletonCheck inside{"inside", true, false, ""}, distinct{"one-per-obstacle", true, false, ""};
   for (std::size_t k = 0; k < points.size(); ++k) {
@@ -101,7 +100,8 @@ Map2DSetup setup_2d(const PlanRequest& r, PlanResult& out) {
   const auto grid = std::shared_ptr<const kernel::Grid2D>(map, &map->grid);
   const int connectivity = r.connectivity.value_or(8);
   if (connectivity != 4 && connectivity != 8) throw OptionError("--connectivity", "must be 4 or 8 on 2-D maps");
-  const topology::Obstacles2D obstacles = topology::obstacles_2d(map->grid, r.min_obstacle_cells.value_or(0));
+  const topology::ObstacleRuns runs = topology::obstacle_runs(map->grid);
+  const topology::Obstacles2D obstacles = topology::obstacles_2d(map->grid, runs, r.min_obstacle_cells.value_or(0));
   kernel::Chain skeleton;
   if (!r.skeleton.empty()) {
     skeleton = io::read_chain_any(r.skeleton);
@@ -126,7 +126,7 @@ Map2DSetup setup_2d(const PlanRequest& r, PlanResult& out) {
       throw InputError(r.skeleton + ": component '" + skeleton.components[k].name +
                        "' is not inside an obstacle cell of " + option_map_name(r));
   }
-  if (!r.skeleton.empty()) out.skeleton_checks = check_points_2d(r, map->grid, skeleton, points, obstacles);
+  if (!r.skeleton.empty()) out.skeleton_checks = check_points_2d(r, runs, skeleton, points, obstacles);
   m.space = std::make_shared<search::GridSpace2D>(grid, points, connectivity == 8, map->resolution);
   out.kind = MapKind::Map2D;
   out.map = map->source;
@@ -171,7 +171,7 @@ search::SpaceSearch<search::CollapsedSpace<search::GridSpace2D>> collapsed_2d(
       r, mask.grid.occupied, [&](std::size_t v) { return map.grid.occupied[v] == 0; },
       [&](std::size_t v) { return "cell " + std::to_string(v % w) + "," + std::to_string(v / w); });
   check_collapse_ends(r, co, vs, vg);
-  check_vertex_tables(r, setup.space->vertex_count(), false, option_map_name(r));
+  check_vertex_tables(r, setup.space->vertex_count(), false);
   return collapsed_search<search::GridSpace2D>(
       r, [&](int) { return setup.space; }, co, vs, vg, query, path, "map");
 }
@@ -181,7 +181,6 @@ search::SearchResult<std::uint32_t> search_2d(const PlanRequest& r, search::Grid
                                               std::uint32_t vg, search::ClassQuery query,
                                               const std::vector<std::uint32_t>& path, PlanResult& out) {
   const bool exact = exact_heuristic_for(r, space.vertex_count(), out);
-  check_vertex_tables(r, space.vertex_count(), exact, option_map_name(r));
   if (exact) space.use_exact_heuristic(vg);
   if (!path.empty()) {
     try {
@@ -200,10 +199,7 @@ void classes_2d(PlanResult& out, const PlanRequest& r, const Map2DSetup& setup,
   const kernel::GridMap2D& map = *setup.map;
   const search::GridSpace2D& space = *setup.space;
   for (const auto& c : sr.classes) {
-    PlanClass pc;
-    pc.rank = c.rank;
-    pc.cost = c.cost;
-    pc.signature = c.signature;
+    PlanClass pc = plan_class(c);
     for (auto v : c.path) {
       const int x = space.x_of(v), y = space.y_of(v);
       pc.path.push_back({double(x), double(y)});

@@ -99,12 +99,16 @@ search::BaseGraphOptions base_options(const PlanRequest& r);
 // The search's tables of one entry per vertex, allocated before its first state: the heads of the state chains
 // (4 bytes a vertex) and, with the exact heuristic, the cost-to-go (8 bytes).  Checked against --max-memory first,
 // so that a map whose tables alone would not fit is refused naming it and the bound, before they are allocated.
-void check_vertex_tables(const PlanRequest& r, std::size_t vertices, bool exact_heuristic, const std::string& map);
+void check_vertex_tables(const PlanRequest& r, std::size_t vertices, bool exact_heuristic);
 
-// True when the exact heuristic is asked for and the map is small enough for it (else the note says why not).
+// True when the exact heuristic is asked for and the map is small enough for it (else the note says why not); the
+// search's per-cell tables for that choice are checked against --max-memory (check_vertex_tables).
 bool exact_heuristic_for(const PlanRequest& r, std::size_t cells, PlanResult& out);
 
 search::BaseGraphOptions grid_options(const PlanRequest& r, std::size_t cells, PlanResult& out);
+
+// A class the search found, as the result holds it: its rank, cost and signature (each route adds its path).
+PlanClass plan_class(const search::ClassPath<std::uint32_t>& c);
 
 
 // The region L as search options; the cells of L that are not free are refused, naming the first few.
@@ -132,7 +136,7 @@ json sparse_json(const search::SparseSignature& s);
 // The checks of a user's 2-D skeleton of points: each lies in an interior obstacle (inside), no two in the same one,
 // and every interior obstacle (of at least --min-obstacle-cells cells) has one (rank): then the winding numbers
 // around the points are a complete invariant.  A failure is a kernel::CheckFailed (exit 3).
-std::vector<topology::SkeletonCheck> check_points_2d(const PlanRequest& r, const kernel::Grid2D& grid,
+std::vector<topology::SkeletonCheck> check_points_2d(const PlanRequest& r, const topology::ObstacleRuns& runs,
                                                      const kernel::Chain& skeleton,
                                                      const std::vector<std::pair<int, int>>& points,
                                                      const topology::Obstacles2D& obstacles);
@@ -337,10 +341,7 @@ template <class Space>
 void grid_classes(PlanResult& out, const search::SearchResult<std::uint32_t>& sr, const Space& space,
                   const kernel::Chain& skeleton, bool phi) {
   for (const auto& c : sr.classes) {
-    PlanClass pc;
-    pc.rank = c.rank;
-    pc.cost = c.cost;
-    pc.signature = c.signature;
+    PlanClass pc = plan_class(c);
     for (auto v : c.path) {
       const std::vector<int> cell = space.cell(v);
       pc.path.emplace_back(cell.begin(), cell.end());

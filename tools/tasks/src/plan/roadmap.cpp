@@ -81,10 +81,7 @@ search::SpaceSearch<search::CollapsedSpace<search::RoadmapSpace>> collapsed_road
 void roadmap_classes(PlanResult& out, const PlanRequest& r, const kernel::Roadmap& map, const kernel::Chain& skeleton,
                      const search::SearchResult<std::uint32_t>& sr) {
   for (const auto& c : sr.classes) {
-    PlanClass pc;
-    pc.rank = c.rank;
-    pc.cost = c.cost;
-    pc.signature = c.signature;
+    PlanClass pc = plan_class(c);
     for (auto v : c.path) {
       pc.vertices.push_back(v);
       pc.path.emplace_back(map.coords.col(v).data(), map.coords.col(v).data() + map.dimension);

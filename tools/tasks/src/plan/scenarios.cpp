@@ -171,7 +171,6 @@ PlanResult plan_2d_batch(const PlanRequest& r) {
   const Map2DSetup setup = setup_2d(r, out);
   search::GridSpace2D& space = *setup.space;
   const bool exact = exact_heuristic_for(r, space.vertex_count(), out);
-  check_vertex_tables(r, space.vertex_count(), exact, option_map_name(r));
   ScenarioBatchResult batch;
   batch.file = b.file;
   batch.total = scenarios.size();

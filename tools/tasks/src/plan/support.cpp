@@ -147,7 +147,8 @@ search::BaseGraphOptions base_options(const PlanRequest& r) {
 // The search's tables of one entry per vertex, allocated before its first state: the heads of the state chains
 // (4 bytes a vertex) and, with the exact heuristic, the cost-to-go (8 bytes).  Checked against --max-memory first,
 // so that a map whose tables alone would not fit is refused naming it and the bound, before they are allocated.
-void check_vertex_tables(const PlanRequest& r, std::size_t vertices, bool exact_heuristic, const std::string& map) {
+void check_vertex_tables(const PlanRequest& r, std::size_t vertices, bool exact_heuristic) {
+  const std::string map = option_map_name(r);
   const double bytes = static_cast<double>(vertices) * (exact_heuristic ? 12.0 : 4.0);
   if (bytes < static_cast<double>(r.bounds.max_memory_bytes)) return;
   const auto mib = [](double b) { return std::to_string(static_cast<long long>(std::ceil(b / 1048576.0))); };
@@ -158,19 +159,28 @@ void check_vertex_tables(const PlanRequest& r, std::size_t vertices, bool exact_
                         mib(static_cast<double>(r.bounds.max_memory_bytes)) + " MiB (give more, or a smaller map)");
 }
 
-// True when the exact heuristic is asked for and the map is small enough for it (else the note says why not).
 bool exact_heuristic_for(const PlanRequest& r, std::size_t cells, PlanResult& out) {
-  if (r.heuristic != Heuristic::Exact) return false;
-  if (cells <= kMaxExactHeuristicCells) return true;
-  out.heuristic_note = "octile instead of exact: the grid has " + std::to_string(cells) + " cells, more than 2^" +
-                       std::to_string(kMaxExactHeuristicCellsLog2);
-  return false;
+  bool exact = r.heuristic == Heuristic::Exact;
+  if (exact && cells > kMaxExactHeuristicCells) {
+    exact = false;
+    out.heuristic_note = "octile instead of exact: the grid has " + std::to_string(cells) + " cells, more than 2^" +
+                         std::to_string(kMaxExactHeuristicCellsLog2);
+  }
+  check_vertex_tables(r, cells, exact);
+  return exact;
+}
+
+PlanClass plan_class(const search::ClassPath<std::uint32_t>& c) {
+  PlanClass pc;
+  pc.rank = c.rank;
+  pc.cost = c.cost;
+  pc.signature = c.signature;
+  return pc;
 }
 
 search::BaseGraphOptions grid_options(const PlanRequest& r, std::size_t cells, PlanResult& out) {
   search::BaseGraphOptions o = base_options(r);
   o.exact_heuristic = exact_heuristic_for(r, cells, out);
-  check_vertex_tables(r, cells, o.exact_heuristic, option_map_name(r));
   return o;
 }
 
