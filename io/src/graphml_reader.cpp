@@ -4,7 +4,6 @@
 
 #include <expat.h>
 
-#include <algorithm>
 #include <array>
 #include <charconv>
 #include <cerrno>
@@ -20,7 +19,6 @@ namespace hsig::io::detail {
 
 namespace {
 
-constexpr std::size_t kMaxRoadmapBytes = std::size_t{256} << 20;
 constexpr std::size_t kMaxValueBytes = 4096;  // the text of one <data> or <default>
 constexpr std::size_t kBlockBytes = std::size_t{1} << 20;
 
@@ -216,7 +214,12 @@ void XMLCALL on_end(void* user, const XML_Char* raw_name) {
 
 }  // namespace
 
-void read_graphml(InputFile& in, const std::string& path, ParsedRoadmap& out, std::size_t max_depth) {
+void read_graphml(InputFile& in, const std::string& path, ParsedRoadmap& out, std::size_t max_depth,
+                  std::size_t max_bytes) {
+  const std::string too_large = "-byte limit for this kind of file";
+  if (in.regular() && in.size() > max_bytes)
+    throw kernel::InputError(path + ": " + std::to_string(in.size()) + " bytes, more than the " +
+                             std::to_string(max_bytes) + too_large);
   out = {};
   Reader r(path, out, max_depth);
   std::unique_ptr<std::remove_pointer_t<XML_Parser>, void (*)(XML_Parser)> parser(XML_ParserCreate(nullptr),
@@ -228,7 +231,7 @@ void read_graphml(InputFile& in, const std::string& path, ParsedRoadmap& out, st
   XML_SetCharacterDataHandler(r.parser, on_text);
   // A node takes at least about 40 bytes of GraphML (`<node id="n"><data key="x">..</data>...</node>`): the id table
   // is sized once from a regular file's length instead of rehashing as it grows.
-  if (in.regular()) r.nodes.reserve(static_cast<std::size_t>(std::min<std::uint64_t>(in.size(), kMaxRoadmapBytes) / 64));
+  if (in.regular()) r.nodes.reserve(static_cast<std::size_t>(in.size() / 64));
   std::vector<char> block(kBlockBytes);
   std::size_t total = 0;
   bool done = false;
@@ -239,9 +242,8 @@ void read_graphml(InputFile& in, const std::string& path, ParsedRoadmap& out, st
       throw kernel::InputError(path + ": read error" + (errno ? std::string(": ") + std::strerror(errno) : ""));
     const auto got = static_cast<std::size_t>(in.stream().gcount());
     total += got;
-    if (total > kMaxRoadmapBytes)
-      throw kernel::InputError(path + ": more than the " + std::to_string(kMaxRoadmapBytes) +
-                               "-byte limit for roadmap files");
+    if (total > max_bytes)
+      throw kernel::InputError(path + ": more than the " + std::to_string(max_bytes) + too_large);
     done = got < block.size();
     if (XML_Parse(r.parser, block.data(), static_cast<int>(got), done) == XML_STATUS_ERROR) {
       if (r.error.empty())

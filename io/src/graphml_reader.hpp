@@ -14,7 +14,8 @@ namespace hsig::io::detail {
 /// node nor its key's <default> gives one), and edges with the key named weight.  Other keys are ignored.  Throws
 /// InputError naming the file and the line: malformed XML, a directed graph or edge, a second graph, a hyperedge, a
 /// node id given twice, an edge end the file does not define, a value that is not a number, nesting deeper than
-/// `max_depth`.
-void read_graphml(InputFile& in, const std::string& path, ParsedRoadmap& out, std::size_t max_depth);
+/// `max_depth`, a file of more than `max_bytes` (refused as InputFile::read_all refuses it).
+void read_graphml(InputFile& in, const std::string& path, ParsedRoadmap& out, std::size_t max_depth,
+                  std::size_t max_bytes);
 
 }  // namespace hsig::io::detail

@@ -145,7 +145,7 @@ Roadmap read_roadmap(const std::string& path) {
     if (!detail::graph_module().parse(text, dot, g, boost_error))
       throw InputError(reader_error(path, format, boost_error));
   } else {
-    detail::read_graphml(file, path, g, kMaxNesting);
+    detail::read_graphml(file, path, g, kMaxNesting, kMaxRoadmapBytes);
   }
   Roadmap m;
   const std::size_t n = g.vertices.size();

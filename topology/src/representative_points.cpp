@@ -86,8 +86,9 @@ std::vector<int> label_obstacles(const Grid2D& g, int* count) {
   return label;
 }
 
-Obstacles2D obstacles_2d(const Grid2D& g, std::size_t min_cells) {
-  const ObstacleRuns runs = obstacle_runs(g);
+Obstacles2D obstacles_2d(const Grid2D& g, std::size_t min_cells) { return obstacles_2d(g, obstacle_runs(g), min_cells); }
+
+Obstacles2D obstacles_2d(const Grid2D& g, const ObstacleRuns& runs, std::size_t min_cells) {
   Obstacles2D out;
   out.components.resize(static_cast<std::size_t>(runs.count));
   std::vector<bool> seen(out.components.size(), false);

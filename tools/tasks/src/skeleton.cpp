@@ -189,10 +189,10 @@ void map2d_skeleton_route(const SkeletonRequest& q, const std::string& path, Ske
                                 std::to_string(map.grid.height) + " map has " +
                                 std::to_string(static_cast<long long>(subdivision)) +
                                 " cells, more than --max-skeleton-cells = " + std::to_string(q.max_cells));
-  const topology::Obstacles2D obs = topology::obstacles_2d(map.grid, q.min_obstacle_cells.value_or(0));
+  const topology::ObstacleRuns runs = topology::obstacle_runs(map.grid);
+  const topology::Obstacles2D obs = topology::obstacles_2d(map.grid, runs, q.min_obstacle_cells.value_or(0));
   r.skeleton = obs.points;
   kernel::GridND grid = kernel::to_grid_nd(map.grid);
-  const topology::ObstacleRuns runs = topology::obstacle_runs(map.grid);
   for (int y = 0; y < map.grid.height; ++y)
     for (std::size_t i = runs.row_begin[static_cast<std::size_t>(y)]; i < runs.row_begin[static_cast<std::size_t>(y) + 1];
          ++i) {

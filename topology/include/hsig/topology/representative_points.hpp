@@ -51,6 +51,8 @@ struct Obstacles2D {
   std::size_t speckle = 0;             ///< interior components without a point because they are smaller than min_cells
 };
 Obstacles2D obstacles_2d(const kernel::Grid2D& g, std::size_t min_cells = 0);
+/// The same from the grid's obstacle runs (obstacle_runs(g)), for a caller that needs the runs too.
+Obstacles2D obstacles_2d(const kernel::Grid2D& g, const ObstacleRuns& runs, std::size_t min_cells = 0);
 
 /// The points of obstacles_2d(g, 0): one per interior obstacle.
 kernel::Chain representative_points(const kernel::Grid2D& g);
